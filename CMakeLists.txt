@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.18)
+project(crushbox VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Debian ships CMake configs for all four
+find_package(box2d REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(doctest REQUIRED)
+
+# the model (src/) and the adapters to Box2D and yaml-cpp, one library
+file(GLOB MODEL_SOURCES CONFIGURE_DEPENDS src/*.cpp third_party_adapters/*.cpp)
+list(FILTER MODEL_SOURCES EXCLUDE REGEX "src/main\\.cpp$")
+add_library(crushbox_model STATIC ${MODEL_SOURCES})
+target_include_directories(crushbox_model PUBLIC src third_party_adapters)
+target_link_libraries(crushbox_model PUBLIC Eigen3::Eigen PRIVATE box2d::box2d yaml-cpp)
+target_compile_options(crushbox_model PRIVATE -Wall -Wextra)
+target_compile_definitions(crushbox_model PUBLIC CRUSHBOX_VERSION="${PROJECT_VERSION}")
+
+add_executable(crushbox src/main.cpp)
+target_link_libraries(crushbox PRIVATE crushbox_model)
+target_compile_options(crushbox PRIVATE -Wall -Wextra)
+
+# tests: doctest unit tests (one file per source file), and scenario tests through the real binary
+enable_testing()
+include(doctest)
+file(GLOB UNIT_TESTS CONFIGURE_DEPENDS tests/unit/*.cpp)
+add_executable(crushbox_tests ${UNIT_TESTS})
+target_link_libraries(crushbox_tests PRIVATE crushbox_model doctest::doctest box2d::box2d)
+target_compile_options(crushbox_tests PRIVATE -Wall -Wextra)
+doctest_discover_tests(crushbox_tests)
+
+file(GLOB SCENARIO_TESTS CONFIGURE_DEPENDS tests/scenario/*.cpp)
+add_executable(crushbox_scenario_tests ${SCENARIO_TESTS})
+target_link_libraries(crushbox_scenario_tests PRIVATE doctest::doctest)
+target_compile_definitions(crushbox_scenario_tests PRIVATE
+  CRUSHBOX_BIN="$<TARGET_FILE:crushbox>"
+  CRUSHBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(crushbox_scenario_tests crushbox)
+doctest_discover_tests(crushbox_scenario_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# benchmarks print numbers; they are not tests
+file(GLOB BENCHES CONFIGURE_DEPENDS bench/*.cpp)
+foreach(bench ${BENCHES})
+  get_filename_component(name ${bench} NAME_WE)
+  add_executable(${name} ${bench})
+  target_link_libraries(${name} PRIVATE crushbox_model box2d::box2d)
+endforeach()

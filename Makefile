@@ -1,0 +1,30 @@
+# The README's two commands: `make demo` and `make test`. Each installs what it needs on a fresh
+# Debian machine, configures and builds (Release) into build/, then runs.
+PACKAGES := cmake g++ make libbox2d-dev libeigen3-dev libyaml-cpp-dev doctest-dev libcairo2-dev pkg-config
+JOBS ?= 2
+
+.PHONY: demo test build deps reproduce clean
+
+deps:
+	@missing=""; for p in $(PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+	  echo "installing:$$missing"; \
+	  SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing; \
+	fi
+
+build: deps
+	cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+	cmake --build build -j $(JOBS)
+
+demo: build
+	./build/crushbox run scenarios/quick.yaml --out runs/quick
+
+test: build
+	cd build && ctest --output-on-failure -j $(JOBS)
+
+reproduce: build
+	bash tools/reproduce.sh
+
+clean:
+	rm -rf build

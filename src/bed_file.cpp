@@ -1,0 +1,330 @@
+#include "bed_file.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cassert>
+#include <cerrno>
+#include <charconv>
+#include <chrono>
+#include <climits>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_map>
+#include <vector>
+
+#include "input_error.hpp"
+
+namespace crushbox {
+
+namespace {
+
+constexpr double wall_penetration_allowed = 0.1;   // of the radius: a settled disc sinks into a wall by a few um
+
+constexpr const char* kMagic = "crushbox-bed";
+constexpr int kVersion = 1;
+constexpr const char* kColumns = "columns id x_m y_m radius_m generation vx_m_s vy_m_s omega_rad_s";
+constexpr const char* kKeyPath = "sample.bed";
+constexpr int kDiscFields = 8;
+// Particles keeps a table indexed by id, so ids (below next_id) are bounded to keep it allocatable
+constexpr std::int64_t kMaxNextId = INT32_MAX;
+constexpr std::size_t kMinDiscLine = 2 * kDiscFields;  // bytes: 8 one-character fields, 7 spaces, "\n"
+constexpr int kDigits = 17;          // "%.17g": every double reads back exactly
+constexpr std::size_t kQuoteMax = 40;  // characters of a foreign line quoted in a message
+
+void append_number(std::string& out, double v)
+{
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, kDigits);
+    assert(r.ec == std::errc());
+    out.append(buf, r.ptr);
+}
+
+void append_number(std::string& out, std::int64_t v) { out += std::to_string(v); }
+
+std::string format_bed(const Bed& bed)
+{
+    const Particles& p = bed.discs;
+    std::string out;
+    out.reserve(160 * (p.size() + 8));
+    out += std::string(kMagic) + " " + std::to_string(kVersion) + "\n";
+    out += "container ";
+    append_number(out, bed.width);
+    out += " ";
+    append_number(out, bed.height);
+    out += "\nnext_id ";
+    append_number(out, p.next_id);
+    out += "\ndiscs " + std::to_string(p.size()) + "\n";
+    out += std::string(kColumns) + "\n";
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        append_number(out, p.id[i]);
+        for (double v : {p.x[i], p.y[i], p.radius[i]}) {
+            out += ' ';
+            append_number(out, v);
+        }
+        out += ' ' + std::to_string(p.generation[i]);
+        for (double v : {p.vx[i], p.vy[i], p.omega[i]}) {
+            out += ' ';
+            append_number(out, v);
+        }
+        out += '\n';
+    }
+    out += "end " + std::to_string(p.size()) + "\n";
+    return out;
+}
+
+// A name in the destination's folder that no other writer in this process or another uses.
+std::string temporary_name(const std::string& path)
+{
+    static std::atomic<unsigned> counter{0};
+    const auto now = std::chrono::steady_clock::now().time_since_epoch().count();
+    return path + ".tmp-" + std::to_string(now) + "-" + std::to_string(counter++);
+}
+
+// One token of a line: its text and the 1-based column where it starts.
+struct Token {
+    std::string_view text;
+    int column = 0;
+};
+
+// Reads the lines of a bed file in order, turning every problem into an InputError at its line.
+class BedReader {
+public:
+    BedReader(std::string path, std::string text) : path_(std::move(path)), text_(std::move(text)) {}
+
+    [[noreturn]] void fail(int line, int column, const std::string& message) const
+    {
+        // a bad last line without its line break is most likely a cut-off write
+        const std::string cut = "file is truncated (line " + std::to_string(line) + " ends without a line break): ";
+        throw InputError(Problem{path_, line, column, kKeyPath, (unterminated_ && line == line_ ? cut : "") + message});
+    }
+    [[noreturn]] void fail(const Token& t, const std::string& message) const { fail(line_, t.column, message); }
+
+    int line() const { return line_; }
+    std::size_t remaining() const { return text_.size() - std::min(pos_, text_.size()); }
+
+    // The next line split into tokens; false at the end of the file.
+    bool next(std::vector<Token>& tokens, std::string_view& raw)
+    {
+        if (pos_ >= text_.size()) {
+            unterminated_ = false;
+            return false;
+        }
+        std::size_t end = text_.find('\n', pos_);
+        unterminated_ = end == std::string::npos;
+        if (unterminated_) end = text_.size();
+        raw = std::string_view(text_).substr(pos_, end - pos_);
+        if (!raw.empty() && raw.back() == '\r') raw.remove_suffix(1);
+        pos_ = end + 1;
+        ++line_;
+        tokens.clear();
+        for (std::size_t i = 0; i < raw.size();) {
+            if (raw[i] == ' ' || raw[i] == '\t') {
+                ++i;
+                continue;
+            }
+            std::size_t j = i;
+            while (j < raw.size() && raw[j] != ' ' && raw[j] != '\t') ++j;
+            tokens.push_back(Token{raw.substr(i, j - i), static_cast<int>(i) + 1});
+            i = j;
+        }
+        return true;
+    }
+
+    // The next line, which must exist; `what` names what was expected there.
+    std::vector<Token> require(const std::string& what)
+    {
+        std::vector<Token> tokens;
+        std::string_view raw;
+        if (!next(tokens, raw)) fail(line_, 0, "file is truncated: it ends after line " + std::to_string(line_) + ", where " + what + " was expected");
+        return tokens;
+    }
+
+    // A `keyword value...` line with exactly `values` values.
+    std::vector<Token> keyed(const std::string& keyword, std::size_t values, const std::string& shape)
+    {
+        std::vector<Token> t = require("'" + shape + "'");
+        if (t.empty() || t[0].text != keyword || t.size() != values + 1)
+            fail(line_, 1, "expected '" + shape + "', found '" + quote(t) + "'");
+        return t;
+    }
+
+    double real(const Token& t, const std::string& what) const
+    {
+        double v = 0;
+        const char* b = t.text.data();
+        const char* e = b + t.text.size();
+        const auto r = std::from_chars(b, e, v);
+        if (r.ec != std::errc() || r.ptr != e) fail(t, what + " '" + std::string(t.text) + "' is not a number");
+        if (!std::isfinite(v)) fail(t, what + " is " + std::string(t.text) + " (must be finite)");
+        return v;
+    }
+
+    std::int64_t integer(const Token& t, const std::string& what, std::int64_t min, std::int64_t max) const
+    {
+        std::int64_t v = 0;
+        const char* b = t.text.data();
+        const char* e = b + t.text.size();
+        const auto r = std::from_chars(b, e, v);
+        if (r.ec != std::errc() || r.ptr != e) fail(t, what + " '" + std::string(t.text) + "' is not an integer");
+        if (v < min || v > max) fail(t, what + " is " + std::to_string(v) + " (must be in [" + std::to_string(min) + ", " + std::to_string(max) + "])");
+        return v;
+    }
+
+    // the tokens of a line joined by single spaces
+    static std::string join(const std::vector<Token>& t)
+    {
+        std::string s;
+        for (const Token& k : t) s += (s.empty() ? "" : " ") + std::string(k.text);
+        return s;
+    }
+    // the same, cut short for a message
+    static std::string quote(const std::vector<Token>& t)
+    {
+        const std::string s = join(t);
+        return s.size() > kQuoteMax ? s.substr(0, kQuoteMax) + "..." : s;
+    }
+
+private:
+    std::string path_;
+    std::string text_;
+    std::size_t pos_ = 0;
+    int line_ = 0;
+    bool unterminated_ = false;  // the current line is the last and has no "\n"
+};
+
+std::string num(double v)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return buf;
+}
+
+std::string read_text(const std::string& path)
+{
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!fs::exists(path, ec)) throw InputError(Problem{path, 0, 0, kKeyPath, "bed file not found"});
+    if (fs::is_directory(path, ec)) throw InputError(Problem{path, 0, 0, kKeyPath, "is a folder, not a bed file"});
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    if (in) text << in.rdbuf();
+    if (!in || in.bad()) throw InputError(Problem{path, 0, 0, kKeyPath, std::string("cannot read the bed file (") + std::strerror(errno) + ")"});
+    return text.str();
+}
+
+} // namespace
+
+void write_bed(const std::string& path, const Bed& bed)
+{
+    [[maybe_unused]] const Particles& p = bed.discs;
+    assert(p.x.size() == p.size() && p.y.size() == p.size() && p.radius.size() == p.size() && p.vx.size() == p.size() &&
+           p.vy.size() == p.size() && p.omega.size() == p.size() && p.generation.size() == p.size());
+    const std::string text = format_bed(bed);
+
+    // write the whole file under a temporary name, then rename it into place
+    const std::string tmp = temporary_name(path);
+    std::FILE* f = std::fopen(tmp.c_str(), "wb");
+    if (!f) throw std::runtime_error("cannot write bed file " + path + ": " + std::strerror(errno));
+    const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0;
+    const int write_errno = errno;
+    if (std::fclose(f) != 0 || !written) {
+        const int e = written ? errno : write_errno;
+        std::remove(tmp.c_str());
+        throw std::runtime_error("cannot write bed file " + path + ": " + std::strerror(e));
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+        const int e = errno;
+        std::remove(tmp.c_str());
+        throw std::runtime_error("cannot write bed file " + path + " (renaming " + tmp + "): " + std::strerror(e));
+    }
+}
+
+Bed read_bed(const std::string& path)
+{
+    BedReader r(path, read_text(path));
+    std::vector<Token> t;
+    std::string_view raw;
+
+    // magic word and version
+    const std::string first_line = std::string(kMagic) + " " + std::to_string(kVersion);
+    if (!r.next(t, raw) || t.empty()) r.fail(1, 1, "not a crushbox bed file (empty first line; expected '" + first_line + "')");
+    if (t[0].text != kMagic)
+        r.fail(1, 1, "not a crushbox bed file (first line '" + BedReader::quote(t) + "'; expected '" + first_line + "')");
+    if (t.size() != 2) r.fail(1, 1, std::string("expected '") + kMagic + " VERSION' on the first line, found '" + BedReader::quote(t) + "'");
+    const std::int64_t version = r.integer(t[1], "bed format version", 0, INT64_MAX);
+    if (version != kVersion)
+        r.fail(t[1], "bed format version " + std::to_string(version) + " is not supported (this crushbox reads version " +
+                         std::to_string(kVersion) + ")");
+
+    // header: container, next_id, count, columns
+    Bed bed;
+    t = r.keyed("container", 2, "container WIDTH HEIGHT");
+    bed.width = r.real(t[1], "container width");
+    bed.height = r.real(t[2], "container height");
+    if (!(bed.width > 0)) r.fail(t[1], "container width is " + num(bed.width) + " m (must be > 0)");
+    if (!(bed.height > 0)) r.fail(t[2], "container height is " + num(bed.height) + " m (must be > 0)");
+    t = r.keyed("next_id", 1, "next_id ID");
+    const std::int64_t next_id = r.integer(t[1], "next_id", 0, kMaxNextId);
+    const int next_id_line = r.line();
+    t = r.keyed("discs", 1, "discs COUNT");
+    const std::int64_t count = r.integer(t[1], "disc count", 0, INT32_MAX);
+    t = r.require("'" + std::string(kColumns) + "'");
+    if (BedReader::join(t) != kColumns)
+        r.fail(r.line(), 1, "expected the columns line '" + std::string(kColumns) + "', found '" + BedReader::quote(t) + "'");
+
+    // disc lines
+    Particles& p = bed.discs;
+    std::unordered_map<std::int64_t, int> id_line;  // id -> line where it appeared
+    id_line.reserve(std::min(static_cast<std::size_t>(count), r.remaining() / kMinDiscLine));
+    const std::string counted = std::to_string(count);
+    for (std::int64_t k = 0; k < count; ++k) {
+        t = r.require("disc line " + std::to_string(k + 1) + " of " + counted);
+        if (!t.empty() && t[0].text == "end")
+            r.fail(r.line(), 1, "file is truncated: 'end' after " + std::to_string(k) + " disc lines, but the header says " + counted);
+        if (t.size() != kDiscFields)
+            r.fail(r.line(), 1, "expected " + std::to_string(kDiscFields) + " values (id x y radius generation vx vy omega), found " +
+                                    std::to_string(t.size()));
+        Disc d;
+        d.id = r.integer(t[0], "disc id", 0, INT64_MAX);
+        if (d.id >= next_id)
+            r.fail(t[0], "disc id " + std::to_string(d.id) + " is not below next_id " + std::to_string(next_id) + " (line " +
+                             std::to_string(next_id_line) + "; next_id must exceed every id)");
+        d.x = r.real(t[1], "x");
+        d.y = r.real(t[2], "y");
+        d.radius = r.real(t[3], "radius");
+        d.generation = static_cast<int>(r.integer(t[4], "generation", 0, INT32_MAX));
+        d.vx = r.real(t[5], "vx");
+        d.vy = r.real(t[6], "vy");
+        d.omega = r.real(t[7], "omega");
+        const std::string name = "disc " + std::to_string(d.id);
+        if (!(d.radius > 0)) r.fail(t[3], name + " has radius " + num(d.radius) + " m (must be > 0)");
+        // a settled disc rests slightly inside a wall (the rigid solver's slop): allow a sliver of it
+        const double reach = d.radius * (1 - wall_penetration_allowed);
+        if (d.x < reach || d.x > bed.width - reach)
+            r.fail(t[1], name + " at x = " + num(d.x) + " m with radius " + num(d.radius) + " m is outside the container (x must be in [0.9 r, " +
+                             num(bed.width) + " - 0.9 r])");
+        if (d.y < reach)
+            r.fail(t[2], name + " at y = " + num(d.y) + " m with radius " + num(d.radius) + " m is below the floor (y must be >= 0.9 r)");
+        const auto [it, fresh] = id_line.emplace(d.id, r.line());
+        if (!fresh) r.fail(t[0], name + " appears twice (also on line " + std::to_string(it->second) + "); ids must be unique");
+        p.add(d);
+    }
+    p.next_id = next_id;
+
+    // the end line, then nothing
+    t = r.require("'end " + counted + "'");
+    if (t.empty() || t[0].text != "end" || t.size() != 2)
+        r.fail(r.line(), 1, "expected 'end " + counted + "' after " + counted + " disc lines, found '" + BedReader::quote(t) + "'");
+    const std::int64_t end_count = r.integer(t[1], "end count", 0, INT64_MAX);
+    if (end_count != count) r.fail(t[1], "'end " + std::to_string(end_count) + "' does not match the header's 'discs " + counted + "'");
+    while (r.next(t, raw))
+        if (!t.empty()) r.fail(r.line(), 1, "unexpected content after 'end': '" + BedReader::quote(t) + "'");
+    return bed;
+}
+
+} // namespace crushbox

@@ -1,0 +1,52 @@
+#pragma once
+// Bed files: a prepared sample saved by `preparation.save_bed` and read by `sample.bed` (SPEC section 5).
+//
+// Format `crushbox-bed`, version 1. ASCII text, one record per line, fields separated by one space
+// and lines ended by "\n" (reading also takes runs of spaces or tabs, and "\r\n"). SI units. Every real
+// number is written as printf "%.17g" writes it in the C locale (17 significant digits: it reads
+// back as the same double), so write -> read -> write gives the same bytes. Example:
+//
+//     crushbox-bed 1
+//     container 0.40000000000000002 0.80000000000000004
+//     next_id 6502
+//     discs 2
+//     columns id x_m y_m radius_m generation vx_m_s vy_m_s omega_rad_s
+//     0 0.0037665466540427002 0.0035201935010541999 0.0030000000000000001 0 0 0 0
+//     6501 0.010999999999999999 0.0032000000000000002 0.0015 1 -0.0011999999999999999 0 0.25
+//     end 2
+//
+// line 1      `crushbox-bed VERSION`: the magic word and the format version (an integer)
+// container   width and height of the open-topped box, m; bottom-left corner at (0, 0)
+// next_id     the id the next new disc (fragment) will get; greater than every id in the file,
+//             at most 2147483647
+// discs       N, the number of disc lines that follow the columns line
+// columns     the fixed column names, exactly as above
+// disc lines  N lines: id (integer >= 0, unique), centre x and y (m), radius (m, > 0),
+//             generation (integer >= 0; 0 original, parent + 1 for a fragment),
+//             velocity vx and vy (m/s), angular velocity omega (rad/s, counter-clockwise)
+// end N       the last line, repeating N, so that a truncated file is detected
+//
+// Reading checks all of it: magic word and version, the columns line, every count, every value
+// finite, ids unique and below next_id, radius > 0, every disc inside the container (centre x in
+// [0.9 r, width - 0.9 r], y >= 0.9 r, allowing the slight sinking of a settled disc into a wall; the top is open, so y is not bounded above), and nothing after `end`.
+// Any change to the format gets a new version number; a reader refuses versions it does not know.
+#include <string>
+
+#include "particles.hpp"
+
+namespace crushbox {
+
+struct Bed {
+    double width = 0, height = 0;  ///< m, the container
+    Particles discs;
+};
+
+// Writes atomically: a temporary file in the same folder, then renamed over `path`, so a reader
+// never sees half a bed. Throws std::runtime_error on I/O failure (the message names the path).
+void write_bed(const std::string& path, const Bed& bed);
+
+// Throws InputError (file `path`, key path "sample.bed", the line and column where known) on a
+// missing, unreadable, truncated, foreign or invalid file.
+Bed read_bed(const std::string& path);
+
+} // namespace crushbox

@@ -1,0 +1,40 @@
+#pragma once
+// The breakage pass between engine steps (SPEC section 4): every disc that fails the
+// Brazilian-test rule on the last step's contacts is replaced by its fragments.
+#include <vector>
+
+#include "breakage_geometry.hpp"
+#include "breakage_rule.hpp"
+#include "contact_summary.hpp"
+#include "engine.hpp"
+#include "particles.hpp"
+
+namespace crushbox {
+
+struct CrushEvent {
+    std::int64_t parent_id = -1;
+    int generation = 0;            // of the fragments made
+    double x = 0, y = 0;           // m, parent centre
+    double radius = 0;             // m, parent
+    int coordination = 0;
+    double max_force_N = 0;        // P1
+    double sigma_t_Pa = 0;
+    double strength_Pa = 0;
+    int fragments = 0;             // fragments created (8 unless some fall below min_fragment_radius)
+    double fines_kg = 0;           // mass dropped (the 1/6 and any fragment left out)
+};
+
+struct BreakageModel {
+    StrengthModel strength;
+    Orientation orientation = Orientation::split;
+    double min_fragment_radius = 2e-4;   // m
+    double areal_density = 2500;         // kg/m^2: density x thickness
+    double friction = 0.7;               // of the fragments (the parent's material)
+};
+
+// Decides from `summary` (all discs judged on the same forces), then removes the parents from
+// `particles` and `engine` and inserts their fragments, in slot order. Returns one event per break.
+std::vector<CrushEvent> break_particles(Particles& particles, Engine& engine, const ContactSummary& summary,
+                                        const BreakageModel& model);
+
+} // namespace crushbox

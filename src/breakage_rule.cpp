@@ -1,0 +1,56 @@
+// The Brazilian-test breakage criterion (SPEC section 4, paper section 3 and Fig. 1b).
+#include "breakage_rule.hpp"
+
+#include <cassert>
+#include <cmath>
+
+namespace crushbox {
+
+namespace {
+
+constexpr double k_pi = 3.14159265358979323846; // pi, to double precision
+constexpr double k_reference_radius = 1.0e-3; // m, the radius at which strength_at_1mm holds
+
+} // namespace
+
+double tensile_stress(double P1, double radius, double thickness)
+{
+    // paper Fig. 1b: sigma_t = 2 P1 / (pi D L)
+    const double diameter = 2.0 * radius; // m
+    return 2.0 * P1 / (k_pi * diameter * thickness);
+}
+
+double strength(double radius, const StrengthModel& model)
+{
+    // SPEC section 2: sigma_max(r) = strength_at_1mm (r / 1 mm)^size_exponent
+    return model.strength_at_1mm * std::pow(radius / k_reference_radius, model.size_exponent);
+}
+
+double crushing_force(double radius, const StrengthModel& model)
+{
+    // solve 2 P / (pi 2r L) = sigma_max(r) for P
+    return strength(radius, model) * k_pi * radius * model.thickness;
+}
+
+void add_contact(LoadState& state, double normal_force_N, const Eigen::Vector2d& normal)
+{
+    // unloaded contacts (and NaN) do not count toward coordination
+    if (!(normal_force_N > 0.0)) return;
+    ++state.coordination;
+
+    // the largest force so far becomes P1, with its direction
+    if (normal_force_N > state.p1) {
+        assert(normal.squaredNorm() > 0.0);
+        state.p1 = normal_force_N;
+        state.p1_direction = normal.normalized();
+    }
+}
+
+bool breaks(const LoadState& state, double radius, const StrengthModel& model)
+{
+    // paper section 3: only discs with c <= max_coordination, when sigma_t > sigma_max(r)
+    if (state.coordination > model.max_coordination) return false;
+    return tensile_stress(state.p1, radius, model.thickness) > strength(radius, model);
+}
+
+} // namespace crushbox

@@ -1,0 +1,38 @@
+#pragma once
+// When a disc breaks: the Brazilian-test criterion of SPEC section 4 (paper section 3, Fig. 1b).
+#include <Eigen/Core>
+
+namespace crushbox {
+
+// SPEC section 2 "breakage" keys (and material.thickness).
+struct StrengthModel {
+    int max_coordination = 3;         // only discs with at most this many loaded contacts can break
+    double strength_at_1mm = 3.0e6;   // Pa, sigma_max of a disc of radius 1 mm
+    double size_exponent = -1.0;      // sigma_max(r) = strength_at_1mm (r / 1 mm)^size_exponent
+    double thickness = 1.0;           // m, L in the Brazilian formula (material.thickness)
+};
+
+// Pa, sigma_t = 2 P1 / (pi D L) with D = 2r (paper Fig. 1b); P1 in N, radius and thickness in m.
+double tensile_stress(double P1, double radius, double thickness);
+
+// Pa, sigma_max(r) = strength_at_1mm (r / 1 mm)^size_exponent; radius in m.
+double strength(double radius, const StrengthModel&);
+
+// N, the P1 at which sigma_t == sigma_max(r); radius in m.
+double crushing_force(double radius, const StrengthModel&);
+
+// The per-disc contact summary the rule needs, gathered over the last step.
+struct LoadState {
+    int coordination = 0;                  // contacts (discs, walls, piles) that carried normal force > 0
+    double p1 = 0;                         // N, the largest of those normal forces
+    Eigen::Vector2d p1_direction{0, 1};    // unit vector along that contact's normal
+};
+
+// Accumulates one contact of the disc: normal force in N (forces <= 0 are ignored) and its
+// normal (any nonzero vector, normalised inside). On equal forces the first contact keeps P1.
+void add_contact(LoadState&, double normal_force_N, const Eigen::Vector2d& normal);
+
+// c <= max_coordination && sigma_t > sigma_max(r) (strictly greater); radius in m.
+bool breaks(const LoadState&, double radius, const StrengthModel&);
+
+} // namespace crushbox

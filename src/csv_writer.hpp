@@ -1,0 +1,69 @@
+#pragma once
+// One CSV writer for every table of the output folder: a header, then rows flushed as written
+// (a killed run keeps what it had, SPEC section 3).
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "number_format.hpp"
+
+namespace crushbox {
+
+class CsvWriter {
+public:
+    CsvWriter() = default;
+    // append = true continues an existing file (resume) without writing the header again
+    CsvWriter(const std::string& path, const std::vector<std::string>& columns, bool append = false)
+        : columns_(columns.size())
+    {
+        file_ = std::fopen(path.c_str(), append ? "a" : "w");
+        if (!file_) throw std::runtime_error("cannot write " + path);
+        if (!append) {
+            std::string header;
+            for (const std::string& c : columns) header += (header.empty() ? "" : ",") + c;
+            std::fprintf(file_, "%s\n", header.c_str());
+            std::fflush(file_);
+        }
+    }
+    CsvWriter(const CsvWriter&) = delete;
+    CsvWriter& operator=(const CsvWriter&) = delete;
+    CsvWriter(CsvWriter&& o) noexcept : file_(o.file_), columns_(o.columns_) { o.file_ = nullptr; }
+    CsvWriter& operator=(CsvWriter&& o) noexcept
+    {
+        std::swap(file_, o.file_);
+        columns_ = o.columns_;
+        return *this;
+    }
+    ~CsvWriter()
+    {
+        if (file_) std::fclose(file_);
+    }
+
+    // a cell is a number or a text; numbers take the shortest exact form
+    struct Cell {
+        std::string text;
+        Cell(double v) : text(format_number(v)) {}
+        Cell(int v) : text(std::to_string(v)) {}
+        Cell(long v) : text(std::to_string(v)) {}
+        Cell(long long v) : text(std::to_string(v)) {}
+        Cell(unsigned long v) : text(std::to_string(v)) {}
+        Cell(const std::string& v) : text(v) {}
+        Cell(const char* v) : text(v) {}
+    };
+
+    void row(const std::vector<Cell>& cells)
+    {
+        if (cells.size() != columns_) throw std::logic_error("csv row with the wrong number of cells");
+        std::string line;
+        for (const Cell& c : cells) line += (line.empty() ? "" : ",") + c.text;
+        std::fprintf(file_, "%s\n", line.c_str());
+        std::fflush(file_);
+    }
+
+private:
+    std::FILE* file_ = nullptr;
+    std::size_t columns_ = 0;
+};
+
+} // namespace crushbox

@@ -1,0 +1,53 @@
+#include "health.hpp"
+
+#include <cmath>
+
+#include "number_format.hpp"
+
+namespace crushbox {
+namespace {
+
+[[noreturn]] void fail(long long step, std::int64_t id, const std::string& what, const std::string& change)
+{
+    throw HealthError("step " + std::to_string(step) + ": disc " + std::to_string(id) + " " + what + "; " + change);
+}
+
+} // namespace
+
+void check_health(long long step, const Particles& p, const ContactSummary& contacts,
+                  const std::vector<PlacedPile>& piles, const HealthLimits& limits)
+{
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        // non-finite state
+        if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(p.vx[i]) || !std::isfinite(p.vy[i]) ||
+            !std::isfinite(p.omega[i]))
+            fail(step, p.id[i], "has a NaN or infinite position or velocity",
+                 "lower solver.time_step or raise solver.velocity_iterations");
+        // outside the container: its centre crossed a wall
+        if (p.x[i] < 0 || p.x[i] > limits.container_width || p.y[i] < 0 || p.y[i] > limits.ceiling)
+            fail(step, p.id[i],
+                 "left the container (centre at " + format_number(p.x[i]) + ", " + format_number(p.y[i]) + " m)",
+                 "lower solver.time_step or turn on solver.continuous");
+        // inside a pile: tunnelled through one of its faces
+        for (const PlacedPile& pile : piles) {
+            const Eigen::Vector2d local = Eigen::Vector2d(p.x[i], p.y[i]) - pile.position;
+            if (local.x() <= pile.bounds.min_x || local.x() >= pile.bounds.max_x || local.y() <= pile.bounds.min_y ||
+                local.y() >= pile.bounds.max_y)
+                continue;
+            for (const auto& loop : pile.outline->loops)
+                if (point_in_loop(local, loop))
+                    fail(step, p.id[i], "is inside pile '" + pile.name + "' (it tunnelled through a face)",
+                         "turn on solver.continuous, or lower the pile's advance_per_step or solver.time_step");
+        }
+    }
+    // overlap deeper than the rigid solver should allow
+    if (contacts.max_overlap_fraction > limits.max_overlap_fraction)
+        fail(step, contacts.overlap_ids[0],
+             "overlaps disc " + std::to_string(contacts.overlap_ids[1]) + " by " +
+                 format_number(100 * contacts.max_overlap_fraction) + " % of the smaller radius (limit " +
+                 format_number(100 * limits.max_overlap_fraction) + " %)",
+             "raise solver.velocity_iterations / position_iterations, lower solver.time_step, or raise "
+             "breakage.min_fragment_radius (large mass ratios)");
+}
+
+} // namespace crushbox

@@ -1,0 +1,36 @@
+#pragma once
+// The cheap per-step health checks of SPEC section 6; a failure stops the run with exit status 3.
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "contact_summary.hpp"
+#include "particles.hpp"
+#include "pile_geometry.hpp"
+
+namespace crushbox {
+
+class HealthError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// a pile as placed in the world, for the "disc inside a pile" check
+struct PlacedPile {
+    std::string name;
+    const PileOutline* outline = nullptr;
+    Eigen::Vector2d position{0, 0};   // m, the pile frame's origin (tip centre)
+    Bounds bounds{};                  // m, pile frame
+};
+
+struct HealthLimits {
+    double container_width = 0.4;          // m
+    double ceiling = 10.0;                 // m: a disc above this has flown away
+    double max_overlap_fraction = 0.5;     // of the smaller radius (box2d method)
+};
+
+// Throws HealthError naming the step, the particle and what to change.
+void check_health(long long step, const Particles& particles, const ContactSummary& contacts,
+                  const std::vector<PlacedPile>& piles, const HealthLimits& limits);
+
+} // namespace crushbox

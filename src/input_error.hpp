@@ -1,0 +1,31 @@
+#pragma once
+// Bad user input: a list of problems, each located in a file, reported all at once.
+// Turned into exit status 2 at the top of the program (SPEC section 1).
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace crushbox {
+
+struct Problem {
+    std::string file;     // path as the user gave it
+    int line = 0;         // 1-based; 0 when unknown
+    int column = 0;       // 1-based; 0 when unknown
+    std::string key_path; // dotted path such as "piles.0.width"; empty when the whole file is meant
+    std::string message;  // what is wrong (what is allowed)
+};
+
+// "crushbox: error: FILE:LINE:COLUMN: KEY.PATH: what is wrong (what is allowed)"
+std::string format_problem(const Problem& p);
+
+class InputError : public std::runtime_error {
+public:
+    explicit InputError(std::vector<Problem> problems);
+    explicit InputError(Problem problem) : InputError(std::vector<Problem>{std::move(problem)}) {}
+    const std::vector<Problem>& problems() const { return problems_; }
+
+private:
+    std::vector<Problem> problems_;
+};
+
+} // namespace crushbox

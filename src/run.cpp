@@ -1,0 +1,193 @@
+#include "run.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "bed_file.hpp"
+#include "input_error.hpp"
+#include "number_format.hpp"
+#include "pile_drive.hpp"
+#include "preparation.hpp"
+#include "run_context.hpp"
+#include "sample_generation.hpp"
+
+namespace crushbox {
+
+void add_container(Engine& engine, const ContainerSpec& c);   // preparation.cpp
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string scenario_relative(const Scenario& s, const std::string& path)
+{
+    return (fs::path(s.folder) / path).lexically_normal().string();
+}
+
+// the discs a run starts from; a bed file is read and checked here, before any output exists
+Particles initial_particles(const Scenario& s, bool& from_bed)
+{
+    from_bed = s.sample.source == "bed";
+    if (s.sample.source == "generate") {
+        GenerateSpec g{s.sample.generate.count, s.sample.generate.radius, s.sample.generate.radius_spread};
+        return generate_sample(g, s.container.width, s.container.height, std::uint64_t(s.seed)).discs;
+    }
+    if (s.sample.source == "discs") {
+        Particles p;
+        for (const auto& [x, y, r] : s.sample.discs) p.add(Disc{-1, x, y, r, 0, 0, 0, 0});
+        return p;
+    }
+    const std::string path = scenario_relative(s, s.sample.bed);
+    if (!fs::exists(path))
+        throw InputError(Problem{s.file, 0, 0, "sample.bed",
+                                 "bed file '" + path + "' does not exist (make it first with a scenario whose "
+                                 "preparation.save_bed names it, e.g. crushbox run scenarios/paper_bed.yaml)"});
+    Bed bed = read_bed(path);
+    if (std::abs(bed.width - s.container.width) > 1e-9 * s.container.width)
+        throw InputError(Problem{path, 0, 0, "sample.bed",
+                                 "the bed's container is " + format_number(bed.width) + " m wide, the scenario's " +
+                                     format_number(s.container.width) + " m (they must match)"});
+    return bed.discs;
+}
+
+// the output folder must be creatable and writable
+void open_out_dir(const std::string& dir)
+{
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    const std::string probe = (fs::path(dir) / ".crushbox-write-test").string();
+    std::FILE* f = ec ? nullptr : std::fopen(probe.c_str(), "w");
+    if (!f)
+        throw InputError(Problem{dir, 0, 0, "output.directory",
+                                 "cannot create or write the output folder (a writable folder is needed)"});
+    std::fclose(f);
+    fs::remove(probe);
+}
+
+void write_text_atomically(const std::string& path, const std::string& text)
+{
+    const std::string tmp = path + ".tmp";
+    {
+        std::ofstream out(tmp);
+        out << text;
+        if (!out) throw std::runtime_error("cannot write " + tmp);
+    }
+    fs::rename(tmp, path);
+}
+
+void write_particles_final(RunContext& ctx)
+{
+    if (ctx.contacts.load.size() != ctx.particles.size())
+        summarize_contacts(ctx.engine->contacts(), ctx.particles, int(ctx.scenario.piles.size()), ctx.contacts);
+    CsvWriter csv(ctx.out_dir + "/particles_final.csv",
+                  {"id", "x_m", "y_m", "radius_m", "generation", "vx_m_s", "vy_m_s", "omega_rad_s", "coordination",
+                   "max_force_N"});
+    const Particles& p = ctx.particles;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        csv.row({p.id[i], p.x[i], p.y[i], p.radius[i], p.generation[i], p.vx[i], p.vy[i], p.omega[i],
+                 ctx.contacts.load[i].coordination, ctx.contacts.load[i].p1});
+}
+
+void write_summary(const RunContext& ctx)
+{
+    std::string s = "piles:\n";
+    if (ctx.results.empty()) s = "piles: []\n";
+    for (const PileResult& r : ctx.results) {
+        s += "  - name: \"" + r.name + "\"\n";
+        s += "    final_tip_N: " + format_number(r.final_forces.tip_N) + "\n";
+        s += "    final_outer_shaft_N: " + format_number(r.final_forces.outer_shaft_N) + "\n";
+        s += "    final_inner_shaft_N: " + format_number(r.final_forces.inner_shaft_N) + "\n";
+        s += "    final_total_N: " + format_number(r.final_forces.total_N()) + "\n";
+        s += "    depth_m: " + format_number(r.depth_m) + "\n";
+        s += "    steps: " + std::to_string(r.steps) + "\n";
+        s += "    particles_start: " + std::to_string(r.particles_start) + "\n";
+        s += "    particles_end: " + std::to_string(r.particles_end) + "\n";
+        s += "    crushed: " + std::to_string(r.crushed) + "\n";
+        s += "    max_generation: " + std::to_string(r.max_generation) + "\n";
+        std::string counts;
+        for (long long c : r.generation_counts) counts += (counts.empty() ? "" : ", ") + std::to_string(c);
+        s += "    generation_counts: [" + counts + "]\n";
+        s += "    ground_heave_m: " + format_number(r.ground_heave_m) + "\n";
+    }
+    const double wall = ctx.wall_s();
+    s += "wall_s: " + format_number(wall) + "\n";
+    s += "steps_per_s: " + format_number(ctx.step / std::max(wall, 1e-9)) + "\n";
+    s += "fines_kg: " + format_number(ctx.fines_kg) + "\n";
+    s += "steps: " + std::to_string(ctx.step) + "\n";
+    s += "profile_s: {solve: " + format_number(ctx.profile.solve_s) + ", gather: " + format_number(ctx.profile.gather_s) +
+         ", break: " + format_number(ctx.profile.break_s) + "}\n";
+    write_text_atomically(ctx.out_dir + "/summary.yaml", s);
+}
+
+} // namespace
+
+std::string default_out_dir(const Scenario& s)
+{
+    return s.output.directory.empty() ? "runs/" + s.name : s.output.directory;
+}
+
+void run_scenario(const Scenario& s, const RunOptions& options)
+{
+    // everything that can be bad input is looked at before the folder is touched
+    bool from_bed = false;
+    Particles particles = initial_particles(s, from_bed);
+    open_out_dir(options.out_dir);
+
+    RunContext ctx(s);
+    ctx.out_dir = options.out_dir;
+    ctx.particles = std::move(particles);
+    ctx.progress.enable(options.progress && !options.quiet);
+    ctx.health.container_width = s.container.width;
+    ctx.health.ceiling = 10 * s.container.height;
+    ctx.breakage.strength = StrengthModel{s.breakage.max_coordination, s.breakage.strength_at_1mm, s.breakage.size_exponent,
+                                          s.material.thickness};
+    ctx.breakage.orientation = s.breakage.orientation == "along" ? Orientation::along : Orientation::split;
+    ctx.breakage.min_fragment_radius = s.breakage.min_fragment_radius;
+    ctx.breakage.areal_density = s.material.density * s.material.thickness;
+    ctx.breakage.friction = s.material.friction;
+    for (const PileSpec& p : s.piles) ctx.outlines.push_back(make_outline(p));
+
+    write_text_atomically(ctx.out_dir + "/run.yaml", "# crushbox " + options.version + "\n# command: " +
+                                                         options.command_line + "\n" + options.resolved_yaml);
+    CsvWriter preparation(ctx.out_dir + "/preparation.csv",
+                          {"stage", "time_s", "top_wall_y_m", "top_N", "bottom_N", "left_N", "right_N", "max_contact_N",
+                           "kinetic_J", "particles"});
+    CsvWriter series(ctx.out_dir + "/series.csv",
+                     {"pile", "step", "time_s", "depth_m", "tip_elevation_m", "tip_N", "outer_shaft_N", "inner_shaft_N",
+                      "total_N", "particles", "crushed", "max_generation", "wall_s"});
+    ctx.crush_log = CsvWriter(ctx.out_dir + "/crush_events.csv",
+                              {"step", "pile", "depth_m", "parent_id", "generation", "x_m", "y_m", "radius_m",
+                               "coordination", "max_force_N", "sigma_t_Pa", "strength_Pa", "fragments", "fines_kg"});
+
+    // the engine: container and discs
+    EngineSettings es;
+    es.time_step = s.solver.time_step.seconds;
+    es.velocity_iterations = s.solver.velocity_iterations;
+    es.position_iterations = s.solver.position_iterations;
+    es.continuous = s.solver.continuous;
+    es.length_unit = s.solver.length_unit;
+    es.gravity = Eigen::Vector2d(s.gravity[0], s.gravity[1]);
+    es.areal_density = ctx.breakage.areal_density;
+    ctx.engine = make_box2d_engine(es);
+    add_container(*ctx.engine, s.container);
+    for (std::size_t i = 0; i < ctx.particles.size(); ++i) ctx.engine->add_disc(ctx.particles.get(i), s.material.friction);
+
+    // prepare (unless the sample is a prepared bed), then the piles one after another
+    if (!from_bed) {
+        prepare_sample(ctx, preparation);
+        if (!s.preparation.save_bed.empty()) {
+            const std::string path = scenario_relative(s, s.preparation.save_bed);
+            if (fs::path(path).has_parent_path()) fs::create_directories(fs::path(path).parent_path());
+            write_bed(path, Bed{s.container.width, s.container.height, ctx.particles});
+        }
+    }
+    ctx.breakage_on = s.breakage.enabled;
+    for (int k = 0; k < int(s.piles.size()); ++k) drive_pile(ctx, k, series);
+
+    write_particles_final(ctx);
+    write_summary(ctx);
+}
+
+} // namespace crushbox

@@ -1,0 +1,25 @@
+#pragma once
+// A whole run: sample, preparation, the piles one after another, and the output folder of SPEC section 3.
+#include <string>
+
+#include "scenario.hpp"
+
+namespace crushbox {
+
+struct RunOptions {
+    std::string out_dir;          // already resolved (--out, output.directory or runs/<name>)
+    std::string resolved_yaml;    // the scenario with every default, for run.yaml
+    std::string version;          // crushbox version, for run.yaml
+    std::string command_line;     // for run.yaml
+    bool quiet = false;
+    bool progress = true;         // the progress line (only shown on a terminal)
+};
+
+// The output folder a scenario writes to when --out is not given.
+std::string default_out_dir(const Scenario& scenario);
+
+// Throws InputError for bad input found before anything is written (bed file, output folder),
+// HealthError when the simulation becomes unhealthy.
+void run_scenario(const Scenario& scenario, const RunOptions& options);
+
+} // namespace crushbox

@@ -1,0 +1,81 @@
+#pragma once
+// The state of one run that the stages (prepare -> drive piles -> record) pass along:
+// the constant scenario, the changing particles and engine, and the open output files.
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "breakage_pass.hpp"
+#include "contact_summary.hpp"
+#include "csv_writer.hpp"
+#include "engine.hpp"
+#include "health.hpp"
+#include "particles.hpp"
+#include "pile_geometry.hpp"
+#include "progress.hpp"
+#include "scenario.hpp"
+
+namespace crushbox {
+
+// wall time of each stage of a step, s
+struct StageProfile {
+    double solve_s = 0;      // engine step
+    double gather_s = 0;     // read discs, summarize contacts, health
+    double break_s = 0;      // breakage pass
+};
+
+// what a pile drive leaves for summary.yaml
+struct PileResult {
+    std::string name;
+    PileForces final_forces;          // N, mean over output.final_average
+    double depth_m = 0;
+    double tip_elevation_m = 0;
+    long long steps = 0;
+    std::size_t particles_start = 0, particles_end = 0;
+    long long crushed = 0;
+    int max_generation = 0;
+    std::vector<long long> generation_counts;
+    double ground_heave_m = 0;
+};
+
+struct RunContext {
+    const Scenario& scenario;
+    std::string out_dir;
+
+    Particles particles;
+    std::unique_ptr<Engine> engine;
+    ContactSummary contacts;
+    BreakageModel breakage;
+    bool breakage_on = false;                 // off while preparing the sample
+    HealthLimits health;
+    std::vector<PileOutline> outlines;        // per pile, pile frame
+    std::vector<PlacedPile> placed;           // piles in the world so far
+
+    long long step = 0;
+    double time_s = 0;
+    std::string stage = "setup";
+    int active_pile = -1;                     // the pile being driven, -1 while preparing
+    double active_depth_m = 0;
+    long long crushes = 0;                    // over the run
+    double fines_kg = 0;
+    CsvWriter crush_log;
+    StageProfile profile;
+    std::vector<PileResult> results;
+    Progress progress;
+    std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+
+    explicit RunContext(const Scenario& s) : scenario(s) {}
+    double wall_s() const
+    {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    }
+};
+
+// One engine step and what follows it: read discs, summarize contacts, health, breakage.
+void advance_step(RunContext& ctx);
+
+// The largest current generation.
+int max_generation(const Particles& particles);
+
+} // namespace crushbox

@@ -1,0 +1,199 @@
+#include "scenario_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "number_format.hpp"
+#include "pile_geometry.hpp"
+
+namespace crushbox {
+namespace {
+
+// collects located problems; each helper names the rule it enforces in its message
+struct Checker {
+    const SourceMap& where;
+    std::vector<Problem> problems;
+
+    void fail(const std::string& path, const std::string& message) { problems.push_back(where.at(path, message)); }
+
+    void positive(const std::string& path, double v)
+    {
+        if (!(v > 0)) fail(path, format_number(v) + " is not allowed (a number > 0)");
+    }
+    void non_negative(const std::string& path, double v)
+    {
+        if (!(v >= 0)) fail(path, format_number(v) + " is not allowed (a number >= 0)");
+    }
+    void in_range(const std::string& path, double v, double lo, double hi, const char* allowed)
+    {
+        if (!(v >= lo && v <= hi)) fail(path, format_number(v) + " is not allowed (" + allowed + ")");
+    }
+    void at_least(const std::string& path, long long v, long long lo)
+    {
+        if (v < lo) fail(path, std::to_string(v) + " is not allowed (an integer >= " + std::to_string(lo) + ")");
+    }
+};
+
+void check_solver(const SolverSettings& s, Checker& c)
+{
+    if (s.method == "soft") c.fail("solver.method", "'soft' is not implemented yet (use box2d)");
+    if (s.time_step.automatic && s.method != "soft")
+        c.fail("solver.time_step", "'auto' is only for method soft (a number of seconds > 0 for box2d)");
+    if (!s.time_step.automatic) c.positive("solver.time_step", s.time_step.seconds);
+    c.in_range("solver.safety", s.safety, 1e-6, 1.0, "a number in (0, 1]");
+    c.at_least("solver.velocity_iterations", s.velocity_iterations, 1);
+    c.at_least("solver.position_iterations", s.position_iterations, 0);
+    c.positive("solver.length_unit", s.length_unit);
+    c.in_range("solver.damping", s.damping, 0.0, 0.999999, "a number in [0, 1)");
+}
+
+void check_material(const Material& m, Checker& c)
+{
+    c.positive("material.density", m.density);
+    c.positive("material.thickness", m.thickness);
+    c.non_negative("material.friction", m.friction);
+    c.positive("material.normal_stiffness", m.normal_stiffness);
+    c.positive("material.shear_stiffness", m.shear_stiffness);
+}
+
+void check_breakage(const BreakageSettings& b, Checker& c)
+{
+    c.at_least("breakage.max_coordination", b.max_coordination, 0);
+    c.positive("breakage.strength_at_1mm", b.strength_at_1mm);
+    c.non_negative("breakage.min_fragment_radius", b.min_fragment_radius);
+    c.at_least("breakage.every", b.every, 1);
+}
+
+void check_sample(const Scenario& s, Checker& c)
+{
+    int sources = 0;
+    for (const char* key : {"sample.generate", "sample.discs", "sample.bed"}) sources += c.where.has(key);
+    if (sources > 1) c.fail("sample", "more than one of generate / discs / bed is given (exactly one is allowed)");
+
+    const SampleSpec& sample = s.sample;
+    if (sample.source == "generate") {
+        c.at_least("sample.generate.count", sample.generate.count, 1);
+        c.positive("sample.generate.radius", sample.generate.radius);
+        c.in_range("sample.generate.radius_spread", sample.generate.radius_spread, 0.0, 0.9, "a number in [0, 0.9]");
+    } else if (sample.source == "discs") {
+        if (sample.discs.empty()) c.fail("sample.discs", "the list is empty (at least one [x, y, r])");
+        const double w = s.container.width;
+        for (std::size_t i = 0; i < sample.discs.size(); ++i) {
+            const auto& [x, y, r] = sample.discs[i];
+            const std::string path = "sample.discs." + std::to_string(i);
+            if (!(r > 0)) c.fail(path, "radius " + format_number(r) + " is not allowed (> 0)");
+            else if (x - r < 0 || x + r > w || y - r < 0)
+                c.fail(path, "disc at (" + format_number(x) + ", " + format_number(y) + ") of radius " + format_number(r) +
+                                 " is outside the container (0 <= x - r, x + r <= " + format_number(w) + ", 0 <= y - r)");
+            for (std::size_t j = 0; j < i; ++j) {
+                const auto& [xj, yj, rj] = sample.discs[j];
+                const double overlap = r + rj - std::hypot(x - xj, y - yj);
+                if (overlap > 0)
+                    c.fail(path, "overlaps disc " + std::to_string(j) + " by " + format_number(overlap) +
+                                     " m (discs must not overlap)");
+            }
+        }
+    } else if (sample.bed.empty()) {
+        c.fail("sample.bed", "empty path (the path of a bed file, relative to the scenario)");
+    }
+}
+
+void check_preparation(const PreparationSpec& p, Checker& c)
+{
+    c.non_negative("preparation.settle.max_time", p.settle.max_time);
+    c.positive("preparation.settle.speed_tolerance", p.settle.speed_tolerance);
+    c.in_range("preparation.compact.force_fraction", p.compact.force_fraction, 1e-9, 1.0, "a number in (0, 1]");
+    c.positive("preparation.compact.wall_speed", p.compact.wall_speed);
+}
+
+std::vector<Eigen::Vector2d> to_points(const std::vector<std::array<double, 2>>& vertices)
+{
+    std::vector<Eigen::Vector2d> points;
+    for (const auto& v : vertices) points.emplace_back(v[0], v[1]);
+    return points;
+}
+
+void check_pile(const Scenario& s, std::size_t index, std::set<std::string>& earlier, Checker& c)
+{
+    const PileSpec& p = s.piles[index];
+    const std::string at = "piles." + std::to_string(index) + ".";
+    if (p.name.empty()) c.fail(at + "name", "empty name (a unique name)");
+    else if (earlier.count(p.name)) c.fail(at + "name", "'" + p.name + "' is used by an earlier pile (names must be unique)");
+
+    if (p.shape == "polygon") {
+        // the outline first, then the face lists against it
+        const std::vector<Eigen::Vector2d> points = to_points(p.vertices);
+        if (const std::string why = check_polygon(points); !why.empty()) c.fail(at + "vertices", why);
+        else if (const std::string faces = check_polygon(points, p.faces.tip, p.faces.inner_shaft); !faces.empty())
+            c.fail(at + "faces", faces);
+    } else {
+        c.positive(at + "width", p.width);
+    }
+    if (p.shape == "open") c.positive(at + "wall_thickness", p.wall_thickness);
+    if (p.shape == "triangular") c.in_range(at + "tip_angle", p.tip_angle, 1.0, 89.0, "degrees in [1, 89]");
+    c.positive(at + "length", p.length);
+    c.non_negative(at + "start_gap", p.start_gap);
+    c.positive(at + "advance_per_step", p.advance_per_step);
+    c.non_negative(at + "friction", p.friction);
+    c.positive(at + "normal_stiffness", p.normal_stiffness);
+    c.positive(at + "shear_stiffness", p.shear_stiffness);
+
+    // the pile must fit in the container
+    const double half = pile_half_width(p);
+    const double w = s.container.width;
+    if (2 * half > w)
+        c.fail(at + "width", "the pile is " + format_number(2 * half) + " m wide, wider than the container (" +
+                                 format_number(w) + " m)");
+    else if (p.x - half < 0 || p.x + half > w)
+        c.fail(at + "x", format_number(p.x) + " puts the pile outside the container (" + format_number(half) + " to " +
+                             format_number(w - half) + ")");
+
+    // depth, or the tip of an earlier pile
+    if (p.to_tip_of.empty()) c.positive(at + "depth", p.depth);
+    else if (!earlier.count(p.to_tip_of))
+        c.fail(at + "to_tip_of", "'" + p.to_tip_of + "' names no earlier pile (the name of a pile listed before this one)");
+    earlier.insert(p.name);
+}
+
+void check_output(const OutputSpec& o, Checker& c)
+{
+    c.positive("output.series_every", o.series_every);
+    for (std::size_t i = 0; i < o.frames_at.size(); ++i) c.non_negative("output.frames_at." + std::to_string(i), o.frames_at[i]);
+    c.non_negative("output.final_average", o.final_average);
+    c.positive("output.checkpoint_every", o.checkpoint_every);
+}
+
+} // namespace
+
+double pile_half_width(const PileSpec& p)
+{
+    if (p.shape == "open") return p.width / 2 + p.wall_thickness;
+    if (p.shape == "polygon") {
+        double half = 0;
+        for (const auto& v : p.vertices) half = std::max(half, std::abs(v[0]));
+        return half;
+    }
+    return p.width / 2;
+}
+
+std::vector<Problem> check_scenario(const Scenario& s, const SourceMap& where)
+{
+    Checker c{where, {}};
+    if (s.name.empty() || s.name.find('/') != std::string::npos)
+        c.fail("name", "'" + s.name + "' is not allowed (a non-empty name without '/')");
+    check_solver(s.solver, c);
+    check_material(s.material, c);
+    check_breakage(s.breakage, c);
+    c.positive("container.width", s.container.width);
+    c.positive("container.height", s.container.height);
+    c.non_negative("container.friction", s.container.friction);
+    check_sample(s, c);
+    check_preparation(s.preparation, c);
+    std::set<std::string> earlier;
+    for (std::size_t i = 0; i < s.piles.size(); ++i) check_pile(s, i, earlier, c);
+    check_output(s.output, c);
+    return c.problems;
+}
+
+} // namespace crushbox

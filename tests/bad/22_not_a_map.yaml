@@ -1,0 +1,3 @@
+# expect 2: piles.0: expected a mapping of keys
+piles:
+  - flat

@@ -1,0 +1,3 @@
+# expect 2: bad.bed | sample.bed
+sample:
+  bed: bad.bed

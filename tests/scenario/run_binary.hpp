@@ -1,0 +1,90 @@
+#pragma once
+// Runs the real crushbox binary and reads what it wrote: the scenario tests' only way in.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace scenario_test {
+
+struct Result {
+    int status = -1;
+    std::string output;   // stdout and stderr together
+};
+
+inline Result run_crushbox(const std::string& args)
+{
+    const std::string command = std::string(CRUSHBOX_BIN) + " " + args + " 2>&1";
+    Result r;
+    std::FILE* pipe = popen(command.c_str(), "r");
+    char buffer[4096];
+    while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) r.output.append(buffer, n);
+    const int raw = pclose(pipe);
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    return r;
+}
+
+inline std::string source(const std::string& relative) { return std::string(CRUSHBOX_SOURCE_DIR) + "/" + relative; }
+
+// a fresh, empty folder for one test's output
+inline std::string fresh_dir(const std::string& name)
+{
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("crushbox_test_" + name);
+    std::filesystem::remove_all(dir);
+    return dir.string();
+}
+
+inline std::string write_file(const std::string& path, const std::string& text)
+{
+    std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+    std::ofstream(path) << text;
+    return path;
+}
+
+inline std::string read_text(const std::string& path)
+{
+    std::ifstream in(path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+// a CSV file as column name -> values (numbers; text cells read as 0) and the raw text cells
+struct Table {
+    std::vector<std::string> columns;
+    std::vector<std::vector<std::string>> rows;
+    std::size_t col(const std::string& name) const
+    {
+        for (std::size_t i = 0; i < columns.size(); ++i)
+            if (columns[i] == name) return i;
+        throw std::runtime_error("no column " + name);
+    }
+    double num(std::size_t row, const std::string& name) const { return std::atof(rows.at(row).at(col(name)).c_str()); }
+    std::size_t size() const { return rows.size(); }
+};
+
+inline Table read_csv(const std::string& path)
+{
+    Table t;
+    std::ifstream in(path);
+    std::string line;
+    auto split = [](const std::string& s) {
+        std::vector<std::string> cells;
+        std::stringstream ss(s);
+        for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+        if (!s.empty() && s.back() == ',') cells.push_back("");
+        return cells;
+    };
+    if (std::getline(in, line)) t.columns = split(line);
+    while (std::getline(in, line))
+        if (!line.empty()) t.rows.push_back(split(line));
+    return t;
+}
+
+} // namespace scenario_test

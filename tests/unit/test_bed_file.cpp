@@ -1,0 +1,274 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "bed_file.hpp"
+#include "input_error.hpp"
+#include "sample_generation.hpp"
+
+using namespace crushbox;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A fresh folder under the system temporary folder, removed with everything in it at the end.
+struct TempDir {
+    fs::path path;
+    TempDir()
+    {
+        static int serial = 0;
+        path = fs::temp_directory_path() /
+               ("crushbox_test_bed_" + std::to_string(fs::file_time_type::clock::now().time_since_epoch().count()) + "_" +
+                std::to_string(serial++));
+        fs::create_directories(path);
+    }
+    ~TempDir()
+    {
+        std::error_code ec;
+        fs::remove_all(path, ec);
+    }
+    std::string file(const std::string& name) const { return (path / name).string(); }
+};
+
+std::string slurp(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+void spit(const std::string& path, const std::string& text)
+{
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+}
+
+// A bed with every kind of value: generated discs, then velocities, fragments and awkward numbers.
+Bed sample_bed()
+{
+    GenerateSpec spec;
+    spec.count = 300;
+    spec.radius_spread = 0.2;
+    Bed bed;
+    bed.width = 0.40;
+    bed.height = 0.80;
+    const Particles g = generate_sample(spec, bed.width, bed.height, 5).discs;
+    for (std::size_t i = 0; i < g.size(); ++i) {
+        Disc d = g.get(i);
+        d.vx = 1.0e-3 * std::sin(static_cast<double>(i));
+        d.vy = -0.1 / (1.0 + i);
+        d.omega = (i % 3 == 0) ? -0.0 : 1.0e-300 * i;
+        d.generation = static_cast<int>(i % 4);
+        if (i == 7) d.id = 100000;  // ids need not be dense
+        bed.discs.add(d);
+    }
+    bed.discs.next_id = 100100;
+    return bed;
+}
+
+// The InputError read_bed throws for `path`, or a failed check when it throws nothing.
+Problem read_problem(const std::string& path)
+{
+    try {
+        read_bed(path);
+    } catch (const InputError& e) {
+        REQUIRE(e.problems().size() == 1);
+        return e.problems()[0];
+    }
+    FAIL("read_bed did not throw for " << path);
+    return {};
+}
+
+std::string replace_line(const std::string& text, int line, const std::string& with)
+{
+    std::istringstream in(text);
+    std::string out, l;
+    for (int n = 1; std::getline(in, l); ++n) out += (n == line ? with : l) + "\n";
+    return out;
+}
+
+} // namespace
+
+TEST_CASE("bed file: write -> read -> write is byte-identical, and the values read are the values written")
+{
+    TempDir dir;
+    const Bed bed = sample_bed();
+    write_bed(dir.file("a.bed"), bed);
+    const Bed back = read_bed(dir.file("a.bed"));
+    write_bed(dir.file("b.bed"), back);
+    CHECK(slurp(dir.file("a.bed")) == slurp(dir.file("b.bed")));
+
+    CHECK(back.width == bed.width);
+    CHECK(back.height == bed.height);
+    CHECK(back.discs.next_id == bed.discs.next_id);
+    CHECK(back.discs.id == bed.discs.id);
+    CHECK(back.discs.x == bed.discs.x);
+    CHECK(back.discs.y == bed.discs.y);
+    CHECK(back.discs.radius == bed.discs.radius);
+    CHECK(back.discs.vx == bed.discs.vx);
+    CHECK(back.discs.vy == bed.discs.vy);
+    CHECK(back.discs.omega == bed.discs.omega);
+    CHECK(back.discs.generation == bed.discs.generation);
+    CHECK(std::signbit(back.discs.omega[0]));  // -0 stays -0
+
+    // the documented layout, and no temporary file left beside it
+    const std::string text = slurp(dir.file("a.bed"));
+    CHECK(text.rfind("crushbox-bed 1\ncontainer 0.40000000000000002 0.80000000000000004\nnext_id 100100\ndiscs 300\n"
+                     "columns id x_m y_m radius_m generation vx_m_s vy_m_s omega_rad_s\n0 ", 0) == 0);
+    CHECK(text.size() > 10);
+    CHECK(text.substr(text.size() - 8) == "end 300\n");
+    CHECK(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()) == 2);
+}
+
+TEST_CASE("bed file: an empty sample round-trips")
+{
+    TempDir dir;
+    Bed bed;
+    bed.width = 1;
+    bed.height = 2;
+    write_bed(dir.file("empty.bed"), bed);
+    const Bed back = read_bed(dir.file("empty.bed"));
+    CHECK(back.discs.size() == 0);
+    CHECK(back.width == 1);
+}
+
+TEST_CASE("bed file: writing over an existing file replaces it; an unwritable path throws")
+{
+    TempDir dir;
+    spit(dir.file("a.bed"), "old");
+    write_bed(dir.file("a.bed"), sample_bed());
+    CHECK(read_bed(dir.file("a.bed")).discs.size() == 300);
+    CHECK_THROWS_AS(write_bed(dir.file("no/such/folder/a.bed"), sample_bed()), std::runtime_error);
+}
+
+TEST_CASE("bed file: a missing, foreign or empty file is an input error")
+{
+    TempDir dir;
+    Problem p = read_problem(dir.file("missing.bed"));
+    CHECK(p.message.find("not found") != std::string::npos);
+    CHECK(p.key_path == "sample.bed");
+    CHECK(p.file == dir.file("missing.bed"));
+
+    spit(dir.file("foreign.bed"), "x,y,r\n0.1,0.1,0.003\n");
+    CHECK(read_problem(dir.file("foreign.bed")).message.find("not a crushbox bed file") != std::string::npos);
+    spit(dir.file("empty.bed"), "");
+    CHECK(read_problem(dir.file("empty.bed")).message.find("not a crushbox bed file") != std::string::npos);
+    CHECK(read_problem(dir.path.string()).message.find("folder") != std::string::npos);
+}
+
+TEST_CASE("bed file: a truncated file is an input error")
+{
+    TempDir dir;
+    write_bed(dir.file("a.bed"), sample_bed());
+    const std::string text = slurp(dir.file("a.bed"));
+
+    // cut in the middle of a disc line
+    spit(dir.file("half.bed"), text.substr(0, text.size() / 2));
+    Problem p = read_problem(dir.file("half.bed"));
+    CHECK(p.message.find("truncated") != std::string::npos);
+    CHECK(p.line > 5);
+
+    // only the end line lost
+    spit(dir.file("noend.bed"), text.substr(0, text.size() - std::string("end 300\n").size()));
+    p = read_problem(dir.file("noend.bed"));
+    CHECK(p.message.find("truncated") != std::string::npos);
+    CHECK(p.message.find("'end 300'") != std::string::npos);
+
+    // the end line cut short
+    spit(dir.file("end30.bed"), text.substr(0, text.size() - 2));
+    p = read_problem(dir.file("end30.bed"));
+    CHECK(p.message.find("truncated") != std::string::npos);
+    CHECK(p.message.find("'end 30' does not match the header's 'discs 300'") != std::string::npos);
+
+    // every cut, at any byte, is caught
+    for (std::size_t n = text.size() - 120; n < text.size() - 1; ++n) {
+        spit(dir.file("cut.bed"), text.substr(0, n));
+        CHECK(read_problem(dir.file("cut.bed")).message.find("truncated") != std::string::npos);
+    }
+
+    // disc lines lost but the end line kept
+    spit(dir.file("short.bed"), replace_line(text, 6 + 299, "end 300"));
+    p = read_problem(dir.file("short.bed"));
+    CHECK(p.message.find("truncated: 'end' after 299 disc lines") != std::string::npos);
+}
+
+TEST_CASE("bed file: another format version is refused, naming both versions")
+{
+    TempDir dir;
+    write_bed(dir.file("a.bed"), sample_bed());
+    spit(dir.file("v2.bed"), replace_line(slurp(dir.file("a.bed")), 1, "crushbox-bed 2"));
+    const Problem p = read_problem(dir.file("v2.bed"));
+    CHECK(p.message.find("version 2 is not supported (this crushbox reads version 1)") != std::string::npos);
+    CHECK(p.line == 1);
+}
+
+TEST_CASE("bed file: a non-finite or malformed value is refused at its line and column")
+{
+    TempDir dir;
+    write_bed(dir.file("a.bed"), sample_bed());
+    const std::string text = slurp(dir.file("a.bed"));
+
+    // line 6 is the first disc; its vy (column 7) becomes nan
+    spit(dir.file("nan.bed"), replace_line(text, 6, "0 0.1 0.1 0.003 0 0 nan 0"));
+    Problem p = read_problem(dir.file("nan.bed"));
+    CHECK(p.message.find("vy is nan (must be finite)") != std::string::npos);
+    CHECK(p.line == 6);
+    CHECK(p.column == 21);
+
+    spit(dir.file("inf.bed"), replace_line(text, 2, "container inf 0.8"));
+    CHECK(read_problem(dir.file("inf.bed")).message.find("container width is inf") != std::string::npos);
+    spit(dir.file("word.bed"), replace_line(text, 6, "0 0.1 0.1 abc 0 0 0 0"));
+    CHECK(read_problem(dir.file("word.bed")).message.find("radius 'abc' is not a number") != std::string::npos);
+    spit(dir.file("fields.bed"), replace_line(text, 6, "0 0.1 0.1 0.003 0 0 0"));
+    CHECK(read_problem(dir.file("fields.bed")).message.find("expected 8 values") != std::string::npos);
+    spit(dir.file("radius.bed"), replace_line(text, 6, "0 0.1 0.1 -0.003 0 0 0 0"));
+    CHECK(read_problem(dir.file("radius.bed")).message.find("radius -0.003 m (must be > 0)") != std::string::npos);
+    spit(dir.file("gen.bed"), replace_line(text, 6, "0 0.1 0.1 0.003 -1 0 0 0"));
+    CHECK(read_problem(dir.file("gen.bed")).message.find("generation is -1") != std::string::npos);
+}
+
+TEST_CASE("bed file: a disc outside the container is refused")
+{
+    TempDir dir;
+    write_bed(dir.file("a.bed"), sample_bed());
+    const std::string text = slurp(dir.file("a.bed"));
+
+    spit(dir.file("right.bed"), replace_line(text, 6, "0 0.399 0.1 0.003 0 0 0 0"));
+    Problem p = read_problem(dir.file("right.bed"));
+    CHECK(p.message.find("disc 0 at x = 0.399 m with radius 0.003 m is outside the container") != std::string::npos);
+    CHECK(p.line == 6);
+    spit(dir.file("left.bed"), replace_line(text, 6, "0 0.002 0.1 0.003 0 0 0 0"));
+    CHECK(read_problem(dir.file("left.bed")).message.find("outside the container") != std::string::npos);
+    spit(dir.file("floor.bed"), replace_line(text, 6, "0 0.1 0.001 0.003 0 0 0 0"));
+    CHECK(read_problem(dir.file("floor.bed")).message.find("below the floor") != std::string::npos);
+    // the box is open-topped: above its top is inside
+    spit(dir.file("above.bed"), replace_line(text, 6, "0 0.1 2.5 0.003 0 0 0 0"));
+    CHECK(read_bed(dir.file("above.bed")).discs.y[0] == 2.5);
+}
+
+TEST_CASE("bed file: duplicate ids, a stale next_id and trailing content are refused")
+{
+    TempDir dir;
+    write_bed(dir.file("a.bed"), sample_bed());
+    const std::string text = slurp(dir.file("a.bed"));
+
+    spit(dir.file("dup.bed"), replace_line(text, 7, "0 0.1 0.1 0.003 0 0 0 0"));
+    Problem p = read_problem(dir.file("dup.bed"));
+    CHECK(p.message.find("disc 0 appears twice (also on line 6)") != std::string::npos);
+    CHECK(p.line == 7);
+    spit(dir.file("next.bed"), replace_line(text, 3, "next_id 5"));
+    p = read_problem(dir.file("next.bed"));
+    CHECK(p.message.find("disc id 5 is not below next_id 5") != std::string::npos);
+    CHECK(p.line == 11);
+    spit(dir.file("huge.bed"), replace_line(text, 3, "next_id 123456789012345"));
+    CHECK(read_problem(dir.file("huge.bed")).message.find("next_id is 123456789012345 (must be in [0, 2147483647])") != std::string::npos);
+    spit(dir.file("tail.bed"), text + "0 0.1 0.1 0.003 0 0 0 0\n");
+    CHECK(read_problem(dir.file("tail.bed")).message.find("unexpected content after 'end'") != std::string::npos);
+    spit(dir.file("columns.bed"), replace_line(text, 5, "columns id x y r"));
+    CHECK(read_problem(dir.file("columns.bed")).message.find("expected the columns line") != std::string::npos);
+}

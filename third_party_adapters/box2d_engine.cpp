@@ -1,0 +1,228 @@
+// The Box2D 2.4.1 adapter: crushbox's Engine on a b2World.
+//
+// Units: Box2D is tuned for 0.1-10 length units, so lengths are divided by solver.length_unit
+// (1 unit = 1 mm by default). Time is not scaled; mass is kept in kg by giving fixtures the
+// density areal_density * length_unit^2 (kg per unit^2). Hence a Box2D force (kg unit / s^2)
+// is length_unit N, and an impulse (kg unit / s) is length_unit N s. Everything leaving this
+// file is SI. See shared/BOX2D-NOTES.md for the measured facts behind these choices.
+#include <box2d/box2d.h>
+
+#include <array>
+#include <cassert>
+#include <map>
+#include <stdexcept>
+
+#include "engine.hpp"
+
+namespace crushbox {
+namespace {
+
+// what a fixture's user data encodes: kind, face and index in one integer
+constexpr int kind_shift = 60;
+constexpr int face_shift = 56;
+constexpr std::uint64_t index_mask = (std::uint64_t(1) << face_shift) - 1;
+
+std::uintptr_t encode(BodyRef ref)
+{
+    return (std::uint64_t(ref.kind) << kind_shift) | (std::uint64_t(ref.face) << face_shift) |
+           (std::uint64_t(ref.index) & index_mask);
+}
+
+BodyRef decode(std::uintptr_t bits)
+{
+    const std::uint64_t b = bits;
+    return BodyRef{BodyKind((b >> kind_shift) & 0xF), std::int64_t(b & index_mask), Face((b >> face_shift) & 0xF)};
+}
+
+class Box2dEngine final : public Engine {
+public:
+    explicit Box2dEngine(const EngineSettings& s)
+        : settings_(s), unit_(s.length_unit), world_(b2Vec2(float(s.gravity.x() / unit_), float(s.gravity.y() / unit_)))
+    {
+        world_.SetAllowSleeping(false);   // a sleeping contact keeps stale impulses: coordination needs fresh ones
+        world_.SetContinuousPhysics(s.continuous);
+        world_.SetWarmStarting(true);
+    }
+
+    void add_disc(const Disc& d, double friction) override
+    {
+        b2BodyDef def;
+        def.type = b2_dynamicBody;
+        def.position = to_b2(Eigen::Vector2d(d.x, d.y));
+        def.linearVelocity = to_b2(Eigen::Vector2d(d.vx, d.vy));
+        def.angularVelocity = float(d.omega);
+        b2Body* body = world_.CreateBody(&def);
+        b2CircleShape circle;
+        circle.m_radius = float(d.radius / unit_);
+        add_fixture(body, circle, BodyRef{BodyKind::disc, d.id, Face::tip}, friction, disc_density());
+        if (std::size_t(d.id) >= disc_of_id_.size()) disc_of_id_.resize(d.id + 1, nullptr);
+        assert(!disc_of_id_[d.id]);
+        disc_of_id_[d.id] = body;
+    }
+
+    void remove_disc(std::int64_t id) override
+    {
+        b2Body* body = disc_of_id_.at(id);
+        assert(body);
+        forget_fixtures(body);
+        world_.DestroyBody(body);
+        disc_of_id_[id] = nullptr;
+    }
+
+    void add_wall(Wall wall, Eigen::Vector2d lo, Eigen::Vector2d hi, double friction, bool moving) override
+    {
+        // the body sits at the box's centre, so its position is the wall's centre
+        b2BodyDef def;
+        def.type = moving ? b2_kinematicBody : b2_staticBody;
+        def.position = to_b2(0.5 * (lo + hi));
+        b2Body* body = world_.CreateBody(&def);
+        b2PolygonShape box;
+        const Eigen::Vector2d half = 0.5 * (hi - lo) / unit_;
+        box.SetAsBox(float(half.x()), float(half.y()));
+        add_fixture(body, box, BodyRef{BodyKind::wall, std::int64_t(wall), Face::tip}, friction, 0);
+        walls_[int(wall)] = body;
+    }
+
+    void remove_wall(Wall wall) override
+    {
+        b2Body*& body = walls_[int(wall)];
+        if (!body) return;
+        forget_fixtures(body);
+        world_.DestroyBody(body);
+        body = nullptr;
+    }
+
+    void add_pile(int pile, const PileOutline& outline, Eigen::Vector2d position, double friction) override
+    {
+        // one edge fixture per face, tagged, so a contact tells tip from shaft
+        b2BodyDef def;
+        def.type = b2_kinematicBody;
+        def.position = to_b2(position);
+        b2Body* body = world_.CreateBody(&def);
+        for (std::size_t k = 0; k < outline.loops.size(); ++k) {
+            const auto& loop = outline.loops[k];
+            for (std::size_t i = 0; i < loop.size(); ++i) {
+                b2EdgeShape edge;
+                const Eigen::Vector2d a = loop[i] / unit_, b = loop[(i + 1) % loop.size()] / unit_;
+                edge.SetTwoSided(b2Vec2(float(a.x()), float(a.y())), b2Vec2(float(b.x()), float(b.y())));
+                add_fixture(body, edge, BodyRef{BodyKind::pile, pile, outline.faces[k][i]}, friction, 0);
+            }
+        }
+        if (std::size_t(pile) >= piles_.size()) piles_.resize(pile + 1, nullptr);
+        piles_[pile] = body;
+    }
+
+    void move_wall_to(Wall wall, Eigen::Vector2d position) override { move_to(walls_[int(wall)], position); }
+    void move_pile_to(int pile, Eigen::Vector2d position) override { move_to(piles_.at(pile), position); }
+    Eigen::Vector2d wall_position(Wall wall) const override { return from_b2(walls_[int(wall)]->GetPosition()); }
+    Eigen::Vector2d pile_position(int pile) const override { return from_b2(piles_.at(pile)->GetPosition()); }
+
+    void set_frictionless(bool frictionless) override
+    {
+        frictionless_ = frictionless;
+        for (auto& [fixture, mu] : nominal_friction_) fixture->SetFriction(frictionless ? 0.0f : mu);
+        for (b2Contact* c = world_.GetContactList(); c; c = c->GetNext()) c->ResetFriction();
+    }
+
+    void step() override
+    {
+        world_.Step(float(settings_.time_step), settings_.velocity_iterations, settings_.position_iterations);
+        gather_contacts();
+        // kinematic bodies stop unless told to move again
+        for (b2Body* b : piles_)
+            if (b) b->SetLinearVelocity(b2Vec2(0, 0));
+        for (b2Body* b : walls_)
+            if (b && b->GetType() == b2_kinematicBody) b->SetLinearVelocity(b2Vec2(0, 0));
+    }
+
+    const std::vector<ContactForce>& contacts() const override { return contacts_; }
+
+    void read_discs(Particles& p) const override
+    {
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            const b2Body* body = disc_of_id_[p.id[i]];
+            const b2Vec2 x = body->GetPosition(), v = body->GetLinearVelocity();
+            p.x[i] = double(x.x) * unit_;
+            p.y[i] = double(x.y) * unit_;
+            p.vx[i] = double(v.x) * unit_;
+            p.vy[i] = double(v.y) * unit_;
+            p.omega[i] = body->GetAngularVelocity();
+        }
+    }
+
+    const EngineSettings& settings() const override { return settings_; }
+
+private:
+    double disc_density() const { return settings_.areal_density * unit_ * unit_; }   // kg per unit^2
+
+    b2Vec2 to_b2(const Eigen::Vector2d& v) const { return b2Vec2(float(v.x() / unit_), float(v.y() / unit_)); }
+    Eigen::Vector2d from_b2(const b2Vec2& v) const { return Eigen::Vector2d(double(v.x) * unit_, double(v.y) * unit_); }
+
+    void add_fixture(b2Body* body, const b2Shape& shape, BodyRef ref, double friction, double density)
+    {
+        b2FixtureDef def;
+        def.shape = &shape;
+        def.density = float(density);
+        def.friction = frictionless_ ? 0.0f : float(friction);
+        def.restitution = 0;
+        def.userData.pointer = encode(ref);
+        nominal_friction_[body->CreateFixture(&def)] = float(friction);
+    }
+
+    void forget_fixtures(b2Body* body)
+    {
+        for (b2Fixture* f = body->GetFixtureList(); f; f = f->GetNext()) nominal_friction_.erase(f);
+    }
+
+    // the velocity that lands a kinematic body on `position` after one step
+    void move_to(b2Body* body, Eigen::Vector2d position)
+    {
+        const Eigen::Vector2d now = from_b2(body->GetPosition());
+        const Eigen::Vector2d v = (position - now) / settings_.time_step;
+        body->SetLinearVelocity(b2Vec2(float(v.x() / unit_), float(v.y() / unit_)));
+    }
+
+    // touching contacts with the regular solve's impulses, once per contact (never the TOI reports)
+    void gather_contacts()
+    {
+        contacts_.clear();
+        const double impulse_to_force = unit_ / settings_.time_step;   // (kg unit / s) -> N
+        for (b2Contact* c = world_.GetContactList(); c; c = c->GetNext()) {
+            if (!c->IsTouching()) continue;
+            const b2Manifold* m = c->GetManifold();
+            b2WorldManifold wm;
+            c->GetWorldManifold(&wm);
+            ContactForce f;
+            f.a = decode(c->GetFixtureA()->GetUserData().pointer);
+            f.b = decode(c->GetFixtureB()->GetUserData().pointer);
+            b2Vec2 point(0, 0);
+            for (int i = 0; i < m->pointCount; ++i) {
+                f.normal_N += m->points[i].normalImpulse * impulse_to_force;
+                f.tangent_N += m->points[i].tangentImpulse * impulse_to_force;
+                point += (1.0f / m->pointCount) * wm.points[i];
+            }
+            f.point = from_b2(point);
+            f.normal = Eigen::Vector2d(wm.normal.x, wm.normal.y).normalized();
+            contacts_.push_back(f);
+        }
+    }
+
+    EngineSettings settings_;
+    double unit_;                                   // m per Box2D length unit
+    b2World world_;
+    std::vector<b2Body*> disc_of_id_;               // indexed by particle id; nullptr once removed
+    std::array<b2Body*, 4> walls_{};                // indexed by Wall
+    std::vector<b2Body*> piles_;                    // indexed by pile
+    std::map<b2Fixture*, float> nominal_friction_;  // only looked up, never iterated to decide an order
+    bool frictionless_ = false;
+    std::vector<ContactForce> contacts_;
+};
+
+} // namespace
+
+std::unique_ptr<Engine> make_box2d_engine(const EngineSettings& settings)
+{
+    return std::make_unique<Box2dEngine>(settings);
+}
+
+} // namespace crushbox

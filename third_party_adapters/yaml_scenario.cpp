@@ -1,0 +1,430 @@
+#include "yaml_scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "number_format.hpp"
+
+namespace crushbox {
+namespace {
+
+// what every reader shares: the problems found so far and where keys were written
+struct ReadContext {
+    SourceMap& where;
+    std::vector<Problem>& problems;
+
+    void fail(const std::string& path, const std::string& message) { problems.push_back(where.at(path, message)); }
+};
+
+std::string join_path(const std::string& parent, const std::string& key)
+{
+    return parent.empty() ? key : parent + "." + key;
+}
+
+// edit distance, for "did you mean"
+std::size_t edit_distance(const std::string& a, const std::string& b)
+{
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            diagonal = up;
+        }
+    }
+    return row[b.size()];
+}
+
+std::string describe_node(const YAML::Node& n)
+{
+    if (n.IsNull()) return "nothing";
+    if (n.IsMap()) return "a mapping";
+    if (n.IsSequence()) return "a list";
+    return "'" + n.Scalar() + "'";
+}
+
+// scalar conversions; false when the node does not hold the type
+bool read_scalar(const YAML::Node& n, double& out)
+{
+    if (!n.IsScalar()) return false;
+    try {
+        out = n.as<double>();
+    } catch (const YAML::Exception&) {
+        return false;
+    }
+    return std::isfinite(out);
+}
+
+bool read_scalar(const YAML::Node& n, int& out)
+{
+    if (!n.IsScalar()) return false;
+    try {
+        out = n.as<int>();
+    } catch (const YAML::Exception&) {
+        return false;
+    }
+    return true;
+}
+
+bool read_scalar(const YAML::Node& n, long long& out)
+{
+    if (!n.IsScalar()) return false;
+    try {
+        out = n.as<long long>();
+    } catch (const YAML::Exception&) {
+        return false;
+    }
+    return true;
+}
+
+bool read_scalar(const YAML::Node& n, bool& out)
+{
+    if (!n.IsScalar()) return false;
+    try {
+        out = n.as<bool>();
+    } catch (const YAML::Exception&) {
+        return false;
+    }
+    return true;
+}
+
+bool read_scalar(const YAML::Node& n, std::string& out)
+{
+    if (n.IsNull()) {
+        out.clear();
+        return true;
+    }
+    if (!n.IsScalar()) return false;
+    out = n.Scalar();
+    return true;
+}
+
+const char* type_name(double) { return "a finite number"; }
+const char* type_name(int) { return "an integer"; }
+const char* type_name(long long) { return "an integer"; }
+const char* type_name(bool) { return "true or false"; }
+const char* type_name(const std::string&) { return "a string"; }
+
+// walks a `describe` list over one YAML mapping
+class Reader {
+public:
+    Reader(YAML::Node node, std::string path, ReadContext& ctx) : node_(std::move(node)), path_(std::move(path)), ctx_(ctx) {}
+
+    template <class T> void operator()(const char* key, T& value, const char* allowed = nullptr)
+    {
+        const std::string path = join_path(path_, key);
+        YAML::Node child;
+        if (!find(key, path, child)) return;
+        read_value(child, value, path);
+        if (allowed && !is_allowed(value, allowed))
+            ctx_.fail(path, "'" + to_string(value) + "' is not allowed (one of: " + spaced(allowed) + ")");
+    }
+
+    template <class S> void section(const char* key, S& s)
+    {
+        const std::string path = join_path(path_, key);
+        YAML::Node child;
+        if (!find(key, path, child)) return;
+        if (child.IsNull()) return;
+        if (!child.IsMap()) return ctx_.fail(path, "expected a mapping of keys, found " + describe_node(child));
+        Reader sub(child, path, ctx_);
+        s.describe(sub);
+        sub.finish();
+    }
+
+    template <class S> void list(const char* key, std::vector<S>& items)
+    {
+        const std::string path = join_path(path_, key);
+        YAML::Node child;
+        if (!find(key, path, child)) return;
+        items.clear();
+        if (child.IsNull()) return;
+        if (!child.IsSequence()) return ctx_.fail(path, "expected a list, found " + describe_node(child));
+        for (std::size_t i = 0; i < child.size(); ++i) {
+            const std::string item_path = join_path(path, std::to_string(i));
+            mark(item_path, child[i]);
+            S item;
+            if (!child[i].IsMap()) {
+                ctx_.fail(item_path, "expected a mapping of keys, found " + describe_node(child[i]));
+            } else {
+                Reader sub(child[i], item_path, ctx_);
+                item.describe(sub);
+                sub.finish();
+            }
+            items.push_back(item);
+        }
+    }
+
+    bool include(const char*, bool) { return true; }
+
+    // unknown keys: every key of the mapping that `describe` did not name
+    void finish()
+    {
+        for (auto it = node_.begin(); it != node_.end(); ++it) {
+            const std::string key = it->first.Scalar();
+            if (known_.count(key)) continue;
+            const std::string path = join_path(path_, key);
+            mark(path, it->first);
+            std::string best;
+            std::size_t best_distance = 3;
+            for (const std::string& k : known_) {
+                const std::size_t d = edit_distance(key, k);
+                if (d < best_distance && d <= std::max<std::size_t>(1, k.size() / 3)) best = k, best_distance = d;
+            }
+            std::string allowed;
+            for (const std::string& k : order_) allowed += (allowed.empty() ? "" : ", ") + k;
+            ctx_.fail(path, "unknown key" + (best.empty() ? std::string() : " (did you mean '" + best + "'?)") +
+                                " (allowed here: " + allowed + ")");
+        }
+    }
+
+private:
+    bool find(const char* key, const std::string& path, YAML::Node& child)
+    {
+        known_.insert(key);
+        order_.push_back(key);
+        for (auto it = node_.begin(); it != node_.end(); ++it) {
+            if (it->first.Scalar() != key) continue;
+            mark(path, it->second.IsNull() ? it->first : it->second);
+            child = it->second;
+            return true;
+        }
+        return false;
+    }
+
+    void mark(const std::string& path, const YAML::Node& n)
+    {
+        const YAML::Mark m = n.Mark();
+        if (m.line >= 0) ctx_.where.marks[path] = {m.line + 1, m.column + 1};
+    }
+
+    template <class T> void read_value(const YAML::Node& n, T& value, const std::string& path)
+    {
+        T parsed{};
+        if (read_scalar(n, parsed)) value = parsed;
+        else ctx_.fail(path, "expected " + std::string(type_name(value)) + ", found " + describe_node(n));
+    }
+
+    void read_value(const YAML::Node& n, TimeStep& value, const std::string& path)
+    {
+        if (n.IsScalar() && n.Scalar() == "auto") {
+            value.automatic = true;
+            return;
+        }
+        double seconds = 0;
+        if (!read_scalar(n, seconds)) return ctx_.fail(path, "expected a number of seconds or 'auto', found " + describe_node(n));
+        value = TimeStep{false, seconds};
+    }
+
+    template <class T> void read_value(const YAML::Node& n, std::vector<T>& value, const std::string& path)
+    {
+        if (!n.IsSequence()) return ctx_.fail(path, "expected a list, found " + describe_node(n));
+        std::vector<T> parsed(n.size());
+        for (std::size_t i = 0; i < n.size(); ++i) {
+            const std::size_t before = ctx_.problems.size();
+            read_value(n[i], parsed[i], join_path(path, std::to_string(i)));
+            if (ctx_.problems.size() != before) return;
+        }
+        value = parsed;
+    }
+
+    template <std::size_t N> void read_value(const YAML::Node& n, std::array<double, N>& value, const std::string& path)
+    {
+        std::array<double, N> parsed{};
+        bool ok = n.IsSequence() && n.size() == N;
+        for (std::size_t i = 0; ok && i < N; ++i) ok = read_scalar(n[i], parsed[i]);
+        if (ok) value = parsed;
+        else ctx_.fail(path, "expected a list of " + std::to_string(N) + " finite numbers, found " + describe_node(n));
+    }
+
+    static bool is_allowed(const std::string& value, const char* allowed)
+    {
+        std::stringstream ss(allowed);
+        for (std::string option; std::getline(ss, option, '|');)
+            if (option == value) return true;
+        return false;
+    }
+    template <class T> static bool is_allowed(const T&, const char*) { return true; }
+    static std::string to_string(const std::string& s) { return s; }
+    template <class T> static std::string to_string(const T&) { return ""; }
+    static std::string spaced(const char* allowed)
+    {
+        std::string s(allowed);
+        std::replace(s.begin(), s.end(), '|', ' ');
+        return s;
+    }
+
+    YAML::Node node_;
+    std::string path_;
+    ReadContext& ctx_;
+    std::set<std::string> known_;
+    std::vector<std::string> order_;
+};
+
+// writes a `describe` list into a YAML emitter
+class Writer {
+public:
+    explicit Writer(YAML::Emitter& out) : out_(out) {}
+
+    template <class T> void operator()(const char* key, const T& value, const char* = nullptr)
+    {
+        out_ << YAML::Key << key << YAML::Value;
+        write(value);
+    }
+    template <class S> void section(const char* key, S& s)
+    {
+        out_ << YAML::Key << key << YAML::Value << YAML::BeginMap;
+        s.describe(*this);
+        out_ << YAML::EndMap;
+    }
+    template <class S> void list(const char* key, std::vector<S>& items)
+    {
+        out_ << YAML::Key << key << YAML::Value << YAML::BeginSeq;
+        for (S& item : items) {
+            out_ << YAML::BeginMap;
+            item.describe(*this);
+            out_ << YAML::EndMap;
+        }
+        out_ << YAML::EndSeq;
+    }
+    bool include(const char*, bool chosen) { return chosen; }
+
+private:
+    void write(double v) { out_ << format_number(v); }
+    void write(int v) { out_ << v; }
+    void write(long long v) { out_ << v; }
+    void write(bool v) { out_ << (v ? "true" : "false"); }
+    void write(const std::string& v) { out_ << YAML::DoubleQuoted << v; }
+    void write(const TimeStep& v)
+    {
+        if (v.automatic) out_ << "auto";
+        else write(v.seconds);
+    }
+    template <class T> void write(const std::vector<T>& v)
+    {
+        out_ << YAML::Flow << YAML::BeginSeq;
+        for (const T& x : v) write(x);
+        out_ << YAML::EndSeq;
+    }
+    template <std::size_t N> void write(const std::array<double, N>& v)
+    {
+        out_ << YAML::Flow << YAML::BeginSeq;
+        for (double x : v) write(x);
+        out_ << YAML::EndSeq;
+    }
+
+    YAML::Emitter& out_;
+};
+
+// a --set KEY=VALUE: walk the dotted path (list indices as numbers) and put the parsed value there
+void apply_override(YAML::Node& root, const std::string& text, ReadContext& ctx)
+{
+    const std::string label = "--set " + text;
+    const std::size_t eq = text.find('=');
+    if (eq == std::string::npos || eq == 0) {
+        ctx.problems.push_back(Problem{label, 0, 0, "", "expected KEY=VALUE with a dotted key such as solver.time_step=5e-4"});
+        return;
+    }
+    const std::string key = text.substr(0, eq);
+    YAML::Node value;
+    try {
+        value = YAML::Load(text.substr(eq + 1));
+    } catch (const YAML::Exception& e) {
+        ctx.problems.push_back(Problem{label, 0, 0, key, "the value is not valid YAML (" + e.msg + ")"});
+        return;
+    }
+    std::vector<std::string> parts;
+    std::stringstream ss(key);
+    for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
+
+    YAML::Node node = root;
+    std::string walked;
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        const std::string& part = parts[i];
+        const bool last = i + 1 == parts.size();
+        walked = join_path(walked, part);
+        if (node.IsSequence()) {
+            const bool numeric = !part.empty() && std::all_of(part.begin(), part.end(), ::isdigit);
+            const std::size_t index = numeric ? std::stoul(part) : 0;
+            if (!numeric || index >= node.size()) {
+                ctx.problems.push_back(Problem{label, 0, 0, walked,
+                    "no such list item (indices 0 to " + std::to_string(node.size()) + " - 1 exist)"});
+                return;
+            }
+            if (last) node[index] = value;
+            else node.reset(node[index]);
+            continue;
+        }
+        if (!node.IsMap() && !node.IsNull()) {
+            ctx.problems.push_back(Problem{label, 0, 0, walked, "cannot set a key inside a plain value"});
+            return;
+        }
+        if (last) {
+            node[part] = value;
+        } else {
+            if (!node[part]) node[part] = YAML::Node(YAML::NodeType::Map);
+            node.reset(node[part]);
+        }
+    }
+    ctx.where.overrides[key] = label;
+}
+
+} // namespace
+
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides, SourceMap& where)
+{
+    where.file = path;
+    std::vector<Problem> problems;
+    ReadContext ctx{where, problems};
+
+    // the file itself
+    std::ifstream in(path);
+    if (!in) throw InputError(Problem{path, 0, 0, "", "cannot read the scenario file (does it exist?)"});
+    YAML::Node root;
+    try {
+        root = YAML::Load(in);
+    } catch (const YAML::ParserException& e) {
+        throw InputError(Problem{path, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg});
+    }
+    if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+    if (!root.IsMap()) throw InputError(Problem{path, 1, 1, "", "a scenario is a mapping of keys (name, solver, piles, ...)"});
+
+    for (const std::string& o : overrides) apply_override(root, o, ctx);
+
+    Scenario scenario;
+    Reader reader(root, "", ctx);
+    scenario.describe(reader);
+    reader.finish();
+
+    // which sample source the file chose (scenario_check reports more than one)
+    for (const char* source : {"generate", "discs", "bed"})
+        if (where.has(std::string("sample.") + source)) scenario.sample.source = source;
+
+    scenario.file = path;
+    scenario.folder = std::filesystem::path(path).parent_path().string();
+    if (!problems.empty()) throw InputError(problems);
+    return scenario;
+}
+
+std::string scenario_to_yaml(const Scenario& scenario)
+{
+    Scenario copy = scenario;
+    YAML::Emitter out;
+    out << YAML::BeginMap;
+    Writer writer(out);
+    copy.describe(writer);
+    out << YAML::EndMap;
+    return std::string(out.c_str()) + "\n";
+}
+
+} // namespace crushbox
