@@ -99,8 +99,9 @@ std::string command_line(int argc, char** argv)
 Scenario load_checked(const Arguments& a)
 {
     SourceMap where;
-    Scenario scenario = load_scenario(a.file, a.sets, where);
-    const std::vector<Problem> problems = check_scenario(scenario, where);
+    std::vector<Problem> problems;
+    Scenario scenario = load_scenario(a.file, a.sets, where, problems);
+    for (Problem& p : check_scenario(scenario, where)) problems.push_back(std::move(p));
     if (!problems.empty()) throw InputError(problems);
     return scenario;
 }

@@ -40,10 +40,6 @@ Particles initial_particles(const Scenario& s, bool& from_bed)
         return p;
     }
     const std::string path = scenario_relative(s, s.sample.bed);
-    if (!fs::exists(path))
-        throw InputError(Problem{s.file, 0, 0, "sample.bed",
-                                 "bed file '" + path + "' does not exist (make it first with a scenario whose "
-                                 "preparation.save_bed names it, e.g. crushbox run scenarios/paper_bed.yaml)"});
     Bed bed = read_bed(path);
     if (std::abs(bed.width - s.container.width) > 1e-9 * s.container.width)
         throw InputError(Problem{path, 0, 0, "sample.bed",

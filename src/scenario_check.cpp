@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <set>
 
 #include "number_format.hpp"
@@ -96,6 +97,11 @@ void check_sample(const Scenario& s, Checker& c)
         }
     } else if (sample.bed.empty()) {
         c.fail("sample.bed", "empty path (the path of a bed file, relative to the scenario)");
+    } else if (const std::string path = (std::filesystem::path(s.folder) / sample.bed).lexically_normal().string();
+               !std::filesystem::exists(path)) {
+        c.fail("sample.bed", "bed file '" + path + "' does not exist (make it first with a scenario whose "
+                             "preparation.save_bed names it and whose piles list is empty, e.g. "
+                             "crushbox run scenarios/paper_bed.yaml)");
     }
 }
 

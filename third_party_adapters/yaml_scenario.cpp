@@ -300,7 +300,14 @@ public:
     bool include(const char*, bool chosen) { return chosen; }
 
 private:
-    void write(double v) { out_ << format_number(v); }
+    // "1.0e+08", not "1e+08": YAML 1.1 readers (PyYAML) take a float only with a dot
+    void write(double v)
+    {
+        std::string text = format_number(v);
+        const std::size_t e = text.find('e');
+        if (e != std::string::npos && text.find('.') == std::string::npos) text.insert(e, ".0");
+        out_ << text;
+    }
     void write(int v) { out_ << v; }
     void write(long long v) { out_ << v; }
     void write(bool v) { out_ << (v ? "true" : "false"); }
@@ -381,10 +388,10 @@ void apply_override(YAML::Node& root, const std::string& text, ReadContext& ctx)
 
 } // namespace
 
-Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides, SourceMap& where)
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides, SourceMap& where,
+                       std::vector<Problem>& problems)
 {
     where.file = path;
-    std::vector<Problem> problems;
     ReadContext ctx{where, problems};
 
     // the file itself
@@ -412,7 +419,6 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
 
     scenario.file = path;
     scenario.folder = std::filesystem::path(path).parent_path().string();
-    if (!problems.empty()) throw InputError(problems);
     return scenario;
 }
 

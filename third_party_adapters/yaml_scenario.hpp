@@ -10,9 +10,11 @@
 namespace crushbox {
 
 // Reads `path`, applies each "KEY=VALUE" of `overrides`, fills every key into a Scenario.
-// Syntax errors, wrong types, unknown keys and bad --set paths are collected and thrown
-// together as an InputError; `where` receives the location of every key that was read.
-Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides, SourceMap& where);
+// A missing file or a YAML syntax error throws InputError; wrong types, unknown keys and bad
+// --set paths are appended to `problems` (the key keeps its default) so that the checks after
+// reading can add theirs and all are reported at once. `where` receives every key's location.
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides, SourceMap& where,
+                       std::vector<Problem>& problems);
 
 // The resolved scenario (every default filled in) as a YAML document.
 std::string scenario_to_yaml(const Scenario& scenario);

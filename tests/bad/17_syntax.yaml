@@ -1,3 +1,3 @@
-# expect 2: 17_syntax.yaml:3: YAML syntax error
+# expect 2: 17_syntax.yaml:3:9: YAML syntax error
 solver: {time_step: 1.0e-4
 material: [

@@ -96,3 +96,26 @@ TEST_CASE("an unwritable output folder is bad input")
     CHECK(r.status == 2);
     CHECK(r.output.find("output.directory") != std::string::npos);
 }
+
+TEST_CASE("check prints a resolved scenario that reads back to itself")
+{
+    const Result first = run_crushbox("check " + source("scenarios/quick.yaml"));
+    REQUIRE(first.status == 0);
+    CHECK(first.output.find("velocity_iterations: 8") != std::string::npos);   // a default filled in
+    CHECK(first.output.find("normal_stiffness: 1.0e+08") != std::string::npos);
+    const std::string dir = fresh_dir("resolved");
+    const Result second = run_crushbox("check " + write_file(dir + "/resolved.yaml", first.output));
+    CHECK(second.status == 0);
+    CHECK(second.output == first.output);
+}
+
+TEST_CASE("--set overrides a key and a list item")
+{
+    const Result r = run_crushbox("check " + source("scenarios/quick.yaml") +
+                                  " --set solver.time_step=5e-5 --set piles.0.depth=0.015 --set output.frames_at=[0.01]");
+    REQUIRE(r.status == 0);
+    CHECK(r.output.find("time_step: 5.0e-05") != std::string::npos);
+    CHECK(r.output.find("depth: 0.015") != std::string::npos);
+    CHECK(r.output.find("frames_at: [0.01]") != std::string::npos);
+    CHECK(run_crushbox("check " + source("scenarios/quick.yaml") + " --set piles.3.depth=1").status == 2);
+}

@@ -1,0 +1,25 @@
+# The Brazilian test through the binary: one disc of radius 1 mm on the floor, no gravity,
+# squeezed by a flat pile moving 1e-6 m per step. It must break at P = pi L sigma r = 9425 N.
+name: brazilian_1mm
+gravity: [0, 0]
+# dt 2e-5 s: the rigid squeeze pushes the pile P dt^2 / (iterations m) into the disc before it breaks;
+# at the default 1e-4 s that is 1.5 mm for a 1 mm disc (see the README, limitations)
+solver: {time_step: 2.0e-5}
+container: {width: 0.03, height: 0.03}
+sample:
+  discs: [[0.015, 0.001, 0.001]]
+preparation:
+  settle: {max_time: 0}
+  compact: {enabled: false}
+piles:
+  - name: press
+    shape: flat
+    width: 0.004
+    x: 0.015
+    start_gap: 0.00002
+    advance_per_step: 1.0e-6
+    depth: 0.0005
+output:
+  series_every: 0.00001
+  images: false
+  vtk: false

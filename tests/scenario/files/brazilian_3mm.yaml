@@ -1,0 +1,22 @@
+# The Brazilian test through the binary: one disc of radius 3 mm on the floor, no gravity,
+# squeezed by a flat pile moving 1e-6 m per step. It must break at P = pi L sigma r = 9425 N.
+name: brazilian_3mm
+gravity: [0, 0]
+container: {width: 0.03, height: 0.03}
+sample:
+  discs: [[0.015, 0.003, 0.003]]
+preparation:
+  settle: {max_time: 0}
+  compact: {enabled: false}
+piles:
+  - name: press
+    shape: flat
+    width: 0.012
+    x: 0.015
+    start_gap: 0.00002
+    advance_per_step: 1.0e-6
+    depth: 0.0005
+output:
+  series_every: 0.00001
+  images: false
+  vtk: false
