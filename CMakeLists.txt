@@ -13,13 +13,15 @@ find_package(box2d REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(doctest REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 # the model (src/) and the adapters to Box2D and yaml-cpp, one library
 file(GLOB MODEL_SOURCES CONFIGURE_DEPENDS src/*.cpp third_party_adapters/*.cpp)
 list(FILTER MODEL_SOURCES EXCLUDE REGEX "src/main\\.cpp$")
 add_library(crushbox_model STATIC ${MODEL_SOURCES})
 target_include_directories(crushbox_model PUBLIC src third_party_adapters)
-target_link_libraries(crushbox_model PUBLIC Eigen3::Eigen PRIVATE box2d::box2d yaml-cpp)
+target_link_libraries(crushbox_model PUBLIC Eigen3::Eigen PRIVATE box2d::box2d yaml-cpp PkgConfig::CAIRO)
 target_compile_options(crushbox_model PRIVATE -Wall -Wextra)
 target_compile_definitions(crushbox_model PUBLIC CRUSHBOX_VERSION="${PROJECT_VERSION}")
 

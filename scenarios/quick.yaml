@@ -1,6 +1,9 @@
-# The README's first command: a small box, 600 discs settled and compacted, a flat pile driven 6 cm.
-# Finishes in well under a minute on one core.
+# The README's first command: a small box, 600 discs of 2 mm settled and compacted, a flat pile
+# driven 4 cm. Finishes in well under a minute on one core. The grains are 5x weaker than the
+# paper's (crushing force 1.9 kN instead of 9.4 kN) so that a pile this short crushes some.
 name: quick
+solver: {time_step: 5.0e-5}
+breakage: {strength_at_1mm: 6.0e5}
 container: {width: 0.12, height: 0.20}
 sample:
   generate: {count: 600, radius: 0.002}
@@ -13,6 +16,6 @@ piles:
     width: 0.02
     x: 0.06
     depth: 0.04
-    advance_per_step: 2.0e-5
+    advance_per_step: 1.0e-5
 output:
   frames_at: [0.02, 0.04]

@@ -20,7 +20,8 @@ namespace {
 // what a fixture's user data encodes: kind, face and index in one integer
 constexpr int kind_shift = 60;
 constexpr int face_shift = 56;
-constexpr std::uint64_t index_mask = (std::uint64_t(1) << face_shift) - 1;
+constexpr int tip_end_shift = 54;   // pile edges: bit 54 (55) set when vertex 1 (2) is shared with a tip face
+constexpr std::uint64_t index_mask = (std::uint64_t(1) << tip_end_shift) - 1;
 
 std::uintptr_t encode(BodyRef ref)
 {
@@ -32,6 +33,22 @@ BodyRef decode(std::uintptr_t bits)
 {
     const std::uint64_t b = bits;
     return BodyRef{BodyKind((b >> kind_shift) & 0xF), std::int64_t(b & index_mask), Face((b >> face_shift) & 0xF)};
+}
+
+bool end_touches_tip(std::uintptr_t bits, int end) { return (std::uint64_t(bits) >> (tip_end_shift + end)) & 1; }
+
+// A disc touching the end of a pile edge (a corner) pushes on the corner, not on the face: a corner
+// shared with a tip face is counted as tip, so that frictionless shaft faces carry no vertical force.
+Face pile_face(b2Contact* c, b2Fixture* pile_fixture, Face face)
+{
+    const b2Manifold* m = c->GetManifold();
+    if (m->type != b2Manifold::e_circles || pile_fixture->GetType() != b2Shape::e_edge) return face;
+    const auto* edge = static_cast<const b2EdgeShape*>(pile_fixture->GetShape());
+    const std::uintptr_t bits = pile_fixture->GetUserData().pointer;
+    // the manifold point of the edge side is the touched vertex (pile is fixture A or B)
+    const b2Vec2 vertex = c->GetFixtureA() == pile_fixture ? m->localPoint : m->points[0].localPoint;
+    const int end = b2DistanceSquared(vertex, edge->m_vertex1) <= b2DistanceSquared(vertex, edge->m_vertex2) ? 0 : 1;
+    return end_touches_tip(bits, end) ? Face::tip : face;
 }
 
 class Box2dEngine final : public Engine {
@@ -101,11 +118,17 @@ public:
         b2Body* body = world_.CreateBody(&def);
         for (std::size_t k = 0; k < outline.loops.size(); ++k) {
             const auto& loop = outline.loops[k];
-            for (std::size_t i = 0; i < loop.size(); ++i) {
+            const auto& faces = outline.faces[k];
+            const std::size_t n = loop.size();
+            for (std::size_t i = 0; i < n; ++i) {
                 b2EdgeShape edge;
-                const Eigen::Vector2d a = loop[i] / unit_, b = loop[(i + 1) % loop.size()] / unit_;
+                const Eigen::Vector2d a = loop[i] / unit_, b = loop[(i + 1) % n] / unit_;
                 edge.SetTwoSided(b2Vec2(float(a.x()), float(a.y())), b2Vec2(float(b.x()), float(b.y())));
-                add_fixture(body, edge, BodyRef{BodyKind::pile, pile, outline.faces[k][i]}, friction, 0);
+                // which ends of this edge are corners of a tip face
+                const bool start_tip = faces[i] == Face::tip || faces[(i + n - 1) % n] == Face::tip;
+                const bool end_tip = faces[i] == Face::tip || faces[(i + 1) % n] == Face::tip;
+                const std::uint64_t ends = (std::uint64_t(start_tip) << tip_end_shift) | (std::uint64_t(end_tip) << (tip_end_shift + 1));
+                add_fixture(body, edge, BodyRef{BodyKind::pile, pile, faces[i]}, friction, 0, ends);
             }
         }
         if (std::size_t(pile) >= piles_.size()) piles_.resize(pile + 1, nullptr);
@@ -158,14 +181,15 @@ private:
     b2Vec2 to_b2(const Eigen::Vector2d& v) const { return b2Vec2(float(v.x() / unit_), float(v.y() / unit_)); }
     Eigen::Vector2d from_b2(const b2Vec2& v) const { return Eigen::Vector2d(double(v.x) * unit_, double(v.y) * unit_); }
 
-    void add_fixture(b2Body* body, const b2Shape& shape, BodyRef ref, double friction, double density)
+    void add_fixture(b2Body* body, const b2Shape& shape, BodyRef ref, double friction, double density,
+                     std::uint64_t extra_bits = 0)
     {
         b2FixtureDef def;
         def.shape = &shape;
         def.density = float(density);
         def.friction = frictionless_ ? 0.0f : float(friction);
         def.restitution = 0;
-        def.userData.pointer = encode(ref);
+        def.userData.pointer = encode(ref) | extra_bits;
         nominal_friction_[body->CreateFixture(&def)] = float(friction);
     }
 
@@ -174,10 +198,17 @@ private:
         for (b2Fixture* f = body->GetFixtureList(); f; f = f->GetNext()) nominal_friction_.erase(f);
     }
 
-    // the velocity that lands a kinematic body on `position` after one step
+    // the velocity that lands a kinematic body on `position` after one step; a move longer than
+    // Box2D lets a body go in one step (b2_maxTranslation, 2 units) would be cut short by the
+    // solver, so such a body is teleported there now instead (no contact velocity for that step)
     void move_to(b2Body* body, Eigen::Vector2d position)
     {
         const Eigen::Vector2d now = from_b2(body->GetPosition());
+        if ((position - now).norm() / unit_ > b2_maxTranslation) {
+            body->SetLinearVelocity(b2Vec2(0, 0));
+            body->SetTransform(to_b2(position), body->GetAngle());
+            return;
+        }
         const Eigen::Vector2d v = (position - now) / settings_.time_step;
         body->SetLinearVelocity(b2Vec2(float(v.x() / unit_), float(v.y() / unit_)));
     }
@@ -195,6 +226,8 @@ private:
             ContactForce f;
             f.a = decode(c->GetFixtureA()->GetUserData().pointer);
             f.b = decode(c->GetFixtureB()->GetUserData().pointer);
+            if (f.a.kind == BodyKind::pile) f.a.face = pile_face(c, c->GetFixtureA(), f.a.face);
+            if (f.b.kind == BodyKind::pile) f.b.face = pile_face(c, c->GetFixtureB(), f.b.face);
             b2Vec2 point(0, 0);
             for (int i = 0; i < m->pointCount; ++i) {
                 f.normal_N += m->points[i].normalImpulse * impulse_to_force;
