@@ -115,13 +115,13 @@ int dispatch(const Arguments& a, int argc, char** argv)
     }
     if (a.command == "run") {
         const Scenario s = load_checked(a);
-        if (a.resume) return bad_usage("--resume is not implemented yet (run the scenario again)");
         RunOptions o;
         o.out_dir = a.out.empty() ? default_out_dir(s) : a.out;
         o.resolved_yaml = scenario_to_yaml(s);
         o.version = CRUSHBOX_VERSION;
         o.command_line = command_line(argc, argv);
         o.quiet = a.quiet;
+        o.resume = a.resume;
         run_scenario(s, o);
         if (!a.quiet) std::fprintf(stderr, "crushbox: done: %s\n", o.out_dir.c_str());
         return exit_done;

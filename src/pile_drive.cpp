@@ -1,7 +1,6 @@
 #include "pile_drive.hpp"
 
 #include <algorithm>
-#include <deque>
 
 #include "ground_surface.hpp"
 #include "scenario_check.hpp"
@@ -28,25 +27,21 @@ double side_surface(const RunContext& ctx, double axis, double width)
     return bands ? sum / bands : 0;
 }
 
-// forces summed over steps, for the series rows and the final average
-struct ForceSum {
-    PileForces sum;
-    long long steps = 0;
-    void add(const PileForces& f)
-    {
-        sum.tip_N += f.tip_N;
-        sum.outer_shaft_N += f.outer_shaft_N;
-        sum.inner_shaft_N += f.inner_shaft_N;
-        ++steps;
-    }
-    PileForces mean() const
-    {
-        if (!steps) return {};
-        return PileForces{sum.tip_N / steps, sum.outer_shaft_N / steps, sum.inner_shaft_N / steps};
-    }
-};
-
 } // namespace
+
+void ForceSum::add(const PileForces& f)
+{
+    sum.tip_N += f.tip_N;
+    sum.outer_shaft_N += f.outer_shaft_N;
+    sum.inner_shaft_N += f.inner_shaft_N;
+    ++steps;
+}
+
+PileForces ForceSum::mean() const
+{
+    if (!steps) return {};
+    return PileForces{sum.tip_N / steps, sum.outer_shaft_N / steps, sum.inner_shaft_N / steps};
+}
 
 PileOutline make_outline(const PileSpec& p)
 {
@@ -60,90 +55,106 @@ PileOutline make_outline(const PileSpec& p)
     return flat_pile(p.width, p.length);
 }
 
-void drive_pile(RunContext& ctx, int k, CsvWriter& series)
+// the pile frame's origin sits above the outline's lowest point, which is the tip
+static Eigen::Vector2d pile_origin(const RunContext& ctx, int k, double tip)
+{
+    return Eigen::Vector2d(ctx.scenario.piles[k].x, tip - bounds(ctx.outlines[k]).min_y);
+}
+
+void place_pile(RunContext& ctx, int k, double tip)
 {
     const PileSpec& spec = ctx.scenario.piles[k];
-    const PileOutline& outline = ctx.outlines[k];
-    const Bounds b = bounds(outline);
-    const double half = pile_half_width(spec);
-    const double width = 2 * half;
+    const Eigen::Vector2d origin = pile_origin(ctx, k, tip);
+    ctx.engine->add_pile(k, ctx.outlines[k], origin, spec.friction);
+    ctx.placed.push_back(PlacedPile{spec.name, &ctx.outlines[k], origin, bounds(ctx.outlines[k])});
+}
 
-    // start: tip start_gap above the local ground surface at the axis
-    const double surface = ground_surface(ctx.particles, spec.x - half, spec.x + half);
-    const double side_before = side_surface(ctx, spec.x, width);
-    const double tip_start = surface + spec.start_gap;
-    double tip_final = surface - spec.depth;
+DriveState start_drive(RunContext& ctx, int k)
+{
+    const PileSpec& spec = ctx.scenario.piles[k];
+    const double half = pile_half_width(spec);
+    DriveState d;
+    d.pile = k;
+    d.surface = ground_surface(ctx.particles, spec.x - half, spec.x + half);
+    d.side_before = side_surface(ctx, spec.x, 2 * half);
+    d.tip_start = d.tip = d.surface + spec.start_gap;
+    d.tip_final = d.surface - spec.depth;
     if (!spec.to_tip_of.empty())
         for (const PileResult& r : ctx.results)
-            if (r.name == spec.to_tip_of) tip_final = r.tip_elevation_m;
+            if (r.name == spec.to_tip_of) d.tip_final = r.tip_elevation_m;
+    d.next_row = ctx.scenario.output.series_every;
+    d.crushes_before = ctx.crushes;
+    d.steps_before = ctx.step;
+    d.particles_start = ctx.particles.size();
+    place_pile(ctx, k, d.tip);
+    return d;
+}
 
-    double tip = tip_start;
-    const Eigen::Vector2d origin_offset(0, -b.min_y);   // the frame's origin above the lowest point
-    ctx.engine->add_pile(k, outline, Eigen::Vector2d(spec.x, tip) + origin_offset, spec.friction);
-    ctx.placed.push_back(PlacedPile{spec.name, &outline, Eigen::Vector2d(spec.x, tip) + origin_offset, b});
-
-    PileResult result;
-    result.name = spec.name;
-    result.particles_start = ctx.particles.size();
-    const long long crushes_before = ctx.crushes;
-    const long long steps_before = ctx.step;
+void continue_drive(RunContext& ctx, DriveState& d, CsvWriter& series,
+                    const std::function<void(const DriveState&)>& after_step)
+{
+    const int k = d.pile;
+    const PileSpec& spec = ctx.scenario.piles[k];
+    const OutputSpec& out = ctx.scenario.output;
     ctx.active_pile = k;
     ctx.stage = "drive " + spec.name;
 
-    // drive, one advance per step, rows every series_every
-    ForceSum row;
-    std::deque<std::pair<double, PileForces>> recent;   // (advance m, forces) within final_average
-    double next_row = spec.advance_per_step > 0 ? ctx.scenario.output.series_every : 0;
-    const double total = tip_start - tip_final;
     auto write_row = [&]() {
-        const PileForces m = row.mean();
-        series.row({spec.name, ctx.step, ctx.time_s, surface - tip, tip, m.tip_N, m.outer_shaft_N, m.inner_shaft_N,
-                    m.total_N(), ctx.particles.size(), ctx.crushes - crushes_before, max_generation(ctx.particles),
+        const PileForces m = d.row.mean();
+        series.row({spec.name, ctx.step, ctx.time_s, d.depth(), d.tip, m.tip_N, m.outer_shaft_N, m.inner_shaft_N,
+                    m.total_N(), ctx.particles.size(), ctx.crushes - d.crushes_before, max_generation(ctx.particles),
                     ctx.wall_s()});
-        row = ForceSum{};
+        d.row = ForceSum{};
     };
-    while (tip > tip_final + 1e-12) {
-        tip = std::max(tip - spec.advance_per_step, tip_final);
-        const Eigen::Vector2d position = Eigen::Vector2d(spec.x, tip) + origin_offset;
-        ctx.engine->move_pile_to(k, position);
-        ctx.placed.back().position = position;
-        ctx.active_depth_m = surface - tip;
+
+    // drive, one advance per step, rows every series_every
+    const long long steps_at_entry = ctx.step;
+    const double wall_at_entry = ctx.wall_s();
+    while (d.tip > d.tip_final + 1e-12) {
+        d.tip = std::max(d.tip - spec.advance_per_step, d.tip_final);
+        const Eigen::Vector2d origin = pile_origin(ctx, k, d.tip);
+        ctx.engine->move_pile_to(k, origin);
+        ctx.placed.back().position = origin;
+        ctx.active_depth_m = d.depth();
         advance_step(ctx);
 
         const PileForces& f = ctx.contacts.piles[k];
-        row.add(f);
-        const double advance = tip_start - tip;
-        recent.emplace_back(advance, f);
-        while (!recent.empty() && recent.front().first < advance - ctx.scenario.output.final_average - 1e-12)
-            recent.pop_front();
-        if (advance + 1e-12 >= next_row) {
+        d.row.add(f);
+        d.recent.emplace_back(d.advance(), f);
+        while (!d.recent.empty() && d.recent.front().first < d.advance() - out.final_average - 1e-12) d.recent.pop_front();
+        if (d.advance() + 1e-12 >= d.next_row) {
             write_row();
-            next_row += ctx.scenario.output.series_every;
+            d.next_row += out.series_every;
         }
+        if (after_step) after_step(d);
+
         const double wall = ctx.wall_s();
-        const double rate = (ctx.step - steps_before) / std::max(wall, 1e-9);
-        const double left = (total - advance) / spec.advance_per_step;
-        ctx.progress.show(ProgressInfo{ctx.stage, surface - tip, surface - tip_final, ctx.particles.size(), ctx.crushes,
-                                       ctx.step / std::max(wall, 1e-9), wall, rate > 0 ? left / rate : -1},
+        const double rate = (ctx.step - steps_at_entry) / std::max(wall - wall_at_entry, 1e-9);
+        const double steps_left = (d.tip - d.tip_final) / spec.advance_per_step;
+        ctx.progress.show(ProgressInfo{ctx.stage, d.depth(), d.surface - d.tip_final, ctx.particles.size(), ctx.crushes,
+                                       rate, wall, rate > 0 ? steps_left / rate : -1},
                           wall);
     }
-    if (row.steps) write_row();
+    if (d.row.steps) write_row();
     ctx.progress.finish();
 
     // what the summary reports
     ForceSum last;
-    for (const auto& [a, f] : recent) last.add(f);
-    result.final_forces = last.mean();
-    result.depth_m = surface - tip;
-    result.tip_elevation_m = tip;
-    result.steps = ctx.step - steps_before;
-    result.particles_end = ctx.particles.size();
-    result.crushed = ctx.crushes - crushes_before;
-    result.max_generation = max_generation(ctx.particles);
-    result.generation_counts.assign(result.max_generation + 1, 0);
-    for (int g : ctx.particles.generation) ++result.generation_counts[g];
-    result.ground_heave_m = side_surface(ctx, spec.x, width) - side_before;
-    ctx.results.push_back(result);
+    for (const auto& [a, f] : d.recent) last.add(f);
+    PileResult r;
+    r.name = spec.name;
+    r.final_forces = last.mean();
+    r.depth_m = d.depth();
+    r.tip_elevation_m = d.tip;
+    r.steps = ctx.step - d.steps_before;
+    r.particles_start = d.particles_start;
+    r.particles_end = ctx.particles.size();
+    r.crushed = ctx.crushes - d.crushes_before;
+    r.max_generation = max_generation(ctx.particles);
+    r.generation_counts.assign(r.max_generation + 1, 0);
+    for (int g : ctx.particles.generation) ++r.generation_counts[g];
+    r.ground_heave_m = side_surface(ctx, spec.x, 2 * pile_half_width(spec)) - d.side_before;
+    ctx.results.push_back(r);
     ctx.active_pile = -1;
 }
 

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "bed_file.hpp"
+#include "checkpoint.hpp"
 #include "input_error.hpp"
 #include "number_format.hpp"
 #include "pile_drive.hpp"
@@ -124,11 +125,72 @@ std::string default_out_dir(const Scenario& s)
     return s.output.directory.empty() ? "runs/" + s.name : s.output.directory;
 }
 
+namespace {
+
+// a checkpoint of the drive in progress, every output.checkpoint_every seconds of wall time
+void save_checkpoint(RunContext& ctx, const DriveState& drive, std::uint64_t scenario_fingerprint)
+{
+    Checkpoint c;
+    c.scenario_fingerprint = scenario_fingerprint;
+    c.step = ctx.step;
+    c.time_s = ctx.time_s;
+    c.crushes = ctx.crushes;
+    c.fines_kg = ctx.fines_kg;
+    c.wall_s = ctx.wall_s();
+    c.series_bytes = fs::file_size(ctx.out_dir + "/series.csv");
+    c.crush_bytes = fs::file_size(ctx.out_dir + "/crush_events.csv");
+    c.results = ctx.results;
+    c.drive = drive;
+    c.particles = ctx.particles;
+    write_checkpoint(ctx.out_dir, c);
+}
+
+EngineSettings engine_settings(const Scenario& s)
+{
+    EngineSettings es;
+    es.time_step = s.solver.time_step.seconds;
+    es.velocity_iterations = s.solver.velocity_iterations;
+    es.position_iterations = s.solver.position_iterations;
+    es.continuous = s.solver.continuous;
+    es.length_unit = s.solver.length_unit;
+    es.gravity = Eigen::Vector2d(s.gravity[0], s.gravity[1]);
+    es.areal_density = s.material.density * s.material.thickness;
+    return es;
+}
+
+BreakageModel breakage_model(const Scenario& s)
+{
+    BreakageModel b;
+    b.strength = StrengthModel{s.breakage.max_coordination, s.breakage.strength_at_1mm, s.breakage.size_exponent,
+                               s.material.thickness};
+    b.orientation = s.breakage.orientation == "along" ? Orientation::along : Orientation::split;
+    b.min_fragment_radius = s.breakage.min_fragment_radius;
+    b.areal_density = s.material.density * s.material.thickness;
+    b.friction = s.material.friction;
+    return b;
+}
+
+} // namespace
+
 void run_scenario(const Scenario& s, const RunOptions& options)
 {
+    const std::uint64_t scenario_id = fingerprint(options.resolved_yaml);
+
     // everything that can be bad input is looked at before the folder is touched
+    const bool resuming = options.resume && fs::exists(checkpoint_path(options.out_dir));
+    Checkpoint resumed;
     bool from_bed = false;
-    Particles particles = initial_particles(s, from_bed);
+    Particles particles;
+    if (resuming) {
+        resumed = read_checkpoint(options.out_dir);
+        if (resumed.scenario_fingerprint != scenario_id)
+            throw InputError(Problem{checkpoint_path(options.out_dir), 0, 0, "",
+                                     "the checkpoint belongs to another scenario or other --set values (resume with "
+                                     "the same ones, or run without --resume)"});
+        particles = std::move(resumed.particles);
+    } else {
+        particles = initial_particles(s, from_bed);
+    }
     open_out_dir(options.out_dir);
 
     RunContext ctx(s);
@@ -137,41 +199,54 @@ void run_scenario(const Scenario& s, const RunOptions& options)
     ctx.progress.enable(options.progress && !options.quiet);
     ctx.health.container_width = s.container.width;
     ctx.health.ceiling = 10 * s.container.height;
-    ctx.breakage.strength = StrengthModel{s.breakage.max_coordination, s.breakage.strength_at_1mm, s.breakage.size_exponent,
-                                          s.material.thickness};
-    ctx.breakage.orientation = s.breakage.orientation == "along" ? Orientation::along : Orientation::split;
-    ctx.breakage.min_fragment_radius = s.breakage.min_fragment_radius;
-    ctx.breakage.areal_density = s.material.density * s.material.thickness;
-    ctx.breakage.friction = s.material.friction;
+    ctx.breakage = breakage_model(s);
     for (const PileSpec& p : s.piles) ctx.outlines.push_back(make_outline(p));
 
-    write_text_atomically(ctx.out_dir + "/run.yaml", "# crushbox " + options.version + "\n# command: " +
-                                                         options.command_line + "\n" + options.resolved_yaml);
-    CsvWriter preparation(ctx.out_dir + "/preparation.csv",
-                          {"stage", "time_s", "top_wall_y_m", "top_N", "bottom_N", "left_N", "right_N", "max_contact_N",
-                           "kinetic_J", "particles"});
-    CsvWriter series(ctx.out_dir + "/series.csv",
+    // the output files: new, or cut back to the checkpoint and continued
+    const std::string series_path = ctx.out_dir + "/series.csv", crush_path = ctx.out_dir + "/crush_events.csv";
+    if (resuming) {
+        fs::resize_file(series_path, resumed.series_bytes);
+        fs::resize_file(crush_path, resumed.crush_bytes);
+    } else {
+        fs::remove(checkpoint_path(ctx.out_dir));
+        write_text_atomically(ctx.out_dir + "/run.yaml", "# crushbox " + options.version + "\n# command: " +
+                                                             options.command_line + "\n" + options.resolved_yaml);
+    }
+    CsvWriter preparation;
+    if (!resuming)
+        preparation = CsvWriter(ctx.out_dir + "/preparation.csv",
+                                {"stage", "time_s", "top_wall_y_m", "top_N", "bottom_N", "left_N", "right_N",
+                                 "max_contact_N", "kinetic_J", "particles"});
+    CsvWriter series(series_path,
                      {"pile", "step", "time_s", "depth_m", "tip_elevation_m", "tip_N", "outer_shaft_N", "inner_shaft_N",
-                      "total_N", "particles", "crushed", "max_generation", "wall_s"});
-    ctx.crush_log = CsvWriter(ctx.out_dir + "/crush_events.csv",
+                      "total_N", "particles", "crushed", "max_generation", "wall_s"},
+                     resuming);
+    ctx.crush_log = CsvWriter(crush_path,
                               {"step", "pile", "depth_m", "parent_id", "generation", "x_m", "y_m", "radius_m",
-                               "coordination", "max_force_N", "sigma_t_Pa", "strength_Pa", "fragments", "fines_kg"});
+                               "coordination", "max_force_N", "sigma_t_Pa", "strength_Pa", "fragments", "fines_kg"},
+                              resuming);
 
     // the engine: container and discs
-    EngineSettings es;
-    es.time_step = s.solver.time_step.seconds;
-    es.velocity_iterations = s.solver.velocity_iterations;
-    es.position_iterations = s.solver.position_iterations;
-    es.continuous = s.solver.continuous;
-    es.length_unit = s.solver.length_unit;
-    es.gravity = Eigen::Vector2d(s.gravity[0], s.gravity[1]);
-    es.areal_density = ctx.breakage.areal_density;
-    ctx.engine = make_box2d_engine(es);
+    ctx.engine = make_box2d_engine(engine_settings(s));
     add_container(*ctx.engine, s.container);
     for (std::size_t i = 0; i < ctx.particles.size(); ++i) ctx.engine->add_disc(ctx.particles.get(i), s.material.friction);
 
-    // prepare (unless the sample is a prepared bed), then the piles one after another
-    if (!from_bed) {
+    // prepare (unless the sample is a prepared bed or the run resumes), then the piles one after another
+    int first_pile = 0;
+    DriveState drive;
+    if (resuming) {
+        ctx.step = resumed.step;
+        ctx.time_s = resumed.time_s;
+        ctx.crushes = resumed.crushes;
+        ctx.fines_kg = resumed.fines_kg;
+        ctx.started -= std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+            std::chrono::duration<double>(resumed.wall_s));
+        ctx.results = resumed.results;
+        for (int k = 0; k < int(ctx.results.size()); ++k) place_pile(ctx, k, ctx.results[k].tip_elevation_m);
+        drive = resumed.drive;
+        place_pile(ctx, drive.pile, drive.tip);
+        first_pile = drive.pile;
+    } else if (!from_bed) {
         prepare_sample(ctx, preparation);
         if (!s.preparation.save_bed.empty()) {
             const std::string path = scenario_relative(s, s.preparation.save_bed);
@@ -180,10 +255,21 @@ void run_scenario(const Scenario& s, const RunOptions& options)
         }
     }
     ctx.breakage_on = s.breakage.enabled;
-    for (int k = 0; k < int(s.piles.size()); ++k) drive_pile(ctx, k, series);
+
+    double last_checkpoint_s = ctx.wall_s();
+    auto after_step = [&](const DriveState& d) {
+        if (ctx.wall_s() - last_checkpoint_s < s.output.checkpoint_every) return;
+        save_checkpoint(ctx, d, scenario_id);
+        last_checkpoint_s = ctx.wall_s();
+    };
+    for (int k = first_pile; k < int(s.piles.size()); ++k) {
+        if (!(resuming && k == first_pile)) drive = start_drive(ctx, k);
+        continue_drive(ctx, drive, series, after_step);
+    }
 
     write_particles_final(ctx);
     write_summary(ctx);
+    fs::remove(checkpoint_path(ctx.out_dir));
 }
 
 } // namespace crushbox

@@ -12,6 +12,7 @@ struct RunOptions {
     std::string version;          // crushbox version, for run.yaml
     std::string command_line;     // for run.yaml
     bool quiet = false;
+    bool resume = false;          // continue from DIR/state/checkpoint.txt when there is one
     bool progress = true;         // the progress line (only shown on a terminal)
 };
 

@@ -1,0 +1,184 @@
+#include "checkpoint.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "input_error.hpp"
+#include "number_format.hpp"
+
+namespace crushbox {
+namespace {
+
+constexpr int format_version = 1;
+
+// writes numbers in their shortest exact form, separated by spaces
+class Line {
+public:
+    explicit Line(const std::string& tag) { s_ = tag; }
+    Line& operator<<(double v) { return put(format_number(v)); }
+    Line& operator<<(long long v) { return put(std::to_string(v)); }
+    Line& operator<<(int v) { return put(std::to_string(v)); }
+    Line& operator<<(std::size_t v) { return put(std::to_string(v)); }
+    Line& operator<<(const std::string& v) { return put(v); }
+    std::string str() const { return s_ + "\n"; }
+
+private:
+    Line& put(const std::string& t)
+    {
+        s_ += " " + t;
+        return *this;
+    }
+    std::string s_;
+};
+
+// reads the next line, which must start with `tag`
+class Reader {
+public:
+    Reader(std::istream& in, std::string path) : in_(in), path_(std::move(path)) {}
+    std::istringstream& expect(const std::string& tag)
+    {
+        std::string text;
+        ++line_;
+        if (!std::getline(in_, text)) fail("the checkpoint ends early (expected '" + tag + "')");
+        fields_ = std::istringstream(text);
+        std::string word;
+        fields_ >> word;
+        if (word != tag) fail("expected '" + tag + "', found '" + word + "'");
+        return fields_;
+    }
+    void check(const std::istringstream& s, const std::string& what)
+    {
+        if (s.fail()) fail("unreadable " + what);
+    }
+    [[noreturn]] void fail(const std::string& why) const
+    {
+        throw InputError(Problem{path_, line_, 0, "", why + " (run without --resume to start again)"});
+    }
+
+private:
+    std::istream& in_;
+    std::string path_;
+    int line_ = 0;
+    std::istringstream fields_;
+};
+
+} // namespace
+
+std::uint64_t fingerprint(const std::string& text)
+{
+    std::uint64_t h = 1469598103934665603ull;   // FNV-1a offset basis
+    for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;   // FNV prime
+    return h;
+}
+
+std::string checkpoint_path(const std::string& out_dir) { return out_dir + "/state/checkpoint.txt"; }
+
+void write_checkpoint(const std::string& out_dir, const Checkpoint& c)
+{
+    std::string s = "crushbox-checkpoint " + std::to_string(format_version) + "\n";
+    s += (Line("scenario") << c.scenario_fingerprint).str();
+    s += (Line("run") << c.step << c.time_s << c.crushes << c.fines_kg << c.wall_s).str();
+    s += (Line("files") << std::uint64_t(c.series_bytes) << std::uint64_t(c.crush_bytes)).str();
+    s += (Line("results") << c.results.size()).str();
+    for (const PileResult& r : c.results) {
+        Line l("pile");
+        l << r.name << r.final_forces.tip_N << r.final_forces.outer_shaft_N << r.final_forces.inner_shaft_N << r.depth_m
+          << r.tip_elevation_m << r.steps << r.particles_start << r.particles_end << r.crushed << r.max_generation
+          << r.ground_heave_m;
+        for (long long n : r.generation_counts) l << n;
+        s += l.str();
+    }
+    const DriveState& d = c.drive;
+    s += (Line("drive") << d.pile << d.surface << d.side_before << d.tip_start << d.tip_final << d.tip << d.next_row
+                        << d.row.sum.tip_N << d.row.sum.outer_shaft_N << d.row.sum.inner_shaft_N << d.row.steps
+                        << d.crushes_before << d.steps_before << d.particles_start)
+             .str();
+    s += (Line("recent") << d.recent.size()).str();
+    for (const auto& [a, f] : d.recent) s += (Line("f") << a << f.tip_N << f.outer_shaft_N << f.inner_shaft_N).str();
+    const Particles& p = c.particles;
+    s += (Line("discs") << p.size() << (long long)p.next_id).str();
+    for (std::size_t i = 0; i < p.size(); ++i)
+        s += (Line("d") << (long long)p.id[i] << p.x[i] << p.y[i] << p.radius[i] << p.generation[i] << p.vx[i] << p.vy[i]
+                        << p.omega[i])
+                 .str();
+    s += "end\n";
+
+    // atomically: the whole file under a temporary name, then renamed over the old one
+    const std::filesystem::path path = checkpoint_path(out_dir);
+    std::filesystem::create_directories(path.parent_path());
+    const std::string tmp = path.string() + ".tmp";
+    {
+        std::ofstream out(tmp, std::ios::binary);
+        out << s;
+        if (!out.flush()) throw std::runtime_error("cannot write " + tmp);
+    }
+    std::filesystem::rename(tmp, path);
+}
+
+Checkpoint read_checkpoint(const std::string& out_dir)
+{
+    const std::string path = checkpoint_path(out_dir);
+    std::ifstream in(path);
+    if (!in) throw InputError(Problem{path, 0, 0, "", "no checkpoint to resume from (run without --resume)"});
+    Reader r(in, path);
+    Checkpoint c;
+    int version = 0;
+    r.expect("crushbox-checkpoint") >> version;
+    if (version != format_version) r.fail("checkpoint version " + std::to_string(version) + " is not supported");
+    { auto& s = r.expect("scenario"); s >> c.scenario_fingerprint; r.check(s, "scenario"); }
+    { auto& s = r.expect("run"); s >> c.step >> c.time_s >> c.crushes >> c.fines_kg >> c.wall_s; r.check(s, "run"); }
+    {
+        auto& s = r.expect("files");
+        std::uint64_t a = 0, b = 0;
+        s >> a >> b;
+        r.check(s, "files");
+        c.series_bytes = a;
+        c.crush_bytes = b;
+    }
+    std::size_t n = 0;
+    { auto& s = r.expect("results"); s >> n; r.check(s, "results"); }
+    for (std::size_t i = 0; i < n; ++i) {
+        auto& s = r.expect("pile");
+        PileResult p;
+        s >> p.name >> p.final_forces.tip_N >> p.final_forces.outer_shaft_N >> p.final_forces.inner_shaft_N >> p.depth_m >>
+            p.tip_elevation_m >> p.steps >> p.particles_start >> p.particles_end >> p.crushed >> p.max_generation >>
+            p.ground_heave_m;
+        r.check(s, "pile result");
+        for (long long count; s >> count;) p.generation_counts.push_back(count);
+        c.results.push_back(p);
+    }
+    DriveState& d = c.drive;
+    {
+        auto& s = r.expect("drive");
+        s >> d.pile >> d.surface >> d.side_before >> d.tip_start >> d.tip_final >> d.tip >> d.next_row >> d.row.sum.tip_N >>
+            d.row.sum.outer_shaft_N >> d.row.sum.inner_shaft_N >> d.row.steps >> d.crushes_before >> d.steps_before >>
+            d.particles_start;
+        r.check(s, "drive");
+    }
+    { auto& s = r.expect("recent"); s >> n; r.check(s, "recent"); }
+    for (std::size_t i = 0; i < n; ++i) {
+        auto& s = r.expect("f");
+        double a = 0;
+        PileForces f;
+        s >> a >> f.tip_N >> f.outer_shaft_N >> f.inner_shaft_N;
+        r.check(s, "force");
+        d.recent.emplace_back(a, f);
+    }
+    long long next_id = 0;
+    { auto& s = r.expect("discs"); s >> n >> next_id; r.check(s, "discs"); }
+    for (std::size_t i = 0; i < n; ++i) {
+        auto& s = r.expect("d");
+        Disc disc;
+        long long id = 0;
+        s >> id >> disc.x >> disc.y >> disc.radius >> disc.generation >> disc.vx >> disc.vy >> disc.omega;
+        r.check(s, "disc");
+        disc.id = id;
+        c.particles.add(disc);
+    }
+    c.particles.next_id = next_id;
+    r.expect("end");
+    return c;
+}
+
+} // namespace crushbox

@@ -1,0 +1,181 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "cairo_pictures.hpp"
+#include "vtp_writer.hpp"
+
+using namespace crushbox;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A fresh folder under the system temporary folder, removed with everything in it at the end.
+struct TempDir {
+    fs::path path;
+    TempDir()
+    {
+        static int serial = 0;
+        path = fs::temp_directory_path() /
+               ("crushbox_test_pictures_" +
+                std::to_string(fs::file_time_type::clock::now().time_since_epoch().count()) + "_" +
+                std::to_string(serial++));
+        fs::create_directories(path);
+    }
+    ~TempDir()
+    {
+        std::error_code ec;
+        fs::remove_all(path, ec);
+    }
+    std::string file(const std::string& name) const { return (path / name).string(); }
+};
+
+// ~200 discs around a flat pile 3 cm wide pushed 5 cm into a bed whose surface is at 0.20 m:
+// original discs (3 mm) on a square grid, a few crushed ones under the tip replaced by
+// first-generation fragments (1.5 mm), contacts between grid neighbours, velocities away from the tip
+Frame synthetic_frame()
+{
+    Frame f;
+    f.index = 3;
+    f.pile = "flat";
+    f.depth_m = 0.05;
+    f.time_s = 1.5;
+    f.pile_axes = {0.2};
+    const double tip = 0.15, half_width = 0.015, r = 0.003;
+    f.lines.push_back({"container", {{0, 0.8}, {0, 0}, {0.4, 0}, {0.4, 0.8}}});
+    f.lines.push_back(
+        {"flat", {{0.2 - half_width, tip}, {0.2 + half_width, tip}, {0.2 + half_width, 0.75}, {0.2 - half_width, 0.75}, {0.2 - half_width, tip}}});
+
+    std::int64_t id = 0;
+    for (double y = 0.11 + r; y < 0.2; y += 2 * r) {
+        for (double x = 0.15 + r; x < 0.25; x += 2 * r) {
+            if (std::abs(x - 0.2) < half_width + r && y > tip - r) continue;   // inside the pile
+            const double dx = x - 0.2, dy = y - tip, d = std::hypot(dx, dy) + 1e-9;
+            const bool crushed = d < 0.02;
+            const double speed = 0.02 * std::exp(-d / 0.03);
+            if (crushed) {
+                for (double s : {-1.0, 1.0})
+                    f.discs.push_back({id++, x + s * r / 2, y, r / 2, 1, speed * dx / d, speed * dy / d, 2e3});
+            } else {
+                f.discs.push_back({id++, x, y, r, 0, speed * dx / d, speed * dy / d, 5e3 * std::exp(-d / 0.02)});
+            }
+        }
+    }
+    for (std::size_t i = 0; i + 1 < f.discs.size(); ++i) {
+        const FrameDisc &a = f.discs[i], &b = f.discs[i + 1];
+        if (std::hypot(a.x - b.x, a.y - b.y) > 2.5 * r) continue;
+        const double d = std::hypot(a.x - 0.2, a.y - tip);
+        f.contacts.push_back({{a.x, a.y}, {b.x, b.y}, 1.2e4 * std::exp(-d / 0.02)});
+    }
+    return f;
+}
+
+// two piles of series.csv (SPEC section 3 columns), the open one with inner shaft forces
+void write_series(const std::string& path)
+{
+    std::ofstream out(path);
+    out << "pile,step,time_s,depth_m,tip_elevation_m,tip_N,outer_shaft_N,inner_shaft_N,total_N,particles,crushed,"
+           "max_generation,wall_s\n";
+    for (int p = 0; p < 2; ++p) {
+        for (int k = 0; k <= 60; ++k) {
+            const double depth = 0.005 * k;
+            const double tip = 4e4 * depth / 0.3 * (1 + 0.1 * std::sin(k)), outer = 2e4 * depth, inner = p * 1e4 * depth;
+            out << (p == 0 ? "flat" : "open") << "," << 100 * k << "," << 0.01 * k << "," << depth << ","
+                << 0.2 - depth << "," << tip << "," << outer << "," << inner << "," << tip + outer + inner << ","
+                << 6500 + (20 + 10 * p) * k << "," << (10 + 5 * p) * k / 8 << ",2,0.1\n";
+        }
+    }
+    out << "open,6100,0.61,0.3";   // a last row cut short by a running run: left out, not an error
+}
+
+void check_picture(const std::string& path, int width, int height)
+{
+    INFO(path);
+    REQUIRE(fs::exists(path));
+    const PngInfo png = inspect_png(path);
+    CHECK(png.ok);
+    CHECK(png.width == width);
+    CHECK(png.height == height);
+    CHECK(png.distinct_colours >= 4);   // not blank
+}
+
+} // namespace
+
+TEST_CASE("pictures: the three snapshots of a frame exist, decode, have the set size and are not blank")
+{
+    TempDir dir;
+    const Frame f = synthetic_frame();
+    REQUIRE(f.discs.size() > 150);
+    REQUIRE(f.discs.size() < 300);
+    draw_snapshots(f, dir.path.string(), 7);
+    for (const char* name : {"frames/0007.png", "frames/forces_0007.png", "frames/velocity_0007.png"})
+        check_picture(dir.file(name), snapshot_size_px, snapshot_size_px);
+    CHECK_FALSE(fs::exists(dir.file("frames/0007.png.tmp")));
+}
+
+TEST_CASE("pictures: a frame without piles (preparation) shows the whole container")
+{
+    TempDir dir;
+    Frame f = synthetic_frame();
+    f.lines.resize(1);   // the container only
+    f.pile.clear();
+    f.contacts.clear();  // and no forces: still a picture
+    draw_snapshots(f, dir.path.string(), 0);
+    check_picture(dir.file("frames/0000.png"), snapshot_size_px, snapshot_size_px);
+    check_picture(dir.file("frames/forces_0000.png"), snapshot_size_px, snapshot_size_px);
+}
+
+TEST_CASE("charts: forces and particles against depth from series.csv")
+{
+    TempDir dir;
+    write_series(dir.file("series.csv"));
+    draw_charts(dir.file("series.csv"), dir.path.string());
+    check_picture(dir.file("charts/forces.png"), chart_width_px, chart_height_px);
+    check_picture(dir.file("charts/particles.png"), chart_width_px, chart_height_px);
+}
+
+TEST_CASE("charts: a series.csv with only its header still gives (empty) charts; a bad row is refused")
+{
+    TempDir dir;
+    {
+        std::ofstream(dir.file("series.csv")) << "pile,step,time_s,depth_m,tip_elevation_m,tip_N,outer_shaft_N,"
+                                                  "inner_shaft_N,total_N,particles,crushed,max_generation,wall_s\n";
+    }
+    draw_charts(dir.file("series.csv"), dir.path.string());
+    check_picture(dir.file("charts/forces.png"), chart_width_px, chart_height_px);
+    {
+        std::ofstream(dir.file("bad.csv")) << "pile,depth_m,tip_N\nflat,0.1,x\n";
+    }
+    CHECK_THROWS_WITH_AS(draw_charts(dir.file("bad.csv"), dir.path.string()), doctest::Contains("bad.csv"),
+                         std::runtime_error);
+}
+
+TEST_CASE("pictures: render_run redraws every frame and the charts of a run folder")
+{
+    TempDir dir;
+    fs::create_directories(dir.path / "frames");
+    Frame f = synthetic_frame();
+    write_vtp(dir.file("frames/0000.vtp"), f);
+    f.index = 1;
+    write_vtp(dir.file("frames/0001.vtp"), f);
+    write_series(dir.file("series.csv"));
+    render_run(dir.path.string());
+    for (const char* name : {"frames/0000.png", "frames/forces_0001.png", "frames/velocity_0001.png",
+                             "charts/forces.png", "charts/particles.png"})
+        check_picture(dir.file(name), fs::path(name).parent_path() == "charts" ? chart_width_px : snapshot_size_px,
+                      fs::path(name).parent_path() == "charts" ? chart_height_px : snapshot_size_px);
+}
+
+TEST_CASE("pictures: render_run refuses a folder with nothing to draw, and inspect_png a file that is no PNG")
+{
+    TempDir dir;
+    CHECK_THROWS_WITH_AS(render_run(dir.path.string()), doctest::Contains("nothing to draw"), std::runtime_error);
+    CHECK_THROWS_AS(render_run(dir.file("no such run")), std::runtime_error);
+    {
+        std::ofstream(dir.file("not.png")) << "not a picture";
+    }
+    CHECK_FALSE(inspect_png(dir.file("not.png")).ok);
+}
