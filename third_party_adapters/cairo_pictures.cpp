@@ -2,15 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <stdexcept>
-#include <unordered_set>
 
 #include "cairo_plot.hpp"
-#include "vtp_writer.hpp"
 
 namespace crushbox {
 
@@ -133,7 +130,16 @@ struct Snapshot {
         cairo_rectangle(cr, m.px(m.w.x0), m.py(m.w.y1), (m.w.x1 - m.w.x0) * m.scale, (m.w.y1 - m.w.y0) * m.scale);
         cairo_clip(cr);
     }
-    void end_view() { cairo_restore(cr); }
+    // ends the clip and frames the view, so that a cut through the bed reads as a cut
+    void end_view()
+    {
+        cairo_restore(cr);
+        set_colour(cr, hex(0x8c8c8c));
+        cairo_set_line_width(cr, 1);
+        cairo_rectangle(cr, std::round(m.px(m.w.x0)) + 0.5, std::round(m.py(m.w.y1)) + 0.5,
+                        std::round((m.w.x1 - m.w.x0) * m.scale) - 1, std::round((m.w.y1 - m.w.y0) * m.scale) - 1);
+        cairo_stroke(cr);
+    }
 };
 
 // discs filled by `colour_of`, outlined when big enough to see the outline
@@ -385,55 +391,6 @@ void draw_snapshots(const Frame& frame, const std::string& dir, int index)
     generations_picture(frame, (frames / (n + ".png")).string());
     forces_picture(frame, (frames / ("forces_" + n + ".png")).string());
     velocity_picture(frame, (frames / ("velocity_" + n + ".png")).string());
-}
-
-void render_run(const std::string& dir)
-{
-    const fs::path root(dir);
-    if (!fs::is_directory(root)) throw std::runtime_error(dir + ": no such folder");
-
-    // frames/NNNN.vtp, in order
-    std::vector<std::pair<int, fs::path>> frames;
-    if (fs::is_directory(root / "frames")) {
-        for (const fs::directory_entry& e : fs::directory_iterator(root / "frames")) {
-            const std::string stem = e.path().stem().string();
-            if (e.path().extension() != ".vtp" || stem.empty() || stem.size() > 9 ||
-                !std::all_of(stem.begin(), stem.end(), [](char c) { return c >= '0' && c <= '9'; }))
-                continue;
-            frames.emplace_back(std::stoi(stem), e.path());
-        }
-    }
-    std::sort(frames.begin(), frames.end());
-    const fs::path series = root / "series.csv";
-    if (frames.empty() && !fs::exists(series))
-        throw std::runtime_error(dir + ": nothing to draw (no frames/NNNN.vtp and no series.csv)");
-
-    for (const auto& [index, path] : frames) draw_snapshots(read_vtp(path.string()), dir, index);
-    if (fs::exists(series)) draw_charts(series.string(), dir);
-}
-
-PngInfo inspect_png(const std::string& path)
-{
-    PngInfo info;
-    cairo_surface_t* image = cairo_image_surface_create_from_png(path.c_str());
-    if (cairo_surface_status(image) == CAIRO_STATUS_SUCCESS) {
-        cairo_surface_flush(image);
-        info.ok = true;
-        info.width = cairo_image_surface_get_width(image);
-        info.height = cairo_image_surface_get_height(image);
-        const int stride = cairo_image_surface_get_stride(image);
-        const unsigned char* data = cairo_image_surface_get_data(image);
-        const cairo_format_t format = cairo_image_surface_get_format(image);
-        std::unordered_set<std::uint32_t> colours;
-        for (int y = 0; y < info.height && colours.size() < 65536; ++y) {
-            const auto* row = reinterpret_cast<const std::uint32_t*>(data + static_cast<std::size_t>(y) * stride);
-            for (int x = 0; x < info.width; ++x)
-                colours.insert(format == CAIRO_FORMAT_RGB24 ? row[x] & 0xffffffu : row[x]);
-        }
-        info.distinct_colours = static_cast<int>(std::min<std::size_t>(colours.size(), 65536));
-    }
-    cairo_surface_destroy(image);
-    return info;
 }
 
 } // namespace crushbox

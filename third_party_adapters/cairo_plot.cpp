@@ -53,9 +53,10 @@ struct Range {
     void settle()
     {
         if (lo > hi) lo = 0, hi = 1;
-        if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) {
-            const double pad = std::max(std::abs(hi) * 0.05, 1e-9);
-            lo -= pad, hi += pad;
+        if (hi - lo <= 1e-12 * std::max(std::abs(lo), std::abs(hi))) {
+            const double pad = std::abs(hi) * 0.05;
+            if (pad == 0) lo = 0, hi = 1;
+            else lo -= pad, hi += pad;
         }
     }
 };
@@ -122,7 +123,7 @@ std::string format_sci(double v)
     const double a = std::abs(v);
     if (a == 0 || !std::isfinite(v)) {
         std::snprintf(buffer, sizeof buffer, "%g", v);
-    } else if (a >= 0.01 && a < 1000) {
+    } else if (a >= 0.001 && a < 1000) {
         std::snprintf(buffer, sizeof buffer, "%.3g", v);
     } else {
         int e = static_cast<int>(std::floor(std::log10(a)));

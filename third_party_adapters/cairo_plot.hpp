@@ -24,7 +24,7 @@ void draw_text(cairo_t* cr, const std::string& text, double x, double y, double 
                double v_align = 1, Weight weight = Weight::normal, double angle = 0);
 double text_width(cairo_t* cr, const std::string& text, double size, Weight weight = Weight::normal);
 
-// a number for a label: plain for 0.01 <= |v| < 1000, else "1.21e4" (3 significant digits)
+// a number for a label, 3 significant digits: plain for 0.001 <= |v| < 1000, else "1.21e4"
 std::string format_sci(double v);
 
 // ticks of a round step (1, 2 or 5 times a power of ten) covering [lo, hi], about `target` of them

@@ -163,10 +163,10 @@ TEST_CASE("pictures: render_run redraws every frame and the charts of a run fold
     write_vtp(dir.file("frames/0001.vtp"), f);
     write_series(dir.file("series.csv"));
     render_run(dir.path.string());
-    for (const char* name : {"frames/0000.png", "frames/forces_0001.png", "frames/velocity_0001.png",
-                             "charts/forces.png", "charts/particles.png"})
-        check_picture(dir.file(name), fs::path(name).parent_path() == "charts" ? chart_width_px : snapshot_size_px,
-                      fs::path(name).parent_path() == "charts" ? chart_height_px : snapshot_size_px);
+    for (const char* name : {"frames/0000.png", "frames/forces_0001.png", "frames/velocity_0001.png"})
+        check_picture(dir.file(name), snapshot_size_px, snapshot_size_px);
+    for (const char* name : {"charts/forces.png", "charts/particles.png"})
+        check_picture(dir.file(name), chart_width_px, chart_height_px);
 }
 
 TEST_CASE("pictures: render_run refuses a folder with nothing to draw, and inspect_png a file that is no PNG")
