@@ -40,7 +40,7 @@ doctest_discover_tests(crushbox_tests)
 
 file(GLOB SCENARIO_TESTS CONFIGURE_DEPENDS tests/scenario/*.cpp)
 add_executable(crushbox_scenario_tests ${SCENARIO_TESTS})
-target_link_libraries(crushbox_scenario_tests PRIVATE doctest::doctest)
+target_link_libraries(crushbox_scenario_tests PRIVATE crushbox_model doctest::doctest)
 target_compile_definitions(crushbox_scenario_tests PRIVATE
   CRUSHBOX_BIN="$<TARGET_FILE:crushbox>"
   CRUSHBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -78,7 +78,7 @@ void write_checkpoint(const std::string& out_dir, const Checkpoint& c)
 {
     std::string s = "crushbox-checkpoint " + std::to_string(format_version) + "\n";
     s += (Line("scenario") << c.scenario_fingerprint).str();
-    s += (Line("run") << c.step << c.time_s << c.crushes << c.fines_kg << c.wall_s).str();
+    s += (Line("run") << c.step << c.time_s << c.crushes << c.fines_kg << c.wall_s << c.frames_written).str();
     s += (Line("files") << std::uint64_t(c.series_bytes) << std::uint64_t(c.crush_bytes)).str();
     s += (Line("results") << c.results.size()).str();
     for (const PileResult& r : c.results) {
@@ -90,7 +90,7 @@ void write_checkpoint(const std::string& out_dir, const Checkpoint& c)
         s += l.str();
     }
     const DriveState& d = c.drive;
-    s += (Line("drive") << d.pile << d.surface << d.side_before << d.tip_start << d.tip_final << d.tip << d.next_row
+    s += (Line("drive") << d.pile << d.surface << d.side_before << d.tip_start << d.tip_final << d.tip << d.next_row << d.next_frame
                         << d.row.sum.tip_N << d.row.sum.outer_shaft_N << d.row.sum.inner_shaft_N << d.row.steps
                         << d.crushes_before << d.steps_before << d.particles_start)
              .str();
@@ -127,7 +127,7 @@ Checkpoint read_checkpoint(const std::string& out_dir)
     r.expect("crushbox-checkpoint") >> version;
     if (version != format_version) r.fail("checkpoint version " + std::to_string(version) + " is not supported");
     { auto& s = r.expect("scenario"); s >> c.scenario_fingerprint; r.check(s, "scenario"); }
-    { auto& s = r.expect("run"); s >> c.step >> c.time_s >> c.crushes >> c.fines_kg >> c.wall_s; r.check(s, "run"); }
+    { auto& s = r.expect("run"); s >> c.step >> c.time_s >> c.crushes >> c.fines_kg >> c.wall_s >> c.frames_written; r.check(s, "run"); }
     {
         auto& s = r.expect("files");
         std::uint64_t a = 0, b = 0;
@@ -151,7 +151,7 @@ Checkpoint read_checkpoint(const std::string& out_dir)
     DriveState& d = c.drive;
     {
         auto& s = r.expect("drive");
-        s >> d.pile >> d.surface >> d.side_before >> d.tip_start >> d.tip_final >> d.tip >> d.next_row >> d.row.sum.tip_N >>
+        s >> d.pile >> d.surface >> d.side_before >> d.tip_start >> d.tip_final >> d.tip >> d.next_row >> d.next_frame >> d.row.sum.tip_N >>
             d.row.sum.outer_shaft_N >> d.row.sum.inner_shaft_N >> d.row.steps >> d.crushes_before >> d.steps_before >>
             d.particles_start;
         r.check(s, "drive");

@@ -5,11 +5,11 @@
 // Format `crushbox-checkpoint 1`, text, one record per line, numbers in their shortest exact form:
 //   crushbox-checkpoint 1
 //   scenario <fingerprint of the resolved scenario>     resuming another scenario is refused
-//   run <step> <time_s> <crushes> <fines_kg> <wall_s>
+//   run <step> <time_s> <crushes> <fines_kg> <wall_s> <frames written>
 //   files <bytes of series.csv> <bytes of crush_events.csv>   cut back to these on resume
 //   results <n>, then n lines: name tip outer inner depth tip_elevation steps particles_start
 //       particles_end crushed max_generation heave count_0 ... count_max_generation
-//   drive <pile> <surface> <side_before> <tip_start> <tip_final> <tip> <next_row> <row tip outer inner steps>
+//   drive <pile> <surface> <side_before> <tip_start> <tip_final> <tip> <next_row> <next_frame> <row tip outer inner steps>
 //       <crushes_before> <steps_before> <particles_start>
 //   recent <n>, then n lines: advance tip outer inner
 //   discs <n> <next_id>, then n lines: id x y radius generation vx vy omega
@@ -32,6 +32,7 @@ struct Checkpoint {
     long long crushes = 0;
     double fines_kg = 0;
     double wall_s = 0;                       // wall time of the run so far
+    int frames_written = 0;                  // frames/NNNN so far
     std::uintmax_t series_bytes = 0, crush_bytes = 0;
     std::vector<PileResult> results;         // piles already driven
     DriveState drive;                        // the pile being driven

@@ -1,10 +1,12 @@
 // The command line of SPEC section 1: run, check, render, --help, --version; exit statuses 0/1/2/3.
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "health.hpp"
 #include "input_error.hpp"
+#include "cairo_pictures.hpp"
 #include "run.hpp"
 #include "scenario_check.hpp"
 #include "yaml_scenario.hpp"
@@ -126,8 +128,11 @@ int dispatch(const Arguments& a, int argc, char** argv)
         if (!a.quiet) std::fprintf(stderr, "crushbox: done: %s\n", o.out_dir.c_str());
         return exit_done;
     }
-    std::fprintf(stderr, "crushbox: error: render is not implemented yet\n");
-    return exit_other;
+    if (!std::filesystem::is_directory(a.file))
+        throw InputError(Problem{a.file, 0, 0, "", "not a run folder (the output folder of crushbox run)"});
+    render_run(a.file);
+    if (!a.quiet) std::fprintf(stderr, "crushbox: drew the pictures of %s\n", a.file.c_str());
+    return exit_done;
 }
 
 } // namespace

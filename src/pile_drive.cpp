@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "frame_capture.hpp"
 #include "ground_surface.hpp"
 #include "scenario_check.hpp"
 
@@ -125,6 +126,12 @@ void continue_drive(RunContext& ctx, DriveState& d, CsvWriter& series,
         if (d.advance() + 1e-12 >= d.next_row) {
             write_row();
             d.next_row += out.series_every;
+        }
+        // frames at the output.frames_at depths this pile passes
+        const std::vector<double>& frames_at = out.frames_at;
+        while (d.next_frame < int(frames_at.size()) && d.depth() + 1e-12 >= frames_at[d.next_frame]) {
+            save_frame(ctx);
+            ++d.next_frame;
         }
         if (after_step) after_step(d);
 

@@ -6,6 +6,8 @@
 #include <fstream>
 
 #include "bed_file.hpp"
+#include "cairo_pictures.hpp"
+#include "frame_capture.hpp"
 #include "checkpoint.hpp"
 #include "input_error.hpp"
 #include "number_format.hpp"
@@ -137,6 +139,7 @@ void save_checkpoint(RunContext& ctx, const DriveState& drive, std::uint64_t sce
     c.crushes = ctx.crushes;
     c.fines_kg = ctx.fines_kg;
     c.wall_s = ctx.wall_s();
+    c.frames_written = ctx.frames_written;
     c.series_bytes = fs::file_size(ctx.out_dir + "/series.csv");
     c.crush_bytes = fs::file_size(ctx.out_dir + "/crush_events.csv");
     c.results = ctx.results;
@@ -239,6 +242,7 @@ void run_scenario(const Scenario& s, const RunOptions& options)
         ctx.time_s = resumed.time_s;
         ctx.crushes = resumed.crushes;
         ctx.fines_kg = resumed.fines_kg;
+        ctx.frames_written = resumed.frames_written;
         ctx.started -= std::chrono::duration_cast<std::chrono::steady_clock::duration>(
             std::chrono::duration<double>(resumed.wall_s));
         ctx.results = resumed.results;
@@ -268,6 +272,8 @@ void run_scenario(const Scenario& s, const RunOptions& options)
     }
 
     write_particles_final(ctx);
+    save_frame(ctx);   // the end
+    if (s.output.images) draw_charts(series_path, ctx.out_dir);
     write_summary(ctx);
     fs::remove(checkpoint_path(ctx.out_dir));
 }

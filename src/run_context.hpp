@@ -58,6 +58,7 @@ struct RunContext {
     int active_pile = -1;                     // the pile being driven, -1 while preparing
     double active_depth_m = 0;
     long long crushes = 0;                    // over the run
+    int frames_written = 0;                   // frames/NNNN so far
     double fines_kg = 0;
     CsvWriter crush_log;
     StageProfile profile;

@@ -1,0 +1,14 @@
+#pragma once
+// Taking a Frame (src/frame.hpp) of the run as it stands, and saving it as frames/NNNN.vtp and
+// pictures at each output.frames_at depth and at the end (SPEC section 3).
+#include "frame.hpp"
+#include "run_context.hpp"
+
+namespace crushbox {
+
+Frame capture_frame(const RunContext& ctx, int index);
+
+// writes frames/NNNN.vtp (output.vtk) and the three snapshots (output.images); ctx.frames_written + 1
+void save_frame(RunContext& ctx);
+
+} // namespace crushbox

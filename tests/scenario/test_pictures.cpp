@@ -1,0 +1,63 @@
+// The pictures of a real run (SPEC section 3, issue 6): frames at the frames_at depths and at the
+// end, each PNG decodes, has its size and is not blank; `crushbox render DIR` redraws them.
+#include <doctest/doctest.h>
+
+#include "cairo_pictures.hpp"
+#include "run_binary.hpp"
+
+using namespace scenario_test;
+namespace fs = std::filesystem;
+
+namespace {
+
+void check_png(const std::string& path, int width, int height)
+{
+    CAPTURE(path);
+    const crushbox::PngInfo png = crushbox::inspect_png(path);
+    REQUIRE(png.ok);
+    CHECK(png.width == width);
+    CHECK(png.height == height);
+    CHECK(png.distinct_colours >= 4);   // discs of two generations, lines, background, text
+}
+
+const char* frame_pictures[] = {"%04d.png", "forces_%04d.png", "velocity_%04d.png"};
+
+void check_all(const std::string& out, int frames)
+{
+    for (int i = 0; i < frames; ++i) {
+        char name[64];
+        for (const char* pattern : frame_pictures) {
+            std::snprintf(name, sizeof name, pattern, i);
+            check_png(out + "/frames/" + name, crushbox::snapshot_size_px, crushbox::snapshot_size_px);
+        }
+        std::snprintf(name, sizeof name, "%04d.vtp", i);
+        CHECK(fs::exists(out + "/frames/" + name));
+    }
+    check_png(out + "/charts/forces.png", crushbox::chart_width_px, crushbox::chart_height_px);
+    check_png(out + "/charts/particles.png", crushbox::chart_width_px, crushbox::chart_height_px);
+}
+
+} // namespace
+
+TEST_CASE("pictures: a small run draws its frames and charts, and render redraws them")
+{
+    const std::string out = fresh_dir("pictures");
+    const Result r = run_crushbox("run " + source("tests/scenario/files/tiny_drive.yaml") + " --quiet --out " + out +
+                                  " --set output.images=true --set output.vtk=true --set output.frames_at=[0.01,0.02]");
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    // two frames_at depths and the end
+    check_all(out, 3);
+    CHECK_FALSE(fs::exists(out + "/frames/0003.vtp"));
+
+    // render: the pictures come back from the frames and series.csv alone
+    for (const auto& entry : fs::directory_iterator(out + "/frames"))
+        if (entry.path().extension() == ".png") fs::remove(entry.path());
+    fs::remove_all(out + "/charts");
+    const Result redraw = run_crushbox("render " + out + " --quiet");
+    INFO(redraw.output);
+    REQUIRE(redraw.status == 0);
+    check_all(out, 3);
+
+    CHECK(run_crushbox("render " + out + "/nothing_here").status == 2);
+}
