@@ -9,6 +9,7 @@ void summarize_contacts(const std::vector<ContactForce>& contacts, const Particl
 {
     s.load.assign(particles.size(), LoadState{});
     s.wall_N.fill(0);
+    s.container_down_N = 0;
     s.piles.assign(pile_count, PileForces{});
     s.max_contact_N = 0;
     s.max_overlap_fraction = 0;
@@ -30,6 +31,7 @@ void summarize_contacts(const std::vector<ContactForce>& contacts, const Particl
             }
             case BodyKind::wall:
                 s.wall_N[self.index] += c.normal_N;
+                s.container_down_N -= force_on_self.y();
                 break;
             case BodyKind::pile: {
                 PileForces& p = s.piles[self.index];

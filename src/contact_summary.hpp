@@ -20,6 +20,7 @@ struct PileForces {
 struct ContactSummary {
     std::vector<LoadState> load;              // per particle slot: coordination, P1 and its direction
     std::array<double, 4> wall_N{};           // N, normal force on each Wall (>= 0)
+    double container_down_N = 0;              // N, downward force of the discs on all walls (normal and friction)
     std::vector<PileForces> piles;            // per pile
     double max_contact_N = 0;                 // N, the largest normal force of any contact
     double max_overlap_fraction = 0;          // deepest disc-disc overlap / smaller radius

@@ -23,7 +23,11 @@ void check_health(long long step, const Particles& p, const ContactSummary& cont
             !std::isfinite(p.omega[i]))
             fail(step, p.id[i], "has a NaN or infinite position or velocity",
                  "lower solver.time_step or raise solver.velocity_iterations");
-        // outside the container: its centre crossed a wall
+        // outside the container: over the top of a side wall, or its centre crossed a wall
+        if ((p.x[i] < 0 || p.x[i] > limits.container_width) && p.y[i] > limits.container_height)
+            fail(step, p.id[i],
+                 "went over the top of a side wall (centre at " + format_number(p.x[i]) + ", " + format_number(p.y[i]) + " m)",
+                 "make container.height larger than the heaved ground");
         if (p.x[i] < 0 || p.x[i] > limits.container_width || p.y[i] < 0 || p.y[i] > limits.ceiling)
             fail(step, p.id[i],
                  "left the container (centre at " + format_number(p.x[i]) + ", " + format_number(p.y[i]) + " m)",
@@ -46,8 +50,8 @@ void check_health(long long step, const Particles& p, const ContactSummary& cont
              "overlaps disc " + std::to_string(contacts.overlap_ids[1]) + " by " +
                  format_number(100 * contacts.max_overlap_fraction) + " % of the smaller radius (limit " +
                  format_number(100 * limits.max_overlap_fraction) + " %)",
-             "raise solver.velocity_iterations / position_iterations, lower solver.time_step, or raise "
-             "breakage.min_fragment_radius (large mass ratios)");
+             "lower solver.time_step (the rigid contacts stiffen as 1 / dt^2), raise solver.velocity_iterations, "
+             "or raise breakage.min_fragment_radius (large mass ratios); solver.max_overlap sets the limit");
 }
 
 } // namespace crushbox

@@ -106,6 +106,7 @@ void continue_drive(RunContext& ctx, DriveState& d, CsvWriter& series,
                     m.total_N(), ctx.particles.size(), ctx.crushes - d.crushes_before, max_generation(ctx.particles),
                     ctx.wall_s()});
         d.row = ForceSum{};
+        ctx.diagnostics.close_row();
     };
 
     // drive, one advance per step, rows every series_every

@@ -115,6 +115,9 @@ void write_summary(const RunContext& ctx)
     s += "steps_per_s: " + format_number(ctx.step / std::max(wall, 1e-9)) + "\n";
     s += "fines_kg: " + format_number(ctx.fines_kg) + "\n";
     s += "steps: " + std::to_string(ctx.step) + "\n";
+    s += "max_overlap_fraction: " + format_number(ctx.diagnostics.max_overlap_fraction) + "\n";
+    s += "force_balance_error_mean: " + format_number(ctx.diagnostics.balance_error_mean()) + "\n";
+    s += "force_balance_error_max: " + format_number(ctx.diagnostics.balance_error_max) + "\n";
     s += "profile_s: {solve: " + format_number(ctx.profile.solve_s) + ", gather: " + format_number(ctx.profile.gather_s) +
          ", break: " + format_number(ctx.profile.break_s) + "}\n";
     write_text_atomically(ctx.out_dir + "/summary.yaml", s);
@@ -201,6 +204,8 @@ void run_scenario(const Scenario& s, const RunOptions& options)
     ctx.particles = std::move(particles);
     ctx.progress.enable(options.progress && !options.quiet);
     ctx.health.container_width = s.container.width;
+    ctx.health.container_height = s.container.height;
+    ctx.health.max_overlap_fraction = s.solver.max_overlap;
     ctx.health.ceiling = 10 * s.container.height;
     ctx.breakage = breakage_model(s);
     for (const PileSpec& p : s.piles) ctx.outlines.push_back(make_outline(p));

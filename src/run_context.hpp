@@ -25,6 +25,19 @@ struct StageProfile {
     double break_s = 0;      // breakage pass
 };
 
+// accuracy diagnostics over the drives, for summary.yaml and the speed/accuracy benchmark
+struct RunDiagnostics {
+    double max_overlap_fraction = 0;     // deepest disc-disc overlap / smaller radius seen
+    // the container's vertical balance, on forces averaged over each series row:
+    // |walls' downward force - weight - piles' resistance| / (weight + piles' resistance)
+    double window_walls_N = 0, window_load_N = 0;   // sums over the steps of the current row
+    double balance_error_sum = 0, balance_error_max = 0;
+    long long balance_rows = 0;
+    void add_step(double walls_down_N, double weight_N, double piles_N);
+    void close_row();
+    double balance_error_mean() const { return balance_rows ? balance_error_sum / balance_rows : 0; }
+};
+
 // what a pile drive leaves for summary.yaml
 struct PileResult {
     std::string name;
@@ -62,6 +75,7 @@ struct RunContext {
     double fines_kg = 0;
     CsvWriter crush_log;
     StageProfile profile;
+    RunDiagnostics diagnostics;
     std::vector<PileResult> results;
     Progress progress;
     std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();

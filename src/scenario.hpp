@@ -25,6 +25,7 @@ struct SolverSettings {
     bool continuous = false;          // box2d continuous collision
     double length_unit = 1.0e-3;      // m per Box2D length unit
     double damping = 0.7;             // soft: PFC local damping
+    double max_overlap = 1.0;         // health: deepest disc-disc overlap allowed, fraction of the smaller radius
 
     template <class V> void describe(V& v)
     {
@@ -36,6 +37,7 @@ struct SolverSettings {
         v("continuous", continuous);
         v("length_unit", length_unit);
         v("damping", damping);
+        v("max_overlap", max_overlap);
     }
 };
 

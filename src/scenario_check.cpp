@@ -47,6 +47,7 @@ void check_solver(const SolverSettings& s, Checker& c)
     c.at_least("solver.position_iterations", s.position_iterations, 0);
     c.positive("solver.length_unit", s.length_unit);
     c.in_range("solver.damping", s.damping, 0.0, 0.999999, "a number in [0, 1)");
+    c.in_range("solver.max_overlap", s.max_overlap, 1e-6, 2.0, "a fraction of the smaller radius in (0, 2]");
 }
 
 void check_material(const Material& m, Checker& c)

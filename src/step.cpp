@@ -1,12 +1,15 @@
 // The step pipeline: solve contacts -> gather contact forces -> check health -> break particles.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "number_format.hpp"
 #include "run_context.hpp"
 
 namespace crushbox {
 namespace {
+
+constexpr double pi = 3.14159265358979323846;
 
 double seconds_since(std::chrono::steady_clock::time_point t)
 {
@@ -24,7 +27,41 @@ void log_crushes(RunContext& ctx, const std::vector<CrushEvent>& events)
     ctx.crushes += (long long)events.size();
 }
 
+// the deepest overlap, and while a pile is driven the container's vertical force balance:
+// walls carry the discs' weight plus what the piles push down (quasi-static, section 6 of the README)
+void record_diagnostics(RunContext& ctx)
+{
+    RunDiagnostics& d = ctx.diagnostics;
+    d.max_overlap_fraction = std::max(d.max_overlap_fraction, ctx.contacts.max_overlap_fraction);
+    if (ctx.active_pile < 0) return;
+    const Particles& p = ctx.particles;
+    double area = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) area += p.radius[i] * p.radius[i];
+    const double g = std::hypot(ctx.scenario.gravity[0], ctx.scenario.gravity[1]);
+    const double weight = ctx.breakage.areal_density * pi * area * g;
+    double piles = 0;
+    for (const PileForces& f : ctx.contacts.piles) piles += f.total_N();
+    d.add_step(ctx.contacts.container_down_N, weight, piles);
+}
+
 } // namespace
+
+void RunDiagnostics::add_step(double walls_down_N, double weight_N, double piles_N)
+{
+    window_walls_N += walls_down_N;
+    window_load_N += weight_N + piles_N;
+}
+
+void RunDiagnostics::close_row()
+{
+    if (window_load_N > 0) {
+        const double error = std::abs(window_walls_N - window_load_N) / window_load_N;
+        balance_error_sum += error;
+        balance_error_max = std::max(balance_error_max, error);
+        ++balance_rows;
+    }
+    window_walls_N = window_load_N = 0;
+}
 
 void advance_step(RunContext& ctx)
 {
@@ -41,6 +78,7 @@ void advance_step(RunContext& ctx)
     const int pile_count = int(ctx.scenario.piles.size());
     summarize_contacts(ctx.engine->contacts(), ctx.particles, pile_count, ctx.contacts);
     check_health(ctx.step, ctx.particles, ctx.contacts, ctx.placed, ctx.health);
+    record_diagnostics(ctx);
     ctx.profile.gather_s += seconds_since(t);
 
     // break particles
