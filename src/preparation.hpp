@@ -8,6 +8,9 @@ namespace crushbox {
 // Runs settle and compact on ctx.particles (already in the engine), writing preparation.csv rows.
 void prepare_sample(RunContext& ctx, CsvWriter& preparation_csv);
 
+// The container: floor and two side walls, boxes outside [0, width] x [0, height].
+void add_container(Engine& engine, const ContainerSpec& container);
+
 // Kinetic energy (J per thickness) and the fastest disc's speed (m/s).
 double kinetic_energy(const Particles& particles, double areal_density);
 double max_speed(const Particles& particles);

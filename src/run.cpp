@@ -18,8 +18,6 @@
 
 namespace crushbox {
 
-void add_container(Engine& engine, const ContainerSpec& c);   // preparation.cpp
-
 namespace fs = std::filesystem;
 
 namespace {

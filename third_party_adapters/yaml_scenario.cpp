@@ -10,7 +10,6 @@
 #include <set>
 #include <sstream>
 
-#include "number_format.hpp"
 
 namespace crushbox {
 namespace {
@@ -271,68 +270,6 @@ private:
     std::vector<std::string> order_;
 };
 
-// writes a `describe` list into a YAML emitter
-class Writer {
-public:
-    explicit Writer(YAML::Emitter& out) : out_(out) {}
-
-    template <class T> void operator()(const char* key, const T& value, const char* = nullptr)
-    {
-        out_ << YAML::Key << key << YAML::Value;
-        write(value);
-    }
-    template <class S> void section(const char* key, S& s)
-    {
-        out_ << YAML::Key << key << YAML::Value << YAML::BeginMap;
-        s.describe(*this);
-        out_ << YAML::EndMap;
-    }
-    template <class S> void list(const char* key, std::vector<S>& items)
-    {
-        out_ << YAML::Key << key << YAML::Value << YAML::BeginSeq;
-        for (S& item : items) {
-            out_ << YAML::BeginMap;
-            item.describe(*this);
-            out_ << YAML::EndMap;
-        }
-        out_ << YAML::EndSeq;
-    }
-    bool include(const char*, bool chosen) { return chosen; }
-
-private:
-    // "1.0e+08", not "1e+08": YAML 1.1 readers (PyYAML) take a float only with a dot
-    void write(double v)
-    {
-        std::string text = format_number(v);
-        const std::size_t e = text.find('e');
-        if (e != std::string::npos && text.find('.') == std::string::npos) text.insert(e, ".0");
-        out_ << text;
-    }
-    void write(int v) { out_ << v; }
-    void write(long long v) { out_ << v; }
-    void write(bool v) { out_ << (v ? "true" : "false"); }
-    void write(const std::string& v) { out_ << YAML::DoubleQuoted << v; }
-    void write(const TimeStep& v)
-    {
-        if (v.automatic) out_ << "auto";
-        else write(v.seconds);
-    }
-    template <class T> void write(const std::vector<T>& v)
-    {
-        out_ << YAML::Flow << YAML::BeginSeq;
-        for (const T& x : v) write(x);
-        out_ << YAML::EndSeq;
-    }
-    template <std::size_t N> void write(const std::array<double, N>& v)
-    {
-        out_ << YAML::Flow << YAML::BeginSeq;
-        for (double x : v) write(x);
-        out_ << YAML::EndSeq;
-    }
-
-    YAML::Emitter& out_;
-};
-
 // a --set KEY=VALUE: walk the dotted path (list indices as numbers) and put the parsed value there
 void apply_override(YAML::Node& root, const std::string& text, ReadContext& ctx)
 {
@@ -420,17 +357,6 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
     scenario.file = path;
     scenario.folder = std::filesystem::path(path).parent_path().string();
     return scenario;
-}
-
-std::string scenario_to_yaml(const Scenario& scenario)
-{
-    Scenario copy = scenario;
-    YAML::Emitter out;
-    out << YAML::BeginMap;
-    Writer writer(out);
-    copy.describe(writer);
-    out << YAML::EndMap;
-    return std::string(out.c_str()) + "\n";
 }
 
 } // namespace crushbox
