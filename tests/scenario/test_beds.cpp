@@ -1,0 +1,82 @@
+// Beds through the binary (SPEC section 5): a prepared sample saved once and driven into twice gives
+// the same series; a bad bed stops the run with exit status 2 and the reason, writing nothing.
+#include <doctest/doctest.h>
+
+#include "run_binary.hpp"
+
+using namespace scenario_test;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string without_wall_time(const std::string& path)
+{
+    const Table t = read_csv(path);
+    const std::size_t skip = t.col("wall_s");
+    std::string s;
+    for (const auto& row : t.rows) {
+        for (std::size_t i = 0; i < row.size(); ++i)
+            if (i != skip) s += row[i] + ",";
+        s += "\n";
+    }
+    return s;
+}
+
+Result drive_from(const std::string& bed, const std::string& out)
+{
+    return run_crushbox("run " + source("tests/scenario/files/tiny_from_bed.yaml") + " --quiet --out " + out +
+                        " --set sample.bed=" + bed);
+}
+
+} // namespace
+
+TEST_CASE("beds: one bed, two drives, the same series")
+{
+    const std::string dir = fresh_dir("beds");
+    const std::string bed = dir + "/tiny.bed";
+    const Result made = run_crushbox("run " + source("tests/scenario/files/tiny_bed.yaml") + " --quiet --out " + dir +
+                                     "/prepare --set preparation.save_bed=" + bed);
+    INFO(made.output);
+    REQUIRE(made.status == 0);
+    REQUIRE(fs::exists(bed));
+    CHECK(read_text(bed).rfind("crushbox-bed 1\n", 0) == 0);
+
+    const Result a = drive_from(bed, dir + "/a"), b = drive_from(bed, dir + "/b");
+    INFO(a.output);
+    REQUIRE(a.status == 0);
+    REQUIRE(b.status == 0);
+    CHECK(without_wall_time(dir + "/a/series.csv") == without_wall_time(dir + "/b/series.csv"));
+    CHECK(read_text(dir + "/a/particles_final.csv") == read_text(dir + "/b/particles_final.csv"));
+    // a run from a bed prepares nothing
+    CHECK(read_csv(dir + "/a/preparation.csv").size() == 0);
+}
+
+TEST_CASE("beds: truncated, foreign, NaN and outside beds are bad input")
+{
+    const std::string dir = fresh_dir("bad_beds");
+    const std::string header = "crushbox-bed 1\ncontainer 0.08 0.12\nnext_id 2\ndiscs 2\n"
+                               "columns id x_m y_m radius_m generation vx_m_s vy_m_s omega_rad_s\n";
+    const std::string good_disc = "0 0.04 0.01 0.002 0 0 0 0\n";
+    struct Case {
+        const char* name;
+        std::string text;
+        const char* fragment;
+    } cases[] = {
+        {"truncated", header + good_disc, "truncated"},
+        {"version", "crushbox-bed 9\n", "version 9"},
+        {"foreign", "hello world\n", "crushbox-bed"},
+        {"nan", header + good_disc + "1 nan 0.02 0.002 0 0 0 0\nend 2\n", "x"},
+        {"outside", header + good_disc + "1 0.0795 0.02 0.002 0 0 0 0\nend 2\n", "outside the container"},
+    };
+    for (const Case& c : cases) {
+        CAPTURE(c.name);
+        const std::string bed = write_file(dir + "/" + c.name + ".bed", c.text);
+        const std::string out = dir + "/out_" + c.name;
+        const Result r = drive_from(bed, out);
+        CAPTURE(r.output);
+        CHECK(r.status == 2);
+        CHECK(r.output.find(c.fragment) != std::string::npos);
+        CHECK(r.output.find(c.name + std::string(".bed")) != std::string::npos);
+        CHECK_FALSE(fs::exists(out));
+    }
+}
