@@ -19,12 +19,9 @@
 #include <memory>
 #include <vector>
 
+#include "preparation.hpp"
 #include "run_context.hpp"
 #include "sample_generation.hpp"
-
-namespace crushbox {
-void add_container(Engine& engine, const ContainerSpec& c);   // src/preparation.cpp
-}
 
 namespace {
 

@@ -1,9 +1,9 @@
 # The reference scene of the speed/accuracy benchmark (bench/speed_accuracy.cpp): a flat 2 cm pile driven
 # 6 cm into the compacted bed of bench/reference_bed.yaml (900 discs of 3 mm, 16 x 30 cm). The benchmark
 # runs it over a grid of solver settings with --set; this file holds the defaults every setting starts from.
-# A 3 mm grain crushes at 3.14 kN here (strength_at_1mm 1e6 Pa).
+# A 3 mm grain crushes at 1.88 kN here (strength_at_1mm 6e5 Pa, as in bench/reference_bed.yaml).
 name: reference
-breakage: {strength_at_1mm: 1.0e6}
+breakage: {strength_at_1mm: 6.0e5}
 container: {width: 0.16, height: 0.30}
 sample: {bed: results/reference.bed}
 piles:

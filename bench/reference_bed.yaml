@@ -1,9 +1,10 @@
 # The bed of the speed/accuracy benchmark (bench/speed_accuracy.cpp): 900 discs of 3 mm in a
 # 16 x 30 cm box, settled and compacted by the top wall until the largest contact force is half the
-# crushing force of these grains (3.14 kN: strength_at_1mm 1e6 Pa, 3x weaker than the paper's, so that a
-# 6 cm drive crushes); no piles. It writes results/reference.bed, which bench/reference.yaml drives into.
+# crushing force of these grains (1.88 kN: strength_at_1mm 6e5 Pa, 5x weaker than the paper's, so that
+# a 6 cm drive crushes about ten; at 1e6 Pa it crushed 3); no piles. It writes results/reference.bed,
+# which bench/reference.yaml drives into.
 name: reference_bed
-breakage: {strength_at_1mm: 1.0e6}
+breakage: {strength_at_1mm: 6.0e5}
 container: {width: 0.16, height: 0.30}
 sample:
   generate: {count: 900, radius: 0.003}

@@ -12,10 +12,13 @@ if [ ! -f scenarios/beds/paper.bed ]; then
   $bin run scenarios/paper_bed.yaml --quiet
 fi
 
-for s in flat_tip open_pile triangular_tip second_pile; do
-  echo "reproduce: $s"
-  $bin run scenarios/$s.yaml --quiet --out runs/$s
-done
+# --table-only: rewrite docs/reproduction.md from the runs already in runs/
+if [ "${1:-}" != "--table-only" ]; then
+  for s in flat_tip open_pile triangular_tip second_pile; do
+    echo "reproduce: $s"
+    $bin run scenarios/$s.yaml --quiet --out runs/$s
+  done
+fi
 
 # value of KEY for the pile named PILE in a summary.yaml (our own flat layout)
 pile_value() { awk -v pile="$2" -v key="$3" '
@@ -30,7 +33,8 @@ ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (b == 0) print "-"; else printf "%
   echo
   echo "Made by \`make reproduce\` on $(date -u +%Y-%m-%d), crushbox $($bin --version | cut -d' ' -f2),"
   echo "$(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'). Default settings of"
-  echo "SPEC section 2 (dt 1e-4 s, 8/3 iterations, advance 1e-5 m per step: 10x the paper's 1e-6)."
+  echo "SPEC section 2 except time_step 2.5e-5 s, set in the scenario files (8/3 iterations, advance 1e-5 m"
+  echo "per step: 10x the paper's 1e-6, so the pile moves at 0.4 m/s)."
   echo "Forces are N per metre of thickness, means over the last 3 cm of advance (\`output.final_average\`)."
   echo
   echo "| pile | tip N (paper) | outer shaft N (paper) | inner shaft N (paper) | total N (paper) | crushed | max generation (paper) | particles at end | wall time s |"

@@ -2,6 +2,7 @@
 // interface (third_party_adapters/box2d_engine.cpp), the contact summary and the health check of
 // SPEC section 6 (src/health.cpp). Every expected number is a closed form or a measured value,
 // stated in the comment above the check (measured on this adapter, Box2D 2.4.1, Release).
+// Test names carry no ';': doctest_discover_tests would split them (a CMake list) and ctest would run nothing.
 #include "contact_summary.hpp"
 #include "engine.hpp"
 #include "health.hpp"
@@ -228,8 +229,8 @@ std::vector<double> squeeze_increments(double time_step, int velocity_iterations
 
 } // namespace
 
-TEST_CASE("stability: a fast fragment tunnels into or through a 1 mm pile wall with continuous collision off; "
-          "continuous collision holds it")
+TEST_CASE("stability: with continuous collision off a fast fragment tunnels into or through a 1 mm pile wall, "
+          "and continuous collision holds it")
 {
     // a 0.3 mm fragment at 18-19 m/s moves 1.8-1.9 mm per step at dt = 1e-4 s: more than its diameter plus
     // the wall (0.6 + 1.0 = 1.6 mm), under Box2D's cap of 2 units (2 mm) per step. Discrete collision only
@@ -278,8 +279,8 @@ TEST_CASE("stability: a fast fragment tunnels into or through a 1 mm pile wall w
     }
 }
 
-TEST_CASE("stability: a heavy disc on light fragments overlaps them more as the mass ratio grows; "
-          "the overlap limit of the health check stops it")
+TEST_CASE("stability: a heavy disc on light fragments overlaps them more as the mass ratio grows, "
+          "and the overlap limit of the health check stops it")
 {
     // a 3 mm disc on two fragments of r: mass ratio (R / r)^2 = 1, 36 (R/6) and 1296 (R/36), at the
     // defaults (dt 1e-4 s, 8/3 iterations), over 0.2 s. Box2D leaves one linear slop (0.005 mm) of overlap
@@ -323,8 +324,8 @@ TEST_CASE("stability: a heavy disc on light fragments overlaps them more as the 
     CHECK(loaded_r6.deepest < 0.03);
 }
 
-TEST_CASE("stability: a column of 100 discs with too few velocity iterations breaks the container's force "
-          "balance; enough iterations keep it")
+TEST_CASE("stability: too few velocity iterations break the container's force balance under a column of "
+          "100 discs, and enough iterations keep it")
 {
     // statics: the walls carry the column's weight, n m g = 100 x 0.0707 kg x 9.81 = 69.4 N. The momentum
     // balance of a step is exact, walls - weight = sum m dv / dt, so the error is what the discs still
