@@ -49,7 +49,7 @@ void add_contact(LoadState& state, double normal_force_N, const Eigen::Vector2d&
 bool breaks(const LoadState& state, double radius, const StrengthModel& model)
 {
     // paper section 3: only discs with c <= max_coordination, when sigma_t > sigma_max(r)
-    if (state.coordination > model.max_coordination) return false;
+    if (state.coordination > model.max_coordination || !(state.p1 > 0.0)) return false;
     return tensile_stress(state.p1, radius, model.thickness) > strength(radius, model);
 }
 

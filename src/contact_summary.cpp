@@ -48,7 +48,8 @@ void summarize_contacts(const std::vector<ContactForce>& contacts, const Particl
             const std::int64_t i = particles.slot_of_id[c.a.index], j = particles.slot_of_id[c.b.index];
             if (i < 0 || j < 0) continue;
             const double ri = particles.radius[i], rj = particles.radius[j];
-            const double gap = std::hypot(particles.x[i] - particles.x[j], particles.y[i] - particles.y[j]) - ri - rj;
+            const double dx = particles.x[i] - particles.x[j], dy = particles.y[i] - particles.y[j];
+            const double gap = std::sqrt(dx * dx + dy * dy) - ri - rj;
             const double fraction = -gap / std::min(ri, rj);
             if (fraction > s.max_overlap_fraction) {
                 s.max_overlap_fraction = fraction;

@@ -27,7 +27,7 @@ struct HealthLimits {
     double container_width = 0.4;          // m
     double container_height = 0.8;         // m: the side walls' height
     double ceiling = 10.0;                 // m: a disc above this has flown away
-    double max_overlap_fraction = 0.5;     // of the smaller radius (box2d method)
+    double max_overlap_fraction = 1.0;     // of the smaller radius (box2d method; solver.max_overlap)
 };
 
 // Throws HealthError naming the step, the particle and what to change.

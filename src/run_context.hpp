@@ -33,6 +33,9 @@ struct RunDiagnostics {
     double window_walls_N = 0, window_load_N = 0;   // sums over the steps of the current row
     double balance_error_sum = 0, balance_error_max = 0;
     long long balance_rows = 0;
+    double weight_N = 0;                              // N, of the discs, cached while none break
+    std::size_t weight_particles = 0;
+    long long weight_crushes = -1;
     void add_step(double walls_down_N, double weight_N, double piles_N);
     void close_row();
     double balance_error_mean() const { return balance_rows ? balance_error_sum / balance_rows : 0; }

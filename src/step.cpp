@@ -34,11 +34,17 @@ void record_diagnostics(RunContext& ctx)
     RunDiagnostics& d = ctx.diagnostics;
     d.max_overlap_fraction = std::max(d.max_overlap_fraction, ctx.contacts.max_overlap_fraction);
     if (ctx.active_pile < 0) return;
-    const Particles& p = ctx.particles;
-    double area = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) area += p.radius[i] * p.radius[i];
-    const double g = std::hypot(ctx.scenario.gravity[0], ctx.scenario.gravity[1]);
-    const double weight = ctx.breakage.areal_density * pi * area * g;
+    // the weight changes only when discs break
+    if (d.weight_particles != ctx.particles.size() || d.weight_crushes != ctx.crushes) {
+        const Particles& p = ctx.particles;
+        double area = 0;
+        for (std::size_t i = 0; i < p.size(); ++i) area += p.radius[i] * p.radius[i];
+        const double g = std::hypot(ctx.scenario.gravity[0], ctx.scenario.gravity[1]);
+        d.weight_N = ctx.breakage.areal_density * pi * area * g;
+        d.weight_particles = p.size();
+        d.weight_crushes = ctx.crushes;
+    }
+    const double weight = d.weight_N;
     double piles = 0;
     for (const PileForces& f : ctx.contacts.piles) piles += f.total_N();
     d.add_step(ctx.contacts.container_down_N, weight, piles);

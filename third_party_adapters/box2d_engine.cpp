@@ -217,6 +217,7 @@ private:
     void gather_contacts()
     {
         contacts_.clear();
+        contacts_.reserve(std::size_t(world_.GetContactCount()));
         const double impulse_to_force = unit_ / settings_.time_step;   // (kg unit / s) -> N
         for (b2Contact* c = world_.GetContactList(); c; c = c->GetNext()) {
             if (!c->IsTouching()) continue;
@@ -235,7 +236,7 @@ private:
                 point += (1.0f / m->pointCount) * wm.points[i];
             }
             f.point = from_b2(point);
-            f.normal = Eigen::Vector2d(wm.normal.x, wm.normal.y).normalized();
+            f.normal = Eigen::Vector2d(wm.normal.x, wm.normal.y);   // unit already (b2WorldManifold)
             contacts_.push_back(f);
         }
     }

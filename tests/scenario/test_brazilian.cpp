@@ -63,7 +63,7 @@ TEST_CASE("brazilian: a 3 mm disc breaks at 9425 N into 2 x R/2, 2 x R/3, 4 x R/
     check_squeeze("brazilian_3mm", R, {R / 6, R / 6, R / 6, R / 6, R / 3, R / 3, R / 2, R / 2});
 }
 
-TEST_CASE("brazilian: a 1 mm disc breaks at the same force; its R/6 fragments fall under min_fragment_radius")
+TEST_CASE("brazilian: a 1 mm disc breaks at the same force, and its R/6 fragments fall under min_fragment_radius")
 {
     // R/6 = 0.167 mm < min_fragment_radius 0.2 mm (SPEC section 2 default): four fragments only
     const double R = 0.001;

@@ -137,7 +137,7 @@ TEST_CASE("bed file: an empty sample round-trips")
     CHECK(back.width == 1);
 }
 
-TEST_CASE("bed file: writing over an existing file replaces it; an unwritable path throws")
+TEST_CASE("bed file: writing over an existing file replaces it, and an unwritable path throws")
 {
     TempDir dir;
     spit(dir.file("a.bed"), "old");

@@ -310,7 +310,7 @@ TEST_CASE("engine: a removed disc's contacts are gone after the next step")
     CHECK(p.vy[0] == doctest::Approx(s.gravity.y() * t).epsilon(1e-4));
 }
 
-TEST_CASE("engine: frictionless, a disc slides on the floor at constant speed; with friction it slows by mu g")
+TEST_CASE("engine: frictionless, a disc slides on the floor at constant speed, and with friction it slows by mu g")
 {
     EngineSettings s;
     const double v0 = 0.5;                 // m/s

@@ -137,7 +137,7 @@ TEST_CASE("charts: forces and particles against depth from series.csv")
     check_picture(dir.file("charts/particles.png"), chart_width_px, chart_height_px);
 }
 
-TEST_CASE("charts: a series.csv with only its header still gives (empty) charts; a bad row is refused")
+TEST_CASE("charts: a series.csv with only its header still gives (empty) charts, and a bad row is refused")
 {
     TempDir dir;
     {
