@@ -312,11 +312,14 @@ TEST_CASE("stability: a heavy disc on light fragments overlaps them more as the 
     CHECK(heavy_on_fragments(kRadius, 1, tight, steps).health_error.empty());
 
     // a heavier load, 8 heavy discs stacked (in a fixed open pile that keeps the stack upright):
-    // measured 92.7 % at 1296:1 and 1.65 % at 36:1. HealthLimits' default (50 %) stops the first only
-    // (at step 37, 51 %). The scenario default solver.max_overlap is 100 %: a run would let 92.7 % through.
-    const HealthLimits defaults;
-    const Overlap loaded = heavy_on_fragments(kRadius / 36, 8, defaults, steps);
-    const Overlap loaded_r6 = heavy_on_fragments(kRadius / 6, 8, defaults, steps);
+    // measured 92.7 % at 1296:1 and 1.65 % at 36:1. A 50 % limit stops the first only (at step 37,
+    // 51 %). The default solver.max_overlap is 100 % (a centre reaching the other disc's surface):
+    // it would let this 92.7 % through, which is what the paper's own soft contacts allow
+    // (9.4 kN over k/2 = 5e7 N/m is 0.19 mm, 75 % of a 0.25 mm fragment).
+    HealthLimits half;
+    half.max_overlap_fraction = 0.5;
+    const Overlap loaded = heavy_on_fragments(kRadius / 36, 8, half, steps);
+    const Overlap loaded_r6 = heavy_on_fragments(kRadius / 6, 8, half, steps);
     INFO("8 heavy discs: deepest overlap / r: 1296:1 " << loaded.deepest << ", 36:1 " << loaded_r6.deepest);
     INFO(loaded.health_error);
     CHECK(contains(loaded.health_error, "overlaps disc"));
