@@ -1,9 +1,9 @@
 # Paper section 5: a flat closed-tip pile, 3 cm wide, driven 45 cm into the compacted bed.
 # Make the bed first: crushbox run scenarios/paper_bed.yaml
 name: flat_tip
-# dt 2.5e-5 s, not the default 1e-4: Box2D's rigid contacts stiffen as m / dt^2, and at 1e-4 the
+# dt 1.25e-5 s, not the default 1e-4: Box2D's rigid contacts stiffen as m / dt^2, and at 1e-4 the
 # light fragments under this pile overlap past solver.max_overlap before 45 cm (README, limitations).
-solver: {time_step: 2.5e-5}
+solver: {time_step: 1.25e-5}
 sample: {bed: beds/paper.bed}
 piles:
   - {name: flat, shape: flat, width: 0.03, x: 0.20, depth: 0.45}

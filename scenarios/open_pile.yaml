@@ -1,8 +1,8 @@
 # Paper section 5: an open pile, 3 cm inside, 1 mm walls, driven 45 cm into the same bed.
 name: open_pile
-# dt 2.5e-5 s, not the default 1e-4: Box2D's rigid contacts stiffen as m / dt^2, and at 1e-4 the
+# dt 1.25e-5 s, not the default 1e-4: Box2D's rigid contacts stiffen as m / dt^2, and at 1e-4 the
 # light fragments under this pile overlap past solver.max_overlap before 45 cm (README, limitations).
-solver: {time_step: 2.5e-5}
+solver: {time_step: 1.25e-5}
 sample: {bed: beds/paper.bed}
 piles:
   - {name: open, shape: open, width: 0.03, wall_thickness: 0.001, x: 0.20, depth: 0.45}

@@ -19,6 +19,10 @@ struct RowClock {
     {
         if (ctx.time_s + 1e-12 < next_s) return;
         next_s += row_interval_s;
+        write(ctx, csv, top_wall);
+    }
+    void write(RunContext& ctx, CsvWriter& csv, bool top_wall)
+    {
         const auto& w = ctx.contacts.wall_N;
         CsvWriter::Cell top_y = top_wall ? CsvWriter::Cell(ctx.engine->wall_position(Wall::top).y() - wall_thickness_m / 2)
                                          : CsvWriter::Cell("");
@@ -88,6 +92,8 @@ void compact(RunContext& ctx, CsvWriter& csv, RowClock& rows)
         advance_step(ctx);
         rows.maybe_write(ctx, csv, true);
     } while (ctx.contacts.wall_N[int(Wall::top)] > 0);
+    // the last row: the forces the unloaded sample leaves on the walls, as the wall goes
+    rows.write(ctx, csv, true);
     ctx.engine->remove_wall(Wall::top);
     if (c.frictionless) ctx.engine->set_frictionless(false);
 }
