@@ -70,6 +70,7 @@ std::vector<Setting> full_grid()
         with("defaults", [](Setting&) {}),
         with("dt_5e-5", [](Setting& s) { s.time_step = 5e-5; }),
         with("dt_2.5e-5", [](Setting& s) { s.time_step = 2.5e-5; }),
+        with("dt_1.25e-5", [](Setting& s) { s.time_step = 1.25e-5; }),
         with("iterations_4_2", [](Setting& s) { s.velocity_iterations = 4, s.position_iterations = 2; }),
         with("iterations_16_6", [](Setting& s) { s.velocity_iterations = 16, s.position_iterations = 6; }),
         with("iterations_30_10", [](Setting& s) { s.velocity_iterations = 30, s.position_iterations = 10; }),
