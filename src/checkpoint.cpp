@@ -10,7 +10,7 @@
 namespace crushbox {
 namespace {
 
-constexpr int format_version = 1;
+constexpr int format_version = 2;
 
 // writes numbers in their shortest exact form, separated by spaces
 class Line {
@@ -19,6 +19,7 @@ public:
     Line& operator<<(double v) { return put(format_number(v)); }
     Line& operator<<(long long v) { return put(std::to_string(v)); }
     Line& operator<<(int v) { return put(std::to_string(v)); }
+    Line& operator<<(long v) { return put(std::to_string(v)); }
     Line& operator<<(std::size_t v) { return put(std::to_string(v)); }
     Line& operator<<(const std::string& v) { return put(v); }
     std::string str() const { return s_ + "\n"; }
@@ -80,6 +81,11 @@ void write_checkpoint(const std::string& out_dir, const Checkpoint& c)
     s += (Line("scenario") << c.scenario_fingerprint).str();
     s += (Line("run") << c.step << c.time_s << c.crushes << c.fines_kg << c.wall_s << c.frames_written).str();
     s += (Line("files") << std::uint64_t(c.series_bytes) << std::uint64_t(c.crush_bytes)).str();
+    const RunDiagnostics& g = c.diagnostics;
+    s += (Line("diagnostics") << g.max_overlap_fraction << g.window_walls_N << g.window_load_N << g.balance_error_sum
+                              << g.balance_error_max << g.balance_rows << c.profile.solve_s << c.profile.gather_s
+                              << c.profile.break_s)
+             .str();
     s += (Line("results") << c.results.size()).str();
     for (const PileResult& r : c.results) {
         Line l("pile");
@@ -135,6 +141,13 @@ Checkpoint read_checkpoint(const std::string& out_dir)
         r.check(s, "files");
         c.series_bytes = a;
         c.crush_bytes = b;
+    }
+    {
+        auto& s = r.expect("diagnostics");
+        RunDiagnostics& g = c.diagnostics;
+        s >> g.max_overlap_fraction >> g.window_walls_N >> g.window_load_N >> g.balance_error_sum >> g.balance_error_max >>
+            g.balance_rows >> c.profile.solve_s >> c.profile.gather_s >> c.profile.break_s;
+        r.check(s, "diagnostics");
     }
     std::size_t n = 0;
     { auto& s = r.expect("results"); s >> n; r.check(s, "results"); }

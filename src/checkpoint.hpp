@@ -2,11 +2,12 @@
 // Checkpoints for `crushbox run --resume` (SPEC sections 3 and 5): the state of a pile drive,
 // written to DIR/state/checkpoint.txt atomically (temporary file, then rename).
 //
-// Format `crushbox-checkpoint 1`, text, one record per line, numbers in their shortest exact form:
-//   crushbox-checkpoint 1
+// Format `crushbox-checkpoint 2`, text, one record per line, numbers in their shortest exact form:
+//   crushbox-checkpoint 2
 //   scenario <fingerprint of the resolved scenario>     resuming another scenario is refused
 //   run <step> <time_s> <crushes> <fines_kg> <wall_s> <frames written>
 //   files <bytes of series.csv> <bytes of crush_events.csv>   cut back to these on resume
+//   diagnostics <max overlap> <balance window walls, load> <balance sum, max, rows> <solve_s gather_s break_s>
 //   results <n>, then n lines: name tip outer inner depth tip_elevation steps particles_start
 //       particles_end crushed max_generation heave count_0 ... count_max_generation
 //   drive <pile> <surface> <side_before> <tip_start> <tip_final> <tip> <next_row> <next_frame> <row tip outer inner steps>
@@ -33,6 +34,8 @@ struct Checkpoint {
     double fines_kg = 0;
     double wall_s = 0;                       // wall time of the run so far
     int frames_written = 0;                  // frames/NNNN so far
+    RunDiagnostics diagnostics;              // for summary.yaml
+    StageProfile profile;
     std::uintmax_t series_bytes = 0, crush_bytes = 0;
     std::vector<PileResult> results;         // piles already driven
     DriveState drive;                        // the pile being driven

@@ -128,8 +128,10 @@ int dispatch(const Arguments& a, int argc, char** argv)
         if (!a.quiet) std::fprintf(stderr, "crushbox: done: %s\n", o.out_dir.c_str());
         return exit_done;
     }
-    if (!std::filesystem::is_directory(a.file))
-        throw InputError(Problem{a.file, 0, 0, "", "not a run folder (the output folder of crushbox run)"});
+    const std::filesystem::path dir(a.file);
+    if (!std::filesystem::is_directory(dir) ||
+        (!std::filesystem::exists(dir / "frames") && !std::filesystem::exists(dir / "series.csv")))
+        throw InputError(Problem{a.file, 0, 0, "", "not a run folder with frames/ or series.csv (the output folder of crushbox run)"});
     render_run(a.file);
     if (!a.quiet) std::fprintf(stderr, "crushbox: drew the pictures of %s\n", a.file.c_str());
     return exit_done;

@@ -1,9 +1,12 @@
 #include "pile_drive.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "frame_capture.hpp"
 #include "ground_surface.hpp"
+#include "input_error.hpp"
+#include "number_format.hpp"
 #include "scenario_check.hpp"
 
 namespace crushbox {
@@ -84,6 +87,11 @@ DriveState start_drive(RunContext& ctx, int k)
         for (const PileResult& r : ctx.results)
             if (r.name == spec.to_tip_of) d.tip_final = r.tip_elevation_m;
     d.next_row = ctx.scenario.output.series_every;
+    // a kinematic pile passes through the static floor: stop before it would
+    if (d.tip_final < 0)
+        throw InputError(Problem{ctx.scenario.file, 0, 0, "piles." + std::to_string(k) + ".depth",
+                                 "the tip would end " + format_number(-d.tip_final) + " m below the floor (ground at " +
+                                     format_number(d.surface) + " m here): a smaller depth"});
     d.crushes_before = ctx.crushes;
     d.steps_before = ctx.step;
     d.particles_start = ctx.particles.size();
@@ -126,7 +134,8 @@ void continue_drive(RunContext& ctx, DriveState& d, CsvWriter& series,
         while (!d.recent.empty() && d.recent.front().first < d.advance() - out.final_average - 1e-12) d.recent.pop_front();
         if (d.advance() + 1e-12 >= d.next_row) {
             write_row();
-            d.next_row += out.series_every;
+            // the next multiple of series_every past this advance (one row per step at most)
+            d.next_row = out.series_every * (std::floor(d.advance() / out.series_every + 1e-9) + 1);
         }
         // frames at the output.frames_at depths this pile passes
         const std::vector<double>& frames_at = out.frames_at;

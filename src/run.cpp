@@ -33,7 +33,11 @@ Particles initial_particles(const Scenario& s, bool& from_bed)
     from_bed = s.sample.source == "bed";
     if (s.sample.source == "generate") {
         GenerateSpec g{s.sample.generate.count, s.sample.generate.radius, s.sample.generate.radius_spread};
-        return generate_sample(g, s.container.width, s.container.height, std::uint64_t(s.seed)).discs;
+        try {
+            return generate_sample(g, s.container.width, s.container.height, std::uint64_t(s.seed)).discs;
+        } catch (const std::invalid_argument& e) {
+            throw InputError(Problem{s.file, 0, 0, "sample.generate", std::string(e.what()) + " (fewer or smaller discs, or a wider container)"});
+        }
     }
     if (s.sample.source == "discs") {
         Particles p;
@@ -49,18 +53,34 @@ Particles initial_particles(const Scenario& s, bool& from_bed)
     return bed.discs;
 }
 
-// the output folder must be creatable and writable
-void open_out_dir(const std::string& dir)
+// a folder must be creatable and writable; `create` = false removes what the probe made
+bool writable_folder(const fs::path& dir, bool create)
 {
     std::error_code ec;
+    const bool existed = fs::exists(dir);
     fs::create_directories(dir, ec);
-    const std::string probe = (fs::path(dir) / ".crushbox-write-test").string();
+    const std::string probe = (dir / ".crushbox-write-test").string();
     std::FILE* f = ec ? nullptr : std::fopen(probe.c_str(), "w");
-    if (!f)
+    if (f) {
+        std::fclose(f);
+        fs::remove(probe);
+    }
+    if (!create && !existed) fs::remove_all(dir, ec);
+    return f != nullptr;
+}
+
+void open_out_dir(const std::string& dir)
+{
+    if (!writable_folder(dir, true))
         throw InputError(Problem{dir, 0, 0, "output.directory",
                                  "cannot create or write the output folder (a writable folder is needed)"});
-    std::fclose(f);
-    fs::remove(probe);
+}
+
+// what a fresh run replaces: the files of an earlier run in the same folder
+void clear_earlier_run(const std::string& dir)
+{
+    for (const char* name : {"frames", "charts", "state", "summary.yaml", "particles_final.csv"})
+        fs::remove_all(fs::path(dir) / name);
 }
 
 void write_text_atomically(const std::string& path, const std::string& text)
@@ -141,6 +161,8 @@ void save_checkpoint(RunContext& ctx, const DriveState& drive, std::uint64_t sce
     c.fines_kg = ctx.fines_kg;
     c.wall_s = ctx.wall_s();
     c.frames_written = ctx.frames_written;
+    c.diagnostics = ctx.diagnostics;
+    c.profile = ctx.profile;
     c.series_bytes = fs::file_size(ctx.out_dir + "/series.csv");
     c.crush_bytes = fs::file_size(ctx.out_dir + "/crush_events.csv");
     c.results = ctx.results;
@@ -193,7 +215,16 @@ void run_scenario(const Scenario& s, const RunOptions& options)
                                      "the same ones, or run without --resume)"});
         particles = std::move(resumed.particles);
     } else {
+        if (options.resume && fs::exists(fs::path(options.out_dir) / "summary.yaml"))
+            throw InputError(Problem{options.out_dir, 0, 0, "",
+                                     "this run has finished (summary.yaml exists, no checkpoint): nothing to resume "
+                                     "(run without --resume to start again)"});
         particles = initial_particles(s, from_bed);
+        if (!from_bed && !s.preparation.save_bed.empty() &&
+            !writable_folder(fs::path(scenario_relative(s, s.preparation.save_bed)).parent_path(), false))
+            throw InputError(Problem{s.file, 0, 0, "preparation.save_bed",
+                                     "cannot write '" + scenario_relative(s, s.preparation.save_bed) +
+                                         "' (a path in a writable folder)"});
     }
     open_out_dir(options.out_dir);
 
@@ -214,7 +245,7 @@ void run_scenario(const Scenario& s, const RunOptions& options)
         fs::resize_file(series_path, resumed.series_bytes);
         fs::resize_file(crush_path, resumed.crush_bytes);
     } else {
-        fs::remove(checkpoint_path(ctx.out_dir));
+        clear_earlier_run(ctx.out_dir);
         write_text_atomically(ctx.out_dir + "/run.yaml", "# crushbox " + options.version + "\n# command: " +
                                                              options.command_line + "\n" + options.resolved_yaml);
     }
@@ -246,6 +277,8 @@ void run_scenario(const Scenario& s, const RunOptions& options)
         ctx.crushes = resumed.crushes;
         ctx.fines_kg = resumed.fines_kg;
         ctx.frames_written = resumed.frames_written;
+        ctx.diagnostics = resumed.diagnostics;
+        ctx.profile = resumed.profile;
         ctx.started -= std::chrono::duration_cast<std::chrono::steady_clock::duration>(
             std::chrono::duration<double>(resumed.wall_s));
         ctx.results = resumed.results;

@@ -1,6 +1,7 @@
 #include "scenario_check.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -10,6 +11,9 @@
 
 namespace crushbox {
 namespace {
+
+constexpr double degree = 3.14159265358979323846 / 180;   // rad
+constexpr double max_move_units = 2.0;                     // Box2D's b2_maxTranslation, length units per step
 
 // collects located problems; each helper names the rule it enforces in its message
 struct Checker {
@@ -125,7 +129,12 @@ void check_pile(const Scenario& s, std::size_t index, std::set<std::string>& ear
 {
     const PileSpec& p = s.piles[index];
     const std::string at = "piles." + std::to_string(index) + ".";
+    const bool plain_name = std::all_of(p.name.begin(), p.name.end(), [](char ch) {
+        return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.';
+    });
     if (p.name.empty()) c.fail(at + "name", "empty name (a unique name)");
+    else if (!plain_name)
+        c.fail(at + "name", "'" + p.name + "' is not allowed (letters, digits, '_', '-' and '.': it names CSV rows)");
     else if (earlier.count(p.name)) c.fail(at + "name", "'" + p.name + "' is used by an earlier pile (names must be unique)");
 
     if (p.shape == "polygon") {
@@ -138,7 +147,21 @@ void check_pile(const Scenario& s, std::size_t index, std::set<std::string>& ear
         c.positive(at + "width", p.width);
     }
     if (p.shape == "open") c.positive(at + "wall_thickness", p.wall_thickness);
-    if (p.shape == "triangular") c.in_range(at + "tip_angle", p.tip_angle, 1.0, 89.0, "degrees in [1, 89]");
+    if (p.shape == "triangular") {
+        c.in_range(at + "tip_angle", p.tip_angle, 1.0, 89.0, "degrees in [1, 89]");
+        const double tip_height = (p.width / 2) / std::tan(p.tip_angle * degree);
+        if (tip_height >= p.length)
+            c.fail(at + "tip_angle", "a tip " + format_number(tip_height) + " m tall is longer than the pile (length " +
+                                         format_number(p.length) + " m): a larger angle or a longer pile");
+    }
+    // Box2D moves no body more than 2 length units in a step
+    if (p.advance_per_step > max_move_units * s.solver.length_unit)
+        c.fail(at + "advance_per_step", format_number(p.advance_per_step) + " is not allowed (at most " +
+                                            format_number(max_move_units * s.solver.length_unit) +
+                                            " m: 2 x solver.length_unit, Box2D's largest move per step)");
+    if (p.depth >= s.container.height)
+        c.fail(at + "depth", format_number(p.depth) + " m is deeper than the container is tall (" +
+                                 format_number(s.container.height) + " m)");
     c.positive(at + "length", p.length);
     c.non_negative(at + "start_gap", p.start_gap);
     c.positive(at + "advance_per_step", p.advance_per_step);
@@ -166,7 +189,12 @@ void check_pile(const Scenario& s, std::size_t index, std::set<std::string>& ear
 void check_output(const OutputSpec& o, Checker& c)
 {
     c.positive("output.series_every", o.series_every);
-    for (std::size_t i = 0; i < o.frames_at.size(); ++i) c.non_negative("output.frames_at." + std::to_string(i), o.frames_at[i]);
+    for (std::size_t i = 0; i < o.frames_at.size(); ++i) {
+        c.non_negative("output.frames_at." + std::to_string(i), o.frames_at[i]);
+        if (i > 0 && !(o.frames_at[i] > o.frames_at[i - 1]))
+            c.fail("output.frames_at." + std::to_string(i), "depths must increase (" + format_number(o.frames_at[i]) +
+                                                                 " after " + format_number(o.frames_at[i - 1]) + ")");
+    }
     c.non_negative("output.final_average", o.final_average);
     c.positive("output.checkpoint_every", o.checkpoint_every);
 }

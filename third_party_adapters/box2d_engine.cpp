@@ -7,6 +7,7 @@
 // file is SI. See shared/BOX2D-NOTES.md for the measured facts behind these choices.
 #include <box2d/box2d.h>
 
+#include <algorithm>
 #include <array>
 #include <cassert>
 #include <map>
@@ -239,6 +240,38 @@ private:
             f.normal = Eigen::Vector2d(wm.normal.x, wm.normal.y);   // unit already (b2WorldManifold)
             contacts_.push_back(f);
         }
+        merge_corner_contacts();
+    }
+
+    // Two-sided edges do not know their neighbours: a disc on a pile corner touches the vertex of
+    // both edges that meet there and Box2D solves two contacts at one point. The disc has one
+    // contact there (coordination and P1 of the breakage rule): merge them, forces added.
+    void merge_corner_contacts()
+    {
+        const double same_point = 1e-6 * unit_;   // m: both contacts lie on the one vertex
+        pile_contacts_.clear();
+        for (std::size_t i = 0; i < contacts_.size(); ++i)
+            if (contacts_[i].a.kind == BodyKind::pile || contacts_[i].b.kind == BodyKind::pile) pile_contacts_.push_back(i);
+        bool merged = false;
+        for (std::size_t x = 0; x < pile_contacts_.size(); ++x) {
+            ContactForce& keep = contacts_[pile_contacts_[x]];
+            for (std::size_t y = x + 1; y < pile_contacts_.size(); ++y) {
+                ContactForce& twin = contacts_[pile_contacts_[y]];
+                if (twin.a.kind != keep.a.kind || twin.a.index != keep.a.index || twin.b.kind != keep.b.kind ||
+                    twin.b.index != keep.b.index || (twin.point - keep.point).norm() > same_point)
+                    continue;
+                keep.normal_N += twin.normal_N;
+                keep.tangent_N += twin.tangent_N;
+                if (twin.a.face == Face::tip || twin.b.face == Face::tip) keep.a.face = keep.b.face = Face::tip;
+                twin.a.kind = twin.b.kind = BodyKind::wall;   // marked: dropped below
+                twin.a.index = twin.b.index = -1;
+                merged = true;
+            }
+        }
+        if (merged)
+            contacts_.erase(std::remove_if(contacts_.begin(), contacts_.end(),
+                                           [](const ContactForce& c) { return c.a.index == -1 && c.b.index == -1; }),
+                            contacts_.end());
     }
 
     EngineSettings settings_;
@@ -250,6 +283,7 @@ private:
     std::map<b2Fixture*, float> nominal_friction_;  // only looked up, never iterated to decide an order
     bool frictionless_ = false;
     std::vector<ContactForce> contacts_;
+    std::vector<std::size_t> pile_contacts_;        // scratch of merge_corner_contacts
 };
 
 } // namespace

@@ -316,7 +316,14 @@ void apply_override(YAML::Node& root, const std::string& text, ReadContext& ctx)
         if (last) {
             node[part] = value;
         } else {
-            if (!node[part]) node[part] = YAML::Node(YAML::NodeType::Map);
+            if (!node[part]) {
+                // a list the file leaves at its default (piles: one pile) is built as that many items
+                const std::string& next = parts[i + 1];
+                const bool index_next = !next.empty() && std::all_of(next.begin(), next.end(), ::isdigit);
+                YAML::Node fresh(index_next ? YAML::NodeType::Sequence : YAML::NodeType::Map);
+                if (index_next) fresh.push_back(YAML::Node(YAML::NodeType::Map));
+                node[part] = fresh;
+            }
             node.reset(node[part]);
         }
     }

@@ -89,12 +89,16 @@ TEST_CASE("run: a pile moving through nothing feels no force")
     const std::string out = fresh_dir("empty");
     REQUIRE(run_file("empty_drive", out).status == 0);
     const Table series = read_csv(out + "/series.csv");
-    REQUIRE(series.size() > 3);
+    REQUIRE(series.size() > 40);
+    std::size_t in_air = 0;
     for (std::size_t i = 0; i < series.size(); ++i) {
+        if (series.num(i, "depth_m") > -0.001) continue;   // the tip still a millimetre or more above the discs
+        ++in_air;
         CHECK(series.num(i, "tip_N") == 0);
         CHECK(series.num(i, "outer_shaft_N") == 0);
         CHECK(series.num(i, "total_N") == 0);
     }
+    CHECK(in_air >= 45);
 }
 
 TEST_CASE("run: with friction 0 everywhere the shaft carries no vertical force")

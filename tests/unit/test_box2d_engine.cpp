@@ -432,3 +432,27 @@ TEST_CASE("engine: a flat pile pushing a disc onto the floor reports its force o
         CHECK(std::abs(residual) <= 1e-4 * on_tip->normal_N);
     }
 }
+
+TEST_CASE("engine: a disc on a pile corner has one contact, not one per edge meeting there")
+{
+    // the flat pile's bottom-left corner touches the disc along the 45 degree line through it:
+    // both edges meeting at the vertex collide with the disc; the adapter reports one contact
+    EngineSettings s;
+    s.gravity = Eigen::Vector2d(0, 0);
+    auto engine = crushbox::make_box2d_engine(s);
+    const double r = 0.003, width = 0.01;
+    const Eigen::Vector2d corner(0.05 - width / 2, 0.05);
+    const Eigen::Vector2d centre = corner + (r - 1e-5) * Eigen::Vector2d(-1, -1).normalized();
+    engine->add_disc(Disc{0, centre.x(), centre.y(), r, 0, 0, 0, 0}, 0.7);
+    engine->add_pile(0, crushbox::flat_pile(width, 0.1), Eigen::Vector2d(0.05, 0.05), 0.7);
+    engine->move_pile_to(0, Eigen::Vector2d(0.05, 0.05 - 1e-5));
+    engine->step();
+    int pile_contacts = 0;
+    for (const ContactForce& c : engine->contacts())
+        if (c.a.kind == BodyKind::pile || c.b.kind == BodyKind::pile) {
+            ++pile_contacts;
+            CHECK((c.a.kind == BodyKind::pile ? c.a.face : c.b.face) == Face::tip);   // a tip corner counts as tip
+            CHECK(c.normal_N > 0);
+        }
+    CHECK(pile_contacts == 1);
+}

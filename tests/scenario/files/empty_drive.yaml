@@ -1,11 +1,13 @@
-# A pile moving through nothing: three discs in a far corner, the pile driven in the open.
+# A pile moving through nothing: 5 cm of air above a row of discs (no gravity), then 0.5 mm into it.
+# The rows while the tip is in the air must carry no force.
 name: empty_drive
+gravity: [0, 0]
 container: {width: 0.2, height: 0.1}
 sample:
-  discs: [[0.005, 0.005, 0.004], [0.014, 0.005, 0.004], [0.023, 0.005, 0.004]]
+  discs: [[0.135, 0.003, 0.003], [0.142, 0.003, 0.003], [0.149, 0.003, 0.003], [0.156, 0.003, 0.003], [0.163, 0.003, 0.003]]
 preparation:
-  settle: {max_time: 0.05}
+  settle: {max_time: 0}
   compact: {enabled: false}
 piles:
-  - {name: p, shape: triangular, width: 0.02, x: 0.15, start_gap: 0.03, depth: 0.001, advance_per_step: 1.0e-4}
+  - {name: p, shape: triangular, width: 0.02, x: 0.15, start_gap: 0.05, depth: 0.0005, advance_per_step: 1.0e-4}
 output: {series_every: 0.001, images: false, vtk: false}
