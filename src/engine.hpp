@@ -21,7 +21,7 @@ struct BodyRef {
     Face face = Face::tip;    // pile only: the face fixture touched
 };
 
-// a touching contact after a step, from the regular solve only (never the TOI sub-steps)
+// a loaded contact after a step, from the regular solve only (never the TOI sub-steps)
 struct ContactForce {
     BodyRef a, b;
     double normal_N = 0;                  // N per thickness, >= 0 (impulse / dt)
@@ -64,7 +64,8 @@ public:
     virtual void set_frictionless(bool frictionless) = 0;
 
     virtual void step() = 0;
-    virtual const std::vector<ContactForce>& contacts() const = 0;   // touching contacts of the last step
+    // the contacts of the last step that carried a normal force (touching but unloaded ones are left out)
+    virtual const std::vector<ContactForce>& contacts() const = 0;
     // copies position, velocity and spin of every disc of `particles` (found by id) from the engine
     virtual void read_discs(Particles& particles) const = 0;
     virtual const EngineSettings& settings() const = 0;

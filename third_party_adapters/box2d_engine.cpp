@@ -214,7 +214,7 @@ private:
         body->SetLinearVelocity(b2Vec2(float(v.x() / unit_), float(v.y() / unit_)));
     }
 
-    // touching contacts with the regular solve's impulses, once per contact (never the TOI reports)
+    // loaded contacts with the regular solve's impulses, once per contact (never the TOI reports)
     void gather_contacts()
     {
         contacts_.clear();
@@ -223,6 +223,10 @@ private:
         for (b2Contact* c = world_.GetContactList(); c; c = c->GetNext()) {
             if (!c->IsTouching()) continue;
             const b2Manifold* m = c->GetManifold();
+            // a touching contact that carried no force counts for nothing downstream: skip it cheaply
+            float impulse = 0;
+            for (int i = 0; i < m->pointCount; ++i) impulse += m->points[i].normalImpulse;
+            if (!(impulse > 0)) continue;
             b2WorldManifold wm;
             c->GetWorldManifold(&wm);
             ContactForce f;
