@@ -1,5 +1,6 @@
 // The eight-fragment Apollonian packing of a broken disc (SPEC section 4, paper Fig. 1c).
 #include "breakage_geometry.hpp"
+#include "constants.hpp"
 
 #include <array>
 #include <cassert>
@@ -9,7 +10,6 @@ namespace crushbox {
 
 namespace {
 
-constexpr double k_pi = 3.14159265358979323846; // pi, to double precision
 
 // one fragment of the packing in units of the parent radius, in the (a, b) frame of the header
 struct UnitFragment {
@@ -35,10 +35,6 @@ constexpr std::array<UnitFragment, 8> k_packing{{
     {-k_half, -k_third_offset, k_sixth},
 }};
 
-double disc_area(double radius) // m^2 from m
-{
-    return k_pi * radius * radius;
-}
 
 } // namespace
 

@@ -1,5 +1,6 @@
 // The Brazilian-test breakage criterion (SPEC section 4, paper section 3 and Fig. 1b).
 #include "breakage_rule.hpp"
+#include "constants.hpp"
 
 #include <cassert>
 #include <cmath>
@@ -8,7 +9,6 @@ namespace crushbox {
 
 namespace {
 
-constexpr double k_pi = 3.14159265358979323846; // pi, to double precision
 constexpr double k_reference_radius = 1.0e-3; // m, the radius at which strength_at_1mm holds
 
 } // namespace
@@ -17,7 +17,7 @@ double tensile_stress(double P1, double radius, double thickness)
 {
     // paper Fig. 1b: sigma_t = 2 P1 / (pi D L)
     const double diameter = 2.0 * radius; // m
-    return 2.0 * P1 / (k_pi * diameter * thickness);
+    return 2.0 * P1 / (pi * diameter * thickness);
 }
 
 double strength(double radius, const StrengthModel& model)
@@ -29,7 +29,7 @@ double strength(double radius, const StrengthModel& model)
 double crushing_force(double radius, const StrengthModel& model)
 {
     // solve 2 P / (pi 2r L) = sigma_max(r) for P
-    return strength(radius, model) * k_pi * radius * model.thickness;
+    return strength(radius, model) * pi * radius * model.thickness;
 }
 
 void add_contact(LoadState& state, double normal_force_N, const Eigen::Vector2d& normal)

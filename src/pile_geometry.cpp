@@ -1,5 +1,6 @@
 // Pile outlines, their faces, polygon checks and convex decomposition (see pile_geometry.hpp).
 #include "pile_geometry.hpp"
+#include "constants.hpp"
 
 #include <algorithm>
 #include <cassert>
@@ -20,7 +21,6 @@ using Loop = std::vector<Vec>;
 constexpr double kCollinearTolerance = 1e-12;
 // an edge whose unit outward normal has n.y below minus this faces downward (tip)
 constexpr double kDownwardNormal = 1e-9;
-constexpr double kPi = 3.14159265358979323846;
 
 double cross(const Vec& a, const Vec& b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -234,7 +234,7 @@ PileOutline triangular_pile(double width, double tip_angle_deg, double length)
 {
     assert(width > 0 && tip_angle_deg > 0 && tip_angle_deg < 90);
     const double half = 0.5 * width;                                     // m
-    const double tip_height = half / std::tan(tip_angle_deg * kPi / 180.0); // m, apex to shoulders
+    const double tip_height = half / std::tan(tip_angle_deg * pi / 180.0); // m, apex to shoulders
     assert(length > tip_height);
 
     // apex, right shoulder, right top, left top, left shoulder

@@ -1,4 +1,5 @@
 #include "preparation.hpp"
+#include "constants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +11,6 @@ namespace {
 
 constexpr double row_interval_s = 1e-2;        // s of preparation between rows (SPEC section 3)
 constexpr double wall_thickness_m = 0.02;      // m, thickness of the container's wall boxes
-constexpr double pi = 3.14159265358979323846;
 
 // one preparation.csv row every row_interval_s of simulated time
 struct RowClock {
@@ -105,7 +105,7 @@ double kinetic_energy(const Particles& p, double areal_density)
     double e = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
         const double r = p.radius[i];
-        const double m = areal_density * pi * r * r;
+        const double m = areal_density * disc_area(r);
         e += 0.5 * m * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) + 0.25 * m * r * r * p.omega[i] * p.omega[i];
     }
     return e;

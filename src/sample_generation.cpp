@@ -1,4 +1,5 @@
 #include "sample_generation.hpp"
+#include "constants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -18,7 +19,6 @@ constexpr double kMaxSpacing = 3.0;
 // neighbours stay at least twice that apart and discs never touch a wall
 constexpr double kClearance = 0.01;
 constexpr int kBisections = 60;
-constexpr double kPi = 3.14159265358979323846;
 
 // A hexagonal lattice of sites filled row by row from the floor; row 0 sits on the floor.
 struct Lattice {
@@ -130,7 +130,7 @@ GenerateResult generate_sample(const GenerateSpec& spec, double width, double he
             d.x = lattice.x(row, i) + room * u;
             d.y = lattice.y(row) + room * v;
             result.discs.add(d);
-            disc_area += kPi * d.radius * d.radius;
+            disc_area += pi * d.radius * d.radius;
         }
         remaining -= placed;
     }

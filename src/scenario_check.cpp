@@ -6,13 +6,14 @@
 #include <filesystem>
 #include <set>
 
+#include "constants.hpp"
 #include "number_format.hpp"
 #include "pile_geometry.hpp"
 
 namespace crushbox {
 namespace {
 
-constexpr double degree = 3.14159265358979323846 / 180;   // rad
+constexpr double degree = pi / 180;   // rad
 constexpr double max_move_units = 2.0;                     // Box2D's b2_maxTranslation, length units per step
 
 // collects located problems; each helper names the rule it enforces in its message

@@ -4,12 +4,12 @@
 #include <cmath>
 
 #include "number_format.hpp"
+#include "constants.hpp"
 #include "run_context.hpp"
 
 namespace crushbox {
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
 
 double seconds_since(std::chrono::steady_clock::time_point t)
 {

@@ -1,4 +1,5 @@
 #include "cairo_pictures.hpp"
+#include "constants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,7 +17,6 @@ using namespace plot;
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
 
 // layout of a snapshot, px: title band on top, legend band at the bottom, the view between
 constexpr double band_top = 62, band_bottom = 58, side_margin = 12;

@@ -1,4 +1,5 @@
 #include "cairo_plot.hpp"
+#include "constants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +12,6 @@ namespace crushbox::plot {
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
 constexpr const char* font_family = "DejaVu Sans";
 constexpr double cap_height = 0.72;   // of the font size, for vertical alignment
 

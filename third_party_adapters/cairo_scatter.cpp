@@ -1,6 +1,7 @@
 // draw_scatter_png (cairo_scatter.hpp): axes, grid, marks, the joining line, markers and labels,
 // with the colours, text and PNG helpers of cairo_plot.hpp.
 #include "cairo_scatter.hpp"
+#include "constants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +15,6 @@ using namespace plot;
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
 
 // sizes, px
 constexpr double title_size = 18, label_size = 15, tick_size = 13, point_label_size = 12, legend_size = 13;
