@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# `make reproduce`: prepares the paper's bed (once), runs the four paper scenarios at the default
-# settings and writes docs/reproduction.md, this project's figures beside the paper's.
+# `make reproduce`: prepares the paper's bed (once), runs the four paper scenarios as shipped (the
+# defaults but for time_step 1.25e-5 s, see the scenario files) and writes docs/reproduction.md, this project's figures beside the paper's.
 # Run from the repository root after `make build`. Takes about an hour on one core.
 set -euo pipefail
 bin=./build/crushbox
@@ -33,8 +33,8 @@ ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (b == 0) print "-"; else printf "%
   echo
   echo "Made by \`make reproduce\` on $(date -u +%Y-%m-%d), crushbox $($bin --version | cut -d' ' -f2),"
   echo "$(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'). Default settings of"
-  echo "SPEC section 2 except time_step 2.5e-5 s, set in the scenario files (8/3 iterations, advance 1e-5 m"
-  echo "per step: 10x the paper's 1e-6, so the pile moves at 0.4 m/s)."
+  echo "SPEC section 2 except time_step 1.25e-5 s, set in the scenario files (8/3 iterations, advance 1e-5 m"
+  echo "per step: 10x the paper's 1e-6, so the pile moves at 0.8 m/s)."
   echo "Forces are N per metre of thickness, means over the last 3 cm of advance (\`output.final_average\`)."
   echo
   echo "| pile | tip N (paper) | outer shaft N (paper) | inner shaft N (paper) | total N (paper) | crushed | max generation (paper) | particles at end | wall time s |"
