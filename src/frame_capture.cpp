@@ -13,8 +13,14 @@ Frame capture_frame(const RunContext& ctx, int index)
     const Particles& p = ctx.particles;
     Frame f;
     f.index = index;
-    f.depth_m = ctx.active_pile >= 0 ? ctx.active_depth_m : 0;
-    f.pile = ctx.active_pile >= 0 ? ctx.scenario.piles[ctx.active_pile].name : "";
+    // the pile being driven, or at the end the last one driven
+    if (ctx.active_pile >= 0) {
+        f.depth_m = ctx.active_depth_m;
+        f.pile = ctx.scenario.piles[ctx.active_pile].name;
+    } else if (!ctx.results.empty()) {
+        f.depth_m = ctx.results.back().depth_m;
+        f.pile = ctx.results.back().name;
+    }
     f.time_s = ctx.time_s;
     f.container_width = ctx.scenario.container.width;
     f.container_height = ctx.scenario.container.height;
