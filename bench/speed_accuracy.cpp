@@ -289,14 +289,18 @@ void write_csv(const fs::path& path, const std::vector<Row>& rows)
     }
 }
 
-// wall time against the error in total resistance; the non-dominated runs joined by a line
-void write_chart(const fs::path& path, const std::vector<Row>& rows, bool quick)
+// which error a chart plots against wall time
+enum class ChartError { total, crushed };
+
+// wall time against an error; the non-dominated runs joined by a line
+void write_chart(const fs::path& path, const std::vector<Row>& rows, bool quick, ChartError error)
 {
     crushbox::ScatterChart chart;
     chart.title = std::string("Speed and accuracy: flat pile driven ") + (quick ? "2" : "6") +
                   " cm into 900 discs, against the most refined run";
     chart.x_label = "Wall time of the run (s)";
-    chart.y_label = "Error in final total resistance |F - F_ref| / F_ref";
+    chart.y_label = error == ChartError::total ? "Error in final total resistance |F - F_ref| / F_ref"
+                                               : "Error in the number of crushes |n - n_ref| / n_ref";
     chart.failed_label = "failed (unhealthy)";
     std::vector<std::size_t> candidates;   // runs that can be on the front
     for (const Row& row : rows) {
@@ -306,12 +310,13 @@ void write_chart(const fs::path& path, const std::vector<Row>& rows, bool quick)
             if (r.ok()) chart.x_marks.emplace_back(r.wall_s, "reference");
             continue;
         }
-        if (r.ok() && !std::isfinite(row.err_total)) continue;   // no reference to compare with
+        const double err = error == ChartError::total ? row.err_total : row.err_crushed;
+        if (r.ok() && !std::isfinite(err)) continue;   // no reference to compare with
         crushbox::ScatterPoint p;
         p.label = row.setting.name;
         p.x = r.wall_s;
         p.failed = !r.ok();
-        p.y = p.failed ? 0 : row.err_total;
+        p.y = p.failed ? 0 : err;
         if (!p.failed) candidates.push_back(chart.points.size());
         chart.points.push_back(p);
     }
@@ -411,7 +416,8 @@ int main(int argc, char** argv)
     const std::string suffix = quick ? "_quick" : "";
     const fs::path csv = results / ("speed_accuracy" + suffix + ".csv"), png = results / ("speed_accuracy" + suffix + ".png");
     write_csv(csv, rows);
-    write_chart(png, rows, quick);
+    write_chart(png, rows, quick, ChartError::total);
+    write_chart(results / ("speed_accuracy_crushes" + suffix + ".png"), rows, quick, ChartError::crushed);
     std::printf("\nwrote %s and %s (%zu rows, %d from earlier runs)\n", csv.c_str(), png.c_str(), rows.size(), earlier);
     return 0;
 }
