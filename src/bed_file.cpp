@@ -1,11 +1,10 @@
 #include "bed_file.hpp"
+#include "atomic_file.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cassert>
 #include <cerrno>
 #include <charconv>
-#include <chrono>
 #include <climits>
 #include <cmath>
 #include <cstdio>
@@ -78,13 +77,6 @@ std::string format_bed(const Bed& bed)
 }
 
 // A name in the destination's folder that no other writer in this process or another uses.
-std::string temporary_name(const std::string& path)
-{
-    static std::atomic<unsigned> counter{0};
-    const auto now = std::chrono::steady_clock::now().time_since_epoch().count();
-    return path + ".tmp-" + std::to_string(now) + "-" + std::to_string(counter++);
-}
-
 // One token of a line: its text and the 1-based column where it starts.
 struct Token {
     std::string_view text;
@@ -226,21 +218,10 @@ void write_bed(const std::string& path, const Bed& bed)
            p.vy.size() == p.size() && p.omega.size() == p.size() && p.generation.size() == p.size());
     const std::string text = format_bed(bed);
 
-    // write the whole file under a temporary name, then rename it into place
-    const std::string tmp = temporary_name(path);
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) throw std::runtime_error("cannot write bed file " + path + ": " + std::strerror(errno));
-    const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0;
-    const int write_errno = errno;
-    if (std::fclose(f) != 0 || !written) {
-        const int e = written ? errno : write_errno;
-        std::remove(tmp.c_str());
-        throw std::runtime_error("cannot write bed file " + path + ": " + std::strerror(e));
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        const int e = errno;
-        std::remove(tmp.c_str());
-        throw std::runtime_error("cannot write bed file " + path + " (renaming " + tmp + "): " + std::strerror(e));
+    try {
+        write_file_atomically(path, text);
+    } catch (const std::runtime_error& e) {
+        throw std::runtime_error(std::string("bed file: ") + e.what());
     }
 }
 

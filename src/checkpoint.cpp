@@ -1,4 +1,5 @@
 #include "checkpoint.hpp"
+#include "atomic_file.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -110,16 +111,9 @@ void write_checkpoint(const std::string& out_dir, const Checkpoint& c)
                  .str();
     s += "end\n";
 
-    // atomically: the whole file under a temporary name, then renamed over the old one
     const std::filesystem::path path = checkpoint_path(out_dir);
     std::filesystem::create_directories(path.parent_path());
-    const std::string tmp = path.string() + ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary);
-        out << s;
-        if (!out.flush()) throw std::runtime_error("cannot write " + tmp);
-    }
-    std::filesystem::rename(tmp, path);
+    write_file_atomically(path.string(), s);
 }
 
 Checkpoint read_checkpoint(const std::string& out_dir)

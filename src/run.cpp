@@ -3,8 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
+#include "atomic_file.hpp"
 #include "bed_file.hpp"
 #include "cairo_pictures.hpp"
 #include "frame_capture.hpp"
@@ -83,17 +83,6 @@ void clear_earlier_run(const std::string& dir)
         fs::remove_all(fs::path(dir) / name);
 }
 
-void write_text_atomically(const std::string& path, const std::string& text)
-{
-    const std::string tmp = path + ".tmp";
-    {
-        std::ofstream out(tmp);
-        out << text;
-        if (!out) throw std::runtime_error("cannot write " + tmp);
-    }
-    fs::rename(tmp, path);
-}
-
 void write_particles_final(RunContext& ctx)
 {
     if (ctx.contacts.load.size() != ctx.particles.size())
@@ -138,7 +127,7 @@ void write_summary(const RunContext& ctx)
     s += "force_balance_error_max: " + format_number(ctx.diagnostics.balance_error_max) + "\n";
     s += "profile_s: {solve: " + format_number(ctx.profile.solve_s) + ", gather: " + format_number(ctx.profile.gather_s) +
          ", break: " + format_number(ctx.profile.break_s) + "}\n";
-    write_text_atomically(ctx.out_dir + "/summary.yaml", s);
+    write_file_atomically(ctx.out_dir + "/summary.yaml", s);
 }
 
 } // namespace
@@ -246,7 +235,7 @@ void run_scenario(const Scenario& s, const RunOptions& options)
         fs::resize_file(crush_path, resumed.crush_bytes);
     } else {
         clear_earlier_run(ctx.out_dir);
-        write_text_atomically(ctx.out_dir + "/run.yaml", "# crushbox " + options.version + "\n# command: " +
+        write_file_atomically(ctx.out_dir + "/run.yaml", "# crushbox " + options.version + "\n# command: " +
                                                              options.command_line + "\n" + options.resolved_yaml);
     }
     CsvWriter preparation;

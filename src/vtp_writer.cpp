@@ -1,4 +1,5 @@
 #include "vtp_writer.hpp"
+#include "atomic_file.hpp"
 
 #include <charconv>
 #include <cstdlib>
@@ -312,17 +313,7 @@ void write_vtp(const std::string& path, const Frame& frame)
         << "  </PolyData>\n"
         << "</VTKFile>\n";
 
-    // atomic: write beside, then rename over
-    const std::string tmp = path + ".tmp";
-    {
-        std::ofstream file(tmp, std::ios::binary | std::ios::trunc);
-        file << out.str();
-        file.close();
-        if (!file) throw std::runtime_error("cannot write " + tmp);
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + ec.message());
+    write_file_atomically(path, out.str());
 }
 
 Frame read_vtp(const std::string& path)
