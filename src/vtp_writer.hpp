@@ -23,6 +23,11 @@
 
 namespace crushbox {
 
+// CellData "kind" (see above)
+constexpr int kind_disc = 0;
+constexpr int kind_polyline = 1;
+constexpr int kind_contact = 2;
+
 // writes path + ".tmp", then renames it over path (a reader never sees half a frame);
 // throws std::runtime_error when the file cannot be written
 void write_vtp(const std::string& path, const Frame& frame);
