@@ -1,5 +1,6 @@
-// Pile outlines, their faces, polygon checks and convex decomposition (see pile_geometry.hpp).
+// Pile outlines, their faces and the polygon checks (see pile_geometry.hpp); convex pieces: convex_pieces.cpp.
 #include "pile_geometry.hpp"
+#include "polygon_math.hpp"
 #include "constants.hpp"
 
 #include <algorithm>
@@ -14,58 +15,7 @@ namespace crushbox {
 
 namespace {
 
-using Vec = Eigen::Vector2d;
-using Loop = std::vector<Vec>;
-
-// relative: a turn with |cross| <= this * |e1| * |e2| counts as straight (collinear)
-constexpr double kCollinearTolerance = 1e-12;
-// an edge whose unit outward normal has n.y below minus this faces downward (tip)
-constexpr double kDownwardNormal = 1e-9;
-
-double cross(const Vec& a, const Vec& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-std::size_t next_index(std::size_t i, std::size_t n) { return (i + 1) % n; }
-
-// side of c relative to the line a -> b: +1 left, -1 right, 0 on it (within the tolerance);
-// also the turn at b along a -> b -> c: +1 convex in a CCW loop, -1 reflex, 0 straight
-int orient(const Vec& a, const Vec& b, const Vec& c)
-{
-    const double v = cross(b - a, c - a);
-    const double tol = kCollinearTolerance * (b - a).norm() * (c - a).norm();
-    if (v > tol) return 1;
-    if (v < -tol) return -1;
-    return 0;
-}
-
-// p, known to be on the line a -> b, lies within the segment's box
-bool within_box(const Vec& a, const Vec& b, const Vec& p)
-{
-    return p.x() >= std::min(a.x(), b.x()) && p.x() <= std::max(a.x(), b.x()) &&
-           p.y() >= std::min(a.y(), b.y()) && p.y() <= std::max(a.y(), b.y());
-}
-
-bool on_segment(const Vec& a, const Vec& b, const Vec& p)
-{
-    return orient(a, b, p) == 0 && within_box(a, b, p);
-}
-
-// closed segments ab and cd share at least one point (crossing or touching)
-bool segments_touch(const Vec& a, const Vec& b, const Vec& c, const Vec& d)
-{
-    const int o1 = orient(a, b, c);
-    const int o2 = orient(a, b, d);
-    const int o3 = orient(c, d, a);
-    const int o4 = orient(c, d, b);
-    if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-    return (o1 == 0 && within_box(a, b, c)) || (o2 == 0 && within_box(a, b, d)) ||
-           (o3 == 0 && within_box(c, d, a)) || (o4 == 0 && within_box(c, d, b));
-}
-
-// p inside or on the counter-clockwise triangle abc
-bool in_closed_triangle(const Vec& a, const Vec& b, const Vec& c, const Vec& p)
-{
-    return orient(a, b, p) >= 0 && orient(b, c, p) >= 0 && orient(c, a, p) >= 0;
-}
+using namespace polygon;
 
 // faces of a loop: edges whose outward normal points downward are tip, the others outer shaft
 std::vector<Face> downward_faces(const Loop& loop)
@@ -78,127 +28,6 @@ std::vector<Face> downward_faces(const Loop& loop)
         if (normal_y < -kDownwardNormal) faces[i] = Face::tip;
     }
     return faces;
-}
-
-// ear clipping of a simple CCW loop into CCW triangles of vertex indices; of the ears
-// available at each step the fattest is cut, which keeps slivers away from Box2D
-std::vector<std::vector<int>> triangulate(const Loop& loop)
-{
-    std::vector<int> left(loop.size());
-    std::iota(left.begin(), left.end(), 0);
-    std::vector<std::vector<int>> triangles;
-
-    while (left.size() > 3) {
-        const std::size_t m = left.size();
-        std::size_t best = m;
-        double best_quality = -1.0;
-        bool dropped_straight = false;
-        for (std::size_t i = 0; i < m; ++i) {
-            const Vec& a = loop[left[(i + m - 1) % m]];
-            const Vec& b = loop[left[i]];
-            const Vec& c = loop[left[next_index(i, m)]];
-            const int t = orient(a, b, c);
-
-            // a straight vertex encloses no area: drop it
-            if (t == 0 && (b - a).dot(c - b) > 0) {
-                left.erase(left.begin() + static_cast<std::ptrdiff_t>(i));
-                dropped_straight = true;
-                break;
-            }
-            if (t <= 0) continue;
-
-            // an ear holds no other remaining vertex, not even on its boundary
-            bool ear = true;
-            for (std::size_t k = 0; k < m && ear; ++k) {
-                if (k == i || k == next_index(i, m) || k == (i + m - 1) % m) continue;
-                if (in_closed_triangle(a, b, c, loop[left[k]])) ear = false;
-            }
-            if (!ear) continue;
-
-            // quality: twice the area over the longest edge squared (1 for a fat triangle, 0 for a sliver)
-            const double longest2 =
-                std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
-            const double quality = cross(b - a, c - b) / longest2;
-            if (quality > best_quality) {
-                best_quality = quality;
-                best = i;
-            }
-        }
-        if (dropped_straight) continue;
-
-        // a simple loop always has an ear (two-ears theorem); check_polygon rules out the rest
-        assert(best < m && "convex_pieces: loop is not simple");
-        if (best == m) break;
-        triangles.push_back({left[(best + m - 1) % m], left[best], left[next_index(best, m)]});
-        left.erase(left.begin() + static_cast<std::ptrdiff_t>(best));
-    }
-
-    // the last three, unless they are straight
-    if (left.size() == 3 && orient(loop[left[0]], loop[left[1]], loop[left[2]]) > 0) {
-        triangles.push_back(left);
-    }
-    return triangles;
-}
-
-// corners of a piece (non-straight vertices); -1 when some vertex is reflex
-int corner_count(const Loop& loop, const std::vector<int>& piece)
-{
-    const std::size_t m = piece.size();
-    int corners = 0;
-    for (std::size_t i = 0; i < m; ++i) {
-        const int t = orient(loop[piece[(i + m - 1) % m]], loop[piece[i]], loop[piece[next_index(i, m)]]);
-        if (t < 0) return -1;
-        if (t > 0) ++corners;
-    }
-    return corners;
-}
-
-// p and q share the diagonal p[i] -> p[i+1] (q runs it the other way): one loop without it
-std::vector<int> join(const std::vector<int>& p, std::size_t i, const std::vector<int>& q)
-{
-    [[maybe_unused]] const int a = p[i];
-    const int b = p[next_index(i, p.size())];
-    const std::size_t j = static_cast<std::size_t>(std::find(q.begin(), q.end(), b) - q.begin());
-    assert(j < q.size() && q[next_index(j, q.size())] == a);
-
-    // p from b round to a, then q from after a round to before b
-    std::vector<int> joined;
-    for (std::size_t k = 0; k < p.size(); ++k) joined.push_back(p[(i + 1 + k) % p.size()]);
-    for (std::size_t k = 2; k < q.size(); ++k) joined.push_back(q[(j + k) % q.size()]);
-    return joined;
-}
-
-// Hertel-Mehlhorn: remove diagonals while the merged piece stays convex and small enough
-void merge_pieces(const Loop& loop, std::vector<std::vector<int>>& pieces, int max_vertices)
-{
-    bool merged = true;
-    while (merged) {
-        merged = false;
-
-        // which piece owns each directed edge
-        std::map<std::pair<int, int>, std::size_t> owner;
-        for (std::size_t p = 0; p < pieces.size(); ++p) {
-            for (std::size_t i = 0; i < pieces[p].size(); ++i) {
-                owner[{pieces[p][i], pieces[p][next_index(i, pieces[p].size())]}] = p;
-            }
-        }
-
-        // the first diagonal whose removal is allowed goes; then start over
-        for (std::size_t p = 0; p < pieces.size() && !merged; ++p) {
-            for (std::size_t i = 0; i < pieces[p].size() && !merged; ++i) {
-                const int a = pieces[p][i];
-                const int b = pieces[p][next_index(i, pieces[p].size())];
-                const auto it = owner.find({b, a});
-                if (it == owner.end() || it->second <= p) continue;
-                std::vector<int> joined = join(pieces[p], i, pieces[it->second]);
-                const int corners = corner_count(loop, joined);
-                if (corners < 0 || corners > max_vertices) continue;
-                pieces[p] = std::move(joined);
-                pieces.erase(pieces.begin() + static_cast<std::ptrdiff_t>(it->second));
-                merged = true;
-            }
-        }
-    }
 }
 
 } // namespace
@@ -355,30 +184,6 @@ double signed_area(const std::vector<Eigen::Vector2d>& loop)
     double twice = 0.0; // m^2
     for (std::size_t i = 0; i < loop.size(); ++i) twice += cross(loop[i], loop[next_index(i, loop.size())]);
     return 0.5 * twice;
-}
-
-std::vector<std::vector<Eigen::Vector2d>> convex_pieces(const std::vector<Eigen::Vector2d>& loop,
-                                                        int max_vertices)
-{
-    assert(max_vertices >= 3);
-    assert(signed_area(loop) > 0);
-
-    // triangles, then merged into convex pieces
-    std::vector<std::vector<int>> pieces = triangulate(loop);
-    merge_pieces(loop, pieces, max_vertices);
-
-    // coordinates, without straight vertices
-    std::vector<std::vector<Eigen::Vector2d>> out;
-    for (const std::vector<int>& piece : pieces) {
-        const std::size_t m = piece.size();
-        Loop corners;
-        for (std::size_t i = 0; i < m; ++i) {
-            const Vec& v = loop[piece[i]];
-            if (orient(loop[piece[(i + m - 1) % m]], v, loop[piece[next_index(i, m)]]) != 0) corners.push_back(v);
-        }
-        out.push_back(std::move(corners));
-    }
-    return out;
 }
 
 bool point_in_loop(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& loop)
