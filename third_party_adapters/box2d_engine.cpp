@@ -227,11 +227,27 @@ private:
             float impulse = 0;
             for (int i = 0; i < m->pointCount; ++i) impulse += m->points[i].normalImpulse;
             if (!(impulse > 0)) continue;
-            b2WorldManifold wm;
-            c->GetWorldManifold(&wm);
             ContactForce f;
             f.a = decode(c->GetFixtureA()->GetUserData().pointer);
             f.b = decode(c->GetFixtureB()->GetUserData().pointer);
+            if (f.a.kind == BodyKind::disc && f.b.kind == BodyKind::disc) {
+                // two discs (most contacts): the normal joins the centres, the point lies between the
+                // surfaces; cheaper than GetWorldManifold, and the same for circles
+                const b2Vec2 ca = c->GetFixtureA()->GetBody()->GetPosition();
+                const b2Vec2 cb = c->GetFixtureB()->GetBody()->GetPosition();
+                const b2Vec2 d = cb - ca;
+                const float length = d.Length();
+                const b2Vec2 n = length > b2_epsilon ? (1.0f / length) * d : b2Vec2(1, 0);
+                const float ra = c->GetFixtureA()->GetShape()->m_radius, rb = c->GetFixtureB()->GetShape()->m_radius;
+                f.normal_N = impulse * impulse_to_force;
+                f.tangent_N = m->points[0].tangentImpulse * impulse_to_force;
+                f.normal = Eigen::Vector2d(n.x, n.y);
+                f.point = from_b2(0.5f * ((ca + ra * n) + (cb - rb * n)));
+                contacts_.push_back(f);
+                continue;
+            }
+            b2WorldManifold wm;
+            c->GetWorldManifold(&wm);
             if (f.a.kind == BodyKind::pile) f.a.face = pile_face(c, c->GetFixtureA(), f.a.face);
             if (f.b.kind == BodyKind::pile) f.b.face = pile_face(c, c->GetFixtureB(), f.b.face);
             b2Vec2 point(0, 0);
