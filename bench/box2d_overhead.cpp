@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "preparation.hpp"
+#include "run.hpp"
 #include "run_context.hpp"
 #include "sample_generation.hpp"
 
@@ -126,24 +127,12 @@ std::unique_ptr<RunContext> crushbox_context(const Scenario& s, const Particles&
     ctx->health.container_height = s.container.height;
     ctx->health.max_overlap_fraction = s.solver.max_overlap;
     ctx->health.ceiling = 10 * s.container.height;
-    ctx->breakage.strength = StrengthModel{s.breakage.max_coordination, s.breakage.strength_at_1mm,
-                                           s.breakage.size_exponent, s.material.thickness};
-    ctx->breakage.orientation = s.breakage.orientation == "along" ? Orientation::along : Orientation::split;
-    ctx->breakage.min_fragment_radius = s.breakage.min_fragment_radius;
-    ctx->breakage.areal_density = s.material.density * s.material.thickness;
-    ctx->breakage.friction = s.material.friction;
+    ctx->breakage = breakage_model(s);
     ctx->crush_log = CsvWriter("/dev/null", {"step", "pile", "depth_m", "parent_id", "generation", "x_m", "y_m",
                                              "radius_m", "coordination", "max_force_N", "sigma_t_Pa", "strength_Pa",
                                              "fragments", "fines_kg"});
 
-    EngineSettings es;
-    es.time_step = s.solver.time_step.seconds;
-    es.velocity_iterations = s.solver.velocity_iterations;
-    es.position_iterations = s.solver.position_iterations;
-    es.continuous = s.solver.continuous;
-    es.length_unit = s.solver.length_unit;
-    es.gravity = Eigen::Vector2d(s.gravity[0], s.gravity[1]);
-    es.areal_density = s.material.density * s.material.thickness;
+    const EngineSettings es = engine_settings(s);
     ctx->engine = make_box2d_engine(es);
     add_container(*ctx->engine, s.container);
     for (std::size_t i = 0; i < ctx->particles.size(); ++i) ctx->engine->add_disc(ctx->particles.get(i), s.material.friction);

@@ -132,6 +132,31 @@ void write_summary(const RunContext& ctx)
 
 } // namespace
 
+EngineSettings engine_settings(const Scenario& s)
+{
+    EngineSettings es;
+    es.time_step = s.solver.time_step.seconds;
+    es.velocity_iterations = s.solver.velocity_iterations;
+    es.position_iterations = s.solver.position_iterations;
+    es.continuous = s.solver.continuous;
+    es.length_unit = s.solver.length_unit;
+    es.gravity = Eigen::Vector2d(s.gravity[0], s.gravity[1]);
+    es.areal_density = s.material.density * s.material.thickness;
+    return es;
+}
+
+BreakageModel breakage_model(const Scenario& s)
+{
+    BreakageModel b;
+    b.strength = StrengthModel{s.breakage.max_coordination, s.breakage.strength_at_1mm, s.breakage.size_exponent,
+                               s.material.thickness};
+    b.orientation = s.breakage.orientation == "along" ? Orientation::along : Orientation::split;
+    b.min_fragment_radius = s.breakage.min_fragment_radius;
+    b.areal_density = s.material.density * s.material.thickness;
+    b.friction = s.material.friction;
+    return b;
+}
+
 std::string default_out_dir(const Scenario& s)
 {
     return s.output.directory.empty() ? "runs/" + s.name : s.output.directory;
@@ -158,31 +183,6 @@ void save_checkpoint(RunContext& ctx, const DriveState& drive, std::uint64_t sce
     c.drive = drive;
     c.particles = ctx.particles;
     write_checkpoint(ctx.out_dir, c);
-}
-
-EngineSettings engine_settings(const Scenario& s)
-{
-    EngineSettings es;
-    es.time_step = s.solver.time_step.seconds;
-    es.velocity_iterations = s.solver.velocity_iterations;
-    es.position_iterations = s.solver.position_iterations;
-    es.continuous = s.solver.continuous;
-    es.length_unit = s.solver.length_unit;
-    es.gravity = Eigen::Vector2d(s.gravity[0], s.gravity[1]);
-    es.areal_density = s.material.density * s.material.thickness;
-    return es;
-}
-
-BreakageModel breakage_model(const Scenario& s)
-{
-    BreakageModel b;
-    b.strength = StrengthModel{s.breakage.max_coordination, s.breakage.strength_at_1mm, s.breakage.size_exponent,
-                               s.material.thickness};
-    b.orientation = s.breakage.orientation == "along" ? Orientation::along : Orientation::split;
-    b.min_fragment_radius = s.breakage.min_fragment_radius;
-    b.areal_density = s.material.density * s.material.thickness;
-    b.friction = s.material.friction;
-    return b;
 }
 
 } // namespace

@@ -2,6 +2,8 @@
 // A whole run: sample, preparation, the piles one after another, and the output folder of SPEC section 3.
 #include <string>
 
+#include "breakage_pass.hpp"
+#include "engine.hpp"
 #include "scenario.hpp"
 
 namespace crushbox {
@@ -15,6 +17,10 @@ struct RunOptions {
     bool resume = false;          // continue from DIR/state/checkpoint.txt when there is one
     bool progress = true;         // the progress line (only shown on a terminal)
 };
+
+// The engine's and the breakage pass's settings from a scenario (also used by the benchmarks).
+EngineSettings engine_settings(const Scenario& scenario);
+BreakageModel breakage_model(const Scenario& scenario);
 
 // The output folder a scenario writes to when --out is not given.
 std::string default_out_dir(const Scenario& scenario);

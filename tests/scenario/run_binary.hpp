@@ -87,4 +87,18 @@ inline Table read_csv(const std::string& path)
     return t;
 }
 
+// a CSV file's text without one column (wall time differs between runs)
+inline std::string without_column(const std::string& path, const std::string& column)
+{
+    const Table t = read_csv(path);
+    const std::size_t skip = t.col(column);
+    std::string s;
+    for (const auto& row : t.rows) {
+        for (std::size_t i = 0; i < row.size(); ++i)
+            if (i != skip) s += row[i] + ",";
+        s += "\n";
+    }
+    return s;
+}
+
 } // namespace scenario_test

@@ -9,18 +9,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string without_wall_time(const std::string& path)
-{
-    const Table t = read_csv(path);
-    const std::size_t skip = t.col("wall_s");
-    std::string s;
-    for (const auto& row : t.rows) {
-        for (std::size_t i = 0; i < row.size(); ++i)
-            if (i != skip) s += row[i] + ",";
-        s += "\n";
-    }
-    return s;
-}
 
 Result drive_from(const std::string& bed, const std::string& out)
 {
@@ -45,7 +33,7 @@ TEST_CASE("beds: one bed, two drives, the same series")
     INFO(a.output);
     REQUIRE(a.status == 0);
     REQUIRE(b.status == 0);
-    CHECK(without_wall_time(dir + "/a/series.csv") == without_wall_time(dir + "/b/series.csv"));
+    CHECK(without_column(dir + "/a/series.csv", "wall_s") == without_column(dir + "/b/series.csv", "wall_s"));
     CHECK(read_text(dir + "/a/particles_final.csv") == read_text(dir + "/b/particles_final.csv"));
     // a run from a bed prepares nothing
     CHECK(read_csv(dir + "/a/preparation.csv").size() == 0);

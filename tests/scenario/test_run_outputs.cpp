@@ -15,19 +15,6 @@ Result run_file(const std::string& name, const std::string& out, const std::stri
     return run_crushbox("run " + source("tests/scenario/files/" + name + ".yaml") + " --quiet --out " + out + " " + extra);
 }
 
-// a CSV file's text without one column (wall time differs between runs)
-std::string without_column(const std::string& path, const std::string& column)
-{
-    const Table t = read_csv(path);
-    const std::size_t skip = t.col(column);
-    std::string s;
-    for (const auto& row : t.rows) {
-        for (std::size_t i = 0; i < row.size(); ++i)
-            if (i != skip) s += row[i] + ",";
-        s += "\n";
-    }
-    return s;
-}
 
 std::vector<std::string> columns_of(const std::string& path) { return read_csv(path).columns; }
 

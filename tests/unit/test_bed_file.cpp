@@ -7,40 +7,19 @@
 #include <stdexcept>
 
 #include "bed_file.hpp"
+#include "test_support.hpp"
 #include "input_error.hpp"
 #include "sample_generation.hpp"
 
 using namespace crushbox;
 namespace fs = std::filesystem;
 
+using test_support::TempDir;
+using test_support::slurp;
+
 namespace {
 
-// A fresh folder under the system temporary folder, removed with everything in it at the end.
-struct TempDir {
-    fs::path path;
-    TempDir()
-    {
-        static int serial = 0;
-        path = fs::temp_directory_path() /
-               ("crushbox_test_bed_" + std::to_string(fs::file_time_type::clock::now().time_since_epoch().count()) + "_" +
-                std::to_string(serial++));
-        fs::create_directories(path);
-    }
-    ~TempDir()
-    {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-    std::string file(const std::string& name) const { return (path / name).string(); }
-};
 
-std::string slurp(const std::string& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 void spit(const std::string& path, const std::string& text)
 {

@@ -2,6 +2,7 @@
 // mechanics: free fall, a disc and a column of discs resting on the floor, a settled bed,
 // unit scaling, friction, removal and kinematic piles.
 #include "engine.hpp"
+#include "test_support.hpp"
 #include "particles.hpp"
 #include "pile_geometry.hpp"
 
@@ -26,6 +27,8 @@ using crushbox::Particles;
 using crushbox::Wall;
 using Vec = Eigen::Vector2d;
 
+using test_support::disc_at;
+
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -35,17 +38,6 @@ constexpr double kFriction = 0.5;            // Coulomb coefficient of every bod
 constexpr double kWallThickness = 0.01;      // m
 constexpr double kFloorHalfWidth = 0.1;      // m, floor from -0.1 to 0.1, top face at y = 0
 
-Disc disc_at(std::int64_t id, double x, double y, double radius, double vx = 0, double vy = 0)
-{
-    Disc d;
-    d.id = id;
-    d.x = x;
-    d.y = y;
-    d.radius = radius;
-    d.vx = vx;
-    d.vy = vy;
-    return d;
-}
 
 // weight per thickness of a disc, N: m g with m = areal_density pi r^2
 double weight(const EngineSettings& s, double radius)

@@ -6,32 +6,17 @@
 #include <stdexcept>
 
 #include "cairo_pictures.hpp"
+#include "test_support.hpp"
 #include "vtp_writer.hpp"
 
 using namespace crushbox;
 namespace fs = std::filesystem;
 
+using test_support::TempDir;
+using test_support::slurp;
+
 namespace {
 
-// A fresh folder under the system temporary folder, removed with everything in it at the end.
-struct TempDir {
-    fs::path path;
-    TempDir()
-    {
-        static int serial = 0;
-        path = fs::temp_directory_path() /
-               ("crushbox_test_pictures_" +
-                std::to_string(fs::file_time_type::clock::now().time_since_epoch().count()) + "_" +
-                std::to_string(serial++));
-        fs::create_directories(path);
-    }
-    ~TempDir()
-    {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-    std::string file(const std::string& name) const { return (path / name).string(); }
-};
 
 // ~200 discs around a flat pile 3 cm wide pushed 5 cm into a bed whose surface is at 0.20 m:
 // original discs (3 mm) on a square grid, a few crushed ones under the tip replaced by

@@ -4,6 +4,7 @@
 // stated in the comment above the check (measured on this adapter, Box2D 2.4.1, Release).
 // Test names carry no ';': doctest_discover_tests would split them (a CMake list) and ctest would run nothing.
 #include "contact_summary.hpp"
+#include "test_support.hpp"
 #include "engine.hpp"
 #include "health.hpp"
 #include "particles.hpp"
@@ -29,6 +30,8 @@ using crushbox::PlacedPile;
 using crushbox::Wall;
 using Vec = Eigen::Vector2d;
 
+using test_support::disc_at;
+
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -37,17 +40,6 @@ constexpr double kFriction = 0.5;         // Coulomb coefficient of every body
 constexpr double kWallThickness = 0.01;   // m, container wall boxes
 constexpr double kCentreX = 0.2;          // m: scenes sit mid-way across the default 0.4 m container of HealthLimits
 
-Disc disc_at(std::int64_t id, double x, double y, double radius, double vx = 0, double vy = 0)
-{
-    Disc d;
-    d.id = id;
-    d.x = x;
-    d.y = y;
-    d.radius = radius;
-    d.vx = vx;
-    d.vy = vy;
-    return d;
-}
 
 // kg per thickness: areal_density pi r^2
 double mass(const EngineSettings& s, double radius) { return s.areal_density * kPi * radius * radius; }

@@ -9,38 +9,17 @@
 #include <vector>
 
 #include "vtp_writer.hpp"
+#include "test_support.hpp"
 
 using namespace crushbox;
 namespace fs = std::filesystem;
 
+using test_support::TempDir;
+using test_support::slurp;
+
 namespace {
 
-// A fresh folder under the system temporary folder, removed with everything in it at the end.
-struct TempDir {
-    fs::path path;
-    TempDir()
-    {
-        static int serial = 0;
-        path = fs::temp_directory_path() /
-               ("crushbox_test_vtp_" + std::to_string(fs::file_time_type::clock::now().time_since_epoch().count()) +
-                "_" + std::to_string(serial++));
-        fs::create_directories(path);
-    }
-    ~TempDir()
-    {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-    std::string file(const std::string& name) const { return (path / name).string(); }
-};
 
-std::string slurp(const std::string& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 // Well-formed enough for any XML parser: every element closed in order, attributes quoted,
 // one root element. Returns "" or what is wrong.
