@@ -52,9 +52,7 @@ PileOutline make_outline(const PileSpec& p)
     if (p.shape == "open") return open_pile(p.width, p.wall_thickness, p.length);
     if (p.shape == "triangular") return triangular_pile(p.width, p.tip_angle, p.length);
     if (p.shape == "polygon") {
-        std::vector<Eigen::Vector2d> v;
-        for (const auto& xy : p.vertices) v.emplace_back(xy[0], xy[1]);
-        return polygon_pile(v, p.faces.tip, p.faces.inner_shaft);
+        return polygon_pile(pile_vertices(p), p.faces.tip, p.faces.inner_shaft);
     }
     return flat_pile(p.width, p.length);
 }

@@ -119,12 +119,6 @@ void check_preparation(const PreparationSpec& p, Checker& c)
     c.positive("preparation.compact.wall_speed", p.compact.wall_speed);
 }
 
-std::vector<Eigen::Vector2d> to_points(const std::vector<std::array<double, 2>>& vertices)
-{
-    std::vector<Eigen::Vector2d> points;
-    for (const auto& v : vertices) points.emplace_back(v[0], v[1]);
-    return points;
-}
 
 void check_pile(const Scenario& s, std::size_t index, std::set<std::string>& earlier, Checker& c)
 {
@@ -140,7 +134,7 @@ void check_pile(const Scenario& s, std::size_t index, std::set<std::string>& ear
 
     if (p.shape == "polygon") {
         // the outline first, then the face lists against it
-        const std::vector<Eigen::Vector2d> points = to_points(p.vertices);
+        const std::vector<Eigen::Vector2d> points = pile_vertices(p);
         if (const std::string why = check_polygon(points); !why.empty()) c.fail(at + "vertices", why);
         else if (const std::string faces = check_polygon(points, p.faces.tip, p.faces.inner_shaft); !faces.empty())
             c.fail(at + "faces", faces);
@@ -201,6 +195,13 @@ void check_output(const OutputSpec& o, Checker& c)
 }
 
 } // namespace
+
+std::vector<Eigen::Vector2d> pile_vertices(const PileSpec& p)
+{
+    std::vector<Eigen::Vector2d> points;
+    for (const auto& v : p.vertices) points.emplace_back(v[0], v[1]);
+    return points;
+}
 
 double pile_half_width(const PileSpec& p)
 {

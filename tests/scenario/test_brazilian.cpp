@@ -11,8 +11,9 @@ using namespace scenario_test;
 
 namespace {
 
+constexpr double pi = 3.14159265358979323846;
 // P = pi L sigma_1mm (1 mm): the crushing force of every disc size with the defaults (SPEC section 4)
-constexpr double crushing_force_N = 3.14159265358979323846 * 1.0 * 3.0e6 * 1.0e-3;   // 9424.78 N
+constexpr double crushing_force_N = pi * 1.0 * 3.0e6 * 1.0e-3;   // 9424.78 N
 constexpr double areal_density = 2500 * 1.0;                                          // kg/m^2
 
 std::vector<double> sorted_radii(const Table& t)
@@ -48,10 +49,10 @@ void check_squeeze(const std::string& name, double radius, const std::vector<dou
     double kept_area = 0;
     for (std::size_t i = 0; i < radii.size(); ++i) {
         CHECK(radii[i] == doctest::Approx(expected_radii[i]).epsilon(1e-12));
-        kept_area += 3.14159265358979323846 * radii[i] * radii[i];
+        kept_area += pi * radii[i] * radii[i];
     }
     for (std::size_t i = 0; i < final_discs.size(); ++i) CHECK(final_discs.num(i, "generation") == 1);
-    const double parent_area = 3.14159265358979323846 * radius * radius;
+    const double parent_area = pi * radius * radius;
     CHECK(events.num(0, "fines_kg") == doctest::Approx((parent_area - kept_area) * areal_density).epsilon(1e-9));
 }
 
