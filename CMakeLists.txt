@@ -17,10 +17,17 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 # the model (src/) and the adapters to Box2D and yaml-cpp, one library
-file(GLOB MODEL_SOURCES CONFIGURE_DEPENDS src/*.cpp third_party_adapters/*.cpp)
-list(FILTER MODEL_SOURCES EXCLUDE REGEX "src/main\\.cpp$")
+# src/ is grouped by concept (model, physics, run, files, input), third_party_adapters/ by library;
+# every folder is on the include path, so a header is named by its file name alone
+set(SOURCE_FOLDERS src/model src/physics src/run src/files src/input
+    third_party_adapters/box2d third_party_adapters/yaml third_party_adapters/cairo)
+set(MODEL_SOURCES)
+foreach(folder ${SOURCE_FOLDERS})
+  file(GLOB folder_sources CONFIGURE_DEPENDS ${folder}/*.cpp)
+  list(APPEND MODEL_SOURCES ${folder_sources})
+endforeach()
 add_library(crushbox_model STATIC ${MODEL_SOURCES})
-target_include_directories(crushbox_model PUBLIC src third_party_adapters)
+target_include_directories(crushbox_model PUBLIC ${SOURCE_FOLDERS})
 target_link_libraries(crushbox_model PUBLIC Eigen3::Eigen PRIVATE box2d::box2d yaml-cpp PkgConfig::CAIRO)
 target_compile_options(crushbox_model PRIVATE -Wall -Wextra)
 target_compile_definitions(crushbox_model PUBLIC CRUSHBOX_VERSION="${PROJECT_VERSION}")

@@ -1,10 +1,10 @@
 // What crushbox's step pipeline costs on top of bare Box2D: the same settled bed stepped by a b2World
-// driven directly and by advance_step (src/step.cpp) with breakage on, for the same number of steps.
+// driven directly and by advance_step (src/run/step.cpp) with breakage on, for the same number of steps.
 //
 //   box2d_overhead [DISCS [STEPS [SETTLE_S]]]     defaults 6500 discs, 1000 steps, 0.5 s of settling
 //
 // Both worlds use the same scaling (1 unit = 1 mm, mass in kg), dt 1e-4 s, 8/3 iterations, continuous
-// collision off, sleeping off, the container of src/preparation.cpp and the discs of generate_sample,
+// collision off, sleeping off, the container of src/run/preparation.cpp and the discs of generate_sample,
 // created in the same order: they are the same simulation, so their discs must end in the same places
 // (printed as a check). The bed is settled once, in bare Box2D, and both start from that state; the
 // timed steps alternate between the two in chunks so that load from other processes hits both alike.
@@ -29,7 +29,7 @@ namespace {
 using namespace crushbox;
 using Clock = std::chrono::steady_clock;
 
-constexpr double wall_thickness_m = 0.02;   // m, as src/preparation.cpp builds the container
+constexpr double wall_thickness_m = 0.02;   // m, as src/run/preparation.cpp builds the container
 constexpr int chunk_steps = 50;             // steps per alternation between the two worlds
 constexpr int warm_up_steps = 20;           // untimed: both worlds build their contacts from cold
 
@@ -116,7 +116,7 @@ struct BareWorld {
     }
 };
 
-// ---- crushbox: a RunContext set up as src/run.cpp sets one up for a drive ----
+// ---- crushbox: a RunContext set up as src/run/run.cpp sets one up for a drive ----
 
 std::unique_ptr<RunContext> crushbox_context(const Scenario& s, const Particles& bed)
 {

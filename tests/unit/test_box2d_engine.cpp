@@ -1,4 +1,4 @@
-// The Box2D engine adapter (third_party_adapters/box2d_engine.cpp) against closed-form
+// The Box2D engine adapter (third_party_adapters/box2d/box2d_engine.cpp) against closed-form
 // mechanics: free fall, a disc and a column of discs resting on the floor, a settled bed,
 // unit scaling, friction, removal and kinematic piles.
 #include "engine.hpp"

@@ -1,6 +1,6 @@
 // Where Box2D's method fails, and what catches it: one test per failure, through the Engine
-// interface (third_party_adapters/box2d_engine.cpp), the contact summary and the health check of
-// SPEC section 6 (src/health.cpp). Every expected number is a closed form or a measured value,
+// interface (third_party_adapters/box2d/box2d_engine.cpp), the contact summary and the health check of
+// SPEC section 6 (src/physics/health.cpp). Every expected number is a closed form or a measured value,
 // stated in the comment above the check (measured on this adapter, Box2D 2.4.1, Release).
 // Test names carry no ';': doctest_discover_tests would split them (a CMake list) and ctest would run nothing.
 #include "contact_summary.hpp"
@@ -45,7 +45,7 @@ constexpr double kCentreX = 0.2;          // m: scenes sit mid-way across the de
 double mass(const EngineSettings& s, double radius) { return s.areal_density * kPi * radius * radius; }
 
 // an engine with its discs mirrored in Particles and the summary of the last step's contacts,
-// as the step pipeline (src/step.cpp) keeps them
+// as the step pipeline (src/run/step.cpp) keeps them
 struct Scene {
     std::unique_ptr<Engine> engine;
     Particles particles;

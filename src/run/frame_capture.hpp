@@ -1,5 +1,5 @@
 #pragma once
-// Taking a Frame (src/frame.hpp) of the run as it stands, and saving it as frames/NNNN.vtp and
+// Taking a Frame (src/run/frame.hpp) of the run as it stands, and saving it as frames/NNNN.vtp and
 // pictures at each output.frames_at depth and at the end (SPEC section 3).
 #include "frame.hpp"
 #include "run_context.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 // The scenario of SPEC section 2 as plain structs with in-class defaults (SI units, angles in degrees).
-// Read once from YAML (third_party_adapters/yaml_scenario), validated once (scenario_check), then constant.
+// Read once from YAML (third_party_adapters/yaml/yaml_scenario), validated once (scenario_check), then constant.
 //
 // Each struct has a `describe(visitor)` that names its keys once, in file order; the YAML reader,
 // the YAML writer of `crushbox check` and the unknown-key check all walk the same list.

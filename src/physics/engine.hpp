@@ -1,6 +1,6 @@
 #pragma once
 // The rigid-body engine as crushbox's model sees it: SI units, Eigen types, no Box2D types.
-// third_party_adapters/box2d_engine implements it; a soft-contact engine could later.
+// third_party_adapters/box2d/box2d_engine.cpp implements it; a soft-contact engine could later.
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>

@@ -1,5 +1,5 @@
 #pragma once
-// Reading a scenario file (and --set overrides) into the plain structs of src/scenario.hpp,
+// Reading a scenario file (and --set overrides) into the plain structs of src/model/scenario.hpp,
 // and writing a resolved scenario back as YAML. The only place yaml-cpp is used for scenarios.
 #include <string>
 #include <vector>

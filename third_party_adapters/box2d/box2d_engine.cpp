@@ -4,7 +4,7 @@
 // (1 unit = 1 mm by default). Time is not scaled; mass is kept in kg by giving fixtures the
 // density areal_density * length_unit^2 (kg per unit^2). Hence a Box2D force (kg unit / s^2)
 // is length_unit N, and an impulse (kg unit / s) is length_unit N s. Everything leaving this
-// file is SI. See shared/BOX2D-NOTES.md for the measured facts behind these choices.
+// file is SI. The README (How it works) gives the measured facts behind these choices.
 #include <box2d/box2d.h>
 
 #include <algorithm>
