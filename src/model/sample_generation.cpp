@@ -19,6 +19,10 @@ constexpr double kMaxSpacing = 3.0;
 // neighbours stay at least twice that apart and discs never touch a wall
 constexpr double kClearance = 0.01;
 constexpr int kBisections = 60;
+// random sequential placement: the column's packing fraction, and tries per disc before the
+// column grows by one largest diameter
+constexpr double kRandomFraction = 0.45;
+constexpr int kRandomTries = 2000;
 
 // A hexagonal lattice of sites filled row by row from the floor; row 0 sits on the floor.
 struct Lattice {
@@ -87,6 +91,61 @@ std::string num(double v, int digits)
     return buf;
 }
 
+// Random sequential addition in a column of width x top, a cell grid of one largest diameter for
+// the overlap test; clearance as for the lattice.
+void place_randomly(const GenerateSpec& spec, double width, double max_radius, double clearance, std::mt19937_64& rng,
+                    GenerateResult& result)
+{
+    std::vector<double> radii(spec.count);
+    double area = 0;
+    for (double& r : radii) {
+        r = spec.radius * (1 + spec.radius_spread * (2 * uniform01(rng) - 1));
+        area += pi * r * r;
+    }
+    double top = std::max(area / (width * kRandomFraction), 2 * max_radius + 2 * clearance);
+    const double cell = 2 * max_radius + 2 * clearance;
+    const int columns = std::max(1, int(width / cell));
+    std::vector<std::vector<int>> grid;   // disc indices by cell (row * columns + column); rows grow with the column
+    auto cell_of = [&](double x, double y) {
+        const int cx = std::min(columns - 1, std::max(0, int(x / width * columns)));
+        return std::pair<int, int>(cx, int(y / cell));
+    };
+    std::vector<Disc> placed;
+    for (double r : radii) {
+        for (int tries = 0;; ++tries) {
+            if (tries == kRandomTries) {
+                top += cell;
+                tries = 0;
+            }
+            const double lo = r + clearance, x_hi = width - r - clearance, y_hi = top - r - clearance;
+            if (x_hi < lo) throw std::invalid_argument("container too narrow for random placement");
+            const double x = lo + (x_hi - lo) * uniform01(rng);
+            const double y = lo + std::max(0.0, y_hi - lo) * uniform01(rng);
+            const auto [cx, cy] = cell_of(x, y);
+            bool free = true;
+            // the 3 x 3 neighbourhood of cells
+            for (int gy = std::max(0, cy - 1); free && gy <= cy + 1 && gy < int(grid.size() / columns); ++gy)
+                for (int gx = std::max(0, cx - 1); free && gx <= std::min(columns - 1, cx + 1); ++gx)
+                    for (int j : grid[std::size_t(gy) * columns + gx]) {
+                        const double dx = placed[j].x - x, dy = placed[j].y - y, reach = placed[j].radius + r + 2 * clearance;
+                        if (dx * dx + dy * dy < reach * reach) { free = false; break; }
+                    }
+            if (!free) continue;
+            if (std::size_t(cy + 1) * columns > grid.size()) grid.resize(std::size_t(cy + 1) * columns);
+            grid[std::size_t(cy) * columns + cx].push_back(int(placed.size()));
+            Disc d;
+            d.x = x;
+            d.y = y;
+            d.radius = r;
+            placed.push_back(d);
+            break;
+        }
+    }
+    for (const Disc& d : placed) result.discs.add(d);
+    result.region_top = top;
+    result.packing_fraction_region = area / (width * top);
+}
+
 } // namespace
 
 GenerateResult generate_sample(const GenerateSpec& spec, double width, double height, std::uint64_t seed)
@@ -106,6 +165,11 @@ GenerateResult generate_sample(const GenerateSpec& spec, double width, double he
 
     GenerateResult result;
     if (spec.count == 0) return result;
+    if (spec.random) {
+        std::mt19937_64 rng(seed);
+        place_randomly(spec, width, max_radius, kClearance * max_radius, rng, result);
+        return result;
+    }
     const Lattice lattice = choose_lattice(max_radius, width, height, spec.count);
     const double clearance = kClearance * max_radius;
 

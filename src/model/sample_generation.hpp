@@ -12,6 +12,7 @@ struct GenerateSpec {
     int count = 6500;            ///< number of discs
     double radius = 0.003;       ///< m, mean radius
     double radius_spread = 0.0;  ///< radii uniform in [radius (1 - spread), radius (1 + spread)], 0 <= spread < 1
+    bool random = false;         ///< random sequential placement instead of the jittered lattice
 };
 
 struct GenerateResult {
@@ -29,6 +30,10 @@ struct GenerateResult {
 // (between 2.1 and 3 largest radii), each disc displaced uniformly within its free room so that
 // none overlap and none touch the walls or the floor. When even the closest spacing does not fit,
 // the lattice goes on above the container top and region_top says so.
+// With `random`, discs are instead placed one by one at uniformly random free spots (random
+// sequential addition) in a column from the floor as tall as a packing fraction of
+// kRandomFraction needs (0.45, below RSA jamming at ~0.547), taller than the container when
+// they do not fit below it: no lattice order, at the cost of a looser start.
 // Throws std::invalid_argument on a spec no lattice can hold (count < 0, radius <= 0,
 // spread outside [0, 1), a container narrower than one disc).
 GenerateResult generate_sample(const GenerateSpec& spec, double width, double height, std::uint64_t seed);

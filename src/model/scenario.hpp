@@ -24,7 +24,10 @@ struct SolverSettings {
     int position_iterations = 3;      // box2d
     bool continuous = false;          // box2d continuous collision
     double length_unit = 1.0e-3;      // m per Box2D length unit
-    double damping = 0.7;             // soft: PFC local damping
+    double damping = 0.7;             // soft: PFC local damping coefficient
+    double viscous_damping = 0.0;     // soft: normal viscous damping, fraction of critical
+    double min_inertial_radius = 0.0; // m, soft: smaller discs move with this radius's inertia; 0 = off
+    int threads = 0;                  // soft: worker threads, 0 = all cores
     double max_overlap = 1.0;         // health: deepest disc-disc overlap allowed, fraction of the smaller radius
 
     template <class V> void describe(V& v)
@@ -37,6 +40,9 @@ struct SolverSettings {
         v("continuous", continuous);
         v("length_unit", length_unit);
         v("damping", damping);
+        v("viscous_damping", viscous_damping);
+        v("min_inertial_radius", min_inertial_radius);
+        v("threads", threads);
         v("max_overlap", max_overlap);
     }
 };
@@ -100,12 +106,14 @@ struct GenerateSettings {
     int count = 6500;
     double radius = 0.003;         // m
     double radius_spread = 0.0;    // radii uniform in radius * [1 - spread, 1 + spread]
+    std::string pattern = "lattice";   // lattice (jittered hexagonal) | random (random sequential)
 
     template <class V> void describe(V& v)
     {
         v("count", count);
         v("radius", radius);
         v("radius_spread", radius_spread);
+        v("pattern", pattern, "lattice|random");
     }
 };
 
@@ -141,6 +149,7 @@ struct CompactSettings {
     double force_fraction = 0.9;   // of the crushing force of the largest disc
     double wall_speed = 0.05;      // m/s
     bool frictionless = true;
+    std::string restore_friction = "after_unload";   // after_unload | before_unload
 
     template <class V> void describe(V& v)
     {
@@ -148,6 +157,7 @@ struct CompactSettings {
         v("force_fraction", force_fraction);
         v("wall_speed", wall_speed);
         v("frictionless", frictionless);
+        v("restore_friction", restore_friction, "after_unload|before_unload");
     }
 };
 

@@ -84,7 +84,10 @@ void compact(RunContext& ctx, CsvWriter& csv, RowClock& rows)
         show_progress(ctx, ctx.contacts.max_contact_N, target_N);
     }
 
-    // unload: up until the wall carries nothing, then remove it and restore friction
+    // unload: up until the wall carries nothing, then remove it; friction comes back before the
+    // wall rises (what it locks in stays in the bed) or after it is gone
+    const bool restore_before = c.restore_friction == "before_unload";
+    if (c.frictionless && restore_before) ctx.engine->set_frictionless(false);
     ctx.stage = "unload";
     do {
         bottom_face += c.wall_speed * dt;
@@ -95,7 +98,7 @@ void compact(RunContext& ctx, CsvWriter& csv, RowClock& rows)
     // the last row: the forces the unloaded sample leaves on the walls, as the wall goes
     rows.write(ctx, csv, true);
     ctx.engine->remove_wall(Wall::top);
-    if (c.frictionless) ctx.engine->set_frictionless(false);
+    if (c.frictionless && !restore_before) ctx.engine->set_frictionless(false);
 }
 
 } // namespace

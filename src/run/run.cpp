@@ -32,7 +32,8 @@ Particles initial_particles(const Scenario& s, bool& from_bed)
 {
     from_bed = s.sample.source == "bed";
     if (s.sample.source == "generate") {
-        GenerateSpec g{s.sample.generate.count, s.sample.generate.radius, s.sample.generate.radius_spread};
+        GenerateSpec g{s.sample.generate.count, s.sample.generate.radius, s.sample.generate.radius_spread,
+                       s.sample.generate.pattern == "random"};
         try {
             return generate_sample(g, s.container.width, s.container.height, std::uint64_t(s.seed)).discs;
         } catch (const std::invalid_argument& e) {
