@@ -38,7 +38,7 @@ std::vector<CrushEvent> break_particles(Particles& particles, Engine& engine, co
             const Eigen::Vector2d v = fragment_velocity(Eigen::Vector2d(p.vx, p.vy), p.omega, f.centre - centre);
             Disc d{-1, f.centre.x(), f.centre.y(), f.radius, v.x(), v.y(), p.omega, p.generation + 1};
             d.id = particles.get(particles.add(d)).id;
-            engine.add_disc(d, model.friction);
+            engine.add_disc(d, model.material);
         }
         CrushEvent e;
         e.parent_id = p.id;

@@ -29,7 +29,7 @@ struct BreakageModel {
     Orientation orientation = Orientation::split;
     double min_fragment_radius = 2e-4;   // m
     double areal_density = 2500;         // kg/m^2: density x thickness
-    double friction = 0.7;               // of the fragments (the parent's material)
+    ContactMaterial material;            // of the fragments (the parent's material)
 };
 
 // Decides from `summary` (all discs judged on the same forces), then removes the parents from

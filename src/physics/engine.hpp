@@ -1,9 +1,12 @@
 #pragma once
-// The rigid-body engine as crushbox's model sees it: SI units, Eigen types, no Box2D types.
-// third_party_adapters/box2d/box2d_engine.cpp implements it; a soft-contact engine could later.
+// The contact engine as crushbox's model sees it: SI units, Eigen types, no Box2D types.
+// Two implement it: third_party_adapters/box2d/box2d_engine.cpp (solver.method box2d: Box2D's rigid
+// contacts) and third_party_adapters/box2d/soft_engine.cpp (solver.method soft: PFC's linear
+// contacts of src/physics/linear_contact.hpp, with Box2D's broad phase and collide functions).
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "particles.hpp"
@@ -31,7 +34,24 @@ struct ContactForce {
     Eigen::Vector2d force_on_b() const { return normal_N * normal + tangent_N * Eigen::Vector2d(normal.y(), -normal.x()); }
 };
 
+// what one body brings to its contacts; a contact combines its two bodies' (linear_contact.hpp)
+struct ContactMaterial {
+    double friction = 0.7;                // Coulomb coefficient
+    double normal_stiffness = 1e8;        // N/m, soft only
+    double shear_stiffness = 1e8;         // N/m, soft only
+    ContactMaterial() = default;
+    ContactMaterial(double mu) : friction(mu) {}   // a friction alone (box2d needs no more)
+    ContactMaterial(double mu, double kn, double ks) : friction(mu), normal_stiffness(kn), shear_stiffness(ks) {}
+};
+
+// a soft contact's shear spring, carried between steps (checkpoints keep it: SPEC section 5)
+struct ShearSpring {
+    BodyRef a, b;                         // a is a disc; b a disc of higher id, a wall or a pile
+    double shear_N = 0;                   // N, signed along the tangent (normal.y, -normal.x) of a to b
+};
+
 struct EngineSettings {
+    std::string method = "box2d";         // box2d | soft
     double time_step = 1e-4;              // s
     int velocity_iterations = 8;
     int position_iterations = 3;
@@ -39,20 +59,26 @@ struct EngineSettings {
     double length_unit = 1e-3;            // m per engine length unit
     Eigen::Vector2d gravity{0, -9.81};    // m/s^2
     double areal_density = 2500;          // kg/m^2: density x thickness
+    double damping = 0.7;                 // soft: PFC local damping coefficient
+    double viscous_damping = 0;           // soft: normal viscous damping, fraction of critical
+    double min_inertial_radius = 0;       // m, soft: smaller discs move with this radius's inertia
+    int threads = 1;                      // soft: worker threads
 };
 
 class Engine {
 public:
     virtual ~Engine() = default;
 
-    // bodies; frictions are Coulomb coefficients (Box2D mixes two as sqrt(mu_a mu_b))
-    virtual void add_disc(const Disc& disc, double friction) = 0;
+    // bodies; frictions are Coulomb coefficients (Box2D mixes two as sqrt(mu_a mu_b), soft takes the smaller)
+    virtual void add_disc(const Disc& disc, const ContactMaterial& material) = 0;
     virtual void remove_disc(std::int64_t id) = 0;
     // an axis-aligned box wall from lo to hi (m); `moving` walls are kinematic (the top wall)
-    virtual void add_wall(Wall wall, Eigen::Vector2d lo, Eigen::Vector2d hi, double friction, bool moving) = 0;
+    virtual void add_wall(Wall wall, Eigen::Vector2d lo, Eigen::Vector2d hi, const ContactMaterial& material,
+                          bool moving) = 0;
     virtual void remove_wall(Wall wall) = 0;
     // a kinematic pile: outline in the pile frame, origin placed at `position` (m)
-    virtual void add_pile(int pile, const PileOutline& outline, Eigen::Vector2d position, double friction) = 0;
+    virtual void add_pile(int pile, const PileOutline& outline, Eigen::Vector2d position,
+                          const ContactMaterial& material) = 0;
 
     // kinematic targets: the body reaches `position` (m) at the end of the next step
     virtual void move_wall_to(Wall wall, Eigen::Vector2d position) = 0;
@@ -69,8 +95,16 @@ public:
     // copies position, velocity and spin of every disc of `particles` (found by id) from the engine
     virtual void read_discs(Particles& particles) const = 0;
     virtual const EngineSettings& settings() const = 0;
+
+    // the state a step carries to the next beyond the discs: soft, the shear springs (sorted);
+    // box2d, none (its warm-start impulses are not exported)
+    virtual std::vector<ShearSpring> shear_springs() const { return {}; }
+    virtual void set_shear_springs(const std::vector<ShearSpring>&) {}
 };
 
 std::unique_ptr<Engine> make_box2d_engine(const EngineSettings& settings);
+std::unique_ptr<Engine> make_soft_engine(const EngineSettings& settings);
+// the engine of settings.method
+std::unique_ptr<Engine> make_engine(const EngineSettings& settings);
 
 } // namespace crushbox

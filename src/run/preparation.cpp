@@ -71,7 +71,7 @@ void compact(RunContext& ctx, CsvWriter& csv, RowClock& rows)
     double bottom_face = surface + largest_radius;
     ctx.engine->add_wall(Wall::top, Eigen::Vector2d(-wall_thickness_m, bottom_face),
                          Eigen::Vector2d(width + wall_thickness_m, bottom_face + wall_thickness_m),
-                         ctx.scenario.container.friction, true);
+                         container_material(ctx.scenario.container), true);
     if (c.frictionless) ctx.engine->set_frictionless(true);
 
     // load: down until the largest contact force reaches the target
@@ -130,12 +130,18 @@ void prepare_sample(RunContext& ctx, CsvWriter& csv)
 }
 
 // the container: floor and two side walls, boxes outside [0, width] x [0, height]
+ContactMaterial container_material(const ContainerSpec& c)
+{
+    return ContactMaterial(c.friction, c.normal_stiffness, c.shear_stiffness);
+}
+
 void add_container(Engine& engine, const ContainerSpec& c)
 {
     const double t = wall_thickness_m;
-    engine.add_wall(Wall::bottom, {-t, -t}, {c.width + t, 0}, c.friction, false);
-    engine.add_wall(Wall::left, {-t, 0}, {0, c.height}, c.friction, false);
-    engine.add_wall(Wall::right, {c.width, 0}, {c.width + t, c.height}, c.friction, false);
+    const ContactMaterial m = container_material(c);
+    engine.add_wall(Wall::bottom, {-t, -t}, {c.width + t, 0}, m, false);
+    engine.add_wall(Wall::left, {-t, 0}, {0, c.height}, m, false);
+    engine.add_wall(Wall::right, {c.width, 0}, {c.width + t, c.height}, m, false);
 }
 
 } // namespace crushbox

@@ -133,9 +133,15 @@ void write_summary(const RunContext& ctx)
 
 } // namespace
 
+ContactMaterial disc_material(const Scenario& s)
+{
+    return ContactMaterial(s.material.friction, s.material.normal_stiffness, s.material.shear_stiffness);
+}
+
 EngineSettings engine_settings(const Scenario& s)
 {
     EngineSettings es;
+    es.method = s.solver.method;
     es.time_step = s.solver.time_step.seconds;
     es.velocity_iterations = s.solver.velocity_iterations;
     es.position_iterations = s.solver.position_iterations;
@@ -143,6 +149,10 @@ EngineSettings engine_settings(const Scenario& s)
     es.length_unit = s.solver.length_unit;
     es.gravity = Eigen::Vector2d(s.gravity[0], s.gravity[1]);
     es.areal_density = s.material.density * s.material.thickness;
+    es.damping = s.solver.damping;
+    es.viscous_damping = s.solver.viscous_damping;
+    es.min_inertial_radius = s.solver.min_inertial_radius;
+    es.threads = s.solver.threads;
     return es;
 }
 
@@ -154,7 +164,7 @@ BreakageModel breakage_model(const Scenario& s)
     b.orientation = s.breakage.orientation == "along" ? Orientation::along : Orientation::split;
     b.min_fragment_radius = s.breakage.min_fragment_radius;
     b.areal_density = s.material.density * s.material.thickness;
-    b.friction = s.material.friction;
+    b.material = disc_material(s);
     return b;
 }
 
@@ -254,9 +264,9 @@ void run_scenario(const Scenario& s, const RunOptions& options)
                               resuming);
 
     // the engine: container and discs
-    ctx.engine = make_box2d_engine(engine_settings(s));
+    ctx.engine = make_engine(engine_settings(s));
     add_container(*ctx.engine, s.container);
-    for (std::size_t i = 0; i < ctx.particles.size(); ++i) ctx.engine->add_disc(ctx.particles.get(i), s.material.friction);
+    for (std::size_t i = 0; i < ctx.particles.size(); ++i) ctx.engine->add_disc(ctx.particles.get(i), disc_material(s));
 
     // prepare (unless the sample is a prepared bed or the run resumes), then the piles one after another
     int first_pile = 0;

@@ -20,6 +20,7 @@ struct RunOptions {
 
 // The engine's and the breakage pass's settings from a scenario (also used by the benchmarks).
 EngineSettings engine_settings(const Scenario& scenario);
+ContactMaterial disc_material(const Scenario& scenario);
 BreakageModel breakage_model(const Scenario& scenario);
 
 // The output folder a scenario writes to when --out is not given.

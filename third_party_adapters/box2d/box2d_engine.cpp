@@ -62,7 +62,7 @@ public:
         world_.SetWarmStarting(true);
     }
 
-    void add_disc(const Disc& d, double friction) override
+    void add_disc(const Disc& d, const ContactMaterial& material) override
     {
         b2BodyDef def;
         def.type = b2_dynamicBody;
@@ -72,7 +72,7 @@ public:
         b2Body* body = world_.CreateBody(&def);
         b2CircleShape circle;
         circle.m_radius = float(d.radius / unit_);
-        add_fixture(body, circle, BodyRef{BodyKind::disc, d.id, Face::tip}, friction, disc_density());
+        add_fixture(body, circle, BodyRef{BodyKind::disc, d.id, Face::tip}, material.friction, disc_density());
         if (std::size_t(d.id) >= disc_of_id_.size()) disc_of_id_.resize(d.id + 1, nullptr);
         assert(!disc_of_id_[d.id]);
         disc_of_id_[d.id] = body;
@@ -87,7 +87,7 @@ public:
         disc_of_id_[id] = nullptr;
     }
 
-    void add_wall(Wall wall, Eigen::Vector2d lo, Eigen::Vector2d hi, double friction, bool moving) override
+    void add_wall(Wall wall, Eigen::Vector2d lo, Eigen::Vector2d hi, const ContactMaterial& material, bool moving) override
     {
         // the body sits at the box's centre, so its position is the wall's centre
         b2BodyDef def;
@@ -97,7 +97,7 @@ public:
         b2PolygonShape box;
         const Eigen::Vector2d half = 0.5 * (hi - lo) / unit_;
         box.SetAsBox(float(half.x()), float(half.y()));
-        add_fixture(body, box, BodyRef{BodyKind::wall, std::int64_t(wall), Face::tip}, friction, 0);
+        add_fixture(body, box, BodyRef{BodyKind::wall, std::int64_t(wall), Face::tip}, material.friction, 0);
         walls_[int(wall)] = body;
     }
 
@@ -110,7 +110,7 @@ public:
         body = nullptr;
     }
 
-    void add_pile(int pile, const PileOutline& outline, Eigen::Vector2d position, double friction) override
+    void add_pile(int pile, const PileOutline& outline, Eigen::Vector2d position, const ContactMaterial& material) override
     {
         // one edge fixture per face, tagged, so a contact tells tip from shaft
         b2BodyDef def;
@@ -129,7 +129,7 @@ public:
                 const bool start_tip = faces[i] == Face::tip || faces[(i + n - 1) % n] == Face::tip;
                 const bool end_tip = faces[i] == Face::tip || faces[(i + 1) % n] == Face::tip;
                 const std::uint64_t ends = (std::uint64_t(start_tip) << tip_end_shift) | (std::uint64_t(end_tip) << (tip_end_shift + 1));
-                add_fixture(body, edge, BodyRef{BodyKind::pile, pile, faces[i]}, friction, 0, ends);
+                add_fixture(body, edge, BodyRef{BodyKind::pile, pile, faces[i]}, material.friction, 0, ends);
             }
         }
         if (std::size_t(pile) >= piles_.size()) piles_.resize(pile + 1, nullptr);
@@ -311,6 +311,11 @@ private:
 std::unique_ptr<Engine> make_box2d_engine(const EngineSettings& settings)
 {
     return std::make_unique<Box2dEngine>(settings);
+}
+
+std::unique_ptr<Engine> make_engine(const EngineSettings& settings)
+{
+    return settings.method == "soft" ? make_soft_engine(settings) : make_box2d_engine(settings);
 }
 
 } // namespace crushbox
