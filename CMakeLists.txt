@@ -14,6 +14,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(doctest REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(OpenMP REQUIRED)   # the soft method's threads (gcc's libgomp)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 # the model (src/) and the adapters to Box2D and yaml-cpp, one library
@@ -28,7 +29,7 @@ foreach(folder ${SOURCE_FOLDERS})
 endforeach()
 add_library(crushbox_model STATIC ${MODEL_SOURCES})
 target_include_directories(crushbox_model PUBLIC ${SOURCE_FOLDERS})
-target_link_libraries(crushbox_model PUBLIC Eigen3::Eigen PRIVATE box2d::box2d yaml-cpp PkgConfig::CAIRO)
+target_link_libraries(crushbox_model PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE box2d::box2d yaml-cpp PkgConfig::CAIRO)
 target_compile_options(crushbox_model PRIVATE -Wall -Wextra)
 target_compile_definitions(crushbox_model PUBLIC CRUSHBOX_VERSION="${PROJECT_VERSION}")
 

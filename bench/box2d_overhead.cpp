@@ -132,7 +132,7 @@ std::unique_ptr<RunContext> crushbox_context(const Scenario& s, const Particles&
                                              "radius_m", "coordination", "max_force_N", "sigma_t_Pa", "strength_Pa",
                                              "fragments", "fines_kg"});
 
-    const EngineSettings es = engine_settings(s);
+    const EngineSettings es = engine_settings(s, s.solver.time_step.seconds);
     ctx->engine = make_box2d_engine(es);
     add_container(*ctx->engine, s.container);
     for (std::size_t i = 0; i < ctx->particles.size(); ++i) ctx->engine->add_disc(ctx->particles.get(i), s.material.friction);

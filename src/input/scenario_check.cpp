@@ -43,7 +43,6 @@ struct Checker {
 
 void check_solver(const SolverSettings& s, Checker& c)
 {
-    if (s.method == "soft") c.fail("solver.method", "'soft' is not implemented yet (use box2d)");
     if (s.time_step.automatic && s.method != "soft")
         c.fail("solver.time_step", "'auto' is only for method soft (a number of seconds > 0 for box2d)");
     if (!s.time_step.automatic) c.positive("solver.time_step", s.time_step.seconds);

@@ -47,7 +47,19 @@ struct ContactMaterial {
 // a soft contact's shear spring, carried between steps (checkpoints keep it: SPEC section 5)
 struct ShearSpring {
     BodyRef a, b;                         // a is a disc; b a disc of higher id, a wall or a pile
+    int feature = 0;                      // pile: the edge (over all its loops); else 0
     double shear_N = 0;                   // N, signed along the tangent (normal.y, -normal.x) of a to b
+};
+
+// the soft method's energy bookkeeping, for the health check of SPEC section 6: with damping and
+// friction the discs' energy can only fall short of what gravity and moving bodies put in
+struct EnergyBalance {
+    double kinetic_J = 0;       // J, 1/2 m v^2 + 1/2 I w^2 (inertial masses, mid-step velocities)
+    double elastic_J = 0;       // J, in the contact springs
+    double work_J = 0;          // J, done on the discs by gravity and moving walls and piles since the reference
+    double reference_J = 0;     // J, kinetic + elastic at the reference (taken again when bodies change)
+    double scale_J = 0;         // J, sum of m |g| r: the energy of lifting every disc by its radius
+    long long reference_step = 0;   // steps since the reference
 };
 
 struct EngineSettings {
@@ -100,6 +112,8 @@ public:
     // box2d, none (its warm-start impulses are not exported)
     virtual std::vector<ShearSpring> shear_springs() const { return {}; }
     virtual void set_shear_springs(const std::vector<ShearSpring>&) {}
+    // soft: the energy balance of the last step; box2d: nullptr (rigid contacts hold no energy)
+    virtual const EnergyBalance* energy() const { return nullptr; }
 };
 
 std::unique_ptr<Engine> make_box2d_engine(const EngineSettings& settings);

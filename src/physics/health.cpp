@@ -74,4 +74,20 @@ void check_health(long long step, const Particles& p, const ContactSummary& cont
              "or raise breakage.min_fragment_radius (large mass ratios); solver.max_overlap sets the limit");
 }
 
+void check_energy(long long step, const EnergyBalance& e, const HealthLimits& limits)
+{
+    const double now = e.kinetic_J + e.elastic_J;
+    const double allowed = energy_growth_limit * (std::abs(e.reference_J) + std::abs(e.work_J) + e.scale_J);
+    if (std::isfinite(now) && now - e.reference_J - e.work_J <= allowed) return;
+    std::string stable;
+    if (limits.critical_time_step > 0)
+        stable = " (the step is " + format_number(limits.time_step) + " s; the critical step sqrt(m / k) is " +
+                 format_number(limits.critical_time_step) + " s)";
+    throw HealthError("step " + std::to_string(step) + ": the discs' energy grew from " + format_number(e.reference_J) +
+                      " J to " + format_number(now) + " J in " + std::to_string(e.reference_step) +
+                      " steps while gravity and the moving bodies did " + format_number(e.work_J) +
+                      " J of work: the integration is unstable" + stable +
+                      "; lower solver.time_step, or use time_step: auto with solver.safety <= 0.5");
+}
+
 } // namespace crushbox

@@ -32,10 +32,21 @@ struct HealthLimits {
     double container_height = 0.8;         // m: the side walls' height
     double ceiling = 10.0;                 // m: a disc above this has flown away
     double max_overlap_fraction = 1.0;     // of the smaller radius (box2d method; solver.max_overlap)
+    double time_step = 0;                  // s, in use (for the energy check's message)
+    double critical_time_step = 0;         // s, soft: sqrt(m / k) of the lightest disc; 0 = unknown
 };
+
+// the soft method's energy may exceed what gravity and moving bodies put in by this factor of the
+// scene's energy scale before the step is judged unstable: an explicit integrator above its stable
+// step multiplies the energy each step, so the factor is passed within a few dozen steps
+constexpr double energy_growth_limit = 10.0;
 
 // Throws HealthError naming the step, the particle and what to change.
 void check_health(long long step, const Particles& particles, const ContactSummary& contacts,
                   const std::vector<PlacedPile>& piles, const HealthLimits& limits);
+
+// Soft method: throws HealthError when kinetic plus elastic energy has grown past the reference by
+// more than energy_growth_limit x (reference + |work done| + scale), i.e. energy made from nothing.
+void check_energy(long long step, const EnergyBalance& energy, const HealthLimits& limits);
 
 } // namespace crushbox

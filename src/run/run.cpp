@@ -15,6 +15,7 @@
 #include "preparation.hpp"
 #include "run_context.hpp"
 #include "sample_generation.hpp"
+#include "time_step_choice.hpp"
 
 namespace crushbox {
 
@@ -123,6 +124,7 @@ void write_summary(const RunContext& ctx)
     s += "steps_per_s: " + format_number(ctx.step / std::max(wall, 1e-9)) + "\n";
     s += "fines_kg: " + format_number(ctx.fines_kg) + "\n";
     s += "steps: " + std::to_string(ctx.step) + "\n";
+    s += "time_step_s: " + format_number(ctx.engine->settings().time_step) + "\n";
     s += "max_overlap_fraction: " + format_number(ctx.diagnostics.max_overlap_fraction) + "\n";
     s += "force_balance_error_mean: " + format_number(ctx.diagnostics.balance_error_mean()) + "\n";
     s += "force_balance_error_max: " + format_number(ctx.diagnostics.balance_error_max) + "\n";
@@ -138,11 +140,11 @@ ContactMaterial disc_material(const Scenario& s)
     return ContactMaterial(s.material.friction, s.material.normal_stiffness, s.material.shear_stiffness);
 }
 
-EngineSettings engine_settings(const Scenario& s)
+EngineSettings engine_settings(const Scenario& s, double time_step)
 {
     EngineSettings es;
     es.method = s.solver.method;
-    es.time_step = s.solver.time_step.seconds;
+    es.time_step = time_step;
     es.velocity_iterations = s.solver.velocity_iterations;
     es.position_iterations = s.solver.position_iterations;
     es.continuous = s.solver.continuous;
@@ -226,6 +228,8 @@ void run_scenario(const Scenario& s, const RunOptions& options)
                                      "cannot write '" + scenario_relative(s, s.preparation.save_bed) +
                                          "' (a path in a writable folder)"});
     }
+    // from the initial sample, so that a resumed run takes the step the run began with
+    const TimeStepChoice time_step = choose_time_step(s, resuming ? initial_particles(s, from_bed) : particles);
     open_out_dir(options.out_dir);
 
     RunContext ctx(s);
@@ -236,6 +240,8 @@ void run_scenario(const Scenario& s, const RunOptions& options)
     ctx.health.container_height = s.container.height;
     ctx.health.max_overlap_fraction = s.solver.max_overlap;
     ctx.health.ceiling = 10 * s.container.height;
+    ctx.health.time_step = time_step.seconds;
+    ctx.health.critical_time_step = time_step.critical_s;
     ctx.breakage = breakage_model(s);
     for (const PileSpec& p : s.piles) ctx.outlines.push_back(make_outline(p));
 
@@ -247,7 +253,8 @@ void run_scenario(const Scenario& s, const RunOptions& options)
     } else {
         clear_earlier_run(ctx.out_dir);
         write_file_atomically(ctx.out_dir + "/run.yaml", "# crushbox " + options.version + "\n# command: " +
-                                                             options.command_line + "\n" + options.resolved_yaml);
+                                                             options.command_line + "\n# " + time_step.explain() +
+                                                             "\n" + options.resolved_yaml);
     }
     CsvWriter preparation;
     if (!resuming)
@@ -264,7 +271,7 @@ void run_scenario(const Scenario& s, const RunOptions& options)
                               resuming);
 
     // the engine: container and discs
-    ctx.engine = make_engine(engine_settings(s));
+    ctx.engine = make_engine(engine_settings(s, time_step.seconds));
     add_container(*ctx.engine, s.container);
     for (std::size_t i = 0; i < ctx.particles.size(); ++i) ctx.engine->add_disc(ctx.particles.get(i), disc_material(s));
 

@@ -19,7 +19,7 @@ struct RunOptions {
 };
 
 // The engine's and the breakage pass's settings from a scenario (also used by the benchmarks).
-EngineSettings engine_settings(const Scenario& scenario);
+EngineSettings engine_settings(const Scenario& scenario, double time_step);
 ContactMaterial disc_material(const Scenario& scenario);
 BreakageModel breakage_model(const Scenario& scenario);
 

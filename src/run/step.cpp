@@ -84,6 +84,7 @@ void advance_step(RunContext& ctx)
     const int pile_count = int(ctx.scenario.piles.size());
     summarize_contacts(ctx.engine->contacts(), ctx.particles, pile_count, ctx.contacts);
     check_health(ctx.step, ctx.particles, ctx.contacts, ctx.placed, ctx.health);
+    if (const EnergyBalance* energy = ctx.engine->energy()) check_energy(ctx.step, *energy, ctx.health);
     record_diagnostics(ctx);
     ctx.profile.gather_s += seconds_since(t);
 

@@ -1,13 +1,222 @@
-// The soft engine (solver.method soft): PFC's linear contacts, Box2D's broad phase. Under way.
-#include <stdexcept>
+// The soft engine (solver.method soft): crushbox's Engine on src/physics/soft_solver, with Box2D
+// 2.4.1's broad phase (b2BroadPhase over a b2DynamicTree) finding the candidate pairs.
+//
+// Box2D keeps the part it does well: a proxy per disc, per wall box and per pile edge, fattened
+// AABBs re-inserted only when a body leaves its fat box, and new pairs reported for moved proxies.
+// The contact geometry and forces are computed by the solver in double precision, not by Box2D's
+// float collide functions: a disc resting under its own weight overlaps by m g / kn = 1.4e-8 m
+// (3 mm disc, paper stiffness), while floats 0.4 m from the origin are 3e-8 m apart, so float
+// geometry would lose the very overlaps that carry a soft bed's weight (README, How it works).
+// Broad-phase boxes are in solver.length_unit units (1 mm), where Box2D's 0.1 unit margin suits.
+#include <box2d/b2_broad_phase.h>
 
-#include "engine.hpp"
+#include <cassert>
+
+#include "soft_solver.hpp"
 
 namespace crushbox {
+namespace {
 
-std::unique_ptr<Engine> make_soft_engine(const EngineSettings&)
+// a proxy's owner packed in its user data: kind, feature (pile edge), index
+constexpr int kind_shift = 60;
+constexpr int feature_shift = 40;
+constexpr std::uint64_t index_mask = (std::uint64_t(1) << feature_shift) - 1;
+constexpr std::uint64_t feature_mask = (std::uint64_t(1) << (kind_shift - feature_shift)) - 1;
+
+struct Owner {
+    BodyKind kind;
+    std::int64_t index;
+    std::int32_t feature;
+};
+
+void* pack(Owner o)
 {
-    throw std::logic_error("solver.method soft is not implemented yet");
+    return reinterpret_cast<void*>(std::uintptr_t((std::uint64_t(o.kind) << kind_shift) |
+                                                  ((std::uint64_t(o.feature) & feature_mask) << feature_shift) |
+                                                  (std::uint64_t(o.index) & index_mask)));
+}
+
+Owner unpack(void* p)
+{
+    const std::uint64_t b = reinterpret_cast<std::uintptr_t>(p);
+    return Owner{BodyKind((b >> kind_shift) & 0xF), std::int64_t(b & index_mask), std::int32_t((b >> feature_shift) & feature_mask)};
+}
+
+class SoftEngine final : public Engine {
+public:
+    explicit SoftEngine(const EngineSettings& s) : settings_(s), unit_(s.length_unit), solver_(s) {}
+
+    void add_disc(const Disc& d, const ContactMaterial& material) override
+    {
+        const std::int32_t proxy = broad_phase_.CreateProxy(disc_box(Eigen::Vector2d(d.x, d.y), d.radius),
+                                                            pack(Owner{BodyKind::disc, d.id, 0}));
+        solver_.add_disc(d, material, proxy);
+    }
+
+    void remove_disc(std::int64_t id) override
+    {
+        broad_phase_.DestroyProxy(solver_.proxy(std::size_t(solver_.slot_of(id))));
+        solver_.remove_disc(id);
+    }
+
+    void add_wall(Wall wall, Eigen::Vector2d lo, Eigen::Vector2d hi, const ContactMaterial& material, bool) override
+    {
+        remove_wall(wall);
+        solver_.set_wall(wall, lo, hi, material);
+        wall_proxy_[int(wall)] = broad_phase_.CreateProxy(box(lo, hi), pack(Owner{BodyKind::wall, std::int64_t(wall), 0}));
+    }
+
+    void remove_wall(Wall wall) override
+    {
+        std::int32_t& proxy = wall_proxy_[int(wall)];
+        if (proxy < 0) return;
+        broad_phase_.DestroyProxy(proxy);
+        proxy = -1;
+        solver_.remove_wall(wall);
+    }
+
+    void add_pile(int pile, const PileOutline& outline, Eigen::Vector2d position, const ContactMaterial& material) override
+    {
+        solver_.add_pile(pile, outline, position, material);
+        if (std::size_t(pile) >= pile_proxies_.size()) pile_proxies_.resize(pile + 1);
+        for (int e = 0; e < solver_.pile_edge_count(pile); ++e) {
+            const auto ends = solver_.pile_edge(pile, e);
+            pile_proxies_[pile].push_back(broad_phase_.CreateProxy(box(ends[0].cwiseMin(ends[1]), ends[0].cwiseMax(ends[1])),
+                                                                   pack(Owner{BodyKind::pile, pile, e})));
+        }
+    }
+
+    void move_wall_to(Wall wall, Eigen::Vector2d position) override { solver_.move_wall_to(wall, position); }
+    void move_pile_to(int pile, Eigen::Vector2d position) override { solver_.move_pile_to(pile, position); }
+    Eigen::Vector2d wall_position(Wall wall) const override { return solver_.wall_centre(wall); }
+    Eigen::Vector2d pile_position(int pile) const override { return solver_.pile_position(pile); }
+
+    void set_frictionless(bool frictionless) override
+    {
+        solver_.set_frictionless(frictionless);
+        solver_.reset_energy_reference();
+    }
+
+    void step() override
+    {
+        update_broad_phase();
+        solver_.step();
+        report_contacts();
+    }
+
+    const std::vector<ContactForce>& contacts() const override { return contacts_; }
+
+    void read_discs(Particles& p) const override
+    {
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            const std::size_t slot = std::size_t(solver_.slot_of(p.id[i]));
+            const Eigen::Vector2d x = solver_.position(slot), v = solver_.velocity(slot);
+            p.x[i] = x.x();
+            p.y[i] = x.y();
+            p.vx[i] = v.x();
+            p.vy[i] = v.y();
+            p.omega[i] = solver_.spin(slot);
+        }
+    }
+
+    const EngineSettings& settings() const override { return settings_; }
+    std::vector<ShearSpring> shear_springs() const override { return solver_.shear_springs(); }
+    void set_shear_springs(const std::vector<ShearSpring>& springs) override { solver_.set_shear_springs(springs); }
+    const EnergyBalance* energy() const override { return &solver_.energy(); }
+
+    // b2BroadPhase::UpdatePairs reports each new pair of overlapping fat boxes here
+    void AddPair(void* user_a, void* user_b)
+    {
+        Owner a = unpack(user_a), b = unpack(user_b);
+        if (a.kind != BodyKind::disc) std::swap(a, b);
+        if (a.kind != BodyKind::disc) return;   // walls and piles do not meet each other
+        if (b.kind == BodyKind::disc && b.index < a.index) std::swap(a, b);
+        SoftContact c;
+        c.key = PairKey{a.index, b.kind, b.index, b.feature};
+        c.proxy_a = proxy_of(a);
+        c.proxy_b = proxy_of(b);
+        fresh_.push_back(c);
+    }
+
+private:
+    b2AABB box(Eigen::Vector2d lo, Eigen::Vector2d hi) const
+    {
+        b2AABB aabb;
+        aabb.lowerBound = b2Vec2(float(lo.x() / unit_), float(lo.y() / unit_));
+        aabb.upperBound = b2Vec2(float(hi.x() / unit_), float(hi.y() / unit_));
+        return aabb;
+    }
+    b2AABB disc_box(Eigen::Vector2d centre, double r) const
+    {
+        return box(centre - Eigen::Vector2d(r, r), centre + Eigen::Vector2d(r, r));
+    }
+
+    std::int32_t proxy_of(const Owner& o) const
+    {
+        switch (o.kind) {
+        case BodyKind::disc: return solver_.proxy(std::size_t(solver_.slot_of(o.index)));
+        case BodyKind::wall: return wall_proxy_[o.index];
+        case BodyKind::pile: return pile_proxies_[o.index][o.feature];
+        }
+        return -1;
+    }
+
+    // proxies follow their bodies (Box2D re-inserts only those that left their fat boxes); new
+    // pairs join the solver's candidates, pairs whose fat boxes parted leave them
+    void update_broad_phase()
+    {
+        for (std::size_t slot = 0; slot < solver_.disc_count(); ++slot) {
+            const Eigen::Vector2d v = solver_.velocity(slot) * settings_.time_step / unit_;
+            broad_phase_.MoveProxy(solver_.proxy(slot), disc_box(solver_.position(slot), solver_.radius(slot)),
+                                   b2Vec2(float(v.x()), float(v.y())));
+        }
+        for (int w = 0; w < 4; ++w)
+            if (wall_proxy_[w] >= 0)
+                broad_phase_.MoveProxy(wall_proxy_[w], box(solver_.wall_lo(Wall(w)), solver_.wall_hi(Wall(w))), b2Vec2(0, 0));
+        for (std::size_t p = 0; p < pile_proxies_.size(); ++p)
+            for (std::size_t e = 0; e < pile_proxies_[p].size(); ++e) {
+                const auto ends = solver_.pile_edge(int(p), int(e));
+                broad_phase_.MoveProxy(pile_proxies_[p][e], box(ends[0].cwiseMin(ends[1]), ends[0].cwiseMax(ends[1])),
+                                       b2Vec2(0, 0));
+            }
+        fresh_.clear();
+        broad_phase_.UpdatePairs(this);
+        solver_.add_candidates(fresh_);
+        solver_.drop_candidates([this](std::int32_t a, std::int32_t b) { return broad_phase_.TestOverlap(a, b); });
+    }
+
+    // the loaded contacts, in the solver's key order
+    void report_contacts()
+    {
+        contacts_.clear();
+        for (const SoftContact& c : solver_.candidates()) {
+            if (!c.touching || !(c.normal_N > 0)) continue;
+            ContactForce f;
+            f.a = BodyRef{BodyKind::disc, c.key.a, Face::tip};
+            f.b = BodyRef{c.key.kind, c.key.b, c.face};
+            f.normal_N = c.normal_N;
+            f.tangent_N = c.shear_N;
+            f.point = c.point;
+            f.normal = c.normal;
+            contacts_.push_back(f);
+        }
+    }
+
+    EngineSettings settings_;
+    double unit_;                                     // m per broad-phase length unit
+    SoftSolver solver_;
+    b2BroadPhase broad_phase_;
+    std::array<std::int32_t, 4> wall_proxy_{-1, -1, -1, -1};
+    std::vector<std::vector<std::int32_t>> pile_proxies_;   // per pile, per edge
+    std::vector<SoftContact> fresh_;                  // scratch of update_broad_phase
+    std::vector<ContactForce> contacts_;
+};
+
+} // namespace
+
+std::unique_ptr<Engine> make_soft_engine(const EngineSettings& settings)
+{
+    return std::make_unique<SoftEngine>(settings);
 }
 
 } // namespace crushbox

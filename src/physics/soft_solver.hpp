@@ -1,0 +1,151 @@
+#pragma once
+// The soft method's solver (solver.method soft): discs on PFC's linear contacts (linear_contact.hpp),
+// explicit central-difference (leapfrog) integration with PFC's local damping, static or kinematic
+// walls, kinematic piles. Plain code in double precision: the candidate pairs come from outside
+// (third_party_adapters/box2d/soft_engine.cpp feeds them from Box2D's broad phase).
+//
+// One step (PFC's cycle):   forces at x(t) with v(t - dt/2)  ->  v(t + dt/2) = v + dt F_damped / m
+//                           ->  x(t + dt) = x + dt v(t + dt/2)  ->  walls and piles to their targets
+// Every sum is taken in an order fixed by the contacts' keys and the disc slots, never by threads
+// or by the broad phase's history, so results do not depend on solver.threads and a resumed run
+// repeats an uninterrupted one.
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "engine.hpp"
+
+namespace crushbox {
+
+// the two bodies a contact joins, in an order that does not depend on how it was found
+struct PairKey {
+    std::int64_t a = 0;                 // disc id
+    BodyKind kind = BodyKind::disc;     // of b
+    std::int64_t b = 0;                 // disc id (> a), Wall, or pile index
+    std::int32_t feature = 0;           // pile: edge index over all its loops; else 0
+    bool operator<(const PairKey& o) const
+    {
+        if (a != o.a) return a < o.a;
+        if (kind != o.kind) return kind < o.kind;
+        if (b != o.b) return b < o.b;
+        return feature < o.feature;
+    }
+    bool operator==(const PairKey& o) const { return a == o.a && kind == o.kind && b == o.b && feature == o.feature; }
+};
+
+// a candidate contact: kept while the broad phase says the two may touch
+struct SoftContact {
+    PairKey key;
+    std::int32_t proxy_a = -1, proxy_b = -1;   // the broad phase's, for the overlap test
+    double shear_N = 0;                        // N, the shear spring (0 while apart)
+    // the last step
+    bool touching = false;
+    Face face = Face::tip;                     // pile: the face (a corner of a tip face counts as tip)
+    double normal_N = 0;                       // N, on b along normal
+    Eigen::Vector2d point{0, 0};               // m
+    Eigen::Vector2d normal{0, 1};              // unit, a to b
+};
+
+class SoftSolver {
+public:
+    explicit SoftSolver(const EngineSettings& settings);
+
+    // bodies; a disc's slot is stable until a removal moves the last disc into the hole
+    void add_disc(const Disc& disc, const ContactMaterial& material, std::int32_t proxy);
+    void remove_disc(std::int64_t id);
+    void set_wall(Wall wall, Eigen::Vector2d lo, Eigen::Vector2d hi, const ContactMaterial& material);
+    void remove_wall(Wall wall);
+    // pile edges in the pile frame (a loop's edge i joins vertex i and i + 1), with their faces
+    void add_pile(int pile, const PileOutline& outline, Eigen::Vector2d position, const ContactMaterial& material);
+    void move_wall_to(Wall wall, Eigen::Vector2d centre);
+    void move_pile_to(int pile, Eigen::Vector2d position);
+    void set_frictionless(bool frictionless) { frictionless_ = frictionless; }
+
+    // candidates: new pairs from the broad phase (duplicates and known pairs are fine), then those
+    // whose proxies no longer overlap are dropped by `still_close(proxy_a, proxy_b)`
+    void add_candidates(std::vector<SoftContact>& fresh);
+    template <class StillClose> void drop_candidates(StillClose still_close);
+
+    void step();
+
+    // read-out
+    std::size_t disc_count() const { return id_.size(); }
+    std::int64_t slot_of(std::int64_t id) const { return id < std::int64_t(slot_of_id_.size()) ? slot_of_id_[id] : -1; }
+    const std::vector<std::int64_t>& ids() const { return id_; }
+    Eigen::Vector2d position(std::size_t slot) const { return {x_[slot], y_[slot]}; }
+    Eigen::Vector2d velocity(std::size_t slot) const { return {vx_[slot], vy_[slot]}; }
+    double spin(std::size_t slot) const { return w_[slot]; }
+    double radius(std::size_t slot) const { return r_[slot]; }
+    std::int32_t proxy(std::size_t slot) const { return proxy_[slot]; }
+    Eigen::Vector2d wall_centre(Wall wall) const { return 0.5 * (walls_[int(wall)].lo + walls_[int(wall)].hi); }
+    Eigen::Vector2d wall_lo(Wall wall) const { return walls_[int(wall)].lo; }
+    Eigen::Vector2d wall_hi(Wall wall) const { return walls_[int(wall)].hi; }
+    Eigen::Vector2d pile_position(int pile) const { return piles_.at(pile).position; }
+    // a pile edge's end points in the world (m)
+    std::array<Eigen::Vector2d, 2> pile_edge(int pile, int edge) const;
+    int pile_edge_count(int pile) const { return int(piles_.at(pile).edges.size()); }
+    const std::vector<SoftContact>& candidates() const { return contacts_; }
+    const EnergyBalance& energy() const { return energy_; }
+    // the reference of the energy check is taken again (bodies or friction changed)
+    void reset_energy_reference() { reset_energy_ = true; }
+
+    std::vector<ShearSpring> shear_springs() const;
+    void set_shear_springs(const std::vector<ShearSpring>& springs);
+
+private:
+    struct Box {
+        bool present = false;
+        Eigen::Vector2d lo{0, 0}, hi{0, 0};      // m
+        Eigen::Vector2d velocity{0, 0};          // m/s, this step
+        Eigen::Vector2d target_centre{0, 0};
+        ContactMaterial material;
+    };
+    struct Edge {
+        Eigen::Vector2d p0, p1;                  // m, pile frame
+        Face face = Face::tip;
+        bool start_is_tip_corner = false;        // vertex p0 belongs to a tip face
+    };
+    struct Pile {
+        std::vector<Edge> edges;
+        Eigen::Vector2d position{0, 0}, velocity{0, 0}, target{0, 0};
+        ContactMaterial material;
+    };
+
+    void contact_force(SoftContact& c, std::array<double, 6>& out) const;
+    void accumulate(std::vector<std::array<double, 6>>& per_contact);
+    void integrate();
+
+    EngineSettings settings_;
+    Eigen::Vector2d gravity_;
+    bool frictionless_ = false;
+    bool reset_energy_ = true;
+    // discs by slot
+    std::vector<std::int64_t> id_;
+    std::vector<double> x_, y_, vx_, vy_, w_, r_;
+    std::vector<double> mass_, inv_mass_, inv_inertia_;   // kg (true), 1/kg and 1/(kg m^2) (inertial)
+    std::vector<double> kn_, ks_, mu_;
+    std::vector<std::int32_t> proxy_;
+    std::vector<double> fx_, fy_, torque_;
+    std::vector<std::int64_t> slot_of_id_;
+    std::array<Box, 4> walls_{};
+    std::vector<Pile> piles_;
+    std::vector<SoftContact> contacts_;             // sorted by key
+    std::vector<SoftContact> pending_springs_;      // sorted by key: restored springs the broad phase has not found yet
+    std::vector<std::array<double, 6>> scratch_;    // per contact: force on b (x, y), point (x, y), energy, work
+    EnergyBalance energy_;
+};
+
+template <class StillClose> void SoftSolver::drop_candidates(StillClose still_close)
+{
+    std::size_t keep = 0;
+    for (std::size_t i = 0; i < contacts_.size(); ++i) {
+        const SoftContact& c = contacts_[i];
+        const bool alive = slot_of(c.key.a) >= 0 && (c.key.kind != BodyKind::disc || slot_of(c.key.b) >= 0) &&
+                           (c.key.kind != BodyKind::wall || walls_[c.key.b].present);
+        if (alive && still_close(c.proxy_a, c.proxy_b)) contacts_[keep++] = c;
+    }
+    contacts_.resize(keep);
+}
+
+} // namespace crushbox

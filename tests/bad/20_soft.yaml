@@ -1,2 +1,0 @@
-# expect 2: solver.method: 'soft' is not implemented yet
-solver: {method: soft}

@@ -1,0 +1,284 @@
+// The soft engine (third_party_adapters/box2d/soft_engine.cpp on src/physics/soft_solver.*)
+// against the closed forms of a linear spring contact, through the Engine interface alone.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "engine.hpp"
+#include "health.hpp"
+#include "particles.hpp"
+#include "pile_geometry.hpp"
+#include "test_support.hpp"
+
+using namespace crushbox;
+using test_support::disc_at;
+using Vec = Eigen::Vector2d;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kRadius = 0.003;                          // m, a paper disc
+constexpr double kMass = 2500 * kPi * kRadius * kRadius;   // kg per m of thickness: 0.0707
+constexpr double kDiscK = 1e8;                             // N/m, the paper's disc stiffness
+constexpr double kWallK = 1e9;                             // N/m, the paper's wall stiffness
+constexpr double kDiscDisc = kDiscK / 2;                   // series: 5e7 N/m
+constexpr double kDiscWall = kDiscK * kWallK / (kDiscK + kWallK);   // series: 9.09e7 N/m
+
+EngineSettings soft(double dt, double damping, double gravity = -9.81)
+{
+    EngineSettings s;
+    s.method = "soft";
+    s.time_step = dt;
+    s.damping = damping;
+    s.gravity = Vec(0, gravity);
+    return s;
+}
+
+ContactMaterial disc_material(double mu = 0.7) { return ContactMaterial(mu, kDiscK, kDiscK); }
+ContactMaterial wall_material(double mu = 0.7) { return ContactMaterial(mu, kWallK, kWallK); }
+
+void add_floor(Engine& e, double mu = 0.7) { e.add_wall(Wall::bottom, Vec(-0.5, -0.02), Vec(0.5, 0), wall_material(mu), false); }
+
+Particles read(const Engine& e, const std::vector<Disc>& discs)
+{
+    Particles p;
+    for (const Disc& d : discs) p.add(d);
+    e.read_discs(p);
+    return p;
+}
+
+// 0.2 x sqrt(m / k) for a paper disc on a paper wall, shear included (critical_time_step.hpp)
+const double kSafeStep = 0.2 * std::sqrt(kMass / (2 * kDiscWall));
+
+} // namespace
+
+TEST_CASE("soft: a head-on collision lasts pi sqrt(m_eff / k) and keeps all the speed without damping")
+{
+    // two paper discs at 0.1 m/s each, no gravity: m_eff = m / 2, k = 5e7 N/m (a linear spring's half period)
+    const double dt = 1e-7;
+    auto e = make_soft_engine(soft(dt, 0.0, 0.0));
+    const std::vector<Disc> discs{disc_at(0, 0.0, 0, kRadius, 0.1, 0), disc_at(1, 2 * kRadius + 1e-5, 0, kRadius, -0.1, 0)};
+    for (const Disc& d : discs) e->add_disc(d, disc_material());
+    int touching_steps = 0;
+    for (int i = 0; i < 3000; ++i) {
+        e->step();
+        touching_steps += !e->contacts().empty();
+    }
+    const double expected = kPi * std::sqrt(0.5 * kMass / kDiscDisc);   // 8.35e-5 s
+    CHECK(touching_steps * dt == doctest::Approx(expected).epsilon(3 * dt / expected));
+    const Particles p = read(*e, discs);
+    CHECK(p.vx[0] == doctest::Approx(-0.1).epsilon(1e-3));   // restitution 1: the speeds swap
+    CHECK(p.vx[1] == doctest::Approx(0.1).epsilon(1e-3));
+}
+
+TEST_CASE("soft: with viscous ratio z the restitution is exp(-pi z / sqrt(1 - z^2))")
+{
+    const double dt = 1e-7, z = 0.2;
+    EngineSettings s = soft(dt, 0.0, 0.0);
+    s.viscous_damping = z;
+    auto e = make_soft_engine(s);
+    const std::vector<Disc> discs{disc_at(0, 0.0, 0, kRadius, 0.1, 0), disc_at(1, 2 * kRadius + 1e-5, 0, kRadius, -0.1, 0)};
+    for (const Disc& d : discs) e->add_disc(d, disc_material());
+    int touching_steps = 0;
+    for (int i = 0; i < 3000; ++i) {
+        e->step();
+        touching_steps += !e->contacts().empty();
+    }
+    const Particles p = read(*e, discs);
+    const double restitution = (p.vx[1] - p.vx[0]) / 0.2;
+    CHECK(restitution == doctest::Approx(std::exp(-kPi * z / std::sqrt(1 - z * z))).epsilon(5e-3));   // 0.527
+    // the overlap x = e^(-z w t) sin(w_d t) pushes while k x + c x' > 0, i.e. until
+    // tan(w_d t) = -2 z sqrt(1 - z^2) / (1 - 2 z^2): w_d t = pi - 0.403 for z = 0.2 (then the dashpot pulls)
+    const double w_d = std::sqrt(kDiscDisc / (0.5 * kMass)) * std::sqrt(1 - z * z);
+    const double pushing = (kPi - std::atan(2 * z * std::sqrt(1 - z * z) / (1 - 2 * z * z))) / w_d;
+    CHECK(touching_steps * dt == doctest::Approx(pushing).epsilon(3 * dt / pushing));
+}
+
+TEST_CASE("soft: a disc resting on the floor sinks m g / k and the floor carries m g")
+{
+    auto e = make_soft_engine(soft(kSafeStep, 0.7));
+    add_floor(*e);
+    const std::vector<Disc> discs{disc_at(0, 0, kRadius, kRadius)};
+    e->add_disc(discs[0], disc_material());
+    for (int i = 0; i < 40000; ++i) e->step();
+    const Particles p = read(*e, discs);
+    const double weight = kMass * 9.81;
+    CHECK(kRadius - p.y[0] == doctest::Approx(weight / kDiscWall).epsilon(1e-3));   // 7.6e-9 m
+    REQUIRE(e->contacts().size() == 1);
+    CHECK(e->contacts()[0].normal_N == doctest::Approx(weight).epsilon(1e-6));
+}
+
+TEST_CASE("soft: a disc sliding on the floor is braked by mu m g until it rolls at 2/3 of its speed")
+{
+    // a disc of I = m r^2 / 2 sliding at v0 without spin: friction mu m g slows it and spins it up
+    // until v = omega r, at v0 / (1 + I / (m r^2)) = 2 v0 / 3, after v0 / (3 mu g)
+    const double mu = 0.5, v0 = 0.5, g = 9.81;
+    auto e = make_soft_engine(soft(kSafeStep, 0.0));
+    add_floor(*e, 0.7);
+    const double rest_overlap = kMass * g / kDiscWall;
+    const std::vector<Disc> discs{disc_at(0, 0, kRadius - rest_overlap, kRadius, v0, 0)};
+    e->add_disc(discs[0], disc_material(mu));
+    const double slip_time = v0 / (3 * mu * g);   // 0.034 s
+    const int slip_steps = int(0.8 * slip_time / kSafeStep);
+    for (int i = 0; i < slip_steps; ++i) {
+        e->step();
+        if (i < 10) continue;   // the spring first stretches to the limit
+        REQUIRE(e->contacts().size() == 1);
+        const ContactForce& c = e->contacts()[0];
+        CHECK(std::abs(c.tangent_N) == doctest::Approx(mu * c.normal_N).epsilon(1e-9));
+        if (i % 1000 == 0) CHECK(c.normal_N == doctest::Approx(kMass * g).epsilon(1e-6));
+    }
+    for (int i = slip_steps; i < int(2 * slip_time / kSafeStep); ++i) e->step();
+    const Particles p = read(*e, discs);
+    CHECK(p.vx[0] == doctest::Approx(2 * v0 / 3).epsilon(2e-3));
+    CHECK(-p.omega[0] * kRadius == doctest::Approx(2 * v0 / 3).epsilon(2e-3));   // rolling to the right: omega < 0
+}
+
+TEST_CASE("soft: a column of discs carries its weight; each overlap is the weight above over k")
+{
+    const int n = 10;
+    auto e = make_soft_engine(soft(kSafeStep, 0.7));
+    add_floor(*e);
+    std::vector<Disc> discs;
+    for (int k = 0; k < n; ++k) discs.push_back(disc_at(k, 0, kRadius + 2 * kRadius * k, kRadius));
+    for (const Disc& d : discs) e->add_disc(d, disc_material());
+    for (int i = 0; i < 150000; ++i) e->step();
+    const Particles p = read(*e, discs);
+    const double w = kMass * 9.81;
+    CHECK(kRadius - p.y[0] == doctest::Approx(n * w / kDiscWall).epsilon(1e-3));   // the floor: all n
+    double floor_N = 0;
+    for (const ContactForce& c : e->contacts())
+        if (c.b.kind == BodyKind::wall) floor_N += c.normal_N;
+    CHECK(floor_N == doctest::Approx(n * w).epsilon(1e-6));
+    for (int k = 0; k + 1 < n; ++k) {
+        // between disc k and k + 1: the n - 1 - k discs above
+        const double overlap = 2 * kRadius - (p.y[k + 1] - p.y[k]);
+        CHECK(overlap == doctest::Approx((n - 1 - k) * w / kDiscDisc).epsilon(1e-3));
+    }
+}
+
+TEST_CASE("soft: undamped, the leapfrog energy is kept to 1e-6 over 10,000 steps at safety 0.2")
+{
+    // a column of 5 discs released from 1.5 times its resting overlaps, no damping: every contact
+    // stays closed and linear, so E = 1/2 m v(n - 1/2) v(n + 1/2) + springs + m g y is the invariant of
+    // the central-difference scheme (it changes by exactly 0 per step in exact arithmetic)
+    const int n = 5;
+    const double w = kMass * 9.81;
+    auto e = make_soft_engine(soft(kSafeStep, 0.0));
+    add_floor(*e);
+    std::vector<Disc> discs;
+    double y = kRadius - 1.5 * n * w / kDiscWall;
+    for (int k = 0; k < n; ++k) {
+        discs.push_back(disc_at(k, 0, y, kRadius));
+        y += 2 * kRadius - 1.5 * (n - 1 - k) * w / kDiscDisc;
+    }
+    for (const Disc& d : discs) e->add_disc(d, disc_material());
+    auto potential = [&](const Particles& p) {
+        double u = 0.5 * kDiscWall * std::pow(std::max(0.0, kRadius - p.y[0]), 2);
+        for (int k = 0; k + 1 < n; ++k) u += 0.5 * kDiscDisc * std::pow(std::max(0.0, 2 * kRadius - (p.y[k + 1] - p.y[k])), 2);
+        for (int k = 0; k < n; ++k) u += w * p.y[k];
+        return u;
+    };
+    Particles before = read(*e, discs);   // x(0), v(-1/2) = 0
+    e->step();
+    Particles now = read(*e, discs);      // x(1), v(1/2)
+    auto invariant = [&](const Particles& prev, const Particles& next) {
+        double kinetic = 0;
+        for (int k = 0; k < n; ++k) kinetic += 0.5 * kMass * prev.vy[k] * next.vy[k];
+        return kinetic + potential(prev);   // at the time of prev's positions
+    };
+    HealthLimits limits;
+    double first = 0, worst = 0, swing = 0;
+    for (int i = 0; i < 10000; ++i) {
+        Particles prev = now;
+        e->step();
+        check_energy(i, *e->energy(), limits);   // never judged unstable
+        now = read(*e, discs);
+        const double E = invariant(prev, now);
+        if (i == 0) first = E;
+        worst = std::max(worst, std::abs(E - first));
+        swing = std::max(swing, 0.5 * kMass * now.vy[n - 1] * now.vy[n - 1]);
+    }
+    CHECK(swing > 1e-9);   // it does move: 1/2 m v^2 of the top disc, J
+    // relative to the elastic energy that moves about (the springs' energy at the start, ~1e-8 J)
+    double springs0 = 0.5 * kDiscWall * std::pow(1.5 * n * w / kDiscWall, 2);
+    CHECK(worst / springs0 < 1e-6);
+    (void)before;
+}
+
+TEST_CASE("soft: a time step above the stable one is caught by the energy check within a few hundred steps")
+{
+    // leapfrog on m and k is stable while dt < 2 sqrt(m / k): 2.5 sqrt(m / k) is not
+    const double unstable = 2.5 * std::sqrt(kMass / kDiscWall);
+    // a disc held between the floor and a fixed lid, so that it cannot leave its springs
+    auto e = make_soft_engine(soft(unstable, 0.0));
+    add_floor(*e);
+    e->add_wall(Wall::top, Vec(-0.5, 2 * kRadius - 2e-8), Vec(0.5, 0.02), wall_material(), false);
+    e->add_disc(disc_at(0, 0, kRadius - 1e-8, kRadius), disc_material());
+    HealthLimits limits;
+    limits.time_step = unstable;
+    limits.critical_time_step = std::sqrt(kMass / kDiscWall);
+    int caught_at = -1;
+    for (int i = 0; i < 500 && caught_at < 0; ++i) {
+        e->step();
+        try {
+            check_energy(i, *e->energy(), limits);
+        } catch (const HealthError& err) {
+            caught_at = i;
+            CHECK(std::string(err.what()).find("lower solver.time_step") != std::string::npos);
+        }
+    }
+    CHECK(caught_at >= 0);
+    CHECK(caught_at < 300);
+}
+
+TEST_CASE("soft: a disc on a pile corner has one contact, on the tip face")
+{
+    // a flat pile's bottom-left corner at (0, 0); a disc below-left of it, overlapping the corner only
+    auto e = make_soft_engine(soft(kSafeStep, 0.7, 0.0));
+    e->add_pile(0, flat_pile(0.03, 0.1), Vec(0.015, 0), ContactMaterial(0.7, kWallK, kWallK));
+    const double d = kRadius - 1e-5;   // centre distance from the corner
+    e->add_disc(disc_at(0, -d / std::sqrt(2.0), -d / std::sqrt(2.0), kRadius), disc_material());
+    e->step();
+    REQUIRE(e->contacts().size() == 1);
+    const ContactForce& c = e->contacts()[0];
+    CHECK(c.b.kind == BodyKind::pile);
+    CHECK(c.b.face == Face::tip);
+    CHECK(c.normal_N == doctest::Approx(kDiscWall * 1e-5).epsilon(1e-6));
+    CHECK(c.normal.x() == doctest::Approx(1 / std::sqrt(2.0)).epsilon(1e-9));   // from the disc to the corner
+}
+
+TEST_CASE("soft: threads do not change a single bit, and springs carried over repeat the run exactly")
+{
+    // 2,500 discs (above the solver's threshold for threads) dropped in rows onto a floor
+    std::vector<Disc> discs;
+    for (int k = 0; k < 2500; ++k) discs.push_back(disc_at(k, (k % 50) * 2.05 * kRadius - 0.15, kRadius + (k / 50) * 2.01 * kRadius, kRadius, 0.01 * (k % 7 - 3), 0));
+    auto run = [&](int threads, int steps) {
+        EngineSettings s = soft(kSafeStep, 0.7);
+        s.threads = threads;
+        auto e = make_soft_engine(s);
+        add_floor(*e);
+        for (const Disc& d : discs) e->add_disc(d, disc_material());
+        for (int i = 0; i < steps; ++i) e->step();
+        return e;
+    };
+    auto one = run(1, 300), two = run(2, 300);
+    const Particles p1 = read(*one, discs), p2 = read(*two, discs);
+    bool same = true;
+    for (std::size_t i = 0; i < p1.size(); ++i) same = same && p1.x[i] == p2.x[i] && p1.y[i] == p2.y[i] && p1.omega[i] == p2.omega[i];
+    CHECK(same);
+
+    // a fresh engine from the discs and springs of step 300 takes the same step 301 as the first
+    const std::vector<ShearSpring> springs = one->shear_springs();
+    CHECK(!springs.empty());
+    auto copy = make_soft_engine(soft(kSafeStep, 0.7));
+    add_floor(*copy);
+    for (std::size_t i = 0; i < p1.size(); ++i) copy->add_disc(p1.get(i), disc_material());
+    copy->set_shear_springs(springs);
+    one->step();
+    copy->step();
+    const Particles a = read(*one, discs), b = read(*copy, discs);
+    bool repeated = true;
+    for (std::size_t i = 0; i < a.size(); ++i) repeated = repeated && a.x[i] == b.x[i] && a.y[i] == b.y[i] && a.vx[i] == b.vx[i];
+    CHECK(repeated);
+}
