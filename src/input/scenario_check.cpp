@@ -43,8 +43,6 @@ struct Checker {
 
 void check_solver(const SolverSettings& s, Checker& c)
 {
-    if (s.time_step.automatic && s.method != "soft")
-        c.fail("solver.time_step", "'auto' is only for method soft (a number of seconds > 0 for box2d)");
     if (!s.time_step.automatic) c.positive("solver.time_step", s.time_step.seconds);
     c.in_range("solver.safety", s.safety, 1e-6, 1.0, "a number in (0, 1]");
     c.at_least("solver.velocity_iterations", s.velocity_iterations, 1);

@@ -12,8 +12,8 @@ namespace crushbox {
 
 // solver.time_step: seconds, or "auto" (soft method only)
 struct TimeStep {
-    bool automatic = false;
-    double seconds = 1.0e-4;  // s
+    bool automatic = true;    // chosen from the scene (src/run/time_step_choice.hpp)
+    double seconds = 1.0e-4;  // s, when not automatic
 };
 
 struct SolverSettings {

@@ -107,6 +107,8 @@ public:
     // copies position, velocity and spin of every disc of `particles` (found by id) from the engine
     virtual void read_discs(Particles& particles) const = 0;
     virtual const EngineSettings& settings() const = 0;
+    // a new time step from the next step on (time_step: auto, when fragments appear)
+    virtual void set_time_step(double seconds) = 0;
 
     // the state a step carries to the next beyond the discs: soft, the shear springs (sorted);
     // box2d, none (its warm-start impulses are not exported)

@@ -61,6 +61,7 @@ public:
     void move_wall_to(Wall wall, Eigen::Vector2d centre);
     void move_pile_to(int pile, Eigen::Vector2d position);
     void set_frictionless(bool frictionless) { frictionless_ = frictionless; }
+    void set_time_step(double seconds) { settings_.time_step = seconds; }
 
     // candidates: new pairs from the broad phase (duplicates and known pairs are fine), then those
     // whose proxies no longer overlap are dropped by `still_close(proxy_a, proxy_b)`

@@ -228,8 +228,8 @@ void run_scenario(const Scenario& s, const RunOptions& options)
                                      "cannot write '" + scenario_relative(s, s.preparation.save_bed) +
                                          "' (a path in a writable folder)"});
     }
-    // from the initial sample, so that a resumed run takes the step the run began with
-    const TimeStepChoice time_step = choose_time_step(s, resuming ? initial_particles(s, from_bed) : particles);
+    // time_step: auto follows the smallest disc present, so a resumed run takes the step it had
+    const TimeStepChoice time_step = choose_time_step(s, particles);
     open_out_dir(options.out_dir);
 
     RunContext ctx(s);

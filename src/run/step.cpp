@@ -6,6 +6,7 @@
 #include "number_format.hpp"
 #include "constants.hpp"
 #include "run_context.hpp"
+#include "time_step_choice.hpp"
 
 namespace crushbox {
 namespace {
@@ -75,7 +76,7 @@ void advance_step(RunContext& ctx)
     auto t = std::chrono::steady_clock::now();
     ctx.engine->step();
     ctx.step += 1;
-    ctx.time_s = double(ctx.step) * ctx.engine->settings().time_step;   // no summed rounding
+    ctx.time_s += ctx.engine->settings().time_step;
     ctx.profile.solve_s += seconds_since(t);
 
     // gather contact forces, check health
@@ -96,6 +97,13 @@ void advance_step(RunContext& ctx)
         log_crushes(ctx, events);
         // the per-slot loads of the removed parents are gone: summarize again for what follows
         summarize_contacts(ctx.engine->contacts(), ctx.particles, pile_count, ctx.contacts);
+        // time_step: auto follows the smallest disc
+        if (ctx.scenario.solver.time_step.automatic) {
+            const TimeStepChoice c = choose_time_step(ctx.scenario, ctx.particles);
+            if (c.seconds != ctx.engine->settings().time_step) ctx.engine->set_time_step(c.seconds);
+            ctx.health.time_step = c.seconds;
+            ctx.health.critical_time_step = c.critical_s;
+        }
     }
     ctx.profile.break_s += seconds_since(t);
 }

@@ -7,32 +7,24 @@
 #include "breakage_rule.hpp"
 #include "constants.hpp"
 #include "critical_time_step.hpp"
-#include "input_error.hpp"
 #include "number_format.hpp"
 
 namespace crushbox {
 namespace {
 
-double smallest_initial_radius(const Particles& p)
+double smallest_radius(const Particles& p)
 {
     double r = std::numeric_limits<double>::infinity();
     for (double x : p.radius) r = std::min(r, x);
     return r;
 }
 
-TimeStepChoice soft_choice(const Scenario& s, const Particles& initial)
+TimeStepChoice soft_choice(const Scenario& s, const Particles& present)
 {
     TimeStepChoice c;
-    double r = smallest_initial_radius(initial);
-    if (s.breakage.enabled) {
-        if (s.breakage.min_fragment_radius > 0) r = std::min(r, s.breakage.min_fragment_radius);
-        else r = 0;   // fragments of every size
-    }
-    const double inertial_r = std::max(r, s.solver.min_inertial_radius);
-    if (!(inertial_r > 0) || !std::isfinite(inertial_r))
-        throw InputError(Problem{s.file, 0, 0, "solver.time_step",
-                                 "'auto' needs a smallest disc: with breakage on and breakage.min_fragment_radius 0, "
-                                 "set solver.min_inertial_radius > 0 (or give a time step in seconds)"});
+    const double r = smallest_radius(present);
+    double inertial_r = std::max(r, s.solver.min_inertial_radius);
+    if (!std::isfinite(inertial_r)) inertial_r = s.sample.generate.radius;   // no discs: any step will do
     std::vector<Stiffness> others{{s.container.normal_stiffness, s.container.shear_stiffness}};
     for (const PileSpec& p : s.piles) others.push_back({p.normal_stiffness, p.shear_stiffness});
     const double k = stiffest_contact({s.material.normal_stiffness, s.material.shear_stiffness}, others);
@@ -43,10 +35,10 @@ TimeStepChoice soft_choice(const Scenario& s, const Particles& initial)
     return c;
 }
 
-TimeStepChoice box2d_choice(const Scenario& s, const Particles& initial)
+TimeStepChoice box2d_choice(const Scenario& s, const Particles& present)
 {
     TimeStepChoice c;
-    const double r = smallest_initial_radius(initial);
+    const double r = smallest_radius(present);
     c.seconds = box2d_largest_auto_step;
     if (std::isfinite(r)) {
         const StrengthModel strength{s.breakage.max_coordination, s.breakage.strength_at_1mm, s.breakage.size_exponent,
@@ -73,19 +65,15 @@ std::string TimeStepChoice::explain() const
            format_number(smallest_radius_m) + " m)";
 }
 
-TimeStepChoice choose_time_step(const Scenario& s, const Particles& initial)
+TimeStepChoice choose_time_step(const Scenario& s, const Particles& present)
 {
     TimeStepChoice c;
-    if (s.solver.time_step.automatic) c = s.solver.method == "soft" ? soft_choice(s, initial) : box2d_choice(s, initial);
+    if (s.solver.time_step.automatic) c = s.solver.method == "soft" ? soft_choice(s, present) : box2d_choice(s, present);
     else c.seconds = s.solver.time_step.seconds;
     c.automatic = s.solver.time_step.automatic;
     if (!c.automatic && s.solver.method == "soft") {
         // the critical step is worth knowing (health message) even when the step is given
-        try {
-            c.critical_s = soft_choice(s, initial).critical_s;
-        } catch (const InputError&) {
-            c.critical_s = 0;
-        }
+        c.critical_s = soft_choice(s, present).critical_s;
     }
     return c;
 }

@@ -24,23 +24,37 @@ std::vector<double> sorted_radii(const Table& t)
     return r;
 }
 
-void check_squeeze(const std::string& name, double radius, const std::vector<double>& expected_radii)
+// `method` at its defaults (time_step auto); `extra` adds --set options; `tolerance` is relative
+void check_squeeze(const std::string& name, double radius, const std::vector<double>& expected_radii,
+                   const std::string& method, const std::string& extra, double tolerance)
 {
-    const std::string out = fresh_dir(name);
-    const Result r = run_crushbox("run " + source("tests/scenario/files/" + name + ".yaml") + " --quiet --out " + out);
+    const std::string out = fresh_dir(name + "_" + method);
+    const Result r = run_crushbox("run " + source("tests/scenario/files/" + name + ".yaml") + " --quiet --out " + out +
+                                  " --set solver.method=" + method + " " + extra);
     INFO(r.output);
     REQUIRE(r.status == 0);
 
-    // the first break: generation 1, at the crushing force or at most 5 % above, never below
+    // the first break: generation 1, at the crushing force or at most `tolerance` above
     const Table events = read_csv(out + "/crush_events.csv");
     REQUIRE(events.size() >= 1);
     CHECK(events.num(0, "generation") == 1);
     CHECK(events.num(0, "radius_m") == doctest::Approx(radius));
     CHECK(events.num(0, "coordination") == 2);   // the pile and the floor
     const double force = events.num(0, "max_force_N");
-    CHECK(force >= crushing_force_N);
-    CHECK(force <= 1.05 * crushing_force_N);
+    CHECK(force <= (1 + tolerance) * crushing_force_N);
     CHECK(events.num(0, "sigma_t_Pa") > events.num(0, "strength_Pa"));
+    // and not early: the platen's mean force over the last series row before the break was below P
+    const Table series = read_csv(out + "/series.csv");
+    double before = -1;
+    for (std::size_t i = 0; i < series.size(); ++i)
+        if (series.num(i, "step") < events.num(0, "step")) before = series.num(i, "tip_N");
+    CHECK(before > 0.9 * crushing_force_N);
+    CHECK(before < crushing_force_N);
+
+    CHECK(events.num(0, "fragments") == double(expected_radii.size()));
+    // soft: the fragments along the load take over the parent's overlaps with floor and platen,
+    // hence its force, and break in the next pass; the rigid contacts have no such memory
+    if (method == "soft") return;
 
     // the fragments: the Apollonian radii, and the rest of the area as fines
     const Table final_discs = read_csv(out + "/particles_final.csv");
@@ -56,17 +70,34 @@ void check_squeeze(const std::string& name, double radius, const std::vector<dou
     CHECK(events.num(0, "fines_kg") == doctest::Approx((parent_area - kept_area) * areal_density).epsilon(1e-9));
 }
 
+// the soft method's platen: 1e-7 m per step (0.025 m/s at the 3 mm disc's auto step); at 1e-6 m per
+// step (0.25 m/s) the disc rings on its two springs and breaks 1.5-2.3 % late (README, Brazilian test).
+// The soft contacts give way P / (k / 2) = 0.21 mm before the break: the platen stops 0.03 mm later.
+const std::string soft_platen = "--set piles.0.advance_per_step=1e-7 --set piles.0.depth=0.00024";
+
 } // namespace
 
-TEST_CASE("brazilian: a 3 mm disc breaks at 9425 N into 2 x R/2, 2 x R/3, 4 x R/6")
+TEST_CASE("brazilian: a 3 mm disc breaks at 9425 N into 2 x R/2, 2 x R/3, 4 x R/6 (box2d defaults, within 1 %)")
 {
     const double R = 0.003;
-    check_squeeze("brazilian_3mm", R, {R / 6, R / 6, R / 6, R / 6, R / 3, R / 3, R / 2, R / 2});
+    check_squeeze("brazilian_3mm", R, {R / 6, R / 6, R / 6, R / 6, R / 3, R / 3, R / 2, R / 2}, "box2d", "", 0.01);
 }
 
-TEST_CASE("brazilian: a 1 mm disc breaks at the same force, and its R/6 fragments fall under min_fragment_radius")
+TEST_CASE("brazilian: a 3 mm disc breaks at 9425 N (soft defaults, within 0.5 %)")
+{
+    const double R = 0.003;
+    check_squeeze("brazilian_3mm", R, {R / 6, R / 6, R / 6, R / 6, R / 3, R / 3, R / 2, R / 2}, "soft", soft_platen, 0.005);
+}
+
+TEST_CASE("brazilian: a 1 mm disc breaks at the same force, and its R/6 fragments fall under min_fragment_radius (box2d)")
 {
     // R/6 = 0.167 mm < min_fragment_radius 0.2 mm (SPEC section 2 default): four fragments only
     const double R = 0.001;
-    check_squeeze("brazilian_1mm", R, {R / 3, R / 3, R / 2, R / 2});
+    check_squeeze("brazilian_1mm", R, {R / 3, R / 3, R / 2, R / 2}, "box2d", "", 0.01);
+}
+
+TEST_CASE("brazilian: a 1 mm disc breaks at 9425 N (soft defaults, within 0.5 %)")
+{
+    const double R = 0.001;
+    check_squeeze("brazilian_1mm", R, {R / 3, R / 3, R / 2, R / 2}, "soft", soft_platen, 0.005);
 }

@@ -175,6 +175,7 @@ public:
     }
 
     const EngineSettings& settings() const override { return settings_; }
+    void set_time_step(double seconds) override { settings_.time_step = seconds; }
 
 private:
     double disc_density() const { return settings_.areal_density * unit_ * unit_; }   // kg per unit^2

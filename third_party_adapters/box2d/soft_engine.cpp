@@ -120,6 +120,11 @@ public:
     }
 
     const EngineSettings& settings() const override { return settings_; }
+    void set_time_step(double seconds) override
+    {
+        settings_.time_step = seconds;
+        solver_.set_time_step(seconds);
+    }
     std::vector<ShearSpring> shear_springs() const override { return solver_.shear_springs(); }
     void set_shear_springs(const std::vector<ShearSpring>& springs) override { solver_.set_shear_springs(springs); }
     const EnergyBalance* energy() const override { return &solver_.energy(); }

@@ -2,9 +2,6 @@
 # squeezed by a flat pile moving 1e-6 m per step. It must break at P = pi L sigma r = 9425 N.
 name: brazilian_1mm
 gravity: [0, 0]
-# dt 2e-5 s: the rigid squeeze pushes the pile P dt^2 / (iterations m) into the disc before it breaks;
-# at the default 1e-4 s that is 1.5 mm for a 1 mm disc (see the README, limitations)
-solver: {time_step: 2.0e-5}
 container: {width: 0.03, height: 0.03}
 sample:
   discs: [[0.015, 0.001, 0.001]]
