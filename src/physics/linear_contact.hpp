@@ -1,4 +1,5 @@
 #pragma once
+#include <cmath>
 // PFC2D's linear contact model (Itasca, PFC 2D manual, "Contact models: linear"), the law of the
 // soft method, like a LAMMPS contact-law class: plain numbers in, forces out, no engine types.
 //
@@ -39,7 +40,24 @@ inline double series_stiffness(double ka, double kb) { return ka * kb / (ka + kb
 // the dashpot coefficient (N s/m) of viscous ratio z for a contact of effective mass m_eff (kg)
 double viscous_dashpot(double z, double m_eff, double kn);
 
-LinearContactForce linear_contact(const LinearContactInput& in);
+// inline: the soft method calls it once per contact per step
+inline LinearContactForce linear_contact(const LinearContactInput& in)
+{
+    LinearContactForce out;
+    if (!(in.overlap > 0)) return out;   // apart: no force, the shear spring is released
+    const double spring_N = in.kn * in.overlap;
+    out.normal_N = spring_N - in.damping_c * in.vn;
+    // the shear spring stretches by the tangential displacement of this step, then slips at mu Fn
+    double shear = in.shear_N - in.ks * in.vt * in.dt;
+    const double limit = in.mu * spring_N;
+    if (std::abs(shear) > limit) {
+        shear = shear > 0 ? limit : -limit;
+        out.sliding = true;
+    }
+    out.shear_N = shear;
+    out.energy_J = 0.5 * spring_N * in.overlap + (in.ks > 0 ? 0.5 * shear * shear / in.ks : 0.0);
+    return out;
+}
 
 // PFC's local damping of one degree of freedom: the unbalanced force F less alpha |F| in the
 // direction of the velocity v (PFC 2D manual, "Local damping"); v = 0 damps nothing.

@@ -26,26 +26,30 @@ void SoftSolver::add_disc(const Disc& d, const ContactMaterial& m, std::int32_t 
     // gravity and breakage see the true mass; motion sees that of a disc at least min_inertial_radius
     const double inertial_r = std::max(d.radius, settings_.min_inertial_radius);
     const double inertial_mass = settings_.areal_density * disc_area(inertial_r);
-    id_.push_back(d.id);
-    x_.push_back(d.x);
-    y_.push_back(d.y);
-    vx_.push_back(d.vx);
-    vy_.push_back(d.vy);
-    w_.push_back(d.omega);
-    r_.push_back(d.radius);
-    mass_.push_back(settings_.areal_density * disc_area(d.radius));
-    inv_mass_.push_back(1 / inertial_mass);
-    inv_inertia_.push_back(1 / (0.5 * inertial_mass * inertial_r * inertial_r));   // a disc: I = m r^2 / 2
-    kn_.push_back(m.normal_stiffness);
-    ks_.push_back(m.shear_stiffness);
-    mu_.push_back(m.friction);
-    proxy_.push_back(proxy);
+    DiscState b;
+    b.x = d.x;
+    b.y = d.y;
+    b.vx = d.vx;
+    b.vy = d.vy;
+    b.w = d.omega;
+    b.r = d.radius;
+    b.inertial_mass = inertial_mass;
+    b.inertia = 0.5 * inertial_mass * inertial_r * inertial_r;   // a disc: I = m r^2 / 2
+    b.inv_mass = 1 / b.inertial_mass;
+    b.inv_inertia = 1 / b.inertia;
+    b.mass = settings_.areal_density * disc_area(d.radius);
+    b.kn = m.normal_stiffness;
+    b.ks = m.shear_stiffness;
+    b.mu = m.friction;
+    b.id = d.id;
+    b.proxy = proxy;
+    discs_.push_back(b);
     fx_.push_back(0);
     fy_.push_back(0);
     torque_.push_back(0);
     if (std::size_t(d.id) >= slot_of_id_.size()) slot_of_id_.resize(d.id + 1, -1);
     assert(slot_of_id_[d.id] < 0);
-    slot_of_id_[d.id] = std::int64_t(id_.size() - 1);
+    slot_of_id_[d.id] = std::int64_t(discs_.size() - 1);
     reset_energy_ = true;
 }
 
@@ -53,12 +57,12 @@ void SoftSolver::remove_disc(std::int64_t id)
 {
     const std::int64_t slot = slot_of(id);
     assert(slot >= 0);
-    const std::size_t last = id_.size() - 1;
+    const std::size_t last = discs_.size() - 1;
     slot_of_id_[id] = -1;
-    if (std::size_t(slot) != last) slot_of_id_[id_[last]] = slot;
+    if (std::size_t(slot) != last) slot_of_id_[discs_[last].id] = slot;
     auto move = [&](auto& v) { v[slot] = v[last]; v.pop_back(); };
-    move(id_); move(x_); move(y_); move(vx_); move(vy_); move(w_); move(r_); move(mass_); move(inv_mass_);
-    move(inv_inertia_); move(kn_); move(ks_); move(mu_); move(proxy_); move(fx_); move(fy_); move(torque_);
+    move(discs_); move(fx_); move(fy_); move(torque_);
+    slots_stale_ = true;
     reset_energy_ = true;
 }
 
@@ -125,21 +129,35 @@ void SoftSolver::add_candidates(std::vector<SoftContact>& fresh)
     std::sort(fresh.begin(), fresh.end(), by_key);
     fresh.erase(std::unique(fresh.begin(), fresh.end(), [](const SoftContact& l, const SoftContact& r) { return l.key == r.key; }),
                 fresh.end());
-    // merge, the known contact (with its spring) winning over a fresh copy of it
-    std::vector<SoftContact> merged;
-    merged.reserve(contacts_.size() + fresh.size());
-    std::size_t i = 0, j = 0;
-    while (i < contacts_.size() || j < fresh.size()) {
-        if (j == fresh.size() || (i < contacts_.size() && contacts_[i].key < fresh[j].key)) merged.push_back(contacts_[i++]);
-        else if (i == contacts_.size() || fresh[j].key < contacts_[i].key) {
-            merged.push_back(fresh[j++]);
-            // a spring restored from a checkpoint finds its contact again
-            auto p = std::lower_bound(pending_springs_.begin(), pending_springs_.end(), merged.back(), by_key);
-            if (p != pending_springs_.end() && p->key == merged.back().key) merged.back().shear_N = p->shear_N;
-        }
-        else merged.push_back(contacts_[i++]), ++j;
+    // keep only pairs not known yet (a moved proxy reports all its pairs again)
+    std::size_t n_new = 0;
+    for (SoftContact& f : fresh) {
+        auto at = std::lower_bound(contacts_.begin(), contacts_.end(), f, by_key);
+        if (at != contacts_.end() && at->key == f.key) continue;
+        // a spring restored from a checkpoint finds its contact again
+        auto p = std::lower_bound(pending_springs_.begin(), pending_springs_.end(), f, by_key);
+        if (p != pending_springs_.end() && p->key == f.key) f.shear_N = p->shear_N;
+        f.slot_a = std::int32_t(slot_of(f.key.a));
+        f.slot_b = f.key.kind == BodyKind::disc ? std::int32_t(slot_of(f.key.b)) : -1;
+        fresh[n_new++] = f;
     }
-    contacts_.swap(merged);
+    if (n_new == 0) return;
+    // merge in place from the back: the sorted new pairs into the sorted contacts
+    std::size_t i = contacts_.size(), j = n_new;
+    contacts_.resize(contacts_.size() + n_new);
+    for (std::size_t out = contacts_.size(); j > 0;) {
+        if (i > 0 && fresh[j - 1].key < contacts_[i - 1].key) contacts_[--out] = contacts_[--i];
+        else contacts_[--out] = fresh[--j];
+    }
+}
+
+void SoftSolver::refresh_slots()
+{
+    for (SoftContact& c : contacts_) {
+        c.slot_a = std::int32_t(slot_of(c.key.a));
+        c.slot_b = c.key.kind == BodyKind::disc ? std::int32_t(slot_of(c.key.b)) : -1;
+    }
+    slots_stale_ = false;
 }
 
 // the geometry and force of one candidate, at x(t) with v(t - dt/2); writes only to c and out
@@ -147,9 +165,9 @@ void SoftSolver::contact_force(SoftContact& c, std::array<double, 6>& out) const
 {
     out = {0, 0, 0, 0, 0, 0};
     c.touching = false;
-    const std::int64_t a = slot_of_id_[c.key.a];
-    const Eigen::Vector2d xa(x_[a], y_[a]);
-    const double ra = r_[a];
+    const DiscState& A = discs_[c.slot_a];
+    const Eigen::Vector2d xa(A.x, A.y);
+    const double ra = A.r;
 
     // the other body: its closest point to a's centre, stiffness, friction, velocity
     Eigen::Vector2d closest{0, 0}, vb{0, 0};
@@ -158,16 +176,16 @@ void SoftSolver::contact_force(SoftContact& c, std::array<double, 6>& out) const
     double rb = 0;
     switch (c.key.kind) {
     case BodyKind::disc: {
-        const std::int64_t b = slot_of_id_[c.key.b];
-        xb = Eigen::Vector2d(x_[b], y_[b]);
-        rb = r_[b];
+        const DiscState& B = discs_[c.slot_b];
+        xb = Eigen::Vector2d(B.x, B.y);
+        rb = B.r;
         const Eigen::Vector2d d = xb - xa;
         const double dist = d.norm();
         if (dist >= ra + rb || dist <= 0) { c.shear_N = 0; return; }
         closest = xa + d * ((dist - rb) / dist);   // b's surface point nearest a's centre
-        vb = Eigen::Vector2d(vx_[b], vy_[b]);
-        wb = w_[b];
-        kn_b = kn_[b], ks_b = ks_[b], mu_b = mu_[b], inv_mass_b = inv_mass_[b];
+        vb = Eigen::Vector2d(B.vx, B.vy);
+        wb = B.w;
+        kn_b = B.kn, ks_b = B.ks, mu_b = B.mu, inv_mass_b = B.inv_mass;
         break;
     }
     case BodyKind::wall: {
@@ -201,7 +219,7 @@ void SoftSolver::contact_force(SoftContact& c, std::array<double, 6>& out) const
     const Eigen::Vector2d point = xa + (ra - 0.5 * overlap) * n;   // midway through the overlap
 
     // b's velocity relative to a's at the contact point
-    const Eigen::Vector2d va = Eigen::Vector2d(vx_[a], vy_[a]) + spin_cross(w_[a], point - xa);
+    const Eigen::Vector2d va = Eigen::Vector2d(A.vx, A.vy) + spin_cross(A.w, point - xa);
     const Eigen::Vector2d vb_point = vb + (c.key.kind == BodyKind::disc ? spin_cross(wb, point - xb) : Eigen::Vector2d(0, 0));
     const Eigen::Vector2d v = vb_point - va;
 
@@ -209,11 +227,13 @@ void SoftSolver::contact_force(SoftContact& c, std::array<double, 6>& out) const
     in.overlap = overlap;
     in.vn = v.dot(n);
     in.vt = v.dot(t);
-    in.kn = series_stiffness(kn_[a], kn_b);
-    in.ks = series_stiffness(ks_[a], ks_b);
-    in.mu = frictionless_ ? 0.0 : std::min(mu_[a], mu_b);
-    const double m_eff = 1 / (inv_mass_[a] + inv_mass_b);    // a wall or pile: infinite mass
-    in.damping_c = viscous_dashpot(settings_.viscous_damping, m_eff, in.kn);
+    in.kn = series_stiffness(A.kn, kn_b);
+    in.ks = series_stiffness(A.ks, ks_b);
+    in.mu = frictionless_ ? 0.0 : std::min(A.mu, mu_b);
+    if (settings_.viscous_damping > 0) {
+        const double m_eff = 1 / (A.inv_mass + inv_mass_b);    // a wall or pile: infinite mass
+        in.damping_c = viscous_dashpot(settings_.viscous_damping, m_eff, in.kn);
+    }
     in.dt = settings_.time_step;
     in.shear_N = c.shear_N;
     const LinearContactForce f = linear_contact(in);
@@ -245,15 +265,15 @@ void SoftSolver::accumulate(std::vector<std::array<double, 6>>& per)
         if (!c.touching) continue;
         const std::array<double, 6>& o = per[k];
         const Eigen::Vector2d f(o[fx_on_b], o[fy_on_b]), p(o[px], o[py]);
-        const std::int64_t a = slot_of_id_[c.key.a];
+        const std::int32_t a = c.slot_a;
         fx_[a] -= f.x();
         fy_[a] -= f.y();
-        torque_[a] -= cross(p - Eigen::Vector2d(x_[a], y_[a]), f);
-        if (c.key.kind == BodyKind::disc) {
-            const std::int64_t b = slot_of_id_[c.key.b];
+        torque_[a] -= cross(p - Eigen::Vector2d(discs_[a].x, discs_[a].y), f);
+        if (c.slot_b >= 0) {
+            const std::int32_t b = c.slot_b;
             fx_[b] += f.x();
             fy_[b] += f.y();
-            torque_[b] += cross(p - Eigen::Vector2d(x_[b], y_[b]), f);
+            torque_[b] += cross(p - Eigen::Vector2d(discs_[b].x, discs_[b].y), f);
         }
         elastic += o[energy_out];
         work += o[work_out];
@@ -266,22 +286,22 @@ void SoftSolver::accumulate(std::vector<std::array<double, 6>>& per)
 void SoftSolver::integrate()
 {
     const double dt = settings_.time_step, alpha = settings_.damping;
-    const std::int64_t n = std::int64_t(id_.size());
+    const std::int64_t n = std::int64_t(discs_.size());
 #pragma omp parallel for schedule(static) num_threads(settings_.threads > 0 ? settings_.threads : 1) if (n > 2000)
     for (std::int64_t i = 0; i < n; ++i) {
-        const double fx = fx_[i] + mass_[i] * gravity_.x(), fy = fy_[i] + mass_[i] * gravity_.y();
-        vx_[i] += dt * locally_damped(fx, vx_[i], alpha) * inv_mass_[i];
-        vy_[i] += dt * locally_damped(fy, vy_[i], alpha) * inv_mass_[i];
-        w_[i] += dt * locally_damped(torque_[i], w_[i], alpha) * inv_inertia_[i];
-        x_[i] += dt * vx_[i];
-        y_[i] += dt * vy_[i];
+        DiscState& d = discs_[i];
+        const double fx = fx_[i] + d.mass * gravity_.x(), fy = fy_[i] + d.mass * gravity_.y();
+        d.vx += dt * locally_damped(fx, d.vx, alpha) * d.inv_mass;
+        d.vy += dt * locally_damped(fy, d.vy, alpha) * d.inv_mass;
+        d.w += dt * locally_damped(torque_[i], d.w, alpha) * d.inv_inertia;
+        d.x += dt * d.vx;
+        d.y += dt * d.vy;
     }
     // energy: kinetic now, gravity's work over the step (serial: a fixed order of the sums)
     double kinetic = 0, gravity_work = 0;
-    for (std::int64_t i = 0; i < n; ++i) {
-        const double m = 1 / inv_mass_[i], I = 1 / inv_inertia_[i];
-        kinetic += 0.5 * m * (vx_[i] * vx_[i] + vy_[i] * vy_[i]) + 0.5 * I * w_[i] * w_[i];
-        gravity_work += mass_[i] * (gravity_.x() * vx_[i] + gravity_.y() * vy_[i]) * dt;
+    for (const DiscState& d : discs_) {
+        kinetic += 0.5 * d.inertial_mass * (d.vx * d.vx + d.vy * d.vy) + 0.5 * d.inertia * d.w * d.w;
+        gravity_work += d.mass * (gravity_.x() * d.vx + gravity_.y() * d.vy) * dt;
     }
     energy_.kinetic_J = kinetic;
     energy_.work_J += gravity_work;
@@ -290,6 +310,7 @@ void SoftSolver::integrate()
 void SoftSolver::step()
 {
     // forces at x(t): each contact on its own (any thread), then summed in key order
+    if (slots_stale_) refresh_slots();
     scratch_.resize(contacts_.size());
     const std::int64_t m = std::int64_t(contacts_.size());
 #pragma omp parallel for schedule(static) num_threads(settings_.threads > 0 ? settings_.threads : 1) if (m > 4000)
@@ -300,7 +321,7 @@ void SoftSolver::step()
     if (reset_energy_) {
         double scale = 0;
         const double g = gravity_.norm();
-        for (std::size_t i = 0; i < id_.size(); ++i) scale += mass_[i] * g * r_[i];
+        for (const DiscState& d : discs_) scale += d.mass * g * d.r;
         energy_.scale_J = scale;
         energy_.reference_J = energy_.kinetic_J + energy_.elastic_J;
         energy_.work_J = 0;

@@ -38,6 +38,7 @@ struct PairKey {
 struct SoftContact {
     PairKey key;
     std::int32_t proxy_a = -1, proxy_b = -1;   // the broad phase's, for the overlap test
+    std::int32_t slot_a = -1, slot_b = -1;     // the discs' slots (b: -1 unless a disc), kept current by the solver
     double shear_N = 0;                        // N, the shear spring (0 while apart)
     // the last step
     bool touching = false;
@@ -71,14 +72,13 @@ public:
     void step();
 
     // read-out
-    std::size_t disc_count() const { return id_.size(); }
+    std::size_t disc_count() const { return discs_.size(); }
     std::int64_t slot_of(std::int64_t id) const { return id < std::int64_t(slot_of_id_.size()) ? slot_of_id_[id] : -1; }
-    const std::vector<std::int64_t>& ids() const { return id_; }
-    Eigen::Vector2d position(std::size_t slot) const { return {x_[slot], y_[slot]}; }
-    Eigen::Vector2d velocity(std::size_t slot) const { return {vx_[slot], vy_[slot]}; }
-    double spin(std::size_t slot) const { return w_[slot]; }
-    double radius(std::size_t slot) const { return r_[slot]; }
-    std::int32_t proxy(std::size_t slot) const { return proxy_[slot]; }
+    Eigen::Vector2d position(std::size_t slot) const { return {discs_[slot].x, discs_[slot].y}; }
+    Eigen::Vector2d velocity(std::size_t slot) const { return {discs_[slot].vx, discs_[slot].vy}; }
+    double spin(std::size_t slot) const { return discs_[slot].w; }
+    double radius(std::size_t slot) const { return discs_[slot].r; }
+    std::int32_t proxy(std::size_t slot) const { return discs_[slot].proxy; }
     Eigen::Vector2d wall_centre(Wall wall) const { return 0.5 * (walls_[int(wall)].lo + walls_[int(wall)].hi); }
     Eigen::Vector2d wall_lo(Wall wall) const { return walls_[int(wall)].lo; }
     Eigen::Vector2d wall_hi(Wall wall) const { return walls_[int(wall)].hi; }
@@ -117,17 +117,28 @@ private:
     void accumulate(std::vector<std::array<double, 6>>& per_contact);
     void integrate();
 
+    // one disc, what a contact reads first (two cache lines)
+    struct DiscState {
+        double x = 0, y = 0;           // m
+        double vx = 0, vy = 0, w = 0;  // m/s, rad/s (mid-step)
+        double r = 0;                  // m
+        double inv_mass = 0;           // 1/kg, inertial
+        double kn = 0, ks = 0, mu = 0; // N/m, N/m, friction
+        double inv_inertia = 0;        // 1/(kg m^2), inertial
+        double mass = 0;               // kg, true (gravity)
+        double inertial_mass = 0, inertia = 0;   // kg, kg m^2
+        std::int64_t id = -1;
+        std::int32_t proxy = -1;
+    };
+    void refresh_slots();
+
     EngineSettings settings_;
     Eigen::Vector2d gravity_;
     bool frictionless_ = false;
     bool reset_energy_ = true;
-    // discs by slot
-    std::vector<std::int64_t> id_;
-    std::vector<double> x_, y_, vx_, vy_, w_, r_;
-    std::vector<double> mass_, inv_mass_, inv_inertia_;   // kg (true), 1/kg and 1/(kg m^2) (inertial)
-    std::vector<double> kn_, ks_, mu_;
-    std::vector<std::int32_t> proxy_;
-    std::vector<double> fx_, fy_, torque_;
+    bool slots_stale_ = false;                      // a removal moved a disc: contacts' slots to refresh
+    std::vector<DiscState> discs_;                  // by slot
+    std::vector<double> fx_, fy_, torque_;          // N, N m: contact forces of this step, by slot
     std::vector<std::int64_t> slot_of_id_;
     std::array<Box, 4> walls_{};
     std::vector<Pile> piles_;

@@ -57,6 +57,7 @@ public:
     {
         broad_phase_.DestroyProxy(solver_.proxy(std::size_t(solver_.slot_of(id))));
         solver_.remove_disc(id);
+        removed_ = true;
     }
 
     void add_wall(Wall wall, Eigen::Vector2d lo, Eigen::Vector2d hi, const ContactMaterial& material, bool) override
@@ -73,6 +74,7 @@ public:
         broad_phase_.DestroyProxy(proxy);
         proxy = -1;
         solver_.remove_wall(wall);
+        removed_ = true;
     }
 
     void add_pile(int pile, const PileOutline& outline, Eigen::Vector2d position, const ContactMaterial& material) override
@@ -170,24 +172,37 @@ private:
     // pairs join the solver's candidates, pairs whose fat boxes parted leave them
     void update_broad_phase()
     {
+        moved_.assign(moved_.size(), 0);
+        bool any_moved = false;
+        // a proxy still inside its fat box is left alone (most of a bed, most steps)
+        auto follow = [&](std::int32_t proxy, const b2AABB& aabb, b2Vec2 displacement) {
+            if (broad_phase_.GetFatAABB(proxy).Contains(aabb)) return;
+            broad_phase_.MoveProxy(proxy, aabb, displacement);
+            if (std::size_t(proxy) >= moved_.size()) moved_.resize(2 * proxy + 1, 0);
+            moved_[proxy] = 1;
+            any_moved = true;
+        };
         for (std::size_t slot = 0; slot < solver_.disc_count(); ++slot) {
             const Eigen::Vector2d v = solver_.velocity(slot) * settings_.time_step / unit_;
-            broad_phase_.MoveProxy(solver_.proxy(slot), disc_box(solver_.position(slot), solver_.radius(slot)),
-                                   b2Vec2(float(v.x()), float(v.y())));
+            follow(solver_.proxy(slot), disc_box(solver_.position(slot), solver_.radius(slot)), b2Vec2(float(v.x()), float(v.y())));
         }
         for (int w = 0; w < 4; ++w)
-            if (wall_proxy_[w] >= 0)
-                broad_phase_.MoveProxy(wall_proxy_[w], box(solver_.wall_lo(Wall(w)), solver_.wall_hi(Wall(w))), b2Vec2(0, 0));
+            if (wall_proxy_[w] >= 0) follow(wall_proxy_[w], box(solver_.wall_lo(Wall(w)), solver_.wall_hi(Wall(w))), b2Vec2(0, 0));
         for (std::size_t p = 0; p < pile_proxies_.size(); ++p)
             for (std::size_t e = 0; e < pile_proxies_[p].size(); ++e) {
                 const auto ends = solver_.pile_edge(int(p), int(e));
-                broad_phase_.MoveProxy(pile_proxies_[p][e], box(ends[0].cwiseMin(ends[1]), ends[0].cwiseMax(ends[1])),
-                                       b2Vec2(0, 0));
+                follow(pile_proxies_[p][e], box(ends[0].cwiseMin(ends[1]), ends[0].cwiseMax(ends[1])), b2Vec2(0, 0));
             }
         fresh_.clear();
         broad_phase_.UpdatePairs(this);
         solver_.add_candidates(fresh_);
-        solver_.drop_candidates([this](std::int32_t a, std::int32_t b) { return broad_phase_.TestOverlap(a, b); });
+        // only a pair with a re-inserted proxy can have parted (new and removed bodies were re-inserted too)
+        if (any_moved || removed_)
+            solver_.drop_candidates([this](std::int32_t a, std::int32_t b) {
+                const bool moved = (std::size_t(a) < moved_.size() && moved_[a]) || (std::size_t(b) < moved_.size() && moved_[b]);
+                return !moved || broad_phase_.TestOverlap(a, b);
+            });
+        removed_ = false;
     }
 
     // the loaded contacts, in the solver's key order
@@ -214,6 +229,8 @@ private:
     std::array<std::int32_t, 4> wall_proxy_{-1, -1, -1, -1};
     std::vector<std::vector<std::int32_t>> pile_proxies_;   // per pile, per edge
     std::vector<SoftContact> fresh_;                  // scratch of update_broad_phase
+    std::vector<char> moved_;                         // by proxy: re-inserted this step
+    bool removed_ = false;                            // a body was removed since the last step
     std::vector<ContactForce> contacts_;
 };
 
