@@ -20,9 +20,10 @@ TEST_CASE("soft: every scenario in scenarios/ is accepted with solver.method sof
                                      "--set preparation.settle.max_time=0.01 --set preparation.save_bed=" + bed);
     REQUIRE(made.status == 0);
     int checked = 0;
-    for (const auto& entry : fs::directory_iterator(source("scenarios"))) {
-        if (entry.path().extension() != ".yaml") continue;
-        const bool from_bed = read_text(entry.path().string()).find("{bed: beds/") != std::string::npos;
+    for (const auto& entry : fs::recursive_directory_iterator(source("scenarios"))) {
+        // sweep files are not scenarios
+        if (entry.path().extension() != ".yaml" || entry.path().parent_path().filename() == "sweeps") continue;
+        const bool from_bed = read_text(entry.path().string()).find("{bed: ") != std::string::npos;
         const Result r = run_crushbox("check " + entry.path().string() + " --set solver.method=soft" +
                                       (from_bed ? " --set sample.bed=" + bed : std::string()));
         INFO(entry.path().string() << "\n" << r.output);
@@ -30,7 +31,7 @@ TEST_CASE("soft: every scenario in scenarios/ is accepted with solver.method sof
         CHECK(r.output.find("soft") != std::string::npos);
         ++checked;
     }
-    CHECK(checked >= 7);
+    CHECK(checked >= 12);
 }
 
 TEST_CASE("soft: a settled bed on frictionless walls rests on the floor with its whole weight")
