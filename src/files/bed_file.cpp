@@ -25,8 +25,11 @@ namespace {
 constexpr double wall_penetration_allowed = 0.1;   // of the radius: a settled disc sinks into a wall by a few um
 
 constexpr const char* kMagic = "crushbox-bed";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;              // written when the bed has shear springs (soft); else version 1
+constexpr int kVersionNoSprings = 1;
 constexpr const char* kColumns = "columns id x_m y_m radius_m generation vx_m_s vy_m_s omega_rad_s";
+constexpr const char* kSpringColumns = "columns disc_id other_kind other_index feature shear_N";
+constexpr int kSpringFields = 5;
 constexpr const char* kKeyPath = "sample.bed";
 constexpr int kDiscFields = 8;
 // Particles keeps a table indexed by id, so ids (below next_id) are bounded to keep it allocatable
@@ -50,7 +53,7 @@ std::string format_bed(const Bed& bed)
     const Particles& p = bed.discs;
     std::string out;
     out.reserve(160 * (p.size() + 8));
-    out += std::string(kMagic) + " " + std::to_string(kVersion) + "\n";
+    out += std::string(kMagic) + " " + std::to_string(bed.springs.empty() ? kVersionNoSprings : kVersion) + "\n";
     out += "container ";
     append_number(out, bed.width);
     out += " ";
@@ -71,6 +74,18 @@ std::string format_bed(const Bed& bed)
             append_number(out, v);
         }
         out += '\n';
+    }
+    if (!bed.springs.empty()) {
+        out += "springs " + std::to_string(bed.springs.size()) + "\n";
+        out += std::string(kSpringColumns) + "\n";
+        for (const ShearSpring& s : bed.springs) {
+            append_number(out, s.a.index);
+            out += ' ' + std::to_string(int(s.b.kind)) + ' ';
+            append_number(out, s.b.index);
+            out += ' ' + std::to_string(s.feature) + ' ';
+            append_number(out, s.shear_N);
+            out += '\n';
+        }
     }
     out += "end " + std::to_string(p.size()) + "\n";
     return out;
@@ -238,9 +253,9 @@ Bed read_bed(const std::string& path)
         r.fail(1, 1, "not a crushbox bed file (first line '" + BedReader::quote(t) + "'; expected '" + first_line + "')");
     if (t.size() != 2) r.fail(1, 1, std::string("expected '") + kMagic + " VERSION' on the first line, found '" + BedReader::quote(t) + "'");
     const std::int64_t version = r.integer(t[1], "bed format version", 0, INT64_MAX);
-    if (version != kVersion)
-        r.fail(t[1], "bed format version " + std::to_string(version) + " is not supported (this crushbox reads version " +
-                         std::to_string(kVersion) + ")");
+    if (version != kVersion && version != kVersionNoSprings)
+        r.fail(t[1], "bed format version " + std::to_string(version) + " is not supported (this crushbox reads versions " +
+                         std::to_string(kVersionNoSprings) + " and " + std::to_string(kVersion) + ")");
 
     // header: container, next_id, count, columns
     Bed bed;
@@ -297,8 +312,34 @@ Bed read_bed(const std::string& path)
     }
     p.next_id = next_id;
 
-    // the end line, then nothing
+    // version 2: the soft method's shear springs, by the ids of the bodies they join
     t = r.require("'end " + counted + "'");
+    if (version == kVersion) {
+        if (t.size() != 2 || t[0].text != "springs") r.fail(r.line(), 1, "expected 'springs COUNT' (bed format version 2), found '" + BedReader::quote(t) + "'");
+        const std::int64_t springs = r.integer(t[1], "spring count", 0, INT32_MAX);
+        t = r.require("'" + std::string(kSpringColumns) + "'");
+        if (BedReader::join(t) != kSpringColumns)
+            r.fail(r.line(), 1, "expected the columns line '" + std::string(kSpringColumns) + "', found '" + BedReader::quote(t) + "'");
+        for (std::int64_t k = 0; k < springs; ++k) {
+            t = r.require("spring line " + std::to_string(k + 1) + " of " + std::to_string(springs));
+            if (t.size() != kSpringFields)
+                r.fail(r.line(), 1, "expected 5 values (disc_id other_kind other_index feature shear_N), found " + std::to_string(t.size()));
+            ShearSpring s;
+            s.a = BodyRef{BodyKind::disc, r.integer(t[0], "spring disc id", 0, INT64_MAX), Face::tip};
+            if (!id_line.count(s.a.index)) r.fail(t[0], "spring of disc " + std::to_string(s.a.index) + ", which is not in the bed");
+            const std::int64_t kind = r.integer(t[1], "spring other_kind (0 disc, 1 wall, 2 pile)", 0, 2);
+            s.b = BodyRef{BodyKind(kind), r.integer(t[2], "spring other_index", 0, INT64_MAX), Face::tip};
+            if (s.b.kind == BodyKind::disc && !id_line.count(s.b.index))
+                r.fail(t[2], "spring to disc " + std::to_string(s.b.index) + ", which is not in the bed");
+            if (s.b.kind == BodyKind::wall && s.b.index > 3) r.fail(t[2], "spring to wall " + std::to_string(s.b.index) + " (walls are 0 to 3)");
+            s.feature = int(r.integer(t[3], "spring feature", 0, INT32_MAX));
+            s.shear_N = r.real(t[4], "spring shear_N");
+            bed.springs.push_back(s);
+        }
+        t = r.require("'end " + counted + "'");
+    }
+
+    // the end line, then nothing
     if (t.empty() || t[0].text != "end" || t.size() != 2)
         r.fail(r.line(), 1, "expected 'end " + counted + "' after " + counted + " disc lines, found '" + BedReader::quote(t) + "'");
     const std::int64_t end_count = r.integer(t[1], "end count", 0, INT64_MAX);

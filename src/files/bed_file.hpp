@@ -1,7 +1,7 @@
 #pragma once
 // Bed files: a prepared sample saved by `preparation.save_bed` and read by `sample.bed` (SPEC section 5).
 //
-// Format `crushbox-bed`, version 1. ASCII text, one record per line, fields separated by one space
+// Format `crushbox-bed`, version 1, or 2 for a bed with shear springs (the soft method). ASCII text, one record per line, fields separated by one space
 // and lines ended by "\n" (reading also takes runs of spaces or tabs, and "\r\n"). SI units. Every real
 // number is written as printf "%.17g" writes it in the C locale (17 significant digits: it reads
 // back as the same double), so write -> read -> write gives the same bytes. Example:
@@ -24,6 +24,12 @@
 // disc lines  N lines: id (integer >= 0, unique), centre x and y (m), radius (m, > 0),
 //             generation (integer >= 0; 0 original, parent + 1 for a fragment),
 //             velocity vx and vy (m/s), angular velocity omega (rad/s, counter-clockwise)
+// springs M   version 2 only, after the disc lines: M, the number of spring lines after its columns
+//             line `columns disc_id other_kind other_index feature shear_N`: the soft method's
+//             shear spring of each loaded contact (disc_id a disc of the bed; other_kind 0 disc,
+//             1 wall (other_index 0 bottom, 1 left, 2 right, 3 top), 2 pile; feature the pile
+//             edge; shear_N the spring force, N, along the tangent (n.y, -n.x) of the normal n
+//             from the disc to the other body), so that a soft bed's frictional stress is kept
 // end N       the last line, repeating N, so that a truncated file is detected
 //
 // Reading checks all of it: magic word and version, the columns line, every count, every value
@@ -32,6 +38,7 @@
 // Any change to the format gets a new version number; a reader refuses versions it does not know.
 #include <string>
 
+#include "engine.hpp"
 #include "particles.hpp"
 
 namespace crushbox {
@@ -39,6 +46,7 @@ namespace crushbox {
 struct Bed {
     double width = 0, height = 0;  ///< m, the container
     Particles discs;
+    std::vector<ShearSpring> springs;   ///< the soft method's shear springs (version 2); none for box2d
 };
 
 // Writes atomically: a temporary file in the same folder, then renamed over `path`, so a reader

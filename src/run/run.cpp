@@ -29,7 +29,7 @@ std::string scenario_relative(const Scenario& s, const std::string& path)
 }
 
 // the discs a run starts from; a bed file is read and checked here, before any output exists
-Particles initial_particles(const Scenario& s, bool& from_bed)
+Particles initial_particles(const Scenario& s, bool& from_bed, std::vector<ShearSpring>* springs = nullptr)
 {
     from_bed = s.sample.source == "bed";
     if (s.sample.source == "generate") {
@@ -52,6 +52,7 @@ Particles initial_particles(const Scenario& s, bool& from_bed)
         throw InputError(Problem{path, 0, 0, "sample.bed",
                                  "the bed's container is " + format_number(bed.width) + " m wide, the scenario's " +
                                      format_number(s.container.width) + " m (they must match)"});
+    if (springs) *springs = bed.springs;
     return bed.discs;
 }
 
@@ -209,6 +210,7 @@ void run_scenario(const Scenario& s, const RunOptions& options)
     Checkpoint resumed;
     bool from_bed = false;
     Particles particles;
+    std::vector<ShearSpring> bed_springs;   // a soft bed's frictional stress
     if (resuming) {
         resumed = read_checkpoint(options.out_dir);
         if (resumed.scenario_fingerprint != scenario_id)
@@ -221,7 +223,7 @@ void run_scenario(const Scenario& s, const RunOptions& options)
             throw InputError(Problem{options.out_dir, 0, 0, "",
                                      "this run has finished (summary.yaml exists, no checkpoint): nothing to resume "
                                      "(run without --resume to start again)"});
-        particles = initial_particles(s, from_bed);
+        particles = initial_particles(s, from_bed, &bed_springs);
         if (!from_bed && !s.preparation.save_bed.empty() &&
             !writable_folder(fs::path(scenario_relative(s, s.preparation.save_bed)).parent_path(), false))
             throw InputError(Problem{s.file, 0, 0, "preparation.save_bed",
@@ -274,6 +276,7 @@ void run_scenario(const Scenario& s, const RunOptions& options)
     ctx.engine = make_engine(engine_settings(s, time_step.seconds));
     add_container(*ctx.engine, s.container);
     for (std::size_t i = 0; i < ctx.particles.size(); ++i) ctx.engine->add_disc(ctx.particles.get(i), disc_material(s));
+    if (s.solver.method == "soft") ctx.engine->set_shear_springs(bed_springs);
 
     // prepare (unless the sample is a prepared bed or the run resumes), then the piles one after another
     int first_pile = 0;
@@ -298,7 +301,7 @@ void run_scenario(const Scenario& s, const RunOptions& options)
         if (!s.preparation.save_bed.empty()) {
             const std::string path = scenario_relative(s, s.preparation.save_bed);
             if (fs::path(path).has_parent_path()) fs::create_directories(fs::path(path).parent_path());
-            write_bed(path, Bed{s.container.width, s.container.height, ctx.particles});
+            write_bed(path, Bed{s.container.width, s.container.height, ctx.particles, ctx.engine->shear_springs()});
         }
     }
     ctx.breakage_on = s.breakage.enabled;

@@ -180,10 +180,46 @@ TEST_CASE("bed file: another format version is refused, naming both versions")
 {
     TempDir dir;
     write_bed(dir.file("a.bed"), sample_bed());
-    spit(dir.file("v2.bed"), replace_line(slurp(dir.file("a.bed")), 1, "crushbox-bed 2"));
-    const Problem p = read_problem(dir.file("v2.bed"));
-    CHECK(p.message.find("version 2 is not supported (this crushbox reads version 1)") != std::string::npos);
+    spit(dir.file("v3.bed"), replace_line(slurp(dir.file("a.bed")), 1, "crushbox-bed 3"));
+    const Problem p = read_problem(dir.file("v3.bed"));
+    CHECK(p.message.find("version 3 is not supported (this crushbox reads versions 1 and 2)") != std::string::npos);
     CHECK(p.line == 1);
+}
+
+TEST_CASE("bed file: a soft bed's shear springs round-trip in version 2; a bed without springs stays version 1")
+{
+    TempDir dir;
+    Bed bed = sample_bed();
+    write_bed(dir.file("plain.bed"), bed);
+    CHECK(slurp(dir.file("plain.bed")).rfind("crushbox-bed 1\n", 0) == 0);
+
+    const std::int64_t a = bed.discs.id[0], b = bed.discs.id[1];
+    ShearSpring to_disc{BodyRef{BodyKind::disc, a, Face::tip}, BodyRef{BodyKind::disc, b, Face::tip}, 0, -12.5};
+    ShearSpring to_floor{BodyRef{BodyKind::disc, b, Face::tip}, BodyRef{BodyKind::wall, 0, Face::tip}, 0, 1.0 / 3};
+    ShearSpring to_pile{BodyRef{BodyKind::disc, a, Face::tip}, BodyRef{BodyKind::pile, 1, Face::tip}, 7, 2e-300};
+    bed.springs = {to_disc, to_floor, to_pile};
+    write_bed(dir.file("soft.bed"), bed);
+    const std::string text = slurp(dir.file("soft.bed"));
+    CHECK(text.rfind("crushbox-bed 2\n", 0) == 0);
+    const Bed back = read_bed(dir.file("soft.bed"));
+    REQUIRE(back.springs.size() == 3);
+    for (std::size_t i = 0; i < 3; ++i) {
+        CHECK(back.springs[i].a.index == bed.springs[i].a.index);
+        CHECK(back.springs[i].b.kind == bed.springs[i].b.kind);
+        CHECK(back.springs[i].b.index == bed.springs[i].b.index);
+        CHECK(back.springs[i].feature == bed.springs[i].feature);
+        CHECK(back.springs[i].shear_N == bed.springs[i].shear_N);   // exact: 17 digits
+    }
+    // write -> read -> write gives the same bytes
+    write_bed(dir.file("again.bed"), back);
+    CHECK(slurp(dir.file("again.bed")) == text);
+
+    // a spring naming a disc the bed does not hold is refused at its line
+    const std::string bad = replace_line(text, int(8 + bed.discs.size()), "999999 1 0 0 1.5");
+    spit(dir.file("bad.bed"), bad);
+    const Problem p = read_problem(dir.file("bad.bed"));
+    CHECK(p.message.find("spring of disc 999999") != std::string::npos);
+    CHECK(p.line == int(8 + bed.discs.size()));
 }
 
 TEST_CASE("bed file: a non-finite or malformed value is refused at its line and column")
