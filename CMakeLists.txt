@@ -19,7 +19,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 # the model (src/) and the adapters to Box2D and yaml-cpp, one library
 # src/ is grouped by concept (model, physics, run, files, input), third_party_adapters/ by library;
 # every folder is on the include path, so a header is named by its file name alone
-set(SOURCE_FOLDERS src/model src/physics src/run src/files src/input
+set(SOURCE_FOLDERS src/model src/physics src/run src/files src/input src/sweep
     third_party_adapters/box2d third_party_adapters/yaml third_party_adapters/cairo)
 set(MODEL_SOURCES)
 foreach(folder ${SOURCE_FOLDERS})

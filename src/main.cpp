@@ -1,4 +1,4 @@
-// The command line of SPEC section 1: run, check, render, --help, --version; exit statuses 0/1/2/3.
+// The command line of SPEC section 1: run, check, render, sweep, gather, --help, --version; exit statuses 0/1/2/3.
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -7,8 +7,10 @@
 #include "health.hpp"
 #include "input_error.hpp"
 #include "cairo_pictures.hpp"
+#include "gather.hpp"
 #include "run.hpp"
 #include "scenario_check.hpp"
+#include "sweep_command.hpp"
 #include "yaml_scenario.hpp"
 
 #ifndef CRUSHBOX_VERSION
@@ -28,6 +30,8 @@ const char* usage =
     "usage: crushbox run FILE.yaml [--out DIR] [--set KEY=VALUE]... [--quiet] [--resume]\n"
     "       crushbox check FILE.yaml [--set KEY=VALUE]...\n"
     "       crushbox render DIR\n"
+    "       crushbox sweep FILE.yaml [--jobs N] [--out DIR] [--quiet] [--slurm [--slurm-option=OPT]...]\n"
+    "       crushbox gather DIR\n"
     "       crushbox --help | COMMAND --help | --version\n";
 
 const char* help_run =
@@ -48,10 +52,38 @@ const char* help_render =
     "crushbox render DIR\n"
     "  Redraws the pictures of a run from its saved frames and CSV files.\n";
 
+const char* help_sweep =
+    "crushbox sweep FILE.yaml [--jobs N] [--out DIR] [--quiet] [--slurm [--slurm-option=OPT]...]\n"
+    "  Runs every combination of the sweep file's grid as one ordinary run of its base scenario with\n"
+    "  --set KEY=VALUE overrides, in DIR/<key=value,...>/ (DIR: --out, else runs/<sweep>); the bed runs\n"
+    "  first, in DIR/beds/. Writes DIR/runs.csv (the list of runs), beds.csv, sweep.yaml, then the tables\n"
+    "  of crushbox gather. Running it again skips finished runs and resumes those with a checkpoint.\n"
+    "  Each run's exit status is in its folder's exit_status, its error messages in log.txt.\n"
+    "  --jobs N           local workers, each run on one thread (default: the number of cores)\n"
+    "  --out DIR          the sweep folder\n"
+    "  --quiet            no progress line; failed runs are still reported\n"
+    "  --slurm            write bed.sbatch, runs.sbatch and gather.sbatch (job arrays) into DIR and submit\n"
+    "                     them with sbatch instead of running locally; prints the job ids\n"
+    "  --slurm-option=OPT an #SBATCH line for every script, e.g. --slurm-option=--time=04:00:00 (repeatable)\n"
+    "Sweep file keys: sweep, scenario, bed {scenario, per}, grid, group_by, figures (see the README).\n"
+    "Exit status: 0 every run succeeded (or the jobs were submitted), 2 bad sweep file or option,\n"
+    "3 some run became unhealthy, 1 some other run failed or its bed did.\n";
+
+const char* help_gather =
+    "crushbox gather DIR\n"
+    "  Tables and charts of a sweep folder (local or Slurm): sweep.csv (one row per run: the swept values,\n"
+    "  exit_status, every summary.yaml figure), groups.csv (group_by keys, figure, count, mean, std,\n"
+    "  stderr; std is the sample standard deviation, stderr = std / sqrt(count)), charts/<figure>.png\n"
+    "  (mean +- 2 standard errors per group) and sweep.md (the groups as a Markdown table).\n"
+    "  Only finished runs (summary.yaml, no checkpoint, exit status 0) enter the statistics. Exit 0 or 2.\n";
+
 struct Arguments {
     std::string command, file, out;
     std::vector<std::string> sets;
     bool quiet = false, resume = false, help = false, version = false;
+    int jobs = 0;                              // sweep
+    bool slurm = false;                        // sweep
+    std::vector<std::string> slurm_options;    // sweep
 };
 
 int bad_usage(const std::string& message)
@@ -82,6 +114,20 @@ int parse(int argc, char** argv, Arguments& a)
             if (!value(kv)) return bad_usage("--set needs KEY=VALUE");
             a.sets.push_back(kv);
         } else if (arg.rfind("--set=", 0) == 0) a.sets.push_back(arg.substr(6));
+        else if (arg == "--jobs" || arg.rfind("--jobs=", 0) == 0) {
+            std::string n = arg.size() > 6 ? arg.substr(7) : "";
+            if (n.empty() && !value(n)) return bad_usage("--jobs needs a number");
+            if (n.empty() || n.find_first_not_of("0123456789") != std::string::npos || std::stoi(n) < 1)
+                return bad_usage("--jobs needs a whole number of workers, 1 or more (not '" + n + "')");
+            a.jobs = std::stoi(n);
+        } else if (arg == "--slurm") a.slurm = true;
+        else if (arg == "--slurm-option" || arg.rfind("--slurm-option=", 0) == 0) {
+            std::string o = arg.size() > 14 ? arg.substr(15) : "";
+            if (o.empty() && !value(o)) return bad_usage("--slurm-option needs an sbatch option such as --time=01:00:00");
+            if (o.empty() || o[0] != '-' || o.find('\n') != std::string::npos)
+                return bad_usage("--slurm-option needs an sbatch option starting with - (not '" + o + "')");
+            a.slurm_options.push_back(o);
+        }
         else if (!arg.empty() && arg[0] == '-') return bad_usage("unknown option '" + arg + "'");
         else if (a.command.empty()) a.command = arg;
         else if (a.file.empty()) a.file = arg;
@@ -128,6 +174,18 @@ int dispatch(const Arguments& a, int argc, char** argv)
         if (!a.quiet) std::fprintf(stderr, "crushbox: done: %s\n", o.out_dir.c_str());
         return exit_done;
     }
+    if (a.command == "sweep") {
+        if (!a.slurm_options.empty() && !a.slurm) throw InputError(Problem{"--slurm-option", 0, 0, "", "needs --slurm"});
+        return sweep_command(SweepOptions{a.file, a.out, a.jobs, a.quiet, a.slurm, a.slurm_options});
+    }
+    if (a.command == "gather") {
+        const GatherResult g = gather(a.file);
+        for (const std::string& w : g.warnings) std::fprintf(stderr, "crushbox: warning: %s\n", w.c_str());
+        if (!a.quiet)
+            std::fprintf(stderr, "crushbox: gathered %s: %d runs, %d finished, %d failed\n", a.file.c_str(), g.runs,
+                         g.finished, g.failed);
+        return exit_done;
+    }
     const std::filesystem::path dir(a.file);
     if (!std::filesystem::is_directory(dir) ||
         (!std::filesystem::exists(dir / "frames") && !std::filesystem::exists(dir / "series.csv")))
@@ -148,13 +206,18 @@ int main(int argc, char** argv)
         if (a.help) return std::fputs(usage, stdout), exit_done;
         return bad_usage("no command given");
     }
-    if (a.command != "run" && a.command != "check" && a.command != "render")
-        return bad_usage("unknown command '" + a.command + "' (run, check or render)");
+    if (a.command != "run" && a.command != "check" && a.command != "render" && a.command != "sweep" && a.command != "gather")
+        return bad_usage("unknown command '" + a.command + "' (run, check, render, sweep or gather)");
     if (a.help) {
-        std::fputs(a.command == "run" ? help_run : a.command == "check" ? help_check : help_render, stdout);
+        std::fputs(a.command == "run" ? help_run : a.command == "check" ? help_check : a.command == "sweep" ? help_sweep
+                   : a.command == "gather" ? help_gather : help_render, stdout);
         return exit_done;
     }
-    if (a.file.empty()) return bad_usage(a.command == "render" ? "render needs a run folder" : a.command + " needs a scenario file");
+    if ((a.jobs > 0 || a.slurm || !a.slurm_options.empty()) && a.command != "sweep")
+        return bad_usage("--jobs, --slurm and --slurm-option belong to crushbox sweep");
+    if (a.file.empty())
+        return bad_usage(a.command == "render" || a.command == "gather" ? a.command + " needs a folder"
+                         : a.command == "sweep" ? "sweep needs a sweep file" : a.command + " needs a scenario file");
 
     try {
         return dispatch(a, argc, argv);

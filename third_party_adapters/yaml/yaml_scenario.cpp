@@ -10,6 +10,8 @@
 #include <set>
 #include <sstream>
 
+#include "did_you_mean.hpp"
+
 
 namespace crushbox {
 namespace {
@@ -25,23 +27,6 @@ struct ReadContext {
 std::string join_path(const std::string& parent, const std::string& key)
 {
     return parent.empty() ? key : parent + "." + key;
-}
-
-// edit distance, for "did you mean"
-std::size_t edit_distance(const std::string& a, const std::string& b)
-{
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            diagonal = up;
-        }
-    }
-    return row[b.size()];
 }
 
 std::string describe_node(const YAML::Node& n)
@@ -174,12 +159,7 @@ public:
             if (known_.count(key)) continue;
             const std::string path = join_path(path_, key);
             mark(path, it->first);
-            std::string best;
-            std::size_t best_distance = 3;
-            for (const std::string& k : known_) {
-                const std::size_t d = edit_distance(key, k);
-                if (d < best_distance && d <= std::max<std::size_t>(1, k.size() / 3)) best = k, best_distance = d;
-            }
+            const std::string best = closest_word(key, known_);
             std::string allowed;
             for (const std::string& k : order_) allowed += (allowed.empty() ? "" : ", ") + k;
             ctx_.fail(path, "unknown key" + (best.empty() ? std::string() : " (did you mean '" + best + "'?)") +

@@ -1,0 +1,198 @@
+#include "gather.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+#include "atomic_file.hpp"
+#include "cairo_group_chart.hpp"
+#include "input_error.hpp"
+#include "number_format.hpp"
+#include "run_state.hpp"
+#include "statistics.hpp"
+#include "sweep_grid.hpp"
+#include "sweep_table.hpp"
+#include "yaml_summary.hpp"
+#include "yaml_sweep.hpp"
+
+namespace crushbox {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct RunRecord {
+    const TableRow* row = nullptr;
+    std::string exit_status;
+    bool finished = false;
+    std::map<std::string, double> figures;
+};
+
+struct Group {
+    std::vector<std::string> values;   // of the group_by keys
+    std::vector<const RunRecord*> runs;
+    std::string label() const
+    {
+        std::string s;
+        for (const std::string& v : values) s += (s.empty() ? "" : ", ") + v;
+        return s.empty() ? "all runs" : s;
+    }
+};
+
+std::string number_or_empty(double v) { return std::isfinite(v) ? format_number(v) : ""; }
+
+// 4 significant digits for the Markdown table
+std::string short_number(double v)
+{
+    if (!std::isfinite(v)) return "–";
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.4g", v);
+    return buffer;
+}
+
+Statistics figure_statistics(const Group& g, const std::string& figure)
+{
+    std::vector<double> values;
+    for (const RunRecord* r : g.runs)
+        if (r->finished)
+            if (auto it = r->figures.find(figure); it != r->figures.end()) values.push_back(it->second);
+    return statistics(values);
+}
+
+std::string markdown(const SweepSpec& spec, const std::vector<Group>& groups, const GatherResult& result)
+{
+    std::string s = "# Sweep " + spec.name + "\n\n" + std::to_string(result.runs) + " runs: " +
+                    std::to_string(result.finished) + " finished, " + std::to_string(result.failed) + " failed, " +
+                    std::to_string(result.runs - result.finished - result.failed) +
+                    " not run. Each cell: mean ± standard error over the finished runs of the group (n runs).\n\n|";
+    for (const std::string& k : spec.group_by) s += " " + k + " |";
+    if (spec.group_by.empty()) s += " group |";
+    s += " n |";
+    for (const std::string& f : spec.figures) s += " " + f + " |";
+    s += "\n|";
+    for (std::size_t i = 0; i < std::max<std::size_t>(spec.group_by.size(), 1) + 1 + spec.figures.size(); ++i) s += "---|";
+    s += "\n";
+    for (const Group& g : groups) {
+        s += "|";
+        if (spec.group_by.empty()) s += " all runs |";
+        for (const std::string& v : g.values) s += " " + v + " |";
+        int finished = 0;
+        for (const RunRecord* r : g.runs) finished += r->finished;
+        s += " " + std::to_string(finished) + " |";
+        for (const std::string& f : spec.figures) {
+            const Statistics st = figure_statistics(g, f);
+            s += " " + short_number(st.mean) + (std::isfinite(st.standard_error) ? " ± " + short_number(st.standard_error) : "") + " |";
+        }
+        s += "\n";
+    }
+    return s;
+}
+
+} // namespace
+
+GatherResult gather(const std::string& dir)
+{
+    const fs::path root(dir);
+    if (!fs::exists(root / "sweep.yaml") || !fs::exists(root / "runs.csv"))
+        throw InputError(Problem{dir, 0, 0, "", "not a sweep folder (no sweep.yaml and runs.csv: the output folder of crushbox sweep)"});
+    SourceMap where;
+    const SweepSpec spec = load_sweep((root / "sweep.yaml").string(), where);
+    SweepTable table;
+    try {
+        table = read_table((root / "runs.csv").string());
+    } catch (const std::runtime_error& e) {
+        throw InputError(Problem{(root / "runs.csv").string(), 0, 0, "", e.what()});
+    }
+
+    // each run: its exit status and, when it finished, its figures; the columns in order of first appearance
+    GatherResult result;
+    std::vector<RunRecord> records;
+    std::vector<std::string> figure_names;
+    for (const TableRow& row : table.rows) {
+        RunRecord r;
+        r.row = &row;
+        const std::string run_dir = (root / row.folder).string();
+        r.exit_status = read_exit_status(run_dir);
+        r.finished = fs::exists(root / row.folder / "summary.yaml") && run_state(run_dir) == RunState::finished;
+        if (r.finished)
+            for (const auto& [name, value] : read_summary_figures((root / row.folder / "summary.yaml").string())) {
+                if (!r.figures.count(name) && std::find(figure_names.begin(), figure_names.end(), name) == figure_names.end())
+                    figure_names.push_back(name);
+                r.figures[name] = value;
+            }
+        result.runs++;
+        result.finished += r.finished;
+        result.failed += !r.finished && !r.exit_status.empty();
+        records.push_back(std::move(r));
+    }
+
+    // sweep.csv
+    std::string csv = "index,folder";
+    for (const std::string& k : table.keys) csv += "," + k;
+    csv += ",exit_status";
+    for (const std::string& f : figure_names) csv += "," + csv_cell(f);
+    csv += "\n";
+    for (const RunRecord& r : records) {
+        csv += std::to_string(r.row->index) + "," + csv_cell(r.row->folder);
+        for (const std::string& v : r.row->values) csv += "," + v;
+        csv += "," + r.exit_status;
+        for (const std::string& f : figure_names) {
+            auto it = r.figures.find(f);
+            csv += "," + (it == r.figures.end() ? std::string() : format_number(it->second));
+        }
+        csv += "\n";
+    }
+    write_file_atomically((root / "sweep.csv").string(), csv);
+
+    // the groups, in order of first appearance
+    std::vector<std::size_t> group_columns;
+    for (const std::string& k : spec.group_by) {
+        const auto it = std::find(table.keys.begin(), table.keys.end(), k);
+        if (it == table.keys.end())
+            throw InputError(Problem{(root / "runs.csv").string(), 1, 0, "group_by", "'" + k + "' is not a column of runs.csv"});
+        group_columns.push_back(std::size_t(it - table.keys.begin()));
+    }
+    std::vector<Group> groups;
+    for (const RunRecord& r : records) {
+        std::vector<std::string> values;
+        for (std::size_t c : group_columns) values.push_back(r.row->values[c]);
+        auto g = std::find_if(groups.begin(), groups.end(), [&](const Group& x) { return x.values == values; });
+        if (g == groups.end()) g = groups.insert(groups.end(), Group{values, {}});
+        g->runs.push_back(&r);
+    }
+
+    // groups.csv: figure by figure, group by group
+    std::string gcsv;
+    for (const std::string& k : spec.group_by) gcsv += k + ",";
+    gcsv += "figure,count,mean,std,stderr\n";
+    for (const std::string& f : figure_names)
+        for (const Group& g : groups) {
+            const Statistics st = figure_statistics(g, f);
+            for (const std::string& v : g.values) gcsv += v + ",";
+            gcsv += csv_cell(f) + "," + std::to_string(st.count) + "," + number_or_empty(st.mean) + "," +
+                    number_or_empty(st.std) + "," + number_or_empty(st.standard_error) + "\n";
+        }
+    write_file_atomically((root / "groups.csv").string(), gcsv);
+
+    // the charts of the named figures
+    fs::create_directories(root / "charts");
+    std::string x_label;
+    for (const std::string& k : spec.group_by) x_label += (x_label.empty() ? "" : ", ") + k;
+    for (const std::string& f : spec.figures) {
+        if (std::find(figure_names.begin(), figure_names.end(), f) == figure_names.end())
+            result.warnings.push_back(dir + "/sweep.yaml: figures: '" + f + "' is in no finished run's summary.yaml");
+        GroupChart chart{f + ": mean ± 2 standard errors", f, x_label.empty() ? "all runs" : x_label, {}};
+        for (const Group& g : groups) {
+            const Statistics st = figure_statistics(g, f);
+            chart.groups.push_back(GroupPoint{g.label(), st.mean, st.standard_error, st.count});
+        }
+        draw_group_chart(chart, (root / "charts" / (encode_folder_part(f) + ".png")).string());
+    }
+
+    write_file_atomically((root / "sweep.md").string(), markdown(spec, groups, result));
+    return result;
+}
+
+} // namespace crushbox

@@ -1,0 +1,153 @@
+#include "sweep_command.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "atomic_file.hpp"
+#include "gather.hpp"
+#include "input_error.hpp"
+#include "sweep_grid.hpp"
+#include "sweep_jobs.hpp"
+#include "sweep_local.hpp"
+#include "sweep_slurm.hpp"
+#include "sweep_table.hpp"
+#include "yaml_scenario.hpp"
+#include "yaml_sweep.hpp"
+
+namespace crushbox {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool is_path_problem(const Problem& p)
+{
+    for (const char* start : {"unknown key", "no such list item", "cannot set a key"})
+        if (p.message.rfind(start, 0) == 0) return true;
+    return false;
+}
+
+// the scenario at `path` (relative to the sweep file) must exist and read; its own problems are reported
+Scenario read_scenario(const SourceMap& where, const std::string& key, const std::string& path,
+                       std::vector<Problem>& problems, bool& ok)
+{
+    ok = false;
+    if (!fs::is_regular_file(path)) {
+        problems.push_back(where.at(key, "no scenario file '" + path + "' (a path relative to the sweep file's folder)"));
+        return Scenario{};
+    }
+    SourceMap scenario_where;
+    std::vector<Problem> found;
+    Scenario s;
+    try {
+        s = load_scenario(path, {}, scenario_where, found);
+    } catch (const InputError& e) {
+        found = e.problems();
+    }
+    problems.insert(problems.end(), found.begin(), found.end());
+    ok = found.empty();
+    return s;
+}
+
+// a grid key the scenario does not have is a sweep file error, not one failed run per combination
+void check_grid_keys(const std::string& scenario, const std::vector<GridAxis>& axes, const SourceMap& where,
+                     std::vector<Problem>& problems)
+{
+    for (const GridAxis& axis : axes) {
+        const std::string set = axis.key + "=" + axis.values.front();
+        SourceMap w;
+        std::vector<Problem> found;
+        load_scenario(scenario, {set}, w, found);
+        for (const Problem& p : found)
+            if (p.file == "--set " + set && is_path_problem(p))
+                problems.push_back(where.at("grid." + axis.key, "not a key of " + scenario + ": " + p.key_path + ": " + p.message));
+    }
+}
+
+bool writable_folder(const fs::path& dir)
+{
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    const std::string probe = (dir / ".crushbox-write-test").string();
+    std::FILE* f = ec ? nullptr : std::fopen(probe.c_str(), "w");
+    if (f) std::fclose(f), fs::remove(probe);
+    return f != nullptr;
+}
+
+} // namespace
+
+int sweep_command(const SweepOptions& options)
+{
+    SourceMap where;
+    SweepSpec spec = load_sweep(options.file, where);
+
+    // the scenarios: present, readable, and holding every grid key
+    std::vector<Problem> problems;
+    SweepPaths paths;
+    paths.scenario = fs::absolute(fs::path(spec.folder) / spec.scenario).lexically_normal().string();
+    bool base_ok = false, bed_ok = false;
+    const Scenario base = read_scenario(where, "scenario", paths.scenario, problems, base_ok);
+    if (base_ok) check_grid_keys(paths.scenario, spec.grid, where, problems);
+    if (spec.has_bed) {
+        paths.bed_scenario = fs::absolute(fs::path(spec.folder) / spec.bed_scenario).lexically_normal().string();
+        read_scenario(where, "bed.scenario", paths.bed_scenario, problems, bed_ok);
+        std::vector<GridAxis> per;
+        for (const GridAxis& a : spec.grid)
+            for (const std::string& k : spec.bed_per)
+                if (a.key == k) per.push_back(a);
+        if (bed_ok) check_grid_keys(paths.bed_scenario, per, where, problems);
+        if (base_ok && base.sample.source != "bed")
+            problems.push_back(where.at("bed", "the base scenario " + paths.scenario +
+                                                   " must read its sample from a bed (sample: {bed: ...}); the sweep "
+                                                   "sets sample.bed to each bed it makes"));
+    }
+    if (!problems.empty()) throw InputError(problems);
+
+    // the sweep folder and its tables
+    const fs::path dir = fs::absolute(options.out.empty() ? "runs/" + spec.name : options.out).lexically_normal();
+    paths.sweep_dir = dir.string();
+    if (!writable_folder(dir))
+        throw InputError(Problem{dir.string(), 0, 0, "", "cannot create or write the sweep folder (a writable folder is needed)"});
+    const SweepPlan plan = expand_grid(spec);
+    const SweepTable beds = beds_table(plan, spec), runs = runs_table(plan, spec);
+    write_file_atomically((dir / "runs.csv").string(), table_to_csv(runs));
+    if (spec.has_bed) write_file_atomically((dir / "beds.csv").string(), table_to_csv(beds));
+    SweepSpec copy = spec;
+    copy.scenario = paths.scenario;
+    copy.bed_scenario = paths.bed_scenario;
+    write_file_atomically((dir / "sweep.yaml").string(), "# written by crushbox sweep " + options.file +
+                                                             "; crushbox gather reads it\n" + sweep_to_yaml(copy));
+
+    if (options.slurm) {
+        for (const std::string& p : {paths.sweep_dir, paths.scenario, paths.bed_scenario})
+            if (p.find_first_of(" \t\n'\"\\$`") != std::string::npos)
+                throw InputError(Problem{p, 0, 0, "", "--slurm needs paths without spaces, quotes or $ (they go into #SBATCH lines and YAML values)"});
+        SlurmOptions slurm;
+        slurm.program = fs::read_symlink("/proc/self/exe").string();
+        slurm.name = spec.name;
+        slurm.options = options.slurm_options;
+        const SlurmJobs jobs = submit_slurm(paths, slurm, int(plan.beds.size()), int(plan.runs.size()));
+        if (!jobs.bed.empty()) std::printf("bed job %s: %zu bed runs\n", jobs.bed.c_str(), plan.beds.size());
+        std::printf("runs job %s: %zu runs%s\n", jobs.runs.c_str(), plan.runs.size(),
+                    jobs.bed.empty() ? "" : (" after job " + jobs.bed).c_str());
+        std::printf("gather job %s: tables in %s when the runs have ended\n", jobs.gather.c_str(), paths.sweep_dir.c_str());
+        return 0;
+    }
+
+    LocalOptions local;
+    local.workers = options.jobs > 0 ? options.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
+    local.quiet = options.quiet;
+    local.name = spec.name;
+    const LocalOutcome outcome = run_local(sweep_jobs(beds, runs, paths), local);
+    const GatherResult gathered = gather(paths.sweep_dir);
+    for (const std::string& w : gathered.warnings) std::fprintf(stderr, "crushbox: warning: %s\n", w.c_str());
+    const int failed = outcome.failed + outcome.not_started;
+    if (!options.quiet || failed > 0)
+        std::fprintf(stderr, "crushbox: sweep %s: %d of %zu runs finished (%d runs and beds skipped as finished before), %d failed; tables in %s\n",
+                     spec.name.c_str(), gathered.finished, plan.runs.size(), outcome.skipped, failed, paths.sweep_dir.c_str());
+    if (outcome.unhealthy > 0) return 3;
+    return failed > 0 ? 1 : 0;
+}
+
+} // namespace crushbox

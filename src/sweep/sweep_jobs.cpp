@@ -1,0 +1,48 @@
+#include "sweep_jobs.hpp"
+
+#include <filesystem>
+
+namespace crushbox {
+
+std::string yaml_quoted(const std::string& text)
+{
+    std::string s = "'";
+    for (char c : text) s += c == '\'' ? std::string("''") : std::string(1, c);
+    return s + "'";
+}
+
+namespace {
+
+SweepJob job_of(const TableRow& row, const std::vector<std::string>& keys, const std::string& scenario,
+                const SweepPaths& paths, bool is_bed)
+{
+    SweepJob job;
+    job.is_bed = is_bed;
+    job.folder = row.folder;
+    job.dir = (std::filesystem::path(paths.sweep_dir) / row.folder).string();
+    job.arguments = {"run", scenario, "--out", job.dir, "--quiet", "--set", "solver.threads=1"};
+    for (std::size_t k = 0; k < keys.size(); ++k) job.arguments.insert(job.arguments.end(), {"--set", keys[k] + "=" + row.values[k]});
+    if (!row.bed.empty()) {
+        const std::string bed_file = (std::filesystem::path(paths.sweep_dir) / row.bed).string();
+        job.arguments.insert(job.arguments.end(),
+                             {"--set", std::string(is_bed ? "preparation.save_bed=" : "sample.bed=") + yaml_quoted(bed_file)});
+    }
+    return job;
+}
+
+} // namespace
+
+std::vector<SweepJob> sweep_jobs(const SweepTable& beds, const SweepTable& runs, const SweepPaths& paths)
+{
+    std::vector<SweepJob> jobs;
+    for (const TableRow& row : beds.rows) jobs.push_back(job_of(row, beds.keys, paths.bed_scenario, paths, true));
+    for (const TableRow& row : runs.rows) {
+        SweepJob job = job_of(row, runs.keys, paths.scenario, paths, false);
+        for (std::size_t b = 0; b < beds.rows.size(); ++b)
+            if (!row.bed.empty() && beds.rows[b].bed == row.bed) job.depends_on = int(b);
+        jobs.push_back(job);
+    }
+    return jobs;
+}
+
+} // namespace crushbox

@@ -1,0 +1,34 @@
+#pragma once
+// The crushbox command of each run of a sweep, the same for the local workers and (spelt in bash) the
+// Slurm task scripts:
+//   crushbox run SCENARIO --out DIR --quiet --set solver.threads=1 --set KEY=VALUE... [--set BED] [--resume]
+// where BED is preparation.save_bed='SWEEP/beds/.../bed.bed' for a bed run and
+// sample.bed='SWEEP/beds/.../bed.bed' for a drive (absolute paths, so the scenario's folder does not matter).
+#include <string>
+#include <vector>
+
+#include "sweep_table.hpp"
+
+namespace crushbox {
+
+struct SweepPaths {
+    std::string sweep_dir;      // absolute
+    std::string scenario;       // absolute
+    std::string bed_scenario;   // absolute; "" without a bed
+};
+
+struct SweepJob {
+    bool is_bed = false;
+    std::string folder;                  // relative to the sweep folder, for messages
+    std::string dir;                     // absolute run folder
+    std::vector<std::string> arguments;  // after the program name, without --resume
+    int depends_on = -1;                 // the job (an index into the list) that must succeed first
+};
+
+// the bed runs first (in beds.csv order), then the drives (in runs.csv order)
+std::vector<SweepJob> sweep_jobs(const SweepTable& beds, const SweepTable& runs, const SweepPaths& paths);
+
+// a text as a single-quoted YAML scalar ('it''s')
+std::string yaml_quoted(const std::string& text);
+
+} // namespace crushbox

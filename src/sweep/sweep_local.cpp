@@ -1,0 +1,192 @@
+#include "sweep_local.hpp"
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "run_state.hpp"
+
+namespace crushbox {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+enum class JobState { waiting, running, succeeded, skipped, failed, not_started };
+
+constexpr double poll_s = 0.1;              // s between looks at the children
+constexpr double redraw_s = 0.5;            // s between redraws of the progress line on a terminal
+constexpr double plain_line_every_s = 60;   // s between progress lines in a log
+
+struct Slot {
+    JobState state = JobState::waiting;
+    pid_t pid = -1;
+    Clock::time_point started;
+};
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// forks and execs the crushbox binary; the child's output goes to DIR/log.txt
+pid_t start_child(const SweepJob& job, bool resume, const std::string& program)
+{
+    fs::create_directories(job.dir);
+    std::vector<std::string> args = job.arguments;
+    if (resume) args.push_back("--resume");
+    std::vector<char*> argv;
+    std::string name = "crushbox";
+    argv.push_back(name.data());
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const std::string log = (fs::path(job.dir) / run_log_file).string();
+    std::fflush(nullptr);
+    const pid_t pid = fork();
+    if (pid == 0) {
+        const int out = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        const int in = open("/dev/null", O_RDONLY);
+        if (out >= 0) dup2(out, 1), dup2(out, 2);
+        if (in >= 0) dup2(in, 0);
+        execv(program.c_str(), argv.data());
+        _exit(127);
+    }
+    if (pid < 0) throw std::runtime_error("cannot start a run (fork failed)");
+    return pid;
+}
+
+// the first error line of a failed run's log, for the report
+std::string first_error(const std::string& dir)
+{
+    std::ifstream in(fs::path(dir) / run_log_file);
+    std::string line, first;
+    while (std::getline(in, line)) {
+        if (line.find("error") != std::string::npos || line.find("unhealthy") != std::string::npos) return line;
+        if (first.empty() && !line.empty()) first = line;
+    }
+    return first;
+}
+
+std::string status_meaning(int status)
+{
+    if (status == 2) return "bad input";
+    if (status == 3) return "unhealthy";
+    if (status == 130 || status == 143) return "stopped by a signal";
+    if (status > 128) return "killed by signal " + std::to_string(status - 128);
+    return "error";
+}
+
+} // namespace
+
+std::string format_duration(double seconds)
+{
+    const long s = std::lround(std::max(seconds, 0.0));
+    char buffer[40];
+    if (s < 60) std::snprintf(buffer, sizeof buffer, "%ld s", s);
+    else if (s < 3600) std::snprintf(buffer, sizeof buffer, "%ld min %02ld s", s / 60, s % 60);
+    else std::snprintf(buffer, sizeof buffer, "%ld h %02ld min", s / 3600, (s % 3600) / 60);
+    return buffer;
+}
+
+LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& options)
+{
+    std::vector<Slot> slots(jobs.size());
+    LocalOutcome outcome;
+    const Clock::time_point start = Clock::now();
+    const bool terminal = !options.quiet && isatty(fileno(stderr));
+    double run_seconds = 0;   // summed over the runs that ran to an end now, for the time left
+    int ended_now = 0, running = 0;
+    double last_line_s = -1e9;
+    bool line_open = false;
+
+    auto progress = [&](bool force) {
+        if (options.quiet) return;
+        const double elapsed = seconds_since(start);
+        if (!force && elapsed - last_line_s < (terminal ? redraw_s : plain_line_every_s)) return;
+        last_line_s = elapsed;
+        const int done = outcome.succeeded + outcome.skipped;
+        const int failed = outcome.failed + outcome.not_started;
+        const int left = int(jobs.size()) - done - failed;
+        std::string text = "sweep " + options.name + ": " + std::to_string(done) + "/" + std::to_string(jobs.size()) +
+                           " runs done, " + std::to_string(running) + " running, " + std::to_string(failed) + " failed, " +
+                           format_duration(elapsed) + " elapsed";
+        if (ended_now > 0 && left > 0)
+            text += ", about " + format_duration(run_seconds / ended_now * left / std::max(options.workers, 1)) + " left";
+        std::fprintf(stderr, terminal ? "\r\033[K%s" : "%s\n", text.c_str());
+        line_open = terminal;
+    };
+    auto report = [&](const std::string& text) {
+        std::fprintf(stderr, "%s%s\n", line_open ? "\r\033[K" : "", text.c_str());
+        line_open = false;
+    };
+
+    while (true) {
+        // start what may start: in order, a drive only once its bed has succeeded
+        for (std::size_t i = 0; i < jobs.size() && running < options.workers; ++i) {
+            if (slots[i].state != JobState::waiting) continue;
+            const int dep = jobs[i].depends_on;
+            if (dep >= 0 && (slots[dep].state == JobState::waiting || slots[dep].state == JobState::running)) continue;
+            if (dep >= 0 && (slots[dep].state == JobState::failed || slots[dep].state == JobState::not_started)) {
+                slots[i].state = JobState::not_started;
+                outcome.not_started++;
+                report("crushbox: sweep: not started, its bed " + jobs[dep].folder + " failed: " + jobs[i].dir);
+                continue;
+            }
+            const RunState state = run_state(jobs[i].dir);
+            if (state == RunState::finished) {
+                slots[i].state = JobState::skipped;
+                outcome.skipped++;
+                continue;
+            }
+            slots[i].pid = start_child(jobs[i], state == RunState::resumable, options.program);
+            slots[i].state = JobState::running;
+            slots[i].started = Clock::now();
+            running++;
+        }
+        if (running == 0) {
+            bool waiting = false;
+            for (const Slot& s : slots) waiting = waiting || s.state == JobState::waiting;
+            if (!waiting) break;
+        }
+
+        // collect the children that ended
+        int raw = 0;
+        const pid_t pid = running > 0 ? waitpid(-1, &raw, WNOHANG) : 0;
+        if (pid <= 0) {
+            progress(false);
+            std::this_thread::sleep_for(std::chrono::duration<double>(poll_s));
+            continue;
+        }
+        std::size_t i = 0;
+        while (i < jobs.size() && !(slots[i].state == JobState::running && slots[i].pid == pid)) ++i;
+        if (i == jobs.size()) continue;   // not one of ours
+        const int status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + (WIFSIGNALED(raw) ? WTERMSIG(raw) : 0);
+        write_exit_status(jobs[i].dir, status);
+        running--;
+        ended_now++;
+        run_seconds += seconds_since(slots[i].started);
+        if (status == 0) {
+            slots[i].state = JobState::succeeded;
+            outcome.succeeded++;
+        } else {
+            slots[i].state = JobState::failed;
+            outcome.failed++;
+            outcome.unhealthy += status == 3;
+            report("crushbox: sweep: " + std::string(jobs[i].is_bed ? "bed run" : "run") + " failed (exit " +
+                   std::to_string(status) + ", " + status_meaning(status) + "): " + jobs[i].dir + "\n    " +
+                   first_error(jobs[i].dir));
+        }
+        progress(true);
+    }
+    if (line_open) std::fprintf(stderr, "\n");
+    return outcome;
+}
+
+} // namespace crushbox

@@ -1,0 +1,34 @@
+#pragma once
+// The local workers of crushbox sweep: each run is a child process of the crushbox binary itself (a
+// crash of one cannot take the sweep down), at most `workers` at a time, a drive only after its bed
+// succeeded. A finished run is skipped, a run with a checkpoint is continued with --resume. Each
+// child's stdout and stderr go to DIR/log.txt, its exit status to DIR/exit_status. On stderr: the
+// progress line of the sweep (done, running, failed, time left) and one line per failed run.
+#include <string>
+#include <vector>
+
+#include "sweep_jobs.hpp"
+
+namespace crushbox {
+
+struct LocalOptions {
+    std::string program = "/proc/self/exe";   // the crushbox binary the children run
+    int workers = 1;
+    bool quiet = false;                       // only the failed runs are reported
+    std::string name;                         // the sweep's, for the progress line
+};
+
+struct LocalOutcome {
+    int succeeded = 0;    // ran now and exited 0
+    int skipped = 0;      // finished before
+    int failed = 0;       // exited other than 0 (unhealthy included)
+    int unhealthy = 0;    // exited 3
+    int not_started = 0;  // their bed failed
+};
+
+LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& options);
+
+// "45 s", "3 min 20 s", "2 h 05 min"
+std::string format_duration(double seconds);
+
+} // namespace crushbox

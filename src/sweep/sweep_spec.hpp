@@ -1,0 +1,35 @@
+#pragma once
+// A sweep file (SPEC section 7) as plain structs: a base scenario, an optional bed scenario made once
+// per value of its `per` keys, a grid of --set values, and what gather groups and charts.
+// Read by third_party_adapters/yaml/yaml_sweep, expanded by sweep_grid, constant afterwards.
+#include <string>
+#include <vector>
+
+namespace crushbox {
+
+// one --set KEY=VALUE of a run
+struct Setting {
+    std::string key;     // dotted scenario key, e.g. piles.0.shape
+    std::string value;   // the YAML scalar as written in the sweep file, e.g. 1.0e-5
+};
+
+// one key of the grid and the values it takes, in file order
+struct GridAxis {
+    std::string key;
+    std::vector<std::string> values;
+};
+
+struct SweepSpec {
+    std::string name;                       // `sweep:`; default output folder runs/<name>
+    std::string file;                       // the sweep file as the user named it
+    std::string folder;                     // that file's folder (scenario paths are relative to it)
+    std::string scenario;                   // base scenario, as written
+    bool has_bed = false;
+    std::string bed_scenario;               // bed.scenario, as written
+    std::vector<std::string> bed_per;       // bed.per: grid keys the bed depends on
+    std::vector<GridAxis> grid;             // every combination is one run
+    std::vector<std::string> group_by;      // grid keys that make a group in groups.csv
+    std::vector<std::string> figures{"final_total_N"};   // summary.yaml figures charted per group
+};
+
+} // namespace crushbox

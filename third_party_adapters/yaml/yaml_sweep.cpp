@@ -1,0 +1,248 @@
+#include "yaml_sweep.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include "did_you_mean.hpp"
+#include "summary_figures.hpp"
+
+namespace crushbox {
+
+namespace {
+
+// characters a grid value may not hold: it is a bare CSV cell and a word of the Slurm task script
+constexpr const char* forbidden_in_values = " \t\r\n,\"'`$\\;&|<>(){}[]#*?!~";
+
+bool is_key_path(const std::string& s)
+{
+    if (s.empty() || s.front() == '.' || s.back() == '.' || s.find("..") != std::string::npos) return false;
+    return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum((unsigned char)c) || c == '_' || c == '.'; });
+}
+
+bool is_folder_word(const std::string& s)
+{
+    if (s.empty() || s == "." || s == "..") return false;
+    return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum((unsigned char)c) || c == '_' || c == '.' || c == '-'; });
+}
+
+std::string describe(const YAML::Node& n)
+{
+    if (n.IsNull()) return "nothing";
+    if (n.IsMap()) return "a mapping";
+    if (n.IsSequence()) return "a list";
+    return "'" + n.Scalar() + "'";
+}
+
+std::string join(const std::vector<std::string>& words)
+{
+    std::string s;
+    for (const std::string& w : words) s += (s.empty() ? "" : ", ") + w;
+    return s;
+}
+
+class SweepReader {
+public:
+    SweepReader(const std::string& path, SourceMap& where) : path_(path), where_(where) {}
+
+    void fail(const YAML::Node& at, const std::string& key_path, const std::string& message)
+    {
+        const YAML::Mark m = at.Mark();
+        problems_.push_back(Problem{path_, m.line >= 0 ? m.line + 1 : 0, m.line >= 0 ? m.column + 1 : 0, key_path, message});
+    }
+    void mark(const std::string& key_path, const YAML::Node& n)
+    {
+        const YAML::Mark m = n.Mark();
+        if (m.line >= 0) where_.marks[key_path] = {m.line + 1, m.column + 1};
+    }
+
+    // the keys of a mapping, each known or reported once
+    std::map<std::string, YAML::Node> keys(const YAML::Node& map, const std::string& path,
+                                           const std::vector<std::string>& known)
+    {
+        std::map<std::string, YAML::Node> found;
+        for (auto it = map.begin(); it != map.end(); ++it) {
+            const std::string key = it->first.Scalar();
+            const std::string key_path = path.empty() ? key : path + "." + key;
+            if (std::find(known.begin(), known.end(), key) == known.end()) {
+                const std::string best = closest_word(key, known);
+                fail(it->first, key_path, "unknown key" + (best.empty() ? "" : " (did you mean '" + best + "'?)") +
+                                              " (allowed here: " + join(known) + ")");
+                continue;
+            }
+            mark(key_path, it->second.IsNull() ? it->first : it->second);
+            found[key] = it->second;
+        }
+        return found;
+    }
+
+    bool text(const YAML::Node& n, const std::string& key_path, std::string& out)
+    {
+        if (!n.IsScalar() || n.Scalar().empty()) {
+            fail(n, key_path, "expected a text, found " + describe(n));
+            return false;
+        }
+        out = n.Scalar();
+        return true;
+    }
+
+    // a list of distinct words, each one of `allowed` when it is given
+    std::vector<std::string> words(const YAML::Node& n, const std::string& key_path,
+                                   const std::vector<std::string>* allowed, const char* allowed_what)
+    {
+        std::vector<std::string> out;
+        if (!n.IsSequence()) {
+            fail(n, key_path, "expected a list, found " + describe(n));
+            return out;
+        }
+        for (std::size_t i = 0; i < n.size(); ++i) {
+            const std::string item_path = key_path + "." + std::to_string(i);
+            std::string w;
+            if (!text(n[i], item_path, w)) continue;
+            if (allowed && std::find(allowed->begin(), allowed->end(), w) == allowed->end())
+                fail(n[i], item_path, "'" + w + "' is not " + allowed_what + " (one of: " + join(*allowed) + ")");
+            else if (std::count(out.begin(), out.end(), w)) fail(n[i], item_path, "'" + w + "' is named twice");
+            else out.push_back(w);
+        }
+        return out;
+    }
+
+    void grid(const YAML::Node& n, SweepSpec& spec)
+    {
+        if (!n.IsMap() || n.size() == 0) return fail(n, "grid", "expected a mapping of scenario keys to lists of values, found " + describe(n));
+        for (auto it = n.begin(); it != n.end(); ++it) {
+            const std::string key = it->first.Scalar();
+            const std::string key_path = "grid." + key;
+            mark(key_path, it->first);
+            if (!is_key_path(key)) {
+                fail(it->first, key_path, "not a dotted scenario key (letters, digits, _ and . such as piles.0.shape)");
+                continue;
+            }
+            if (std::any_of(spec.grid.begin(), spec.grid.end(), [&](const GridAxis& a) { return a.key == key; })) {
+                fail(it->first, key_path, "the key is in the grid twice");
+                continue;
+            }
+            const YAML::Node values = it->second;
+            if (!values.IsSequence() || values.size() == 0) {
+                fail(values.IsNull() ? it->first : values, key_path, "expected a non-empty list of values, found " + describe(values));
+                continue;
+            }
+            GridAxis axis{key, {}};
+            for (std::size_t i = 0; i < values.size(); ++i) {
+                const std::string item_path = key_path + "." + std::to_string(i);
+                if (!values[i].IsScalar() || values[i].Scalar().empty()) {
+                    fail(values[i], item_path, "expected a plain value (a number, a word, true or false), found " + describe(values[i]));
+                    continue;
+                }
+                const std::string v = values[i].Scalar();
+                if (v.find_first_of(forbidden_in_values) != std::string::npos)
+                    fail(values[i], item_path, "'" + v + "' holds a space, comma, quote or shell character (values are CSV cells and "
+                                                "script words: letters, digits and . _ + - / : = % @)");
+                else if (std::count(axis.values.begin(), axis.values.end(), v))
+                    fail(values[i], item_path, "'" + v + "' is in this list twice");
+                else
+                    axis.values.push_back(v);
+            }
+            spec.grid.push_back(axis);
+        }
+    }
+
+    void figures(const YAML::Node& n, SweepSpec& spec)
+    {
+        spec.figures = words(n, "figures", nullptr, "");
+        std::vector<std::string> known(pile_figures.begin(), pile_figures.end());
+        known.insert(known.end(), run_figures.begin(), run_figures.end());
+        for (std::size_t i = 0; n.IsSequence() && i < n.size(); ++i) {
+            if (!n[i].IsScalar() || is_summary_figure(n[i].Scalar())) continue;
+            const std::string best = closest_word(n[i].Scalar(), known);
+            fail(n[i], "figures." + std::to_string(i),
+                 "'" + n[i].Scalar() + "' is not a summary.yaml figure" + (best.empty() ? "" : " (did you mean '" + best + "'?)") +
+                     " (one of: " + join(known) + "; a further pile's as <pile name>.<figure>)");
+        }
+    }
+
+    SweepSpec read(const YAML::Node& root)
+    {
+        SweepSpec spec;
+        spec.file = path_;
+        spec.folder = std::filesystem::path(path_).parent_path().string();
+        spec.name = std::filesystem::path(path_).stem().string();
+        auto top = keys(root, "", {"sweep", "scenario", "bed", "grid", "group_by", "figures"});
+
+        if (top.count("sweep") && text(top["sweep"], "sweep", spec.name) && !is_folder_word(spec.name))
+            fail(top["sweep"], "sweep", "'" + spec.name + "' cannot be a folder name (letters, digits, . _ -)");
+        if (!top.count("scenario")) fail(root, "scenario", "missing: the base scenario every run starts from (a path relative to this file)");
+        else text(top["scenario"], "scenario", spec.scenario);
+        if (!top.count("grid")) fail(root, "grid", "missing: a mapping of scenario keys to lists of values");
+        else grid(top["grid"], spec);
+
+        std::vector<std::string> grid_keys;
+        for (const GridAxis& a : spec.grid) grid_keys.push_back(a.key);
+        if (top.count("bed")) {
+            const YAML::Node bed = top["bed"];
+            spec.has_bed = true;
+            if (!bed.IsMap()) {
+                fail(bed, "bed", "expected a mapping {scenario: ..., per: [...]}, found " + describe(bed));
+            } else {
+                auto b = keys(bed, "bed", {"scenario", "per"});
+                if (!b.count("scenario")) fail(bed, "bed.scenario", "missing: the scenario that prepares and saves the bed");
+                else text(b["scenario"], "bed.scenario", spec.bed_scenario);
+                if (b.count("per")) spec.bed_per = words(b["per"], "bed.per", &grid_keys, "a grid key");
+            }
+        }
+        if (top.count("group_by")) spec.group_by = words(top["group_by"], "group_by", &grid_keys, "a grid key");
+        if (top.count("figures")) figures(top["figures"], spec);
+        return spec;
+    }
+
+    std::vector<Problem> problems_;
+
+private:
+    std::string path_;
+    SourceMap& where_;
+};
+
+} // namespace
+
+SweepSpec load_sweep(const std::string& path, SourceMap& where)
+{
+    where.file = path;
+    std::ifstream in(path);
+    if (!in) throw InputError(Problem{path, 0, 0, "", "cannot read the sweep file (does it exist?)"});
+    YAML::Node root;
+    try {
+        root = YAML::Load(in);
+    } catch (const YAML::ParserException& e) {
+        throw InputError(Problem{path, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg});
+    }
+    if (!root.IsMap()) throw InputError(Problem{path, 1, 1, "", "a sweep file is a mapping of keys (sweep, scenario, bed, grid, group_by, figures)"});
+    SweepReader reader(path, where);
+    SweepSpec spec = reader.read(root);
+    if (!reader.problems_.empty()) throw InputError(reader.problems_);
+    return spec;
+}
+
+std::string sweep_to_yaml(const SweepSpec& spec)
+{
+    YAML::Emitter out;
+    out << YAML::BeginMap;
+    out << YAML::Key << "sweep" << YAML::Value << spec.name;
+    out << YAML::Key << "scenario" << YAML::Value << spec.scenario;
+    if (spec.has_bed) {
+        out << YAML::Key << "bed" << YAML::Value << YAML::BeginMap;
+        out << YAML::Key << "scenario" << YAML::Value << spec.bed_scenario;
+        out << YAML::Key << "per" << YAML::Value << YAML::Flow << spec.bed_per;
+        out << YAML::EndMap;
+    }
+    out << YAML::Key << "grid" << YAML::Value << YAML::BeginMap;
+    for (const GridAxis& a : spec.grid) out << YAML::Key << a.key << YAML::Value << YAML::Flow << a.values;
+    out << YAML::EndMap;
+    out << YAML::Key << "group_by" << YAML::Value << YAML::Flow << spec.group_by;
+    out << YAML::Key << "figures" << YAML::Value << YAML::Flow << spec.figures;
+    out << YAML::EndMap;
+    return std::string(out.c_str()) + "\n";
+}
+
+} // namespace crushbox
