@@ -1,0 +1,225 @@
+// crushbox sweep and gather through the real binary (SPEC section 7): the grid's runs and beds, the
+// tables against the runs' own summary.yaml, a second invocation skipping finished runs, a failing
+// run reported while the others complete, a killed run resumed, and bad sweep files located.
+#include <doctest/doctest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "cairo_pictures.hpp"
+#include "run_binary.hpp"
+
+using namespace scenario_test;
+namespace fs = std::filesystem;
+
+namespace {
+
+// the first "  KEY: number" of a summary.yaml (pile 0's for per-pile figures)
+double summary_figure(const std::string& summary, const std::string& key)
+{
+    const std::string text = read_text(summary);
+    const std::size_t at = text.find(" " + key + ": ");
+    REQUIRE_MESSAGE(at != std::string::npos, summary << " has no " << key);
+    return std::atof(text.c_str() + at + key.size() + 3);
+}
+
+std::size_t row_of(const Table& t, const std::string& column, const std::string& value)
+{
+    for (std::size_t r = 0; r < t.size(); ++r)
+        if (t.rows[r].at(t.col(column)) == value) return r;
+    FAIL("no row with " << column << " = " << value);
+    return 0;
+}
+
+std::string tiny_sweep() { return source("tests/scenario/files/tiny_sweep.yaml"); }
+
+const char* folders[] = {"seed=1,piles.0.shape=flat", "seed=1,piles.0.shape=triangular", "seed=2,piles.0.shape=flat",
+                         "seed=2,piles.0.shape=triangular"};
+
+} // namespace
+
+TEST_CASE("sweep: 2 seeds x 2 shapes, a bed per seed, gathered against the runs' summary.yaml")
+{
+    const std::string dir = fresh_dir("sweep");
+    const Result r = run_crushbox("sweep " + tiny_sweep() + " --jobs 2 --quiet --out " + dir);
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+
+    // the runs: 4 folders, each an ordinary finished run, from the bed of its seed
+    const Table runs = read_csv(dir + "/runs.csv");
+    REQUIRE(runs.size() == 4);
+    CHECK(runs.columns == std::vector<std::string>{"index", "folder", "bed", "seed", "piles.0.shape"});
+    for (const char* f : folders) {
+        CAPTURE(f);
+        CHECK(fs::exists(dir + "/" + f + "/summary.yaml"));
+        CHECK(read_text(dir + "/" + f + "/exit_status") == "0\n");
+        const std::string run_yaml = read_text(dir + "/" + f + "/run.yaml");
+        const std::string seed = std::string(f).substr(5, 1);
+        CHECK(run_yaml.find("/beds/seed=" + seed + "/bed.bed") != std::string::npos);
+        CHECK(run_yaml.find("threads: 1") != std::string::npos);
+    }
+    CHECK(read_text(dir + "/" + folders[1] + "/run.yaml").find("shape: \"triangular\"") != std::string::npos);
+    CHECK(fs::exists(dir + "/beds/seed=1/bed.bed"));
+    CHECK(fs::exists(dir + "/beds/seed=2/bed.bed"));
+    CHECK(read_csv(dir + "/beds.csv").size() == 2);
+
+    // sweep.csv: one row per run, each figure that of its summary.yaml
+    const Table sweep = read_csv(dir + "/sweep.csv");
+    REQUIRE(sweep.size() == 4);
+    CHECK(read_text(dir + "/sweep.csv").find("\n0,\"seed=1,piles.0.shape=flat\",1,flat,0,") != std::string::npos);
+    // (read_csv does not take quoted cells apart: the folder, quoted, is two cells; index k is folders[k])
+    for (std::size_t row = 0; row < 4; ++row) {
+        const char* f = folders[row];
+        CAPTURE(f);
+        CHECK(sweep.num(row, "index") == row);
+        CHECK(sweep.rows[row][sweep.col("exit_status") + 1] == "0");
+        const std::string summary = dir + "/" + f + "/summary.yaml";
+        for (const char* figure : {"final_total_N", "final_tip_N", "crushed", "particles_end", "ground_heave_m"})
+            CHECK(std::atof(sweep.rows[row].at(sweep.col(figure) + 1).c_str()) == doctest::Approx(summary_figure(summary, figure)).epsilon(1e-12));
+    }
+
+    // groups.csv: mean, std (n - 1) and standard error of the two flat runs, by hand
+    const double a = summary_figure(dir + "/" + folders[0] + "/summary.yaml", "final_total_N");
+    const double b = summary_figure(dir + "/" + folders[2] + "/summary.yaml", "final_total_N");
+    const double mean = (a + b) / 2, std = std::abs(a - b) / std::sqrt(2.0);   // two values: |a - b| / sqrt(2)
+    const Table groups = read_csv(dir + "/groups.csv");
+    CHECK(groups.columns == std::vector<std::string>{"piles.0.shape", "figure", "count", "mean", "std", "stderr"});
+    bool found = false;
+    for (std::size_t row = 0; row < groups.size(); ++row) {
+        if (groups.rows[row][0] != "flat" || groups.rows[row][1] != "final_total_N") continue;
+        found = true;
+        CHECK(groups.num(row, "count") == 2);
+        CHECK(groups.num(row, "mean") == doctest::Approx(mean));
+        CHECK(groups.num(row, "std") == doctest::Approx(std));
+        CHECK(groups.num(row, "stderr") == doctest::Approx(std / std::sqrt(2.0)));
+    }
+    CHECK(found);
+
+    // the charts of the named figures, and the Markdown table
+    for (const char* figure : {"final_total_N", "crushed"}) {
+        const crushbox::PngInfo png = crushbox::inspect_png(dir + "/charts/" + figure + ".png");
+        CHECK(png.ok);
+        CHECK(png.distinct_colours > 2);
+    }
+    const std::string md = read_text(dir + "/sweep.md");
+    CHECK(md.find("| piles.0.shape | n | final_total_N | crushed |") != std::string::npos);
+    CHECK(md.find("| flat | 2 |") != std::string::npos);
+    CHECK(md.find("| triangular | 2 |") != std::string::npos);
+
+    // gather again by itself: the same tables
+    const std::string before = read_text(dir + "/groups.csv");
+    const Result g = run_crushbox("gather " + dir + " --quiet");
+    CHECK(g.status == 0);
+    CHECK(read_text(dir + "/groups.csv") == before);
+
+    SUBCASE("a second invocation skips the finished runs and reruns only what is missing")
+    {
+        std::map<std::string, std::string> summaries;   // wall_s differs if a run ran again
+        for (const char* f : folders) summaries[f] = read_text(dir + "/" + f + "/summary.yaml");
+        fs::remove(dir + "/" + folders[3] + "/summary.yaml");
+        const Result again = run_crushbox("sweep " + tiny_sweep() + " --jobs 2 --out " + dir);
+        INFO(again.output);
+        CHECK(again.status == 0);
+        CHECK(again.output.find("5 runs and beds skipped") != std::string::npos);
+        for (int k = 0; k < 3; ++k) CHECK(read_text(dir + "/" + folders[k] + "/summary.yaml") == summaries[folders[k]]);
+        CHECK(fs::exists(dir + "/" + folders[3] + "/summary.yaml"));
+    }
+}
+
+TEST_CASE("sweep: a run with bad values fails with exit 2, is reported with its folder, the others complete")
+{
+    const std::string dir = fresh_dir("sweep_failing");
+    const std::string file = write_file(dir + "/in/widths.yaml",
+                                        "scenario: " + source("tests/scenario/files/tiny_drive.yaml") +
+                                            "\ngrid:\n  piles.0.width: [0.016, 0.5, 0.012]\n");   // 0.5 m: wider than the box
+    const Result r = run_crushbox("sweep " + file + " --jobs 2 --out " + dir + "/out");
+    INFO(r.output);
+    CHECK(r.status == 1);
+    CHECK(r.output.find("run failed (exit 2, bad input): " + dir + "/out/piles.0.width=0.5") != std::string::npos);
+    CHECK(r.output.find("wider than the container") != std::string::npos);
+    CHECK(fs::exists(dir + "/out/piles.0.width=0.016/summary.yaml"));
+    CHECK(fs::exists(dir + "/out/piles.0.width=0.012/summary.yaml"));
+    const Table sweep = read_csv(dir + "/out/sweep.csv");
+    REQUIRE(sweep.size() == 3);
+    CHECK(sweep.rows[row_of(sweep, "piles.0.width", "0.5")][sweep.col("exit_status")] == "2");
+    CHECK(sweep.rows[row_of(sweep, "piles.0.width", "0.5")][sweep.col("final_total_N")] == "");
+    CHECK(sweep.rows[row_of(sweep, "piles.0.width", "0.012")][sweep.col("exit_status")] == "0");
+    const Table groups = read_csv(dir + "/out/groups.csv");   // no group_by: one group of the 2 finished runs
+    CHECK(groups.columns.front() == "figure");
+    CHECK(groups.num(row_of(groups, "figure", "final_total_N"), "count") == 2);
+}
+
+TEST_CASE("sweep: a run killed mid-drive is resumed from its checkpoint")
+{
+    const std::string dir = fresh_dir("sweep_resume");
+    const std::string scenario = source("tests/scenario/files/resume_drive.yaml");
+    const std::string file = write_file(dir + "/resume.yaml", "scenario: " + scenario + "\ngrid: {piles.0.depth: [0.03]}\n");
+    const std::string run_dir = dir + "/out/piles.0.depth=0.03";
+
+    // the run as the sweep starts it, killed once it has a checkpoint
+    const pid_t pid = fork();
+    if (pid == 0) {
+        std::freopen("/dev/null", "w", stderr);
+        execl(CRUSHBOX_BIN, CRUSHBOX_BIN, "run", scenario.c_str(), "--out", run_dir.c_str(), "--quiet", "--set",
+              "solver.threads=1", "--set", "piles.0.depth=0.03", (char*)nullptr);
+        _exit(127);
+    }
+    bool ready = false;
+    for (int i = 0; i < 600 && !ready; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        ready = fs::exists(run_dir + "/state/checkpoint.txt") && read_csv(run_dir + "/series.csv").size() > 10;
+    }
+    REQUIRE(ready);
+    kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    REQUIRE_FALSE(fs::exists(run_dir + "/summary.yaml"));
+
+    const Result r = run_crushbox("sweep " + file + " --quiet --out " + dir + "/out");
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    // resumed, not started again: run.yaml still names the first command (a fresh run rewrites it)
+    CHECK(read_text(run_dir + "/run.yaml").find("# command: " + std::string(CRUSHBOX_BIN)) != std::string::npos);
+    const Table series = read_csv(run_dir + "/series.csv");
+    for (std::size_t k = 1; k < series.size(); ++k) CHECK(series.num(k, "depth_m") > series.num(k - 1, "depth_m"));
+    CHECK(series.num(series.size() - 1, "depth_m") == doctest::Approx(0.03).epsilon(0.02));
+}
+
+TEST_CASE("sweep: bad sweep files and options are errors at FILE:LINE:COLUMN, exit 2, nothing run")
+{
+    const std::string dir = fresh_dir("sweep_bad");
+    const std::string drive = source("tests/scenario/files/tiny_drive.yaml");
+    struct Case {
+        const char* name;
+        std::string text;
+        const char* fragment;
+    } cases[] = {
+        {"unknown_key", "scenario: " + drive + "\ngrid: {seed: [1]}\ngroupby: [seed]\n", "unknown_key.yaml:3:1: groupby: unknown key (did you mean 'group_by'?)"},
+        {"not_a_scenario_key", "scenario: " + drive + "\ngrid:\n  piles.0.widht: [0.01]\n",
+         "not_a_scenario_key.yaml:3:3: grid.piles.0.widht: not a key of"},
+        {"no_such_pile", "scenario: " + drive + "\ngrid:\n  piles.3.width: [0.01]\n", "no such list item"},
+        {"missing_scenario", "scenario: nothing.yaml\ngrid: {seed: [1]}\n", "missing_scenario.yaml:1:11: scenario: no scenario file"},
+        {"bed_needs_bed_source", "scenario: " + drive + "\nbed: {scenario: " + drive + "}\ngrid: {seed: [1]}\n",
+         "bed: the base scenario"},
+    };
+    for (const Case& c : cases) {
+        CAPTURE(c.name);
+        const std::string file = write_file(dir + "/" + c.name + ".yaml", c.text);
+        const Result r = run_crushbox("sweep " + file + " --out " + dir + "/out_" + c.name);
+        CAPTURE(r.output);
+        CHECK(r.status == 2);
+        CHECK(r.output.find(c.fragment) != std::string::npos);
+        CHECK_FALSE(fs::exists(dir + "/out_" + c.name));
+    }
+    CHECK(run_crushbox("sweep " + tiny_sweep() + " --jobs 0").status == 2);
+    CHECK(run_crushbox("sweep " + tiny_sweep() + " --slurm-option=--time=1").status == 2);
+    CHECK(run_crushbox("run " + drive + " --jobs 2").status == 2);
+    const Result not_sweep = run_crushbox("gather " + dir);
+    CHECK(not_sweep.status == 2);
+    CHECK(not_sweep.output.find("not a sweep folder") != std::string::npos);
+    CHECK(run_crushbox("sweep --help").output.find("--slurm-option=OPT") != std::string::npos);
+    CHECK(run_crushbox("gather --help").output.find("groups.csv") != std::string::npos);
+}
