@@ -3,7 +3,7 @@
 PACKAGES := cmake g++ make libbox2d-dev libeigen3-dev libyaml-cpp-dev doctest-dev libcairo2-dev pkg-config
 JOBS ?= 2
 
-.PHONY: demo test build deps reproduce clean
+.PHONY: demo test test-slurm build deps reproduce clean
 
 deps:
 	@missing=""; for p in $(PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
@@ -22,6 +22,10 @@ demo: build
 
 test: build
 	cd build && ctest --output-on-failure -j $(JOBS)
+
+# crushbox sweep --slurm against a real one-node Slurm on localhost (installs slurm-wlm and munge; ~15 s)
+test-slurm: build
+	bash tests/slurm/test_slurm.sh build/crushbox
 
 reproduce: build
 	bash tools/reproduce.sh
