@@ -223,3 +223,38 @@ TEST_CASE("sweep: bad sweep files and options are errors at FILE:LINE:COLUMN, ex
     CHECK(run_crushbox("sweep --help").output.find("--slurm-option=OPT") != std::string::npos);
     CHECK(run_crushbox("gather --help").output.find("groups.csv") != std::string::npos);
 }
+
+TEST_CASE("sweep --slurm: the shipped paper_shapes sweep, submitted to a stand-in sbatch")
+{
+    // a stand-in for Slurm's sbatch on the PATH: it logs its arguments and answers a job id
+    // (tests/slurm/test_slurm.sh runs the same against a real Slurm)
+    const std::string dir = fresh_dir("sweep_slurm");
+    write_file(dir + "/bin/sbatch", "#!/bin/sh\necho \"$@\" >> " + dir + "/calls.txt\necho 4242\n");
+    fs::permissions(dir + "/bin/sbatch", fs::perms::owner_all);
+    const std::string command = "env PATH=" + dir + "/bin:$PATH " + std::string(CRUSHBOX_BIN) + " sweep " +
+                                source("scenarios/sweeps/paper_shapes.yaml") + " --out " + dir +
+                                "/out --slurm --slurm-option=--time=12:00:00 --slurm-option=--partition=long 2>&1";
+    const int status = std::system(command.c_str());
+    REQUIRE(WEXITSTATUS(status) == 0);
+
+    // 8 beds, 24 drives (8 seeds x 3 shapes), nothing run here
+    CHECK(read_csv(dir + "/out/beds.csv").size() == 8);
+    CHECK(read_csv(dir + "/out/runs.csv").size() == 24);
+    CHECK_FALSE(fs::exists(dir + "/out/beds/seed=1"));
+    const std::string bed = read_text(dir + "/out/bed.sbatch"), runs = read_text(dir + "/out/runs.sbatch");
+    CHECK(bed.find("#SBATCH --array=0-7\n") != std::string::npos);
+    CHECK(runs.find("#SBATCH --array=0-23\n") != std::string::npos);
+    CHECK(runs.find("#SBATCH --time=12:00:00\n#SBATCH --partition=long\n") != std::string::npos);
+    CHECK(runs.find("/scenarios/flat_tip.yaml'") != std::string::npos);
+    CHECK(bed.find("/scenarios/paper_bed.yaml'") != std::string::npos);
+    CHECK(fs::exists(dir + "/out/gather.sbatch"));
+
+    // three submissions: the beds, the drives after them, gather after the drives
+    std::ifstream calls(dir + "/calls.txt");
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(calls, line);) lines.push_back(line);
+    REQUIRE(lines.size() == 3);
+    CHECK(lines[0] == "--parsable " + dir + "/out/bed.sbatch");
+    CHECK(lines[1] == "--parsable --dependency=afterok:4242 --kill-on-invalid-dep=yes " + dir + "/out/runs.sbatch");
+    CHECK(lines[2] == "--parsable --dependency=afterany:4242 " + dir + "/out/gather.sbatch");
+}
