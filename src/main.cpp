@@ -215,6 +215,8 @@ int main(int argc, char** argv)
     }
     if ((a.jobs > 0 || a.slurm || !a.slurm_options.empty()) && a.command != "sweep")
         return bad_usage("--jobs, --slurm and --slurm-option belong to crushbox sweep");
+    if ((!a.sets.empty() || a.resume) && a.command != "run" && a.command != "check")
+        return bad_usage("--set and --resume belong to crushbox run (a sweep sets its values in the sweep file's grid)");
     if (a.file.empty())
         return bad_usage(a.command == "render" || a.command == "gather" ? a.command + " needs a folder"
                          : a.command == "sweep" ? "sweep needs a sweep file" : a.command + " needs a scenario file");

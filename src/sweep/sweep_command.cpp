@@ -140,6 +140,10 @@ int sweep_command(const SweepOptions& options)
     local.quiet = options.quiet;
     local.name = spec.name;
     const LocalOutcome outcome = run_local(sweep_jobs(beds, runs, paths), local);
+    if (outcome.stopped_by) {
+        std::fprintf(stderr, "crushbox: sweep %s stopped; run the same command again to continue\n", spec.name.c_str());
+        return 128 + outcome.stopped_by;
+    }
     const GatherResult gathered = gather(paths.sweep_dir);
     for (const std::string& w : gathered.warnings) std::fprintf(stderr, "crushbox: warning: %s\n", w.c_str());
     const int failed = outcome.failed + outcome.not_started;

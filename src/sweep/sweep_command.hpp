@@ -18,8 +18,9 @@ struct SweepOptions {
 };
 
 // Exit status of a local sweep: 0 all runs succeeded; 3 some run became unhealthy (exit 3); else 1
-// when some run failed (exit 2 or other) or was not started because its bed failed. A submitted Slurm
-// sweep: 0. Throws InputError for a bad sweep file or folder (exit 2), std::runtime_error otherwise.
+// when some run failed (exit 2 or other) or was not started because its bed failed; 130 / 143 when
+// SIGINT / SIGTERM stopped it. A submitted Slurm sweep: 0. Throws InputError for a bad sweep file or
+// folder (exit 2), std::runtime_error otherwise (exit 1).
 int sweep_command(const SweepOptions& options);
 
 } // namespace crushbox

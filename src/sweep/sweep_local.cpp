@@ -1,11 +1,13 @@
 #include "sweep_local.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -34,6 +36,11 @@ struct Slot {
     Clock::time_point started;
 };
 
+// SIGINT or SIGTERM to the sweep: passed on once to every running run (each in its own process
+// group, so that a terminal's Ctrl-C reaches them only this way), no new run starts
+volatile std::sig_atomic_t stop_signal = 0;
+extern "C" void on_stop_signal(int signal) { stop_signal = signal; }
+
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // forks and execs the crushbox binary; the child's output goes to DIR/log.txt
@@ -51,6 +58,9 @@ pid_t start_child(const SweepJob& job, bool resume, const std::string& program)
     std::fflush(nullptr);
     const pid_t pid = fork();
     if (pid == 0) {
+        setpgid(0, 0);
+        signal(SIGINT, SIG_DFL);
+        signal(SIGTERM, SIG_DFL);
         const int out = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
         const int in = open("/dev/null", O_RDONLY);
         if (out >= 0) dup2(out, 1), dup2(out, 2);
@@ -127,9 +137,23 @@ LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& op
         line_open = false;
     };
 
+    stop_signal = 0;
+    struct sigaction stop = {}, old_int = {}, old_term = {};
+    stop.sa_handler = on_stop_signal;
+    sigaction(SIGINT, &stop, &old_int);
+    sigaction(SIGTERM, &stop, &old_term);
+    bool passed_on = false;
+
     while (true) {
+        if (stop_signal && !passed_on) {
+            for (const Slot& slot : slots)
+                if (slot.state == JobState::running) kill(slot.pid, stop_signal);
+            passed_on = true;
+            report("crushbox: sweep: stopping (signal " + std::to_string(stop_signal) + "), waiting for the running runs");
+        }
+
         // start what may start: in order, a drive only once its bed has succeeded
-        for (std::size_t i = 0; i < jobs.size() && running < options.workers; ++i) {
+        for (std::size_t i = 0; i < jobs.size() && running < options.workers && !stop_signal; ++i) {
             if (slots[i].state != JobState::waiting) continue;
             const int dep = jobs[i].depends_on;
             if (dep >= 0 && (slots[dep].state == JobState::waiting || slots[dep].state == JobState::running)) continue;
@@ -153,7 +177,7 @@ LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& op
         if (running == 0) {
             bool waiting = false;
             for (const Slot& s : slots) waiting = waiting || s.state == JobState::waiting;
-            if (!waiting) break;
+            if (!waiting || stop_signal) break;
         }
 
         // collect the children that ended
@@ -186,6 +210,9 @@ LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& op
         progress(true);
     }
     if (line_open) std::fprintf(stderr, "\n");
+    sigaction(SIGINT, &old_int, nullptr);
+    sigaction(SIGTERM, &old_term, nullptr);
+    outcome.stopped_by = stop_signal;
     return outcome;
 }
 

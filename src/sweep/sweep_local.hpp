@@ -4,6 +4,7 @@
 // succeeded. A finished run is skipped, a run with a checkpoint is continued with --resume. Each
 // child's stdout and stderr go to DIR/log.txt, its exit status to DIR/exit_status. On stderr: the
 // progress line of the sweep (done, running, failed, time left) and one line per failed run.
+// SIGINT / SIGTERM stop the sweep: passed on to the running runs, which are waited for.
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@ struct LocalOutcome {
     int failed = 0;       // exited other than 0 (unhealthy included)
     int unhealthy = 0;    // exited 3
     int not_started = 0;  // their bed failed
+    int stopped_by = 0;   // SIGINT or SIGTERM that stopped the sweep (passed on to the running runs), else 0
 };
 
 LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& options);

@@ -233,7 +233,7 @@ TEST_CASE("sweep --slurm: the shipped paper_shapes sweep, submitted to a stand-i
     fs::permissions(dir + "/bin/sbatch", fs::perms::owner_all);
     const std::string command = "env PATH=" + dir + "/bin:$PATH " + std::string(CRUSHBOX_BIN) + " sweep " +
                                 source("scenarios/sweeps/paper_shapes.yaml") + " --out " + dir +
-                                "/out --slurm --slurm-option=--time=12:00:00 --slurm-option=--partition=long 2>&1";
+                                "/out --slurm --slurm-option=--time=12:00:00 --slurm-option=--partition=long > /dev/null 2>&1";
     const int status = std::system(command.c_str());
     REQUIRE(WEXITSTATUS(status) == 0);
 
@@ -257,4 +257,39 @@ TEST_CASE("sweep --slurm: the shipped paper_shapes sweep, submitted to a stand-i
     CHECK(lines[0] == "--parsable " + dir + "/out/bed.sbatch");
     CHECK(lines[1] == "--parsable --dependency=afterok:4242 --kill-on-invalid-dep=yes " + dir + "/out/runs.sbatch");
     CHECK(lines[2] == "--parsable --dependency=afterany:4242 " + dir + "/out/gather.sbatch");
+}
+
+TEST_CASE("sweep: SIGTERM stops the sweep and its runs (exit 143); the same command again finishes it")
+{
+    const std::string dir = fresh_dir("sweep_stop");
+    const std::string file = write_file(dir + "/stop.yaml", "scenario: " + source("tests/scenario/files/resume_drive.yaml") +
+                                                                 "\ngrid: {piles.0.depth: [0.03, 0.025]}\n");
+    const std::string out = dir + "/out";
+    const pid_t pid = fork();
+    if (pid == 0) {
+        std::freopen("/dev/null", "w", stderr);
+        execl(CRUSHBOX_BIN, CRUSHBOX_BIN, "sweep", file.c_str(), "--jobs", "1", "--out", out.c_str(), (char*)nullptr);
+        _exit(127);
+    }
+    const std::string first = out + "/piles.0.depth=0.03";
+    bool running = false;
+    for (int i = 0; i < 600 && !running; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        running = fs::exists(first + "/series.csv") && read_csv(first + "/series.csv").size() > 5;
+    }
+    REQUIRE(running);
+    kill(pid, SIGTERM);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 143);   // 128 + SIGTERM (15)
+    CHECK_FALSE(fs::exists(first + "/summary.yaml"));
+    CHECK_FALSE(fs::exists(out + "/piles.0.depth=0.025"));   // with one worker, not started yet
+    CHECK(read_text(first + "/exit_status") != "0\n");
+
+    const Result again = run_crushbox("sweep " + file + " --jobs 1 --quiet --out " + out);
+    INFO(again.output);
+    CHECK(again.status == 0);
+    CHECK(fs::exists(first + "/summary.yaml"));
+    CHECK(fs::exists(out + "/piles.0.depth=0.025/summary.yaml"));
 }
