@@ -134,7 +134,7 @@ TEST_CASE("soft: a disc sliding on the floor is braked by mu m g until it rolls 
     CHECK(-p.omega[0] * kRadius == doctest::Approx(2 * v0 / 3).epsilon(2e-3));   // rolling to the right: omega < 0
 }
 
-TEST_CASE("soft: a column of discs carries its weight; each overlap is the weight above over k")
+TEST_CASE("soft: a column of discs carries its weight, each overlap is the weight above over k")
 {
     const int n = 10;
     auto e = make_soft_engine(soft(kSafeStep, 0.7));

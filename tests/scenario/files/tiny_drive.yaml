@@ -2,7 +2,7 @@
 name: tiny_drive
 solver: {time_step: 5.0e-5}
 breakage: {strength_at_1mm: 6.0e5}
-container: {width: 0.08, height: 0.10}
+container: {width: 0.08, height: 0.14}
 sample:
   generate: {count: 200, radius: 0.002}
 preparation:
