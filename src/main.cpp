@@ -7,8 +7,13 @@
 #include "health.hpp"
 #include "input_error.hpp"
 #include "cairo_pictures.hpp"
+#include "key_reference.hpp"
+#include "output_columns.hpp"
+#include "pile_report.hpp"
 #include "run.hpp"
+#include "sample_fit_check.hpp"
 #include "scenario_check.hpp"
+#include "scenario_warnings.hpp"
 #include "yaml_scenario.hpp"
 
 #ifndef CRUSHBOX_VERSION
@@ -28,6 +33,7 @@ const char* usage =
     "usage: crushbox run FILE.yaml [--out DIR] [--set KEY=VALUE]... [--quiet] [--resume]\n"
     "       crushbox check FILE.yaml [--set KEY=VALUE]...\n"
     "       crushbox render DIR\n"
+    "       crushbox keys [output]\n"
     "       crushbox --help | COMMAND --help | --version\n";
 
 const char* help_run =
@@ -43,6 +49,12 @@ const char* help_run =
 const char* help_check =
     "crushbox check FILE.yaml [--set KEY=VALUE]...\n"
     "  Validates the scenario and prints it with every default filled in, as YAML. Exit 0 or 2.\n";
+
+const char* help_keys =
+    "crushbox keys [output]\n"
+    "  Prints every scenario key with its default, unit, the method that uses it and its meaning, as\n"
+    "  Markdown (docs/scenario-keys.md). With `output`: every output file and column with its unit\n"
+    "  (docs/output-files.md).\n";
 
 const char* help_render =
     "crushbox render DIR\n"
@@ -97,22 +109,30 @@ std::string command_line(int argc, char** argv)
     return s;
 }
 
-// read, apply --set, validate: throws InputError with every problem
+// read, apply --set, validate (then, when valid, the sample against the container and the piles):
+// prints the warnings unless quiet, throws InputError with every problem
 Scenario load_checked(const Arguments& a)
 {
     SourceMap where;
     std::vector<Problem> problems;
     Scenario scenario = load_scenario(a.file, a.sets, where, problems);
-    for (Problem& p : check_scenario(scenario, where)) problems.push_back(std::move(p));
+    add_new_keys(problems, check_scenario(scenario, where));
+    if (!a.quiet)
+        for (const Problem& w : scenario_warnings(scenario, where)) std::fprintf(stderr, "%s\n", format_warning(w).c_str());
+    if (problems.empty()) problems = check_sample_fit(scenario, where);
     if (!problems.empty()) throw InputError(problems);
     return scenario;
 }
 
 int dispatch(const Arguments& a, int argc, char** argv)
 {
+    if (a.command == "keys") {
+        std::fputs((a.file == "output" ? output_reference_markdown() : key_reference_markdown()).c_str(), stdout);
+        return exit_done;
+    }
     if (a.command == "check") {
         const Scenario s = load_checked(a);
-        std::fputs(scenario_to_yaml(s).c_str(), stdout);
+        std::fputs((scenario_to_yaml(s) + polygon_face_report(s)).c_str(), stdout);
         return exit_done;
     }
     if (a.command == "run") {
@@ -148,13 +168,19 @@ int main(int argc, char** argv)
         if (a.help) return std::fputs(usage, stdout), exit_done;
         return bad_usage("no command given");
     }
-    if (a.command != "run" && a.command != "check" && a.command != "render")
-        return bad_usage("unknown command '" + a.command + "' (run, check or render)");
+    if (a.command != "run" && a.command != "check" && a.command != "render" && a.command != "keys")
+        return bad_usage("unknown command '" + a.command + "' (run, check, render or keys)");
     if (a.help) {
-        std::fputs(a.command == "run" ? help_run : a.command == "check" ? help_check : help_render, stdout);
+        std::fputs(a.command == "run"     ? help_run
+                   : a.command == "check" ? help_check
+                   : a.command == "keys"  ? help_keys
+                                          : help_render,
+                   stdout);
         return exit_done;
     }
-    if (a.file.empty()) return bad_usage(a.command == "render" ? "render needs a run folder" : a.command + " needs a scenario file");
+    if (a.command == "keys" && !a.file.empty() && a.file != "output")
+        return bad_usage("keys takes nothing, or 'output'");
+    if (a.file.empty() && a.command != "keys") return bad_usage(a.command == "render" ? "render needs a run folder" : a.command + " needs a scenario file");
 
     try {
         return dispatch(a, argc, argv);

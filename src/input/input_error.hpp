@@ -18,6 +18,13 @@ struct Problem {
 // "crushbox: error: FILE:LINE:COLUMN: KEY.PATH: what is wrong (what is allowed)"
 std::string format_problem(const Problem& p);
 
+// "crushbox: warning: FILE:LINE:COLUMN: KEY.PATH: what is probably not meant"
+std::string format_warning(const Problem& p);
+
+// Appends the problems of `later` whose key has no problem in `problems` yet: a key that could not
+// be read keeps its default, and a check of that default would only add a made-up second error.
+void add_new_keys(std::vector<Problem>& problems, const std::vector<Problem>& later);
+
 class InputError : public std::runtime_error {
 public:
     explicit InputError(std::vector<Problem> problems);

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "constants.hpp"
+#include "key_list.hpp"
 #include "number_format.hpp"
 #include "pile_geometry.hpp"
 
@@ -45,7 +46,7 @@ void check_solver(const SolverSettings& s, Checker& c)
 {
     if (s.method == "soft") c.fail("solver.method", "'soft' is not implemented yet (use box2d)");
     if (s.time_step.automatic && s.method != "soft")
-        c.fail("solver.time_step", "'auto' is only for method soft (a number of seconds > 0 for box2d)");
+        c.fail("solver.time_step", "'auto' is not available for method " + s.method + " (a number of seconds > 0)");
     if (!s.time_step.automatic) c.positive("solver.time_step", s.time_step.seconds);
     c.in_range("solver.safety", s.safety, 1e-6, 1.0, "a number in (0, 1]");
     c.at_least("solver.velocity_iterations", s.velocity_iterations, 1);
@@ -167,12 +168,13 @@ void check_pile(const Scenario& s, std::size_t index, std::set<std::string>& ear
     c.positive(at + "normal_stiffness", p.normal_stiffness);
     c.positive(at + "shear_stiffness", p.shear_stiffness);
 
-    // the pile must fit in the container
+    // the pile must fit in the container (a polygon's extent comes from its vertices)
     const double half = pile_half_width(p);
     const double w = s.container.width;
+    const std::string extent_key = p.shape == "polygon" ? "vertices" : "width";
     if (2 * half > w)
-        c.fail(at + "width", "the pile is " + format_number(2 * half) + " m wide, wider than the container (" +
-                                 format_number(w) + " m)");
+        c.fail(at + extent_key, "the pile is " + format_number(2 * half) + " m wide, wider than the container (" +
+                                    format_number(w) + " m)");
     else if (p.x - half < 0 || p.x + half > w)
         c.fail(at + "x", format_number(p.x) + " puts the pile outside the container (" + format_number(half) + " to " +
                              format_number(w - half) + ")");
@@ -182,6 +184,22 @@ void check_pile(const Scenario& s, std::size_t index, std::set<std::string>& ear
     else if (!earlier.count(p.to_tip_of))
         c.fail(at + "to_tip_of", "'" + p.to_tip_of + "' names no earlier pile (the name of a pile listed before this one)");
     earlier.insert(p.name);
+}
+
+// pile keys of another shape, written away from their default: refused, since nothing would read them
+void check_shape_keys(const Scenario& s, Checker& c)
+{
+    const std::string prefix = "piles.";
+    for (const KeyEntry& k : changed_keys(s)) {
+        if (!k.doc.shapes || !c.where.has(k.path) || k.path.rfind(prefix, 0) != 0) continue;
+        const std::size_t index = std::stoul(k.path.substr(prefix.size()));
+        const std::string& shape = s.piles.at(index).shape;
+        if (used_by_shape(k.doc, shape)) continue;
+        std::string shapes = k.doc.shapes;
+        std::replace(shapes.begin(), shapes.end(), '|', ' ');
+        c.fail(k.path, "shape " + shape + " does not use this key (it is for shape " + shapes +
+                           "): remove it, or choose that shape");
+    }
 }
 
 void check_output(const OutputSpec& o, Checker& c)
@@ -232,6 +250,7 @@ std::vector<Problem> check_scenario(const Scenario& s, const SourceMap& where)
     check_preparation(s.preparation, c);
     std::set<std::string> earlier;
     for (std::size_t i = 0; i < s.piles.size(); ++i) check_pile(s, i, earlier, c);
+    check_shape_keys(s, c);
     check_output(s.output, c);
     return c.problems;
 }

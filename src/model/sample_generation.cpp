@@ -203,6 +203,21 @@ GenerateResult generate_sample(const GenerateSpec& spec, double width, double he
     return result;
 }
 
+int largest_fitting_count(const GenerateSpec& spec, double width, double height)
+{
+    const double max_radius = spec.radius * (1 + spec.radius_spread);
+    if (spec.random) {
+        // E[r^2] of radii uniform in radius * [1 - s, 1 + s] is radius^2 (1 + s^2 / 3)
+        const double mean_area = pi * spec.radius * spec.radius * (1 + spec.radius_spread * spec.radius_spread / 3);
+        return static_cast<int>(std::floor(kRandomFraction * width * height / mean_area));
+    }
+    // the closest lattice: rows whose room ends below height, filled completely
+    const Lattice l = make_lattice(kMinSpacing * max_radius, width, 1);
+    if (height < l.spacing) return 0;
+    const int rows = static_cast<int>(std::floor((height - l.spacing) / l.pitch + 1e-9)) + 1;
+    return (rows / 2) * (l.per_even + l.per_odd) + (rows % 2 ? l.per_even : 0);
+}
+
 std::string check_discs(const Particles& p, double width, double /*height: the box is open-topped*/)
 {
     const std::size_t n = p.size();

@@ -38,6 +38,11 @@ struct GenerateResult {
 // spread outside [0, 1), a container narrower than one disc).
 GenerateResult generate_sample(const GenerateSpec& spec, double width, double height, std::uint64_t seed);
 
+// The most discs of `spec` (its count aside) that fit below `height`: exact for the lattice (the
+// closest spacing, rows from the floor up), for `random` the count whose mean disc area fills
+// kRandomFraction of width x height.
+int largest_fitting_count(const GenerateSpec& spec, double width, double height);
+
 // "" when the discs are valid, else what is wrong with the first bad disc found, or with the
 // deepest overlap ("discs 12 and 40 overlap by 1.2e-4 m (3 overlapping pairs)"); discs are named by id.
 // Valid: finite values, radius > 0, every disc within [0, width] x [0, +inf) (centre +- radius;

@@ -2,13 +2,60 @@
 // The scenario of SPEC section 2 as plain structs with in-class defaults (SI units, angles in degrees).
 // Read once from YAML (third_party_adapters/yaml/yaml_scenario), validated once (scenario_check), then constant.
 //
-// Each struct has a `describe(visitor)` that names its keys once, in file order; the YAML reader,
-// the YAML writer of `crushbox check` and the unknown-key check all walk the same list.
+// Each struct has a `describe(visitor)` that names its keys once, in file order, each with its
+// KeyDoc (unit, the method that uses it, one line of meaning, the words a choice allows): the YAML
+// reader, the YAML writer of `crushbox check`, the unknown-key check, the ignored-key warnings and
+// `crushbox keys` (the key reference, docs/scenario-keys.md) all walk the same list.
 #include <array>
 #include <string>
 #include <vector>
 
 namespace crushbox {
+
+// the contact method that reads a key (solver.method)
+enum class Method { both, box2d, soft };
+
+// What the key reference says about one key. `choices` ("a|b") are the only words allowed;
+// `shapes` ("open|triangular") names the pile shapes that use a pile key (nullptr: every shape).
+struct KeyDoc {
+    const char* unit = "";
+    const char* meaning = "";
+    Method method = Method::both;
+    const char* choices = nullptr;
+    const char* shapes = nullptr;
+
+    constexpr KeyDoc box2d() const { return with_method(Method::box2d); }
+    constexpr KeyDoc soft() const { return with_method(Method::soft); }
+    constexpr KeyDoc choice(const char* words) const
+    {
+        KeyDoc d = *this;
+        d.choices = words;
+        return d;
+    }
+    constexpr KeyDoc only(const char* pile_shapes) const
+    {
+        KeyDoc d = *this;
+        d.shapes = pile_shapes;
+        return d;
+    }
+
+private:
+    constexpr KeyDoc with_method(Method m) const
+    {
+        KeyDoc d = *this;
+        d.method = m;
+        return d;
+    }
+};
+
+// a key's unit ("" when it has none) and meaning
+constexpr KeyDoc doc(const char* unit, const char* meaning) { return KeyDoc{unit, meaning}; }
+
+// whether a pile of `shape` uses the key (every key that names no shapes)
+inline bool used_by_shape(const KeyDoc& doc, const std::string& shape)
+{
+    return !doc.shapes || (std::string("|") + doc.shapes + "|").find("|" + shape + "|") != std::string::npos;
+}
 
 // solver.time_step: seconds, or "auto" (soft method only)
 struct TimeStep {
@@ -32,18 +79,19 @@ struct SolverSettings {
 
     template <class V> void describe(V& v)
     {
-        v("method", method, "box2d|soft");
-        v("time_step", time_step);
-        v("safety", safety);
-        v("velocity_iterations", velocity_iterations);
-        v("position_iterations", position_iterations);
-        v("continuous", continuous);
-        v("length_unit", length_unit);
-        v("damping", damping);
-        v("viscous_damping", viscous_damping);
-        v("min_inertial_radius", min_inertial_radius);
-        v("threads", threads);
-        v("max_overlap", max_overlap);
+        v("method", method, doc("", "contact engine: box2d (rigid contacts solved by Box2D) or soft (linear springs and Coulomb friction, PFC-style)").choice("box2d|soft"));
+        v("time_step", time_step, doc("s", "time step, or auto: safety x the critical step of the smallest disc"));
+        v("safety", safety, doc("", "fraction of the critical time step used with time_step: auto").soft());
+        v("velocity_iterations", velocity_iterations, doc("", "Box2D velocity iterations per step").box2d());
+        v("position_iterations", position_iterations, doc("", "Box2D position iterations per step").box2d());
+        v("continuous", continuous, doc("", "Box2D continuous collision (slow; against tunnelling)").box2d());
+        v("length_unit", length_unit, doc("m", "metres per Box2D length unit (the adapter's scaling)").box2d());
+        v("damping", damping, doc("", "PFC local damping coefficient").soft());
+        v("viscous_damping", viscous_damping, doc("", "normal viscous damping, fraction of critical (LAMMPS-style)").soft());
+        v("min_inertial_radius", min_inertial_radius,
+          doc("m", "smaller discs move with the inertia of a disc this size (gravity and breakage keep the true mass); 0 = off").soft());
+        v("threads", threads, doc("", "worker threads, 0 = all cores; results do not depend on it").soft());
+        v("max_overlap", max_overlap, doc("", "health check: deepest disc-disc overlap allowed, fraction of the smaller radius"));
     }
 };
 
@@ -56,11 +104,11 @@ struct Material {
 
     template <class V> void describe(V& v)
     {
-        v("density", density);
-        v("thickness", thickness);
-        v("friction", friction);
-        v("normal_stiffness", normal_stiffness);
-        v("shear_stiffness", shear_stiffness);
+        v("density", density, doc("kg/m^3", "density of the discs and their fragments"));
+        v("thickness", thickness, doc("m", "disc thickness L (Brazilian formula); forces are per this thickness"));
+        v("friction", friction, doc("", "Coulomb friction coefficient of the discs"));
+        v("normal_stiffness", normal_stiffness, doc("N/m", "normal stiffness per disc, as in PFC (a contact is the series of its two)").soft());
+        v("shear_stiffness", shear_stiffness, doc("N/m", "shear stiffness per disc").soft());
     }
 };
 
@@ -75,13 +123,13 @@ struct BreakageSettings {
 
     template <class V> void describe(V& v)
     {
-        v("enabled", enabled);
-        v("max_coordination", max_coordination);
-        v("strength_at_1mm", strength_at_1mm);
-        v("size_exponent", size_exponent);
-        v("min_fragment_radius", min_fragment_radius);
-        v("orientation", orientation, "split|along");
-        v("every", every);
+        v("enabled", enabled, doc("", "whether discs break at all"));
+        v("max_coordination", max_coordination, doc("", "only discs with at most this many loaded contacts can break"));
+        v("strength_at_1mm", strength_at_1mm, doc("Pa", "tensile strength sigma_max of a disc of radius 1 mm"));
+        v("size_exponent", size_exponent, doc("", "sigma_max(r) = strength_at_1mm * (r / 1 mm)^size_exponent"));
+        v("min_fragment_radius", min_fragment_radius, doc("m", "smaller fragments are not created (their mass joins the fines)"));
+        v("orientation", orientation, doc("", "split: crack plane along the load, the two large halves either side; along: rotated 90 degrees").choice("split|along"));
+        v("every", every, doc("", "steps between breakage passes"));
     }
 };
 
@@ -94,11 +142,11 @@ struct ContainerSpec {
 
     template <class V> void describe(V& v)
     {
-        v("width", width);
-        v("height", height);
-        v("friction", friction);
-        v("normal_stiffness", normal_stiffness);
-        v("shear_stiffness", shear_stiffness);
+        v("width", width, doc("m", "inner width of the open-topped box (bottom-left corner at 0, 0)"));
+        v("height", height, doc("m", "height of the side walls"));
+        v("friction", friction, doc("", "friction coefficient of the walls"));
+        v("normal_stiffness", normal_stiffness, doc("N/m", "normal stiffness of the walls").soft());
+        v("shear_stiffness", shear_stiffness, doc("N/m", "shear stiffness of the walls").soft());
     }
 };
 
@@ -110,10 +158,10 @@ struct GenerateSettings {
 
     template <class V> void describe(V& v)
     {
-        v("count", count);
-        v("radius", radius);
-        v("radius_spread", radius_spread);
-        v("pattern", pattern, "lattice|random");
+        v("count", count, doc("", "number of discs"));
+        v("radius", radius, doc("m", "mean disc radius"));
+        v("radius_spread", radius_spread, doc("", "radii uniform in radius * [1 - spread, 1 + spread]"));
+        v("pattern", pattern, doc("", "lattice: a jittered hexagonal lattice, any density; random: random sequential placement in a column as tall as the count needs").choice("lattice|random"));
     }
 };
 
@@ -127,9 +175,11 @@ struct SampleSpec {
     template <class V> void describe(V& v)
     {
         // the reader takes all three (to report more than one), the writer only the chosen one
-        if (v.include("generate", source == "generate")) v.section("generate", generate);
-        if (v.include("discs", source == "discs")) v("discs", discs);
-        if (v.include("bed", source == "bed")) v("bed", bed);
+        if (v.include("generate", source == "generate"))
+            v.section("generate", generate, "discs placed without overlap, then settled (one of generate / discs / bed)");
+        if (v.include("discs", source == "discs")) v("discs", discs, doc("m", "explicit discs [[x, y, r], ...]"));
+        if (v.include("bed", source == "bed"))
+            v("bed", bed, doc("", "a saved prepared sample (path relative to the scenario; preparation is skipped)"));
     }
 };
 
@@ -139,8 +189,8 @@ struct SettleSettings {
 
     template <class V> void describe(V& v)
     {
-        v("max_time", max_time);
-        v("speed_tolerance", speed_tolerance);
+        v("max_time", max_time, doc("s", "longest settling under gravity (simulated time)"));
+        v("speed_tolerance", speed_tolerance, doc("m/s", "settled when the fastest disc is slower than this"));
     }
 };
 
@@ -153,11 +203,11 @@ struct CompactSettings {
 
     template <class V> void describe(V& v)
     {
-        v("enabled", enabled);
-        v("force_fraction", force_fraction);
-        v("wall_speed", wall_speed);
-        v("frictionless", frictionless);
-        v("restore_friction", restore_friction, "after_unload|before_unload");
+        v("enabled", enabled, doc("", "whether a top wall compacts the settled sample"));
+        v("force_fraction", force_fraction, doc("", "push the top wall down until the largest contact force reaches this fraction of the crushing force of the largest disc"));
+        v("wall_speed", wall_speed, doc("m/s", "speed of the top wall, down and back up"));
+        v("frictionless", frictionless, doc("", "discs and walls are frictionless while compacting"));
+        v("restore_friction", restore_friction, doc("", "when friction comes back: after_unload, or before_unload (the unloaded bed keeps what friction locks in)").choice("after_unload|before_unload"));
     }
 };
 
@@ -168,9 +218,9 @@ struct PreparationSpec {
 
     template <class V> void describe(V& v)
     {
-        v.section("settle", settle);
-        v.section("compact", compact);
-        v("save_bed", save_bed);
+        v.section("settle", settle, "settling under gravity");
+        v.section("compact", compact, "compaction by a top wall, then unloading");
+        v("save_bed", save_bed, doc("", "path (relative to the scenario) where the prepared sample is written; \"\" = not saved"));
     }
 };
 
@@ -180,8 +230,8 @@ struct PileFaces {
 
     template <class V> void describe(V& v)
     {
-        v("tip", tip);
-        v("inner_shaft", inner_shaft);
+        v("tip", tip, doc("", "edge indices of the tip (edge i joins vertex i and i + 1)").only("polygon"));
+        v("inner_shaft", inner_shaft, doc("", "edge indices of the inner shaft; the other edges are outer shaft").only("polygon"));
     }
 };
 
@@ -205,22 +255,22 @@ struct PileSpec {
 
     template <class V> void describe(V& v)
     {
-        v("name", name);
-        v("shape", shape, "flat|open|triangular|polygon");
-        v("width", width);
-        v("wall_thickness", wall_thickness);
-        v("tip_angle", tip_angle);
-        v("vertices", vertices);
-        v.section("faces", faces);
-        v("length", length);
-        v("x", x);
-        v("start_gap", start_gap);
-        v("advance_per_step", advance_per_step);
-        v("depth", depth);
-        v("to_tip_of", to_tip_of);
-        v("friction", friction);
-        v("normal_stiffness", normal_stiffness);
-        v("shear_stiffness", shear_stiffness);
+        v("name", name, doc("", "unique name (series.csv rows, to_tip_of)"));
+        v("shape", shape, doc("", "pile cross-section").choice("flat|open|triangular|polygon"));
+        v("width", width, doc("m", "outer width (flat, triangular), inner width (open)").only("flat|open|triangular"));
+        v("wall_thickness", wall_thickness, doc("m", "thickness of each wall of an open pile").only("open"));
+        v("tip_angle", tip_angle, doc("degrees", "angle between each tip face and the vertical").only("triangular"));
+        v("vertices", vertices, doc("m", "outline [[x, y], ...], counter-clockwise, origin at the tip centre, y up; concave allowed").only("polygon"));
+        v.section("faces", faces, "which edges of a polygon are tip and inner shaft; without it, edges facing downward are tip");
+        v("length", length, doc("m", "length of the pile (a polygon's comes from its vertices)").only("flat|open|triangular"));
+        v("x", x, doc("m", "horizontal position of the axis"));
+        v("start_gap", start_gap, doc("m", "gap between the tip and the local ground surface at the start"));
+        v("advance_per_step", advance_per_step, doc("m", "distance the pile moves down each step (the paper: 1e-6)"));
+        v("depth", depth, doc("m", "penetration below the local ground surface at the start"));
+        v("to_tip_of", to_tip_of, doc("", "instead of depth: drive until the tip reaches that of the named earlier pile"));
+        v("friction", friction, doc("", "friction coefficient of the pile"));
+        v("normal_stiffness", normal_stiffness, doc("N/m", "normal stiffness of the pile").soft());
+        v("shear_stiffness", shear_stiffness, doc("N/m", "shear stiffness of the pile").soft());
     }
 };
 
@@ -235,13 +285,13 @@ struct OutputSpec {
 
     template <class V> void describe(V& v)
     {
-        v("directory", directory);
-        v("series_every", series_every);
-        v("frames_at", frames_at);
-        v("final_average", final_average);
-        v("images", images);
-        v("vtk", vtk);
-        v("checkpoint_every", checkpoint_every);
+        v("directory", directory, doc("", "output folder; \"\" = runs/<name>; --out overrides"));
+        v("series_every", series_every, doc("m", "pile advance between rows of series.csv"));
+        v("frames_at", frames_at, doc("m", "depths at which frames and pictures are saved (increasing)"));
+        v("final_average", final_average, doc("m", "summary forces are the mean over the last this much advance"));
+        v("images", images, doc("", "draw PNG pictures and charts"));
+        v("vtk", vtk, doc("", "write ParaView frames (.vtp)"));
+        v("checkpoint_every", checkpoint_every, doc("s", "wall time between checkpoints (for --resume)"));
     }
 };
 
@@ -264,17 +314,17 @@ struct Scenario {
 
     template <class V> void describe(V& v)
     {
-        v("name", name);
-        v("seed", seed);
-        v("gravity", gravity);
-        v.section("solver", solver);
-        v.section("material", material);
-        v.section("breakage", breakage);
-        v.section("container", container);
-        v.section("sample", sample);
-        v.section("preparation", preparation);
-        v.list("piles", piles);
-        v.section("output", output);
+        v("name", name, doc("", "the scenario's name; default output folder runs/<name>"));
+        v("seed", seed, doc("", "all randomness comes from this"));
+        v("gravity", gravity, doc("m/s^2", "gravity vector [x, y]"));
+        v.section("solver", solver, "how contacts are solved and checked");
+        v.section("material", material, "the discs, and the fragments they make");
+        v.section("breakage", breakage, "the Brazilian-test breakage of discs");
+        v.section("container", container, "the open-topped box");
+        v.section("sample", sample, "the discs to start from: exactly one of generate / discs / bed");
+        v.section("preparation", preparation, "settling and compaction (skipped when the sample is a bed)");
+        v.list("piles", piles, "driven one after another; earlier piles stay where they stopped; an empty list prepares the sample only");
+        v.section("output", output, "what is written, and when");
     }
 };
 

@@ -11,6 +11,7 @@
 #include "checkpoint.hpp"
 #include "input_error.hpp"
 #include "number_format.hpp"
+#include "output_columns.hpp"
 #include "pile_drive.hpp"
 #include "preparation.hpp"
 #include "run_context.hpp"
@@ -88,9 +89,7 @@ void write_particles_final(RunContext& ctx)
 {
     if (ctx.contacts.load.size() != ctx.particles.size())
         summarize_contacts(ctx.engine->contacts(), ctx.particles, int(ctx.scenario.piles.size()), ctx.contacts);
-    CsvWriter csv(ctx.out_dir + "/particles_final.csv",
-                  {"id", "x_m", "y_m", "radius_m", "generation", "vx_m_s", "vy_m_s", "omega_rad_s", "coordination",
-                   "max_force_N"});
+    CsvWriter csv(ctx.out_dir + "/particles_final.csv", csv_columns("particles_final.csv"));
     const Particles& p = ctx.particles;
     for (std::size_t i = 0; i < p.size(); ++i)
         csv.row({p.id[i], p.x[i], p.y[i], p.radius[i], p.generation[i], p.vx[i], p.vy[i], p.omega[i],
@@ -251,17 +250,9 @@ void run_scenario(const Scenario& s, const RunOptions& options)
     }
     CsvWriter preparation;
     if (!resuming)
-        preparation = CsvWriter(ctx.out_dir + "/preparation.csv",
-                                {"stage", "time_s", "top_wall_y_m", "top_N", "bottom_N", "left_N", "right_N",
-                                 "max_contact_N", "kinetic_J", "particles"});
-    CsvWriter series(series_path,
-                     {"pile", "step", "time_s", "depth_m", "tip_elevation_m", "tip_N", "outer_shaft_N", "inner_shaft_N",
-                      "total_N", "particles", "crushed", "max_generation", "wall_s"},
-                     resuming);
-    ctx.crush_log = CsvWriter(crush_path,
-                              {"step", "pile", "depth_m", "parent_id", "generation", "x_m", "y_m", "radius_m",
-                               "coordination", "max_force_N", "sigma_t_Pa", "strength_Pa", "fragments", "fines_kg"},
-                              resuming);
+        preparation = CsvWriter(ctx.out_dir + "/preparation.csv", csv_columns("preparation.csv"));
+    CsvWriter series(series_path, csv_columns("series.csv"), resuming);
+    ctx.crush_log = CsvWriter(crush_path, csv_columns("crush_events.csv"), resuming);
 
     // the engine: container and discs
     ctx.engine = make_engine(engine_settings(s));

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -27,21 +28,35 @@ std::string join_path(const std::string& parent, const std::string& key)
     return parent.empty() ? key : parent + "." + key;
 }
 
-// edit distance, for "did you mean"
+// edit distance with adjacent transpositions (optimal string alignment), for "did you mean"
 std::size_t edit_distance(const std::string& a, const std::string& b)
 {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
+    std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+    for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+    for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i)
         for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            diagonal = up;
+            d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
         }
+    return d[a.size()][b.size()];
+}
+
+// the known key meant by a misspelt one: the nearest within a third of its length (at least 1),
+// else the one it begins ("strength" for strength_at_1mm); "" when none is near
+std::string nearest_key(const std::string& key, const std::vector<std::string>& known)
+{
+    constexpr std::size_t min_prefix = 4;
+    std::string best;
+    std::size_t best_distance = 3;
+    for (const std::string& k : known) {
+        const std::size_t d = edit_distance(key, k);
+        if (d < best_distance && d <= std::max<std::size_t>(1, k.size() / 3)) best = k, best_distance = d;
     }
-    return row[b.size()];
+    if (best.empty() && key.size() >= min_prefix)
+        for (const std::string& k : known)
+            if (k.rfind(key, 0) == 0) return k;
+    return best;
 }
 
 std::string describe_node(const YAML::Node& n)
@@ -119,17 +134,17 @@ class Reader {
 public:
     Reader(YAML::Node node, std::string path, ReadContext& ctx) : node_(std::move(node)), path_(std::move(path)), ctx_(ctx) {}
 
-    template <class T> void operator()(const char* key, T& value, const char* allowed = nullptr)
+    template <class T> void operator()(const char* key, T& value, const KeyDoc& doc)
     {
         const std::string path = join_path(path_, key);
         YAML::Node child;
         if (!find(key, path, child)) return;
         read_value(child, value, path);
-        if (allowed && !is_allowed(value, allowed))
-            ctx_.fail(path, "'" + to_string(value) + "' is not allowed (one of: " + spaced(allowed) + ")");
+        if (doc.choices && !is_allowed(value, doc.choices))
+            ctx_.fail(path, "'" + to_string(value) + "' is not allowed (one of: " + spaced(doc.choices) + ")");
     }
 
-    template <class S> void section(const char* key, S& s)
+    template <class S> void section(const char* key, S& s, const char* /*meaning*/)
     {
         const std::string path = join_path(path_, key);
         YAML::Node child;
@@ -141,7 +156,7 @@ public:
         sub.finish();
     }
 
-    template <class S> void list(const char* key, std::vector<S>& items)
+    template <class S> void list(const char* key, std::vector<S>& items, const char* /*meaning*/)
     {
         const std::string path = join_path(path_, key);
         YAML::Node child;
@@ -166,20 +181,25 @@ public:
 
     bool include(const char*, bool) { return true; }
 
-    // unknown keys: every key of the mapping that `describe` did not name
+    // unknown keys: every key of the mapping that `describe` did not name; keys written twice
     void finish()
     {
+        std::map<std::string, YAML::Mark> first_at;
         for (auto it = node_.begin(); it != node_.end(); ++it) {
             const std::string key = it->first.Scalar();
+            const YAML::Mark m = it->first.Mark();
+            if (auto [seen, fresh] = first_at.emplace(key, m); !fresh && m.line >= 0) {
+                ctx_.problems.push_back(Problem{ctx_.where.file, m.line + 1, m.column + 1, join_path(path_, key),
+                                                "written twice in the same mapping (first at line " +
+                                                    std::to_string(seen->second.line + 1) + ", column " +
+                                                    std::to_string(seen->second.column + 1) +
+                                                    "; only one is read: keep one of them)"});
+                continue;
+            }
             if (known_.count(key)) continue;
             const std::string path = join_path(path_, key);
             mark(path, it->first);
-            std::string best;
-            std::size_t best_distance = 3;
-            for (const std::string& k : known_) {
-                const std::size_t d = edit_distance(key, k);
-                if (d < best_distance && d <= std::max<std::size_t>(1, k.size() / 3)) best = k, best_distance = d;
-            }
+            const std::string best = nearest_key(key, order_);
             std::string allowed;
             for (const std::string& k : order_) allowed += (allowed.empty() ? "" : ", ") + k;
             ctx_.fail(path, "unknown key" + (best.empty() ? std::string() : " (did you mean '" + best + "'?)") +
@@ -221,7 +241,7 @@ private:
             return;
         }
         double seconds = 0;
-        if (!read_scalar(n, seconds)) return ctx_.fail(path, "expected a number of seconds or 'auto', found " + describe_node(n));
+        if (!read_scalar(n, seconds)) return ctx_.fail(path, "expected a number of seconds > 0 (or auto), found " + describe_node(n));
         value = TimeStep{false, seconds};
     }
 
@@ -301,8 +321,12 @@ void apply_override(YAML::Node& root, const std::string& text, ReadContext& ctx)
             const bool numeric = !part.empty() && std::all_of(part.begin(), part.end(), ::isdigit);
             const std::size_t index = numeric ? std::stoul(part) : 0;
             if (!numeric || index >= node.size()) {
-                ctx.problems.push_back(Problem{label, 0, 0, walked,
-                    "no such list item (indices 0 to " + std::to_string(node.size()) + " - 1 exist)"});
+                const std::size_t n = node.size();
+                const std::string items = n == 0   ? "the list is empty"
+                                          : n == 1 ? "the list has 1 item, index 0"
+                                                   : "the list has " + std::to_string(n) + " items, indices 0 to " +
+                                                         std::to_string(n - 1);
+                ctx.problems.push_back(Problem{label, 0, 0, walked, "no such list item (" + items + ")"});
                 return;
             }
             if (last) node[index] = value;
@@ -323,6 +347,9 @@ void apply_override(YAML::Node& root, const std::string& text, ReadContext& ctx)
                 YAML::Node fresh(index_next ? YAML::NodeType::Sequence : YAML::NodeType::Map);
                 if (index_next) fresh.push_back(YAML::Node(YAML::NodeType::Map));
                 node[part] = fresh;
+                // a problem found in what this --set made (a misspelt section) names the --set
+                ctx.where.overrides[walked] = label;
+                if (index_next) ctx.where.overrides[join_path(walked, "0")] = label;
             }
             node.reset(node[part]);
         }

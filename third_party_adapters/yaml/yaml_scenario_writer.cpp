@@ -12,38 +12,58 @@ class Writer {
 public:
     explicit Writer(YAML::Emitter& out) : out_(out) {}
 
-    template <class T> void operator()(const char* key, const T& value, const char* = nullptr)
+    template <class T> void operator()(const char* key, const T& value, const KeyDoc& doc)
     {
+        if (!applies(doc)) return;
+        remember_shape(key, value);
         out_ << YAML::Key << key << YAML::Value;
         write(value);
     }
-    template <class S> void section(const char* key, S& s)
+    template <class S> void section(const char* key, S& s, const char*)
     {
+        // a section whose keys are all of another pile shape (faces of a flat pile) is left out
+        Counter counter{shape_};
+        s.describe(counter);
+        if (counter.keys == 0) return;
         out_ << YAML::Key << key << YAML::Value << YAML::BeginMap;
         s.describe(*this);
         out_ << YAML::EndMap;
     }
-    template <class S> void list(const char* key, std::vector<S>& items)
+    template <class S> void list(const char* key, std::vector<S>& items, const char*)
     {
         out_ << YAML::Key << key << YAML::Value << YAML::BeginSeq;
         for (S& item : items) {
             out_ << YAML::BeginMap;
             item.describe(*this);
             out_ << YAML::EndMap;
+            shape_.clear();
         }
         out_ << YAML::EndSeq;
     }
     bool include(const char*, bool chosen) { return chosen; }
 
 private:
-    // "1.0e+08", not "1e+08": YAML 1.1 readers (PyYAML) take a float only with a dot
-    void write(double v)
+    // pile keys of another shape are not written: they would not apply (`shape` comes first)
+    struct Counter {
+        std::string shape;
+        int keys = 0;
+        template <class T> void operator()(const char*, const T&, const KeyDoc& doc) { keys += applies_to(doc, shape); }
+        template <class S> void section(const char*, S& s, const char*) { s.describe(*this); }
+        template <class S> void list(const char*, std::vector<S>&, const char*) { ++keys; }
+        bool include(const char*, bool chosen) { return chosen; }
+    };
+    static bool applies_to(const KeyDoc& doc, const std::string& shape)
     {
-        std::string text = format_number(v);
-        const std::size_t e = text.find('e');
-        if (e != std::string::npos && text.find('.') == std::string::npos) text.insert(e, ".0");
-        out_ << text;
+        return shape.empty() || used_by_shape(doc, shape);
     }
+    bool applies(const KeyDoc& doc) const { return applies_to(doc, shape_); }
+    void remember_shape(const char* key, const std::string& value)
+    {
+        if (std::string(key) == "shape") shape_ = value;
+    }
+    template <class T> void remember_shape(const char*, const T&) {}
+
+    void write(double v) { out_ << format_yaml_number(v); }
     void write(int v) { out_ << v; }
     void write(long long v) { out_ << v; }
     void write(bool v) { out_ << (v ? "true" : "false"); }
@@ -67,6 +87,7 @@ private:
     }
 
     YAML::Emitter& out_;
+    std::string shape_;   // of the pile being written; "" outside piles
 };
 
 } // namespace

@@ -1,0 +1,142 @@
+#include "output_columns.hpp"
+
+#include <stdexcept>
+
+namespace crushbox {
+
+const std::vector<OutputFile>& output_files()
+{
+    static const std::vector<OutputFile> files{
+        {"run.yaml", "the resolved scenario (every default filled in), the crushbox version and the command line", {}},
+        {"preparation.csv",
+         "one row per 0.01 s of preparation (settle, compact, unload) and a last row as the top wall goes; wall forces are "
+         "normal forces on the wall, >= 0",
+         {{"stage", "", "settle, compact or unload"},
+          {"time_s", "s", "simulated time"},
+          {"top_wall_y_m", "m", "height of the top wall's lower face (empty while settling)"},
+          {"top_N", "N/m", "normal force on the top wall"},
+          {"bottom_N", "N/m", "normal force on the floor"},
+          {"left_N", "N/m", "normal force on the left wall"},
+          {"right_N", "N/m", "normal force on the right wall"},
+          {"max_contact_N", "N/m", "largest contact normal force"},
+          {"kinetic_J", "J/m", "kinetic energy of the discs (translation and rotation)"},
+          {"particles", "", "number of discs"}}},
+        {"series.csv",
+         "one row per output.series_every of pile advance; forces are the vertical resistance on the pile (upward "
+         "positive), averaged over the steps since the previous row",
+         {{"pile", "", "the pile's name"},
+          {"step", "", "step number since the start of the run"},
+          {"time_s", "s", "simulated time"},
+          {"depth_m", "m", "penetration below the ground surface at the pile's start"},
+          {"tip_elevation_m", "m", "height of the tip above the floor"},
+          {"tip_N", "N/m", "force on the tip faces"},
+          {"outer_shaft_N", "N/m", "force on the outer shaft"},
+          {"inner_shaft_N", "N/m", "force on the inner shaft (open piles, polygon faces)"},
+          {"total_N", "N/m", "tip + outer shaft + inner shaft"},
+          {"particles", "", "number of discs"},
+          {"crushed", "", "discs broken since this pile started"},
+          {"max_generation", "", "highest crushing generation present"},
+          {"wall_s", "s", "wall-clock time since the start of the run"}}},
+        {"crush_events.csv",
+         "one row per breakage; position, radius, coordination and forces are the parent's, generation that of the "
+         "fragments made",
+         {{"step", "", "step of the breakage"},
+          {"pile", "", "the pile being driven (empty during preparation)"},
+          {"depth_m", "m", "that pile's depth"},
+          {"parent_id", "", "id of the disc that broke"},
+          {"generation", "", "generation of the fragments (the parent's + 1)"},
+          {"x_m", "m", "parent's centre, x"},
+          {"y_m", "m", "parent's centre, y"},
+          {"radius_m", "m", "parent's radius"},
+          {"coordination", "", "parent's loaded contacts"},
+          {"max_force_N", "N/m", "largest normal force on the parent, P1"},
+          {"sigma_t_Pa", "Pa", "2 P1 / (pi D L)"},
+          {"strength_Pa", "Pa", "sigma_max of the parent's size"},
+          {"fragments", "", "fragments created (smaller ones join the fines)"},
+          {"fines_kg", "kg", "mass lost to fines by this breakage"}}},
+        {"particles_final.csv",
+         "every disc at the end of the run",
+         {{"id", "", "particle id (never reused)"},
+          {"x_m", "m", "centre, x"},
+          {"y_m", "m", "centre, y"},
+          {"radius_m", "m", "radius"},
+          {"generation", "", "0 for an original disc, parent + 1 for a fragment"},
+          {"vx_m_s", "m/s", "velocity, x"},
+          {"vy_m_s", "m/s", "velocity, y"},
+          {"omega_rad_s", "rad/s", "angular velocity"},
+          {"coordination", "", "contacts that carried a normal force in the last step"},
+          {"max_force_N", "N/m", "largest normal force of the last step"}}},
+        {"summary.yaml",
+         "per pile (a list under `piles`) the figures of its drive, then the run's totals",
+         {{"name", "", "the pile's name"},
+          {"final_tip_N", "N/m", "tip force, mean over the last output.final_average of advance"},
+          {"final_outer_shaft_N", "N/m", "outer shaft force, same mean"},
+          {"final_inner_shaft_N", "N/m", "inner shaft force, same mean"},
+          {"final_total_N", "N/m", "total force, same mean"},
+          {"depth_m", "m", "final depth"},
+          {"steps", "", "steps of this drive (at the top level: of the whole run)"},
+          {"particles_start", "", "discs when the drive started"},
+          {"particles_end", "", "discs when it ended"},
+          {"crushed", "", "discs broken during the drive"},
+          {"max_generation", "", "highest generation at the end of the drive"},
+          {"generation_counts", "", "discs per generation (list, index = generation)"},
+          {"ground_heave_m", "m", "rise of the ground 1 to 3 pile widths either side of the axis"},
+          {"wall_s", "s", "wall-clock time of the run"},
+          {"steps_per_s", "1/s", "steps per second of wall-clock time"},
+          {"fines_kg", "kg", "mass lost to fines"},
+          {"max_overlap_fraction", "", "deepest disc-disc overlap seen, fraction of the smaller radius"},
+          {"force_balance_error_mean", "",
+           "vertical balance of the container over each series row, |walls' downward force - weight - piles' resistance| / "
+           "(weight + piles' resistance), mean over the rows"},
+          {"force_balance_error_max", "", "the largest row of the same"},
+          {"profile_s", "s", "wall-clock time per stage of the step: solve, gather, break"},
+          {"stopped", "", "only when the health check stopped the run: {step, reason}"}}},
+        {"frames/NNNN.vtp",
+         "ParaView PolyData at each output.frames_at depth and at the end: discs as points (arrays radius [m], "
+         "generation, velocity [m/s], max_force_N [N/m], id), contacts as lines (normal_N [N/m]), piles and walls as "
+         "polylines",
+         {}},
+        {"frames/NNNN.png, forces_NNNN.png, velocity_NNNN.png",
+         "snapshots at the same moments: discs coloured by crushing generation, force chains (line width by force), "
+         "velocity vectors, zoomed on the piles",
+         {}},
+        {"charts/forces.png, charts/particles.png",
+         "resistance (tip, shaft, total; N/m) and number of particles against depth", {}},
+        {"state/", "checkpoints for --resume (removed when the run finishes)", {}},
+    };
+    return files;
+}
+
+std::vector<std::string> csv_columns(const std::string& file)
+{
+    for (const OutputFile& f : output_files())
+        if (f.name == file) {
+            std::vector<std::string> names;
+            for (const OutputColumn& c : f.columns) names.push_back(c.name);
+            return names;
+        }
+    throw std::logic_error("no output file " + file);
+}
+
+std::string output_reference_markdown()
+{
+    std::string md =
+        "# Output files\n"
+        "\n"
+        "<!-- written by `crushbox keys output` (make docs); edit src/files/output_columns.cpp, not this file -->\n"
+        "\n"
+        "What `crushbox run` writes into its output folder (`--out DIR`, else `output.directory`, else\n"
+        "`runs/<name>`). Rows are written as they are produced and flushed, so a killed run keeps what\n"
+        "it had. Discs are `material.thickness` thick (1 m by default): every force is N per metre of\n"
+        "thickness (N/m) and every energy J/m.\n";
+    for (const OutputFile& f : output_files()) {
+        md += "\n## `" + std::string(f.name) + "`\n\n" + f.meaning + ".\n";
+        if (f.columns.empty()) continue;
+        md += "\n| column | unit | meaning |\n|---|---|---|\n";
+        for (const OutputColumn& c : f.columns)
+            md += "| `" + std::string(c.name) + "` | " + c.unit + " | " + c.meaning + " |\n";
+    }
+    return md;
+}
+
+} // namespace crushbox

@@ -1,0 +1,84 @@
+#include "sample_fit_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+#include "bed_file.hpp"
+#include "ground_surface.hpp"
+#include "number_format.hpp"
+#include "sample_generation.hpp"
+#include "scenario_check.hpp"
+
+namespace crushbox {
+namespace {
+
+// heights in messages, to the millimetre above (a height that holds the discs)
+std::string millimetres_up(double v) { return format_number(std::ceil(v * 1000 - 1e-9) / 1000); }
+
+GenerateSpec generate_spec(const GenerateSettings& g)
+{
+    return GenerateSpec{g.count, g.radius, g.radius_spread, g.pattern == "random"};
+}
+
+} // namespace
+
+std::vector<Problem> check_sample_fit(const Scenario& s, const SourceMap& where)
+{
+    std::vector<Problem> problems;
+    const double width = s.container.width, height = s.container.height;
+
+    // the discs before preparation, and how high the ground can be under a pile: the lattice or
+    // column top for a generated sample, the discs' tops otherwise (settling only lowers them);
+    // a bed is the prepared sample itself, so its ground is known (for the first pile, before any heave)
+    Particles discs;
+    double ceiling = 0;   // m; < 0: look at the discs under each pile
+    bool exact = false;
+    if (s.sample.source == "generate") {
+        const GenerateSpec spec = generate_spec(s.sample.generate);
+        GenerateResult g;
+        try {
+            g = generate_sample(spec, width, height, std::uint64_t(s.seed));
+        } catch (const std::invalid_argument& e) {
+            problems.push_back(where.at("sample.generate", std::string(e.what()) + " (fewer or smaller discs, or a wider container)"));
+            return problems;
+        }
+        if (g.region_top > height + 1e-12) {
+            problems.push_back(where.at(
+                "sample.generate.count",
+                std::to_string(spec.count) + " discs do not fit in the container: placed without overlap they stand " +
+                    millimetres_up(g.region_top) + " m tall, container.height is " + format_number(height) + " m (at most " +
+                    std::to_string(largest_fitting_count(spec, width, height)) + (spec.random ? ", about," : "") +
+                    " discs fit, or a container.height of " + millimetres_up(g.region_top) + " m holds these)"));
+            return problems;
+        }
+        ceiling = g.region_top;
+    } else if (s.sample.source == "discs") {
+        for (const auto& [x, y, r] : s.sample.discs) ceiling = std::max(ceiling, y + r);
+    } else {
+        const std::string path = (std::filesystem::path(s.folder) / s.sample.bed).lexically_normal().string();
+        try {
+            discs = read_bed(path).discs;
+        } catch (const std::exception&) {
+            return problems;   // the run reports an unreadable bed, with its line
+        }
+        exact = true;
+    }
+
+    // a pile whose tip would end below the floor (the first pile on a bed: exactly)
+    for (std::size_t i = 0; i < s.piles.size(); ++i) {
+        const PileSpec& p = s.piles[i];
+        if (!p.to_tip_of.empty() || (exact && i > 0)) continue;
+        const double half = pile_half_width(p);
+        const double ground = exact ? ground_surface(discs, p.x - half, p.x + half) : ceiling;
+        if (p.depth < ground) continue;
+        problems.push_back(where.at("piles." + std::to_string(i) + ".depth",
+                                    format_number(p.depth) + " m is deeper than the sample under the pile (its ground is " +
+                                        (exact ? "at " : "at most ") + format_number(ground) +
+                                        " m above the floor): a depth below " + format_number(ground) + " m"));
+    }
+    return problems;
+}
+
+} // namespace crushbox

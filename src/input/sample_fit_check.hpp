@@ -1,0 +1,15 @@
+#pragma once
+// Refusals that need the discs a run starts from (SPEC section 1: bad input, before any simulation):
+// a generated sample taller than the container, a pile deeper than the sample under it.
+// For a valid scenario only (after check_scenario); generates the sample or reads the bed to know.
+#include <vector>
+
+#include "input_error.hpp"
+#include "scenario.hpp"
+#include "source_map.hpp"
+
+namespace crushbox {
+
+std::vector<Problem> check_sample_fit(const Scenario& scenario, const SourceMap& where);
+
+} // namespace crushbox
