@@ -3,7 +3,7 @@
 PACKAGES := cmake g++ make libbox2d-dev libeigen3-dev libyaml-cpp-dev doctest-dev libcairo2-dev pkg-config
 JOBS ?= 2
 
-.PHONY: demo test build deps reproduce clean
+.PHONY: demo test build deps reproduce docs clean
 
 deps:
 	@missing=""; for p in $(PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
@@ -25,6 +25,10 @@ test: build
 
 reproduce: build
 	bash tools/reproduce.sh
+
+# docs/scenario-keys.md and docs/output-files.md, from the program itself
+docs: build
+	bash tools/make_docs.sh
 
 clean:
 	rm -rf build

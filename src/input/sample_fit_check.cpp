@@ -14,8 +14,9 @@
 namespace crushbox {
 namespace {
 
-// heights in messages, to the millimetre above (a height that holds the discs)
+// lengths in messages, to the millimetre: up for a height that holds the discs, down for a depth that fits
 std::string millimetres_up(double v) { return format_number(std::ceil(v * 1000 - 1e-9) / 1000); }
+std::string millimetres_down(double v) { return format_number(std::floor(v * 1000 + 1e-9) / 1000); }
 
 GenerateSpec generate_spec(const GenerateSettings& g)
 {
@@ -75,8 +76,9 @@ std::vector<Problem> check_sample_fit(const Scenario& s, const SourceMap& where)
         if (p.depth < ground) continue;
         problems.push_back(where.at("piles." + std::to_string(i) + ".depth",
                                     format_number(p.depth) + " m is deeper than the sample under the pile (its ground is " +
-                                        (exact ? "at " : "at most ") + format_number(ground) +
-                                        " m above the floor): a depth below " + format_number(ground) + " m"));
+                                        (exact ? "" : "at most ") + millimetres_up(ground) +
+                                        " m above the floor" + (exact ? "" : " before settling") + "): at most " +
+                                        millimetres_down(ground) + " m"));
     }
     return problems;
 }

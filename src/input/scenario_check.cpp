@@ -196,9 +196,10 @@ void check_shape_keys(const Scenario& s, Checker& c)
         const std::string& shape = s.piles.at(index).shape;
         if (used_by_shape(k.doc, shape)) continue;
         std::string shapes = k.doc.shapes;
-        std::replace(shapes.begin(), shapes.end(), '|', ' ');
-        c.fail(k.path, "shape " + shape + " does not use this key (it is for shape " + shapes +
-                           "): remove it, or choose that shape");
+        const bool several = shapes.find('|') != std::string::npos;
+        for (std::size_t bar; (bar = shapes.find('|')) != std::string::npos;) shapes.replace(bar, 1, ", ");
+        c.fail(k.path, "shape " + shape + " does not use this key (it is for shape" + (several ? "s " : " ") + shapes +
+                           "): remove it, or choose " + (several ? "one of those shapes" : "that shape"));
     }
 }
 

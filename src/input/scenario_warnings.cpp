@@ -55,8 +55,9 @@ void unlikely_scenes(const Scenario& s, const SourceMap& where, std::vector<Prob
         if (depth[i] < 0 || length >= depth[i] + p.start_gap) continue;
         const std::string at = "piles." + std::to_string(i) + ".";
         out.push_back(where.at(at + (polygon ? "vertices" : "length"),
-                               std::string(polygon ? "the outline is " : "") + format_number(length) +
-                                   " m tall, shorter than the pile is driven (" +
+                               (polygon ? "the outline is " + format_number(length) + " m tall"
+                                        : format_number(length) + " m long") +
+                                   ", shorter than the pile is driven (" +
                                                   format_number(depth[i]) + " m deep from " + format_number(p.start_gap) +
                                                   " m above the ground): its top will be buried (a pile at least " +
                                                   format_number(depth[i] + p.start_gap) + " m long)"));

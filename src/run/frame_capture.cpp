@@ -69,6 +69,19 @@ Frame capture_frame(const RunContext& ctx, int index)
     return f;
 }
 
+bool frame_saved_at_end(const RunContext& ctx)
+{
+    if (ctx.results.empty()) return false;
+    const PileResult& last = ctx.results.back();
+    double advance = 0;   // m, the last pile's advance per step
+    for (const PileSpec& p : ctx.scenario.piles)
+        if (p.name == last.name) advance = p.advance_per_step;
+    // the drive saves the frame of depth f at the first step whose depth + 1e-12 >= f (pile_drive.cpp)
+    for (double f : ctx.scenario.output.frames_at)
+        if (f > last.depth_m - advance + 1e-12 && f <= last.depth_m + 1e-12) return true;
+    return false;
+}
+
 void save_frame(RunContext& ctx)
 {
     const OutputSpec& out = ctx.scenario.output;

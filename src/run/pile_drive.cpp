@@ -146,8 +146,8 @@ void continue_drive(RunContext& ctx, DriveState& d, CsvWriter& series,
         const double wall = ctx.wall_s();
         const double rate = (ctx.step - steps_at_entry) / std::max(wall - wall_at_entry, 1e-9);
         const double steps_left = (d.tip - d.tip_final) / spec.advance_per_step;
-        ctx.progress.show(ProgressInfo{ctx.stage, d.depth(), d.surface - d.tip_final, ctx.particles.size(), ctx.crushes,
-                                       rate, wall, rate > 0 ? steps_left / rate : -1},
+        ctx.progress.show(ProgressInfo{ctx.stage, "depth", "m", "%.3f", d.depth(), d.surface - d.tip_final,
+                                       ctx.particles.size(), ctx.crushes, rate, wall, rate > 0 ? steps_left / rate : -1},
                           wall);
     }
     if (d.row.steps) write_row();

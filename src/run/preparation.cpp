@@ -32,11 +32,12 @@ struct RowClock {
     }
 };
 
-void show_progress(RunContext& ctx, double done, double target)
+// the progress line: the stage's quantity (name, unit, printf format) against its target
+void show_progress(RunContext& ctx, const char* quantity, const char* unit, const char* format, double done, double target)
 {
     const double wall = ctx.wall_s();
-    ctx.progress.show(ProgressInfo{ctx.stage, done, target, ctx.particles.size(), ctx.crushes, ctx.step / std::max(wall, 1e-9),
-                                   wall, -1},
+    ctx.progress.show(ProgressInfo{ctx.stage, quantity, unit, format, done, target, ctx.particles.size(), ctx.crushes,
+                                   ctx.step / std::max(wall, 1e-9), wall, -1},
                       wall);
 }
 
@@ -52,7 +53,7 @@ void settle(RunContext& ctx, CsvWriter& csv, RowClock& rows)
     while (ctx.time_s < end_s) {
         advance_step(ctx);
         rows.maybe_write(ctx, csv, false);
-        show_progress(ctx, ctx.time_s, end_s);
+        show_progress(ctx, "t", "s", "%.2f", ctx.time_s - (end_s - s.max_time), s.max_time);
         if (ctx.time_s >= judge_from_s && max_speed(ctx.particles) < s.speed_tolerance) break;
     }
 }
@@ -81,7 +82,7 @@ void compact(RunContext& ctx, CsvWriter& csv, RowClock& rows)
         ctx.engine->move_wall_to(Wall::top, Eigen::Vector2d(width / 2, bottom_face + wall_thickness_m / 2));
         advance_step(ctx);
         rows.maybe_write(ctx, csv, true);
-        show_progress(ctx, ctx.contacts.max_contact_N, target_N);
+        show_progress(ctx, "force", "N", "%.4g", ctx.contacts.max_contact_N, target_N);
     }
 
     // unload: up until the wall carries nothing, then remove it; friction comes back before the

@@ -2,25 +2,55 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace crushbox {
 namespace {
-constexpr double refresh_s = 0.5;   // s between redraws
+constexpr double refresh_s = 0.5;     // s between redraws on a terminal
+constexpr double log_every_s = 60;    // s: a log line at least this often
+constexpr double log_step = 0.1;      // and one each time another tenth of the target is reached
 }
 
-void Progress::enable(bool on) { on_ = on && isatty(fileno(stderr)); }
+std::string progress_text(const ProgressInfo& i)
+{
+    char done[32], target[32], eta[32] = "?", text[256];
+    std::snprintf(done, sizeof done, i.format, i.done);
+    std::snprintf(target, sizeof target, i.format, i.target);
+    if (i.remaining_s >= 0) std::snprintf(eta, sizeof eta, "%.0f s", i.remaining_s);
+    std::snprintf(text, sizeof text, "%s %s %s / %s %s  particles %zu  crushes %lld  %.0f steps/s  %.0f s elapsed, %s left",
+                  i.stage.c_str(), i.quantity.c_str(), done, target, i.unit.c_str(), i.particles, i.crushes, i.steps_per_s,
+                  i.elapsed_s, eta);
+    return text;
+}
+
+void Progress::enable(bool on)
+{
+    mode_ = !on ? Mode::off : isatty(fileno(stderr)) ? Mode::terminal : Mode::log;
+}
 
 void Progress::show(const ProgressInfo& i, double wall_s)
 {
-    if (!on_ || wall_s - last_s_ < refresh_s) return;
+    if (mode_ == Mode::terminal) {
+        if (wall_s - last_s_ < refresh_s) return;
+        last_s_ = wall_s;
+        std::fprintf(stderr, "\r\033[K%s", progress_text(i).c_str());
+        std::fflush(stderr);
+        shown_ = true;
+        return;
+    }
+    if (mode_ != Mode::log) return;
+    // a new stage starts at 0 %; then the next tenth, or a minute
+    const double fraction = i.target > 0 ? i.done / i.target : 0;
+    const bool new_stage = i.stage != stage_;
+    if (new_stage) next_fraction_ = 0;
+    if (!new_stage && fraction < next_fraction_ && wall_s - last_s_ < log_every_s) return;
+    stage_ = i.stage;
     last_s_ = wall_s;
-    char eta[32] = "?";
-    if (i.remaining_s >= 0) std::snprintf(eta, sizeof eta, "%.0f s", i.remaining_s);
-    std::fprintf(stderr, "\r\033[K%s  depth %.4f / %.4f m  particles %zu  crushes %lld  %.0f steps/s  %.0f s elapsed, %s left",
-                 i.stage.c_str(), i.depth_m, i.target_m, i.particles, i.crushes, i.steps_per_s, i.elapsed_s, eta);
+    next_fraction_ = log_step * (std::floor(std::max(fraction, 0.0) / log_step + 1e-9) + 1);
+    std::fprintf(stderr, "crushbox: %s\n", progress_text(i).c_str());
     std::fflush(stderr);
-    shown_ = true;
 }
 
 void Progress::finish()

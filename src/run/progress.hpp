@@ -1,12 +1,17 @@
 #pragma once
-// The progress line of SPEC section 1: on stderr, only when it is a terminal, at most twice a second.
+// The progress line of SPEC section 1, on stderr: on a terminal one line redrawn in place (at most
+// twice a second); otherwise (a log file, a cluster job) one plain line at each stage's start and
+// each time the stage passes another 10 % of its target, or 60 s after the last line.
 #include <string>
 
 namespace crushbox {
 
 struct ProgressInfo {
-    std::string stage;            // settle, compact, unload, drive <pile>
-    double depth_m = 0, target_m = 0;
+    std::string stage;            // settle, compact, drive <pile>
+    std::string quantity;         // what is measured against the target: t, force, depth
+    std::string unit;             // of that quantity: s, N, m
+    const char* format = "%.3f";  // printf format of the quantity and its target
+    double done = 0, target = 0;
     std::size_t particles = 0;
     long long crushes = 0;
     double steps_per_s = 0;
@@ -14,16 +19,22 @@ struct ProgressInfo {
     double remaining_s = -1;      // < 0 when unknown
 };
 
+// "settle t 0.09 / 0.60 s  particles 600  crushes 0  21000 steps/s  3 s elapsed, ? left"
+std::string progress_text(const ProgressInfo& info);
+
 class Progress {
 public:
-    void enable(bool on);
+    void enable(bool on);                                 // on: a terminal line, or log lines when stderr is no terminal
     void show(const ProgressInfo& info, double wall_s);   // throttled
-    void finish();                                         // ends the line
+    void finish();                                        // ends the terminal line
 
 private:
-    bool on_ = false;
+    enum class Mode { off, terminal, log };
+    Mode mode_ = Mode::off;
     bool shown_ = false;
-    double last_s_ = -1;
+    double last_s_ = -1;          // wall time of the last line, s
+    std::string stage_;           // the stage of the last line
+    double next_fraction_ = 0;    // log mode: the next 10 % mark of the stage
 };
 
 } // namespace crushbox

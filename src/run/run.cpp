@@ -299,7 +299,7 @@ void run_scenario(const Scenario& s, const RunOptions& options)
     }
 
     write_particles_final(ctx);
-    save_frame(ctx);   // the end
+    if (!frame_saved_at_end(ctx)) save_frame(ctx);   // the end, unless the last frames_at frame is it
     if (s.output.images) draw_charts(series_path, ctx.out_dir);
     write_summary(ctx);
     fs::remove(checkpoint_path(ctx.out_dir));

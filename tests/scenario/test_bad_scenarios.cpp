@@ -119,3 +119,50 @@ TEST_CASE("--set overrides a key and a list item")
     CHECK(r.output.find("frames_at: [0.01]") != std::string::npos);
     CHECK(run_crushbox("check " + source("scenarios/quick.yaml") + " --set piles.3.depth=1").status == 2);
 }
+
+TEST_CASE("--set problems name the --set option, once, with the items that exist and a did-you-mean")
+{
+    const std::string check = "check " + source("scenarios/quick.yaml");
+    const Result index = run_crushbox(check + " --set piles.3.depth=0.01");
+    CHECK(index.status == 2);
+    CHECK(index.output.find("crushbox: error: --set piles.3.depth=0.01: piles.3: no such list item (the list has 1 item, index 0)") !=
+          std::string::npos);
+
+    // an unreadable value keeps the default, and the default's own check says nothing more
+    const Result abc = run_crushbox(check + " --set piles.0.depth=abc --set container.height=0.3");
+    CHECK(abc.status == 2);
+    CHECK(abc.output.find("piles.0.depth: expected a finite number, found 'abc'") != std::string::npos);
+    CHECK(abc.output.find("crushbox: error:") == abc.output.rfind("crushbox: error:"));   // one error only
+
+    // a misspelt section that the --set made: the --set is named, not the file without a line
+    const Result section = run_crushbox(check + " --set pile.0.depth=0.01");
+    CHECK(section.status == 2);
+    CHECK(section.output.find("crushbox: error: --set pile.0.depth=0.01: pile: unknown key (did you mean 'piles'?)") !=
+          std::string::npos);
+
+    // swapped letters and a key's beginning are near misses too (in --set as in the file)
+    const Result swapped = run_crushbox(check + " --set piles.0.widht=0.01");
+    CHECK(swapped.output.find("--set piles.0.widht=0.01: piles.0.widht: unknown key (did you mean 'width'?)") != std::string::npos);
+    const Result prefix = run_crushbox(check + " --set breakage.strength=1e6");
+    CHECK(prefix.output.find("did you mean 'strength_at_1mm'?") != std::string::npos);
+}
+
+TEST_CASE("check on a polygon pile lists its outline edge by edge with each edge's face, and no width or length")
+{
+    const Result r = run_crushbox("check " + source("scenarios/polygon_example.yaml"));
+    REQUIRE(r.status == 0);
+    const std::string piles = r.output.substr(r.output.find("piles:"), r.output.find("output:") - r.output.find("piles:"));
+    CHECK(piles.find("width:") == std::string::npos);
+    CHECK(piles.find("length:") == std::string::npos);
+    CHECK(piles.find("tip_angle:") == std::string::npos);
+    // scenarios/polygon_example.yaml: the stepped outline, no faces given, so the downward edges 0, 2, 6 are tip
+    CHECK(r.output.find("# piles.0 (stepped): a polygon 0.024 m wide and 0.3 m tall; its faces derived") != std::string::npos);
+    CHECK(r.output.find("#   edge 0: (-0.005, 0) to (0.005, 0): tip\n") != std::string::npos);
+    CHECK(r.output.find("#   edge 1: (0.005, 0) to (0.005, 0.01): outer_shaft\n") != std::string::npos);
+    CHECK(r.output.find("#   edge 2: (0.005, 0.01) to (0.012, 0.01): tip\n") != std::string::npos);
+    CHECK(r.output.find("#   edge 6: (-0.012, 0.01) to (-0.005, 0.01): tip\n") != std::string::npos);
+    // a flat pile's check shows its width and length, and no vertices
+    const Result flat = run_crushbox("check " + source("scenarios/quick.yaml"));
+    CHECK(flat.output.find("    width: 0.02") != std::string::npos);
+    CHECK(flat.output.find("vertices:") == std::string::npos);
+}

@@ -46,9 +46,9 @@ TEST_CASE("pictures: a small run draws its frames and charts, and render redraws
                                   " --set output.images=true --set output.vtk=true --set output.frames_at=[0.01,0.02]");
     INFO(r.output);
     REQUIRE(r.status == 0);
-    // two frames_at depths and the end
-    check_all(out, 3);
-    CHECK_FALSE(fs::exists(out + "/frames/0003.vtp"));
+    // two frames_at depths; the second is the final depth, so it is also the end (no repeat)
+    check_all(out, 2);
+    CHECK_FALSE(fs::exists(out + "/frames/0002.vtp"));
 
     // render: the pictures come back from the frames and series.csv alone
     for (const auto& entry : fs::directory_iterator(out + "/frames"))
@@ -57,7 +57,20 @@ TEST_CASE("pictures: a small run draws its frames and charts, and render redraws
     const Result redraw = run_crushbox("render " + out + " --quiet");
     INFO(redraw.output);
     REQUIRE(redraw.status == 0);
-    check_all(out, 3);
+    check_all(out, 2);
 
     CHECK(run_crushbox("render " + out + "/nothing_here").status == 2);
+}
+
+TEST_CASE("frames: one frame per frames_at depth passed, and the end when it is not one of them")
+{
+    const std::string out = fresh_dir("frames_end");
+    const Result r = run_crushbox("run " + source("tests/scenario/files/tiny_drive.yaml") + " --quiet --out " + out +
+                                  " --set output.vtk=true --set output.frames_at=[0.01]");
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    // 0.01 m on the way down, then the end at 0.02 m
+    CHECK(fs::exists(out + "/frames/0000.vtp"));
+    CHECK(fs::exists(out + "/frames/0001.vtp"));
+    CHECK_FALSE(fs::exists(out + "/frames/0002.vtp"));
 }

@@ -164,3 +164,33 @@ TEST_CASE("pictures: render_run refuses a folder with nothing to draw, and inspe
     }
     CHECK_FALSE(inspect_png(dir.file("not.png")).ok);
 }
+
+TEST_CASE("charts: a tip that carries the whole resistance is drawn over the total, not hidden under it")
+{
+    // a closed pile: shafts 0, tip = total at every depth, so the two lines coincide
+    TempDir dir;
+    {
+        std::ofstream out(dir.file("series.csv"));
+        out << "pile,step,time_s,depth_m,tip_elevation_m,tip_N,outer_shaft_N,inner_shaft_N,total_N,particles,crushed,"
+               "max_generation,wall_s\n";
+        for (int k = 0; k <= 60; ++k) {
+            const double depth = 0.005 * k, tip = 1e4 * depth;
+            out << "p," << k << "," << k << "," << depth << ",0," << tip << ",0,0," << tip << ",100,0,0,0\n";
+        }
+    }
+    draw_charts(dir.file("series.csv"), dir.path.string());
+    // the tip's colour (0xc0392b, cairo_charts.cpp) on more pixels than its legend swatch alone would
+    // give: measured 1032 with the tip drawn last, 68 with the total drawn over it
+    const int tip_pixels = count_pixels_near(dir.file("charts/forces.png"), 0xc0392b, 40);
+    CHECK(tip_pixels > 300);
+}
+
+TEST_CASE("pictures: a snapshot's title quotes the pile's name (no 'pile pile')")
+{
+    Frame f;
+    f.pile = "pile";
+    f.depth_m = 0.04;
+    CHECK(snapshot_title(f, "Force chains") == "Force chains \u2014 pile \u201cpile\u201d, depth 0.040 m");
+    f.pile.clear();
+    CHECK(snapshot_title(f, "Generations") == "Generations \u2014 preparation");
+}

@@ -138,12 +138,13 @@ void draw_charts(const std::string& series_csv, const std::string& dir)
     forces.title = "Resistance to penetration: " + piles;
     forces.x_label = "Penetration depth (m)";
     forces.y_label = "Vertical resistance";
-    forces.y_unit = "N";
+    forces.y_unit = "N/m";
     forces.y_power_of_ten = true;
+    // drawn total first, tip last: for a closed pile the tip carries nearly all and must stay visible
     for (std::size_t k = 0; k < series.size(); ++k)
-        for (const Quantity& q : quantities)
-            forces.lines.push_back({series[k].depth_m, series[k].*q.values, q.colour, dash_of(static_cast<int>(k)),
-                                    q.label == std::string("Total") ? 2.0 : 1.5});
+        for (auto q = quantities.rbegin(); q != quantities.rend(); ++q)
+            forces.lines.push_back({series[k].depth_m, series[k].*q->values, q->colour, dash_of(static_cast<int>(k)),
+                                    q->label == std::string("Total") ? 2.0 : 1.5});
     for (const Quantity& q : quantities) forces.legend.push_back({q.label, q.colour});
     if (several) {
         forces.legend.push_back(LegendEntry{});

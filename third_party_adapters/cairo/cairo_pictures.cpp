@@ -197,11 +197,8 @@ void draw_structures(Snapshot& s, const Frame& f)
 void draw_header(Snapshot& s, const Frame& f, const std::string& what)
 {
     cairo_t* cr = s.cr;
-    char depth[64];
-    std::snprintf(depth, sizeof depth, "depth %.3f m", f.depth_m);
-    const std::string where = f.pile.empty() ? "preparation" : "pile " + f.pile + ", " + depth;
     cairo_set_source_rgb(cr, 0, 0, 0);
-    draw_text(cr, what + " \u2014 " + where, side_margin, 26, 19, 0, 1, Weight::bold);
+    draw_text(cr, snapshot_title(f, what), side_margin, 26, 19, 0, 1, Weight::bold);
     char sub[128];
     std::snprintf(sub, sizeof sub, "frame %d, t = %.4g s, %zu particles", f.index, f.time_s, f.discs.size());
     set_colour(cr, hex(0x555555));
@@ -315,7 +312,7 @@ void forces_picture(const Frame& f, const std::string& path)
     draw_header(s, f, "Force chains");
 
     cairo_set_source_rgb(cr, 0, 0, 0);
-    const std::string text = max_force > 0 ? "Max. contact force = " + format_sci(max_force) + " N"
+    const std::string text = max_force > 0 ? "Max. contact force = " + format_sci(max_force) + " N/m"
                                            : "No loaded contacts";
     draw_text(cr, text, side_margin, legend_y, 15, 0, 0.5, Weight::bold);
     set_colour(cr, hex(0x555555));
@@ -380,6 +377,15 @@ std::string padded(int index)
 }
 
 } // namespace
+
+std::string snapshot_title(const Frame& f, const std::string& what)
+{
+    if (f.pile.empty()) return what + " \u2014 preparation";
+    char depth[64];
+    std::snprintf(depth, sizeof depth, "depth %.3f m", f.depth_m);
+    // the name in quotes: a pile named "pile" reads pile “pile”, not pile pile
+    return what + " \u2014 pile \u201c" + f.pile + "\u201d, " + depth;
+}
 
 void draw_snapshots(const Frame& frame, const std::string& dir, int index)
 {

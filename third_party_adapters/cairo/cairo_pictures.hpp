@@ -20,13 +20,13 @@ constexpr int snapshot_size_px = 900;
 constexpr int chart_width_px = 1000, chart_height_px = 650;
 
 // dir/frames/NNNN.png (discs coloured by crushing generation, legend), dir/frames/forces_NNNN.png
-// (force chains, line width by normal force, "Max. contact force = ... N") and
+// (force chains, line width by normal force, "Max. contact force = ... N/m") and
 // dir/frames/velocity_NNNN.png (velocity arrows); NNNN = index zero-padded to 4; makes dir/frames
 void draw_snapshots(const Frame& frame, const std::string& dir, int index);
 
 // from series.csv (SPEC section 3 columns): dir/charts/forces.png (tip, outer shaft, inner
-// shaft when any is nonzero, total, N against depth; one colour per quantity, one line style
-// per pile) and dir/charts/particles.png (number of particles against depth, one line per pile)
+// shaft when any is nonzero, total, N/m against depth; one colour per quantity, one line style
+// per pile; the total drawn first and the tip last, so that a tip carrying all of it shows) and dir/charts/particles.png (number of particles against depth, one line per pile)
 void draw_charts(const std::string& series_csv, const std::string& dir);
 
 // redraws every picture of a run folder: draw_snapshots for each dir/frames/NNNN.vtp, and
@@ -40,5 +40,11 @@ struct PngInfo {
     bool ok = false;
 };
 PngInfo inspect_png(const std::string& path);
+
+// pixels of a PNG within `tolerance` (per channel, 0-255) of the colour 0xRRGGBB; -1 when it does not decode
+int count_pixels_near(const std::string& path, unsigned rgb, int tolerance);
+
+// the title of a snapshot: "Force chains — pile “p1”, depth 0.040 m", or "... — preparation"
+std::string snapshot_title(const Frame& frame, const std::string& what);
 
 } // namespace crushbox

@@ -1,5 +1,6 @@
 // render_run and inspect_png (cairo_pictures.hpp): a run folder's frames redrawn, and a PNG read back.
 #include <algorithm>
+#include <cstdlib>
 #include <cstdint>
 #include <filesystem>
 #include <stdexcept>
@@ -63,6 +64,28 @@ PngInfo inspect_png(const std::string& path)
     }
     cairo_surface_destroy(image);
     return info;
+}
+
+int count_pixels_near(const std::string& path, unsigned rgb, int tolerance)
+{
+    cairo_surface_t* image = cairo_image_surface_create_from_png(path.c_str());
+    int count = -1;
+    if (cairo_surface_status(image) == CAIRO_STATUS_SUCCESS) {
+        cairo_surface_flush(image);
+        count = 0;
+        const int width = cairo_image_surface_get_width(image), height = cairo_image_surface_get_height(image);
+        const int stride = cairo_image_surface_get_stride(image);
+        const unsigned char* data = cairo_image_surface_get_data(image);
+        auto near = [&](std::uint32_t pixel, int shift) {
+            return std::abs(int((pixel >> shift) & 0xffu) - int((rgb >> shift) & 0xffu)) <= tolerance;
+        };
+        for (int y = 0; y < height; ++y) {
+            const auto* row = reinterpret_cast<const std::uint32_t*>(data + static_cast<std::size_t>(y) * stride);
+            for (int x = 0; x < width; ++x) count += near(row[x], 16) && near(row[x], 8) && near(row[x], 0);
+        }
+    }
+    cairo_surface_destroy(image);
+    return count;
 }
 
 } // namespace crushbox

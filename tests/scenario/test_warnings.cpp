@@ -1,0 +1,69 @@
+// Warnings (SPEC section 1): keys the chosen method or shape ignores, scenes that are legal but
+// probably not meant; on stderr, from check and run alike, never an exit status of their own.
+#include <doctest/doctest.h>
+
+#include "run_binary.hpp"
+
+using namespace scenario_test;
+
+namespace {
+
+const std::string quick = "check " + source("scenarios/quick.yaml");
+
+bool has(const Result& r, const std::string& text) { return r.output.find(text) != std::string::npos; }
+
+} // namespace
+
+TEST_CASE("warnings: stiffness and damping under box2d change nothing, and say so")
+{
+    const Result r = run_crushbox(quick + " --set material.normal_stiffness=1e5 --set container.normal_stiffness=1e5"
+                                          " --set piles.0.normal_stiffness=1e5 --set solver.damping=0");
+    CHECK(r.status == 0);
+    CAPTURE(r.output);
+    for (const char* key : {"material.normal_stiffness", "container.normal_stiffness", "piles.0.normal_stiffness", "solver.damping"})
+        CHECK(has(r, std::string(": ") + key + ": solver.method is box2d, which ignores this key (only method soft reads it)"));
+    CHECK(has(r, "crushbox: warning: --set solver.damping=0: solver.damping:"));
+    // the resolved scenario still comes out on stdout
+    CHECK(has(r, "velocity_iterations: 8"));
+}
+
+TEST_CASE("warnings: the resolved scenario (every key at its default) reads back without one")
+{
+    const std::string dir = fresh_dir("warn_resolved");
+    const Result first = run_crushbox(quick);   // quick.yaml itself gives no warning: this is the YAML alone
+    REQUIRE(first.status == 0);
+    REQUIRE_FALSE(has(first, "warning"));
+    const Result second = run_crushbox("check " + write_file(dir + "/resolved.yaml", first.output));
+    CHECK(second.status == 0);
+    CHECK_FALSE(has(second, "warning"));
+}
+
+TEST_CASE("warnings: a pile shorter than its drive, frames_at beyond the final depth; --quiet silences them")
+{
+    const std::string dir = fresh_dir("warn_scene");
+    const std::string file = write_file(dir + "/short.yaml",
+                                        "container: {width: 0.12, height: 0.20}\n"
+                                        "sample: {generate: {count: 600, radius: 0.002}}\n"
+                                        "piles:\n"
+                                        "  - {name: p, x: 0.06, width: 0.02, length: 0.03, depth: 0.04}\n"
+                                        "output: {frames_at: [0.02, 0.05]}\n");
+    const Result r = run_crushbox("check " + file);
+    CHECK(r.status == 0);
+    CAPTURE(r.output);
+    // 0.04 m deep from 0.002 m above the ground: at least 0.042 m of pile
+    CHECK(has(r, "short.yaml:4:42: piles.0.length: 0.03 m long, shorter than the pile is driven (0.04 m deep from 0.002 m"));
+    CHECK(has(r, "a pile at least 0.042 m long"));
+    CHECK(has(r, "short.yaml:5:12: output.frames_at.1: 0.05 m is deeper than any pile is driven (0.04 m)"));
+    CHECK_FALSE(has(r, "frames_at.0"));
+
+    // a polygon's length is its outline's height: 2 cm tall, driven 4 cm
+    const Result polygon = run_crushbox("check " + file + " --set piles.0.length=0.6 --set piles.0.shape=polygon"
+                                        " --set piles.0.width=0.03 --set piles.0.vertices=[[-0.01,0],[0.01,0],[0.01,0.02],[-0.01,0.02]]");
+    CHECK(polygon.status == 0);
+    CAPTURE(polygon.output);
+    CHECK(has(polygon, "piles.0.vertices: the outline is 0.02 m tall, shorter than the pile is driven"));
+
+    const Result quiet = run_crushbox("check " + file + " --quiet");
+    CHECK(quiet.status == 0);
+    CHECK_FALSE(has(quiet, "warning"));
+}
