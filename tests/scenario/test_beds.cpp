@@ -37,6 +37,18 @@ TEST_CASE("beds: one bed, two drives, the same series")
     CHECK(read_text(dir + "/a/particles_final.csv") == read_text(dir + "/b/particles_final.csv"));
     // a run from a bed prepares nothing
     CHECK(read_csv(dir + "/a/preparation.csv").size() == 0);
+
+    // a bed's ground under the first pile is known: a deeper pile is refused before the run, with
+    // the depth that fits; the ground is the highest disc top over the pile's width, from the bed
+    const Table discs = read_csv(dir + "/a/particles_final.csv");
+    REQUIRE(discs.size() > 0);
+    const Result deep = run_crushbox("run " + source("tests/scenario/files/tiny_from_bed.yaml") + " --quiet --out " + dir +
+                                     "/deep --set sample.bed=" + bed + " --set piles.0.depth=0.11");
+    CHECK(deep.status == 2);
+    CHECK(deep.output.find("--set piles.0.depth=0.11: piles.0.depth: 0.11 m is deeper than the sample under the pile "
+                           "(its ground is 0.0") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir + "/deep"));
+    INFO(deep.output);
 }
 
 TEST_CASE("beds: truncated, foreign, NaN and outside beds are bad input")

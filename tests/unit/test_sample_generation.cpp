@@ -175,3 +175,24 @@ TEST_CASE("check_discs: overlaps, discs outside the walls, bad values")
     // the box is open-topped: a disc far above it is fine
     CHECK(check_discs(two_discs(0.1, 0.01, 0.003, 0.2, 1.0e6, 0.003), kWidth, kHeight) == "");
 }
+
+TEST_CASE("largest_fitting_count: the closest lattice's rows below the height, or the random column's fraction")
+{
+    // 2 mm discs in 0.12 x 0.20 m: spacing 2.1 x 2 mm = 4.2 mm, floor(0.12 / 0.0042) = 28 sites in an even
+    // row and floor(0.1179 / 0.0042) = 28 in an odd one; rows sqrt(3)/2 x 4.2 = 3.637 mm apart, the first
+    // room ending 4.2 mm up: floor((0.2 - 0.0042) / 0.003637) + 1 = 54 rows = 27 pairs x 56 = 1512
+    GenerateSpec spec;
+    spec.radius = 0.002;
+    CHECK(largest_fitting_count(spec, 0.12, 0.20) == 1512);
+    // and it is the edge: 1512 fit below 0.2 m, 1513 do not
+    spec.count = 1512;
+    CHECK(generate_sample(spec, 0.12, 0.20, 1).region_top <= 0.20);
+    spec.count = 1513;
+    CHECK(generate_sample(spec, 0.12, 0.20, 1).region_top > 0.20);
+    // random: 0.45 x 0.12 x 0.20 / (pi 0.002^2) = 0.0108 / 1.2566e-5 = 859.4 discs of the mean area (spread 0)
+    spec.random = true;
+    CHECK(largest_fitting_count(spec, 0.12, 0.20) == 859);
+    // spread 0.5: mean r^2 = r^2 (1 + 0.25 / 3), 859.4 / 1.08333 = 793.3
+    spec.radius_spread = 0.5;
+    CHECK(largest_fitting_count(spec, 0.12, 0.20) == 793);
+}
