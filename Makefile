@@ -17,7 +17,10 @@ build: deps
 	cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 	cmake --build build -j $(JOBS)
 
-demo: build
+# the demo needs the program only, not the tests and benchmarks
+demo: deps
+	cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+	cmake --build build -j $(JOBS) --target crushbox
 	./build/crushbox run scenarios/quick.yaml --out runs/quick
 
 test: build

@@ -42,13 +42,15 @@ const char* help_run =
     "  writes run.yaml, preparation.csv, series.csv, crush_events.csv, particles_final.csv, summary.yaml.\n"
     "  --out DIR          output folder (default: output.directory, else runs/<name>)\n"
     "  --set KEY=VALUE    override one key: dotted path, list index as a number (piles.0.depth=0.15)\n"
-    "  --quiet            print only errors\n"
+    "  --quiet            print only errors (no warnings, no progress)\n"
     "  --resume           continue a killed run from its last checkpoint\n"
     "Exit status: 0 done, 2 bad input, 3 the simulation became unhealthy, 1 anything else.\n";
 
 const char* help_check =
     "crushbox check FILE.yaml [--set KEY=VALUE]...\n"
-    "  Validates the scenario and prints it with every default filled in, as YAML. Exit 0 or 2.\n";
+    "  Validates the scenario and prints it with every default filled in, as YAML (a polygon pile's edges\n"
+    "  and their faces as comments after it); warnings go to stderr. Exit 0 or 2.\n"
+    "  Every key with its default, unit and meaning: crushbox keys (docs/scenario-keys.md).\n";
 
 const char* help_keys =
     "crushbox keys [output]\n"

@@ -1,5 +1,6 @@
 #include "output_columns.hpp"
 
+#include <cctype>
 #include <stdexcept>
 
 namespace crushbox {
@@ -130,7 +131,9 @@ std::string output_reference_markdown()
         "it had. Discs are `material.thickness` thick (1 m by default): every force is N per metre of\n"
         "thickness (N/m) and every energy J/m.\n";
     for (const OutputFile& f : output_files()) {
-        md += "\n## `" + std::string(f.name) + "`\n\n" + f.meaning + ".\n";
+        std::string meaning = f.meaning;
+        meaning[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(meaning[0])));
+        md += "\n## `" + std::string(f.name) + "`\n\n" + meaning + ".\n";
         if (f.columns.empty()) continue;
         md += "\n| column | unit | meaning |\n|---|---|---|\n";
         for (const OutputColumn& c : f.columns)

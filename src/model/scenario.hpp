@@ -321,7 +321,7 @@ struct Scenario {
         v.section("material", material, "the discs, and the fragments they make");
         v.section("breakage", breakage, "the Brazilian-test breakage of discs");
         v.section("container", container, "the open-topped box");
-        v.section("sample", sample, "the discs to start from: exactly one of generate / discs / bed");
+        v.section("sample", sample, "the discs to start from: exactly one of generate (the default) / discs / bed");
         v.section("preparation", preparation, "settling and compaction (skipped when the sample is a bed)");
         v.list("piles", piles, "driven one after another; earlier piles stay where they stopped; an empty list prepares the sample only");
         v.section("output", output, "what is written, and when");

@@ -1,4 +1,5 @@
-// Writing a resolved scenario back as YAML (`crushbox check`, run.yaml): every key, defaults filled in.
+// Writing a resolved scenario back as YAML (`crushbox check`, run.yaml): every key, defaults filled in,
+// except a pile's keys of other shapes (no width for a polygon, no vertices for a flat pile).
 #include <yaml-cpp/yaml.h>
 
 #include "number_format.hpp"
