@@ -82,6 +82,7 @@ const std::vector<OutputFile>& output_files()
           {"max_generation", "", "highest generation at the end of the drive"},
           {"generation_counts", "", "discs per generation (list, index = generation)"},
           {"ground_heave_m", "m", "rise of the ground 1 to 3 pile widths either side of the axis"},
+          {"time_step_s", "s", "the time step in force at the end (time_step: auto chooses it again when fragments appear)"},
           {"wall_s", "s", "wall-clock time of the run"},
           {"steps_per_s", "1/s", "steps per second of wall-clock time"},
           {"fines_kg", "kg", "mass lost to fines"},

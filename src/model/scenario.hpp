@@ -57,10 +57,10 @@ inline bool used_by_shape(const KeyDoc& doc, const std::string& shape)
     return !doc.shapes || (std::string("|") + doc.shapes + "|").find("|" + shape + "|") != std::string::npos;
 }
 
-// solver.time_step: seconds, or "auto" (soft method only)
+// solver.time_step: seconds, or "auto" (src/run/time_step_choice.hpp)
 struct TimeStep {
-    bool automatic = false;
-    double seconds = 1.0e-4;  // s
+    bool automatic = true;    // chosen from the scene (src/run/time_step_choice.hpp)
+    double seconds = 1.0e-4;  // s, when not automatic
 };
 
 struct SolverSettings {
@@ -80,7 +80,7 @@ struct SolverSettings {
     template <class V> void describe(V& v)
     {
         v("method", method, doc("", "contact engine: box2d (rigid contacts solved by Box2D) or soft (linear springs and Coulomb friction, PFC-style)").choice("box2d|soft"));
-        v("time_step", time_step, doc("s", "time step, or auto: safety x the critical step of the smallest disc"));
+        v("time_step", time_step, doc("s", "time step, or auto: chosen from the discs present, again whenever fragments appear (soft: safety x the critical step of the lightest disc; box2d: the largest step at which a contact sinks at most 0.2 of the smallest radius before it carries the crushing force, at most 1e-4 s)"));
         v("safety", safety, doc("", "fraction of the critical time step used with time_step: auto").soft());
         v("velocity_iterations", velocity_iterations, doc("", "Box2D velocity iterations per step").box2d());
         v("position_iterations", position_iterations, doc("", "Box2D position iterations per step").box2d());
