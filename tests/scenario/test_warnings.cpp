@@ -27,6 +27,18 @@ TEST_CASE("warnings: stiffness and damping under box2d change nothing, and say s
     CHECK(has(r, "velocity_iterations: 8"));
 }
 
+TEST_CASE("warnings: Box2D's iterations and continuous collision under soft change nothing, and say so")
+{
+    const Result r = run_crushbox(quick + " --set solver.method=soft --set solver.velocity_iterations=20"
+                                          " --set solver.continuous=true --set solver.damping=0.5");
+    CHECK(r.status == 0);
+    CAPTURE(r.output);
+    CHECK(has(r, "--set solver.velocity_iterations=20: solver.velocity_iterations: solver.method is soft, which ignores"
+                 " this key (only method box2d reads it)"));
+    CHECK(has(r, "solver.continuous: solver.method is soft"));
+    CHECK_FALSE(has(r, "solver.damping: solver.method"));   // soft reads it
+}
+
 TEST_CASE("warnings: the resolved scenario (every key at its default) reads back without one")
 {
     const std::string dir = fresh_dir("warn_resolved");
@@ -38,7 +50,7 @@ TEST_CASE("warnings: the resolved scenario (every key at its default) reads back
     CHECK_FALSE(has(second, "warning"));
 }
 
-TEST_CASE("warnings: a pile shorter than its drive, frames_at beyond the final depth; --quiet silences them")
+TEST_CASE("warnings: a pile shorter than its drive, frames_at beyond the final depth, and --quiet silences them")
 {
     const std::string dir = fresh_dir("warn_scene");
     const std::string file = write_file(dir + "/short.yaml",
@@ -51,9 +63,9 @@ TEST_CASE("warnings: a pile shorter than its drive, frames_at beyond the final d
     CHECK(r.status == 0);
     CAPTURE(r.output);
     // 0.04 m deep from 0.002 m above the ground: at least 0.042 m of pile
-    CHECK(has(r, "short.yaml:4:42: piles.0.length: 0.03 m long, shorter than the pile is driven (0.04 m deep from 0.002 m"));
+    CHECK(has(r, "short.yaml:4:45: piles.0.length: 0.03 m long, shorter than the pile is driven (0.04 m deep from 0.002 m"));
     CHECK(has(r, "a pile at least 0.042 m long"));
-    CHECK(has(r, "short.yaml:5:12: output.frames_at.1: 0.05 m is deeper than any pile is driven (0.04 m)"));
+    CHECK(has(r, "short.yaml:5:21: output.frames_at.1: 0.05 m is deeper than any pile is driven (0.04 m)"));
     CHECK_FALSE(has(r, "frames_at.0"));
 
     // a polygon's length is its outline's height: 2 cm tall, driven 4 cm

@@ -7,7 +7,7 @@
 
 using namespace crushbox;
 
-TEST_CASE("key list: every key once, in file order, each with a meaning; items numbered or labelled")
+TEST_CASE("key list: every key once, in file order, each with a meaning, items numbered or labelled")
 {
     Scenario s;
     s.piles.assign(2, PileSpec{});
