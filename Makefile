@@ -3,7 +3,7 @@
 PACKAGES := cmake g++ make libbox2d-dev libeigen3-dev libyaml-cpp-dev doctest-dev libcairo2-dev pkg-config
 JOBS ?= 2
 
-.PHONY: demo test test-slurm build deps reproduce clean
+.PHONY: demo test test-slurm build deps reproduce docs clean
 
 deps:
 	@missing=""; for p in $(PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
@@ -17,7 +17,10 @@ build: deps
 	cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 	cmake --build build -j $(JOBS)
 
-demo: build
+# the demo needs the program only, not the tests and benchmarks
+demo: deps
+	cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+	cmake --build build -j $(JOBS) --target crushbox
 	./build/crushbox run scenarios/quick.yaml --out runs/quick
 
 test: build
@@ -29,6 +32,10 @@ test-slurm: build
 
 reproduce: build
 	bash tools/reproduce.sh
+
+# docs/scenario-keys.md and docs/output-files.md, from the program itself
+docs: build
+	bash tools/make_docs.sh
 
 clean:
 	rm -rf build

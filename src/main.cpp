@@ -8,8 +8,13 @@
 #include "input_error.hpp"
 #include "cairo_pictures.hpp"
 #include "gather.hpp"
+#include "key_reference.hpp"
+#include "output_columns.hpp"
+#include "pile_report.hpp"
 #include "run.hpp"
+#include "sample_fit_check.hpp"
 #include "scenario_check.hpp"
+#include "scenario_warnings.hpp"
 #include "sweep_command.hpp"
 #include "yaml_scenario.hpp"
 
@@ -32,6 +37,7 @@ const char* usage =
     "       crushbox render DIR\n"
     "       crushbox sweep FILE.yaml [--jobs N] [--out DIR] [--quiet] [--slurm [--slurm-option=OPT]...]\n"
     "       crushbox gather DIR\n"
+    "       crushbox keys [output]\n"
     "       crushbox --help | COMMAND --help | --version\n";
 
 const char* help_run =
@@ -40,13 +46,21 @@ const char* help_run =
     "  writes run.yaml, preparation.csv, series.csv, crush_events.csv, particles_final.csv, summary.yaml.\n"
     "  --out DIR          output folder (default: output.directory, else runs/<name>)\n"
     "  --set KEY=VALUE    override one key: dotted path, list index as a number (piles.0.depth=0.15)\n"
-    "  --quiet            print only errors\n"
+    "  --quiet            print only errors (no warnings, no progress)\n"
     "  --resume           continue a killed run from its last checkpoint\n"
     "Exit status: 0 done, 2 bad input, 3 the simulation became unhealthy, 1 anything else.\n";
 
 const char* help_check =
     "crushbox check FILE.yaml [--set KEY=VALUE]...\n"
-    "  Validates the scenario and prints it with every default filled in, as YAML. Exit 0 or 2.\n";
+    "  Validates the scenario and prints it with every default filled in, as YAML (a polygon pile's edges\n"
+    "  and their faces as comments after it); warnings go to stderr. Exit 0 or 2.\n"
+    "  Every key with its default, unit and meaning: crushbox keys (docs/scenario-keys.md).\n";
+
+const char* help_keys =
+    "crushbox keys [output]\n"
+    "  Prints every scenario key with its default, unit, the method that uses it and its meaning, as\n"
+    "  Markdown (docs/scenario-keys.md). With `output`: every output file and column with its unit\n"
+    "  (docs/output-files.md).\n";
 
 const char* help_render =
     "crushbox render DIR\n"
@@ -144,22 +158,30 @@ std::string command_line(int argc, char** argv)
     return s;
 }
 
-// read, apply --set, validate: throws InputError with every problem
+// read, apply --set, validate (then, when valid, the sample against the container and the piles):
+// prints the warnings unless quiet, throws InputError with every problem
 Scenario load_checked(const Arguments& a)
 {
     SourceMap where;
     std::vector<Problem> problems;
     Scenario scenario = load_scenario(a.file, a.sets, where, problems);
-    for (Problem& p : check_scenario(scenario, where)) problems.push_back(std::move(p));
+    add_new_keys(problems, check_scenario(scenario, where));
+    if (!a.quiet)
+        for (const Problem& w : scenario_warnings(scenario, where)) std::fprintf(stderr, "%s\n", format_warning(w).c_str());
+    if (problems.empty()) problems = check_sample_fit(scenario, where);
     if (!problems.empty()) throw InputError(problems);
     return scenario;
 }
 
 int dispatch(const Arguments& a, int argc, char** argv)
 {
+    if (a.command == "keys") {
+        std::fputs((a.file == "output" ? output_reference_markdown() : key_reference_markdown()).c_str(), stdout);
+        return exit_done;
+    }
     if (a.command == "check") {
         const Scenario s = load_checked(a);
-        std::fputs(scenario_to_yaml(s).c_str(), stdout);
+        std::fputs((scenario_to_yaml(s) + polygon_face_report(s)).c_str(), stdout);
         return exit_done;
     }
     if (a.command == "run") {
@@ -207,18 +229,26 @@ int main(int argc, char** argv)
         if (a.help) return std::fputs(usage, stdout), exit_done;
         return bad_usage("no command given");
     }
-    if (a.command != "run" && a.command != "check" && a.command != "render" && a.command != "sweep" && a.command != "gather")
-        return bad_usage("unknown command '" + a.command + "' (run, check, render, sweep or gather)");
+    if (a.command != "run" && a.command != "check" && a.command != "render" && a.command != "sweep" && a.command != "gather" &&
+        a.command != "keys")
+        return bad_usage("unknown command '" + a.command + "' (run, check, render, sweep, gather or keys)");
     if (a.help) {
-        std::fputs(a.command == "run" ? help_run : a.command == "check" ? help_check : a.command == "sweep" ? help_sweep
-                   : a.command == "gather" ? help_gather : help_render, stdout);
+        std::fputs(a.command == "run"      ? help_run
+                   : a.command == "check"  ? help_check
+                   : a.command == "sweep"  ? help_sweep
+                   : a.command == "gather" ? help_gather
+                   : a.command == "keys"   ? help_keys
+                                           : help_render,
+                   stdout);
         return exit_done;
     }
     if ((a.jobs > 0 || a.slurm || !a.slurm_options.empty()) && a.command != "sweep")
         return bad_usage("--jobs, --slurm and --slurm-option belong to crushbox sweep");
     if ((!a.sets.empty() || a.resume) && a.command != "run" && a.command != "check")
         return bad_usage("--set and --resume belong to crushbox run (a sweep sets its values in the sweep file's grid)");
-    if (a.file.empty())
+    if (a.command == "keys" && !a.file.empty() && a.file != "output")
+        return bad_usage("keys takes nothing, or 'output'");
+    if (a.file.empty() && a.command != "keys")
         return bad_usage(a.command == "render" || a.command == "gather" ? a.command + " needs a folder"
                          : a.command == "sweep" ? "sweep needs a sweep file" : a.command + " needs a scenario file");
 
