@@ -7,7 +7,9 @@
 #include "health.hpp"
 #include "input_error.hpp"
 #include "cairo_pictures.hpp"
+#include "atomic_file.hpp"
 #include "run.hpp"
+#include "stop_signal.hpp"
 #include "scenario_check.hpp"
 #include "yaml_scenario.hpp"
 
@@ -38,7 +40,9 @@ const char* help_run =
     "  --set KEY=VALUE    override one key: dotted path, list index as a number (piles.0.depth=0.15)\n"
     "  --quiet            print only errors\n"
     "  --resume           continue a killed run from its last checkpoint\n"
-    "Exit status: 0 done, 2 bad input, 3 the simulation became unhealthy, 1 anything else.\n";
+    "Exit status: 0 done, 2 bad input or an output that cannot be written (full disk), 3 the simulation\n"
+    "became unhealthy (summary.yaml says where), 130 / 143 stopped by SIGINT / SIGTERM (resume with\n"
+    "--resume), 1 anything else.\n";
 
 const char* help_check =
     "crushbox check FILE.yaml [--set KEY=VALUE]...\n"
@@ -124,6 +128,8 @@ int dispatch(const Arguments& a, int argc, char** argv)
         o.command_line = command_line(argc, argv);
         o.quiet = a.quiet;
         o.resume = a.resume;
+        if (!a.quiet) o.notice = [](const std::string& text) { std::fprintf(stderr, "crushbox: %s\n", text.c_str()); };
+        install_stop_handlers();
         run_scenario(s, o);
         if (!a.quiet) std::fprintf(stderr, "crushbox: done: %s\n", o.out_dir.c_str());
         return exit_done;
@@ -161,6 +167,12 @@ int main(int argc, char** argv)
     } catch (const InputError& e) {
         for (const Problem& p : e.problems()) std::fprintf(stderr, "%s\n", format_problem(p).c_str());
         return exit_bad_input;
+    } catch (const WriteError& e) {
+        std::fprintf(stderr, "\ncrushbox: error: %s (the last checkpoint, if any, is left as it was)\n", e.what());
+        return exit_bad_input;
+    } catch (const Stopped& e) {
+        std::fprintf(stderr, "\ncrushbox: %s\n", e.what());
+        return e.exit_status();
     } catch (const HealthError& e) {
         std::fprintf(stderr, "\ncrushbox: unhealthy: %s\n", e.what());
         return exit_unhealthy;

@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
-#include <stdexcept>
 
 namespace crushbox {
 namespace {
@@ -24,18 +23,18 @@ void write_file_atomically(const std::string& path, const std::string& text)
 {
     const std::string tmp = temporary_name(path);
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+    if (!f) throw WriteError("cannot write " + path + ": " + std::strerror(errno));
     const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0;
     const int write_errno = errno;
     if (std::fclose(f) != 0 || !written) {
         const int e = written ? errno : write_errno;
         std::remove(tmp.c_str());
-        throw std::runtime_error("cannot write " + path + ": " + std::strerror(e));
+        throw WriteError("cannot write " + path + ": " + std::strerror(e));
     }
     if (std::rename(tmp.c_str(), path.c_str()) != 0) {
         const int e = errno;
         std::remove(tmp.c_str());
-        throw std::runtime_error("cannot write " + path + " (renaming " + tmp + "): " + std::strerror(e));
+        throw WriteError("cannot write " + path + " (renaming " + tmp + "): " + std::strerror(e));
     }
 }
 

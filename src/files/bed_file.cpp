@@ -220,14 +220,16 @@ void write_bed(const std::string& path, const Bed& bed)
 
     try {
         write_file_atomically(path, text);
-    } catch (const std::runtime_error& e) {
-        throw std::runtime_error(std::string("bed file: ") + e.what());
+    } catch (const WriteError& e) {
+        throw WriteError(std::string("bed file: ") + e.what());
     }
 }
 
-Bed read_bed(const std::string& path)
+Bed read_bed(const std::string& path) { return parse_bed(path, read_text(path)); }
+
+Bed parse_bed(const std::string& path, std::string text)
 {
-    BedReader r(path, read_text(path));
+    BedReader r(path, std::move(text));
     std::vector<Token> t;
     std::string_view raw;
 

@@ -42,11 +42,13 @@ struct Bed {
 };
 
 // Writes atomically: a temporary file in the same folder, then renamed over `path`, so a reader
-// never sees half a bed. Throws std::runtime_error on I/O failure (the message names the path).
+// never sees half a bed. Throws WriteError on I/O failure (the message names the path).
 void write_bed(const std::string& path, const Bed& bed);
 
 // Throws InputError (file `path`, key path "sample.bed", the line and column where known) on a
 // missing, unreadable, truncated, foreign or invalid file.
 Bed read_bed(const std::string& path);
+// The same from the file's text (`path` names it in errors).
+Bed parse_bed(const std::string& path, std::string text);
 
 } // namespace crushbox

@@ -1,11 +1,14 @@
 #pragma once
 // One CSV writer for every table of the output folder: a header, then rows flushed as written
 // (a killed run keeps what it had, SPEC section 3).
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "atomic_file.hpp"
 #include "number_format.hpp"
 
 namespace crushbox {
@@ -15,23 +18,23 @@ public:
     CsvWriter() = default;
     // append = true continues an existing file (resume) without writing the header again
     CsvWriter(const std::string& path, const std::vector<std::string>& columns, bool append = false)
-        : columns_(columns.size())
+        : path_(path), columns_(columns.size())
     {
         file_ = std::fopen(path.c_str(), append ? "a" : "w");
-        if (!file_) throw std::runtime_error("cannot write " + path);
+        if (!file_) fail();
         if (!append) {
             std::string header;
             for (const std::string& c : columns) header += (header.empty() ? "" : ",") + c;
-            std::fprintf(file_, "%s\n", header.c_str());
-            std::fflush(file_);
+            put(header);
         }
     }
     CsvWriter(const CsvWriter&) = delete;
     CsvWriter& operator=(const CsvWriter&) = delete;
-    CsvWriter(CsvWriter&& o) noexcept : file_(o.file_), columns_(o.columns_) { o.file_ = nullptr; }
+    CsvWriter(CsvWriter&& o) noexcept : file_(o.file_), path_(std::move(o.path_)), columns_(o.columns_) { o.file_ = nullptr; }
     CsvWriter& operator=(CsvWriter&& o) noexcept
     {
         std::swap(file_, o.file_);
+        std::swap(path_, o.path_);
         columns_ = o.columns_;
         return *this;
     }
@@ -57,12 +60,19 @@ public:
         if (cells.size() != columns_) throw std::logic_error("csv row with the wrong number of cells");
         std::string line;
         for (const Cell& c : cells) line += (line.empty() ? "" : ",") + c.text;
-        std::fprintf(file_, "%s\n", line.c_str());
-        std::fflush(file_);
+        put(line);
     }
 
 private:
+    // one line, flushed; a failed write (a full disk) is an error, not a silent gap
+    void put(const std::string& line)
+    {
+        if (std::fprintf(file_, "%s\n", line.c_str()) < 0 || std::fflush(file_) != 0) fail();
+    }
+    [[noreturn]] void fail() const { throw WriteError("cannot write " + path_ + ": " + std::strerror(errno)); }
+
     std::FILE* file_ = nullptr;
+    std::string path_;
     std::size_t columns_ = 0;
 };
 

@@ -1,6 +1,7 @@
 #include "checkpoint.hpp"
 #include "atomic_file.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -11,7 +12,10 @@
 namespace crushbox {
 namespace {
 
-constexpr int format_version = 2;
+constexpr int format_version = 3;
+constexpr long long max_next_id = 100000000;   // ids a checkpoint may hold (memory for the id tables)
+
+const char* stage_names[] = {"settle", "compact", "unload", "done"};
 
 // writes numbers in their shortest exact form, separated by spaces
 class Line {
@@ -81,11 +85,15 @@ void write_checkpoint(const std::string& out_dir, const Checkpoint& c)
     std::string s = "crushbox-checkpoint " + std::to_string(format_version) + "\n";
     s += (Line("scenario") << c.scenario_fingerprint).str();
     s += (Line("run") << c.step << c.time_s << c.crushes << c.fines_kg << c.wall_s << c.frames_written).str();
-    s += (Line("files") << std::uint64_t(c.series_bytes) << std::uint64_t(c.crush_bytes)).str();
+    s += (Line("files") << (long long)c.series_bytes << (long long)c.crush_bytes << (long long)c.preparation_bytes).str();
     const RunDiagnostics& g = c.diagnostics;
     s += (Line("diagnostics") << g.max_overlap_fraction << g.window_walls_N << g.window_load_N << g.balance_error_sum
                               << g.balance_error_max << g.balance_rows << c.profile.solve_s << c.profile.gather_s
                               << c.profile.break_s)
+             .str();
+    const PreparationState& q = c.preparation;
+    s += (Line("preparation") << q.stage << q.next_row_s << q.settle_end_s << q.judge_from_s << q.target_N
+                              << q.top_wall_face_m << int(q.frictionless) << q.max_contact_N << q.top_wall_N)
              .str();
     s += (Line("results") << c.results.size()).str();
     for (const PileResult& r : c.results) {
@@ -103,6 +111,11 @@ void write_checkpoint(const std::string& out_dir, const Checkpoint& c)
              .str();
     s += (Line("recent") << d.recent.size()).str();
     for (const auto& [a, f] : d.recent) s += (Line("f") << a << f.tip_N << f.outer_shaft_N << f.inner_shaft_N).str();
+    s += (Line("springs") << c.springs.size()).str();
+    for (const ShearSpring& k : c.springs)
+        s += (Line("s") << int(k.a.kind) << (long long)k.a.index << int(k.a.face) << int(k.b.kind) << (long long)k.b.index
+                        << int(k.b.face) << k.shear_N)
+                 .str();
     const Particles& p = c.particles;
     s += (Line("discs") << p.size() << (long long)p.next_id).str();
     for (std::size_t i = 0; i < p.size(); ++i)
@@ -121,6 +134,11 @@ Checkpoint read_checkpoint(const std::string& out_dir)
     const std::string path = checkpoint_path(out_dir);
     std::ifstream in(path);
     if (!in) throw InputError(Problem{path, 0, 0, "", "no checkpoint to resume from (run without --resume)"});
+    return parse_checkpoint(in, path);
+}
+
+Checkpoint parse_checkpoint(std::istream& in, const std::string& path)
+{
     Reader r(in, path);
     Checkpoint c;
     int version = 0;
@@ -130,11 +148,13 @@ Checkpoint read_checkpoint(const std::string& out_dir)
     { auto& s = r.expect("run"); s >> c.step >> c.time_s >> c.crushes >> c.fines_kg >> c.wall_s >> c.frames_written; r.check(s, "run"); }
     {
         auto& s = r.expect("files");
-        std::uint64_t a = 0, b = 0;
-        s >> a >> b;
+        long long a = -1, b = -1, q = -1;
+        s >> a >> b >> q;
         r.check(s, "files");
-        c.series_bytes = a;
-        c.crush_bytes = b;
+        if (a < 0 || b < 0 || q < 0) r.fail("negative file sizes");
+        c.series_bytes = std::uintmax_t(a);
+        c.crush_bytes = std::uintmax_t(b);
+        c.preparation_bytes = std::uintmax_t(q);
     }
     {
         auto& s = r.expect("diagnostics");
@@ -143,8 +163,27 @@ Checkpoint read_checkpoint(const std::string& out_dir)
             g.balance_rows >> c.profile.solve_s >> c.profile.gather_s >> c.profile.break_s;
         r.check(s, "diagnostics");
     }
-    std::size_t n = 0;
-    { auto& s = r.expect("results"); s >> n; r.check(s, "results"); }
+    {
+        auto& s = r.expect("preparation");
+        PreparationState& q = c.preparation;
+        int frictionless = -1;
+        s >> q.stage >> q.next_row_s >> q.settle_end_s >> q.judge_from_s >> q.target_N >> q.top_wall_face_m >> frictionless >>
+            q.max_contact_N >> q.top_wall_N;
+        r.check(s, "preparation");
+        if (std::find(std::begin(stage_names), std::end(stage_names), q.stage) == std::end(stage_names))
+            r.fail("unknown preparation stage '" + q.stage + "'");
+        if (frictionless != 0 && frictionless != 1) r.fail("frictionless is 0 or 1");
+        q.frictionless = frictionless == 1;
+    }
+    // counts are read as signed numbers so that "-1" is refused, not taken as a huge count
+    auto count = [&](std::istringstream& s, const char* what) {
+        long long v = -1;
+        s >> v;
+        r.check(s, what);
+        if (v < 0 || v > max_next_id) r.fail(std::string("a count of ") + what + " out of range");
+        return std::size_t(v);
+    };
+    std::size_t n = count(r.expect("results"), "results");
     for (std::size_t i = 0; i < n; ++i) {
         auto& s = r.expect("pile");
         PileResult p;
@@ -152,7 +191,8 @@ Checkpoint read_checkpoint(const std::string& out_dir)
             p.tip_elevation_m >> p.steps >> p.particles_start >> p.particles_end >> p.crushed >> p.max_generation >>
             p.ground_heave_m;
         r.check(s, "pile result");
-        for (long long count; s >> count;) p.generation_counts.push_back(count);
+        if (p.max_generation < 0 || p.max_generation > 1000) r.fail("max_generation out of range");
+        for (long long k; s >> k;) p.generation_counts.push_back(k);
         c.results.push_back(p);
     }
     DriveState& d = c.drive;
@@ -163,7 +203,8 @@ Checkpoint read_checkpoint(const std::string& out_dir)
             d.particles_start;
         r.check(s, "drive");
     }
-    { auto& s = r.expect("recent"); s >> n; r.check(s, "recent"); }
+    if (d.pile < -1) r.fail("a pile index below -1");
+    n = count(r.expect("recent"), "recent forces");
     for (std::size_t i = 0; i < n; ++i) {
         auto& s = r.expect("f");
         double a = 0;
@@ -172,14 +213,38 @@ Checkpoint read_checkpoint(const std::string& out_dir)
         r.check(s, "force");
         d.recent.emplace_back(a, f);
     }
+    n = count(r.expect("springs"), "springs");
+    for (std::size_t i = 0; i < n; ++i) {
+        auto& s = r.expect("s");
+        int kind_a = -1, face_a = -1, kind_b = -1, face_b = -1;
+        long long index_a = 0, index_b = 0;
+        ShearSpring k;
+        s >> kind_a >> index_a >> face_a >> kind_b >> index_b >> face_b >> k.shear_N;
+        r.check(s, "spring");
+        if (kind_a < 0 || kind_a > int(BodyKind::pile) || kind_b < 0 || kind_b > int(BodyKind::pile) || face_a < 0 ||
+            face_a > int(Face::inner_shaft) || face_b < 0 || face_b > int(Face::inner_shaft))
+            r.fail("a spring's body kind or face out of range");
+        k.a = BodyRef{BodyKind(kind_a), index_a, Face(face_a)};
+        k.b = BodyRef{BodyKind(kind_b), index_b, Face(face_b)};
+        c.springs.push_back(k);
+    }
     long long next_id = 0;
-    { auto& s = r.expect("discs"); s >> n >> next_id; r.check(s, "discs"); }
+    {
+        auto& s = r.expect("discs");
+        n = count(s, "discs");
+        s >> next_id;
+        r.check(s, "discs");
+        if (next_id < 0 || next_id > max_next_id) r.fail("next_id out of range");
+    }
     for (std::size_t i = 0; i < n; ++i) {
         auto& s = r.expect("d");
         Disc disc;
-        long long id = 0;
+        long long id = -1;
         s >> id >> disc.x >> disc.y >> disc.radius >> disc.generation >> disc.vx >> disc.vy >> disc.omega;
         r.check(s, "disc");
+        if (id < 0 || id >= next_id) r.fail("a disc id outside [0, next_id)");
+        if (id < std::int64_t(c.particles.slot_of_id.size()) && c.particles.slot_of_id[id] >= 0) r.fail("a disc id twice");
+        if (!(disc.radius > 0) || disc.generation < 0) r.fail("a disc radius <= 0 or generation < 0");
         disc.id = id;
         c.particles.add(disc);
     }

@@ -2,27 +2,34 @@
 // Checkpoints for `crushbox run --resume` (SPEC sections 3 and 5): the state of a pile drive,
 // written to DIR/state/checkpoint.txt atomically (temporary file, then rename).
 //
-// Format `crushbox-checkpoint 2`, text, one record per line, numbers in their shortest exact form:
-//   crushbox-checkpoint 2
+// Format `crushbox-checkpoint 3`, text, one record per line, numbers in their shortest exact form
+// (doubles as format_number writes them: they read back to the same bits):
+//   crushbox-checkpoint 3
 //   scenario <fingerprint of the resolved scenario>     resuming another scenario is refused
 //   run <step> <time_s> <crushes> <fines_kg> <wall_s> <frames written>
-//   files <bytes of series.csv> <bytes of crush_events.csv>   cut back to these on resume
+//   files <bytes of series.csv> <bytes of crush_events.csv> <bytes of preparation.csv>   cut back to these
 //   diagnostics <max overlap> <balance window walls, load> <balance sum, max, rows> <solve_s gather_s break_s>
+//   preparation <stage> <next_row_s> <settle_end_s> <judge_from_s> <target_N> <top_wall_face_m>
+//       <frictionless 0|1> <max_contact_N> <top_wall_N>          stage: settle compact unload done
 //   results <n>, then n lines: name tip outer inner depth tip_elevation steps particles_start
 //       particles_end crushed max_generation heave count_0 ... count_max_generation
 //   drive <pile> <surface> <side_before> <tip_start> <tip_final> <tip> <next_row> <next_frame> <row tip outer inner steps>
-//       <crushes_before> <steps_before> <particles_start>
+//       <crushes_before> <steps_before> <particles_start>          pile -1: no drive begun
 //   recent <n>, then n lines: advance tip outer inner
-//   discs <n> <next_id>, then n lines: id x y radius generation vx vy omega
+//   springs <n>, then n lines: kind_a index_a face_a kind_b index_b face_b shear_N   (soft engine)
+//   discs <n> <next_id>, then n lines: id x y radius generation vx vy omega   (in slot order)
 //   end
-// What it does not hold: Box2D's contact cache (warm-start impulses), so a resumed run is close
-// to an uninterrupted one, not identical (README, limitations).
+// Exact resume (SPEC section 5): the run rebuilds its engine from this state at every checkpoint
+// step (run_state.hpp), written or not, so a resumed run repeats the uninterrupted one.
 #include <cstdint>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
 #include "particles.hpp"
+#include "engine.hpp"
 #include "pile_drive.hpp"
+#include "preparation.hpp"
 
 namespace crushbox {
 
@@ -36,10 +43,12 @@ struct Checkpoint {
     int frames_written = 0;                  // frames/NNNN so far
     RunDiagnostics diagnostics;              // for summary.yaml
     StageProfile profile;
-    std::uintmax_t series_bytes = 0, crush_bytes = 0;
+    std::uintmax_t series_bytes = 0, crush_bytes = 0, preparation_bytes = 0;
+    PreparationState preparation;            // stage "done" once the piles are driven
     std::vector<PileResult> results;         // piles already driven
     DriveState drive;                        // the pile being driven
-    Particles particles;
+    std::vector<ShearSpring> springs;        // the engine's state beyond the discs (soft)
+    Particles particles;                     // in slot order
 };
 
 std::uint64_t fingerprint(const std::string& text);   // FNV-1a, 64 bit
@@ -48,5 +57,7 @@ std::string checkpoint_path(const std::string& out_dir);
 void write_checkpoint(const std::string& out_dir, const Checkpoint& checkpoint);
 // Throws InputError when the file is missing parts or is not a checkpoint.
 Checkpoint read_checkpoint(const std::string& out_dir);
+// The same from text (`path` names it in errors).
+Checkpoint parse_checkpoint(std::istream& in, const std::string& path);
 
 } // namespace crushbox

@@ -97,6 +97,27 @@ DriveState start_drive(RunContext& ctx, int k)
     return d;
 }
 
+PileResult pile_result(const RunContext& ctx, const DriveState& d)
+{
+    const PileSpec& spec = ctx.scenario.piles[d.pile];
+    ForceSum last;
+    for (const auto& [a, f] : d.recent) last.add(f);
+    PileResult r;
+    r.name = spec.name;
+    r.final_forces = last.mean();
+    r.depth_m = d.depth();
+    r.tip_elevation_m = d.tip;
+    r.steps = ctx.step - d.steps_before;
+    r.particles_start = d.particles_start;
+    r.particles_end = ctx.particles.size();
+    r.crushed = ctx.crushes - d.crushes_before;
+    r.max_generation = max_generation(ctx.particles);
+    r.generation_counts.assign(r.max_generation + 1, 0);
+    for (int g : ctx.particles.generation) ++r.generation_counts[g];
+    r.ground_heave_m = side_surface(ctx, spec.x, 2 * pile_half_width(spec)) - d.side_before;
+    return r;
+}
+
 void continue_drive(RunContext& ctx, DriveState& d, CsvWriter& series,
                     const std::function<void(const DriveState&)>& after_step)
 {
@@ -153,23 +174,7 @@ void continue_drive(RunContext& ctx, DriveState& d, CsvWriter& series,
     if (d.row.steps) write_row();
     ctx.progress.finish();
 
-    // what the summary reports
-    ForceSum last;
-    for (const auto& [a, f] : d.recent) last.add(f);
-    PileResult r;
-    r.name = spec.name;
-    r.final_forces = last.mean();
-    r.depth_m = d.depth();
-    r.tip_elevation_m = d.tip;
-    r.steps = ctx.step - d.steps_before;
-    r.particles_start = d.particles_start;
-    r.particles_end = ctx.particles.size();
-    r.crushed = ctx.crushes - d.crushes_before;
-    r.max_generation = max_generation(ctx.particles);
-    r.generation_counts.assign(r.max_generation + 1, 0);
-    for (int g : ctx.particles.generation) ++r.generation_counts[g];
-    r.ground_heave_m = side_surface(ctx, spec.x, 2 * pile_half_width(spec)) - d.side_before;
-    ctx.results.push_back(r);
+    ctx.results.push_back(pile_result(ctx, d));
     ctx.active_pile = -1;
 }
 

@@ -49,4 +49,7 @@ DriveState start_drive(RunContext& ctx, int k);
 void continue_drive(RunContext& ctx, DriveState& drive, CsvWriter& series_csv,
                     const std::function<void(const DriveState&)>& after_step);
 
+// What the summary reports of a drive, from its state now (at its end, or where a run stopped).
+PileResult pile_result(const RunContext& ctx, const DriveState& drive);
+
 } // namespace crushbox

@@ -1,12 +1,34 @@
 #pragma once
 // Sample preparation (SPEC section 2 `preparation`, paper section 4): settle under gravity,
 // compact with the top wall (friction off) until contact forces near crushing, unload, remove it.
+#include <functional>
+#include <string>
+
 #include "run_context.hpp"
 
 namespace crushbox {
 
-// Runs settle and compact on ctx.particles (already in the engine), writing preparation.csv rows.
-void prepare_sample(RunContext& ctx, CsvWriter& preparation_csv);
+// everything the preparation carries from step to step (and what a checkpoint saves)
+struct PreparationState {
+    std::string stage = "start";     // start | settle | compact | unload | done
+    double next_row_s = 0;           // s, time of the next preparation.csv row
+    double settle_end_s = 0;         // s, settle.max_time after settling began
+    double judge_from_s = 0;         // s, speeds are judged from this time (the highest disc could land)
+    double target_N = 0;             // N, compaction's target contact force
+    double top_wall_face_m = 0;      // m, the top wall's bottom face (compact, unload)
+    bool frictionless = false;       // friction is off (compaction)
+    // what the loops test after a step (ContactSummary of the last step)
+    double max_contact_N = 0;        // N
+    double top_wall_N = 0;           // N
+};
+
+// Runs settle and compact on ctx.particles (already in the engine) from `state` on, writing
+// preparation.csv rows; `after_step` runs after every step that the stage goes on from.
+void prepare_sample(RunContext& ctx, CsvWriter& preparation_csv, PreparationState& state,
+                    const std::function<void()>& after_step);
+
+// The top wall with its bottom face at `face_m` (compaction).
+void add_top_wall(RunContext& ctx, double face_m);
 
 // The container: floor and two side walls, boxes outside [0, width] x [0, height].
 ContactMaterial container_material(const ContainerSpec& container);

@@ -1,8 +1,11 @@
 #include "run.hpp"
 
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <memory>
 
 #include "atomic_file.hpp"
 #include "bed_file.hpp"
@@ -14,6 +17,8 @@
 #include "pile_drive.hpp"
 #include "preparation.hpp"
 #include "run_context.hpp"
+#include "run_state.hpp"
+#include "stop_signal.hpp"
 #include "sample_generation.hpp"
 
 namespace crushbox {
@@ -97,11 +102,24 @@ void write_particles_final(RunContext& ctx)
                  ctx.contacts.load[i].coordination, ctx.contacts.load[i].p1});
 }
 
-void write_summary(const RunContext& ctx)
+// a YAML double-quoted scalar
+std::string quoted(const std::string& text)
+{
+    std::string q = "\"";
+    for (char c : text) {
+        if (c == '"' || c == '\\') q += '\\';
+        if (c == '\n') q += "\\n";
+        else q += c;
+    }
+    return q + "\"";
+}
+
+// `results`: the piles driven (and, for a stopped run, the one it stopped in); `stopped`: why, or ""
+void write_summary(const RunContext& ctx, const std::vector<PileResult>& results, const std::string& stopped = "")
 {
     std::string s = "piles:\n";
-    if (ctx.results.empty()) s = "piles: []\n";
-    for (const PileResult& r : ctx.results) {
+    if (results.empty()) s = "piles: []\n";
+    for (const PileResult& r : results) {
         s += "  - name: \"" + r.name + "\"\n";
         s += "    final_tip_N: " + format_number(r.final_forces.tip_N) + "\n";
         s += "    final_outer_shaft_N: " + format_number(r.final_forces.outer_shaft_N) + "\n";
@@ -128,6 +146,7 @@ void write_summary(const RunContext& ctx)
     s += "force_balance_error_max: " + format_number(ctx.diagnostics.balance_error_max) + "\n";
     s += "profile_s: {solve: " + format_number(ctx.profile.solve_s) + ", gather: " + format_number(ctx.profile.gather_s) +
          ", break: " + format_number(ctx.profile.break_s) + "}\n";
+    if (!stopped.empty()) s += "stopped: {step: " + std::to_string(ctx.step) + ", reason: " + quoted(stopped) + "}\n";
     write_file_atomically(ctx.out_dir + "/summary.yaml", s);
 }
 
@@ -175,25 +194,41 @@ std::string default_out_dir(const Scenario& s)
 
 namespace {
 
-// a checkpoint of the drive in progress, every output.checkpoint_every seconds of wall time
-void save_checkpoint(RunContext& ctx, const DriveState& drive, std::uint64_t scenario_fingerprint)
+// frames/NNNN* written after the checkpoint: a resumed run writes them again
+void remove_frames_from(const std::string& out_dir, int first_index)
 {
-    Checkpoint c;
-    c.scenario_fingerprint = scenario_fingerprint;
-    c.step = ctx.step;
-    c.time_s = ctx.time_s;
-    c.crushes = ctx.crushes;
-    c.fines_kg = ctx.fines_kg;
-    c.wall_s = ctx.wall_s();
-    c.frames_written = ctx.frames_written;
-    c.diagnostics = ctx.diagnostics;
-    c.profile = ctx.profile;
-    c.series_bytes = fs::file_size(ctx.out_dir + "/series.csv");
-    c.crush_bytes = fs::file_size(ctx.out_dir + "/crush_events.csv");
-    c.results = ctx.results;
-    c.drive = drive;
-    c.particles = ctx.particles;
-    write_checkpoint(ctx.out_dir, c);
+    std::error_code ec;
+    const fs::path dir = fs::path(out_dir) / "frames";
+    if (!fs::is_directory(dir, ec)) return;
+    std::vector<fs::path> stale;
+    for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+        const std::string stem = e.path().stem().string();
+        if (stem.size() < 4) continue;
+        const std::string digits = stem.substr(stem.size() - 4);
+        if (digits.find_first_not_of("0123456789") == std::string::npos && std::stoi(digits) >= first_index)
+            stale.push_back(e.path());
+    }
+    for (const fs::path& p : stale) fs::remove(p, ec);
+}
+
+// where a resumed run goes on from, for the user
+std::string resume_point(const Scenario& s, const Checkpoint& c)
+{
+    std::string where = "step " + std::to_string(c.step) + ", ";
+    if (c.preparation.stage != "done")
+        return where + "preparation (" + c.preparation.stage + ", t = " + format_number(c.time_s) + " s)";
+    return where + "pile " + s.piles[c.drive.pile].name + " at depth " + format_number(c.drive.depth()) + " m";
+}
+
+// a checkpoint that this scenario cannot continue from (it was checked to be this scenario's)
+void check_fits(const Scenario& s, const Checkpoint& c, const std::string& path)
+{
+    const int piles = int(s.piles.size());
+    const bool fits = c.preparation.stage != "done" ? c.results.empty() && c.drive.pile == -1
+                                                    : c.drive.pile >= 0 && c.drive.pile < piles &&
+                                                          int(c.results.size()) == c.drive.pile;
+    if (!fits)
+        throw InputError(Problem{path, 0, 0, "", "the checkpoint's piles do not fit the scenario (run without --resume)"});
 }
 
 } // namespace
@@ -201,6 +236,10 @@ void save_checkpoint(RunContext& ctx, const DriveState& drive, std::uint64_t sce
 void run_scenario(const Scenario& s, const RunOptions& options)
 {
     const std::uint64_t scenario_id = fingerprint(options.resolved_yaml);
+    auto notice = [&](const std::string& text) {
+        if (options.notice) options.notice(text);
+    };
+    const fs::path summary_path = fs::path(options.out_dir) / "summary.yaml";
 
     // everything that can be bad input is looked at before the folder is touched
     const bool resuming = options.resume && fs::exists(checkpoint_path(options.out_dir));
@@ -213,9 +252,9 @@ void run_scenario(const Scenario& s, const RunOptions& options)
             throw InputError(Problem{checkpoint_path(options.out_dir), 0, 0, "",
                                      "the checkpoint belongs to another scenario or other --set values (resume with "
                                      "the same ones, or run without --resume)"});
-        particles = std::move(resumed.particles);
+        check_fits(s, resumed, checkpoint_path(options.out_dir));
     } else {
-        if (options.resume && fs::exists(fs::path(options.out_dir) / "summary.yaml"))
+        if (options.resume && fs::exists(summary_path))
             throw InputError(Problem{options.out_dir, 0, 0, "",
                                      "this run has finished (summary.yaml exists, no checkpoint): nothing to resume "
                                      "(run without --resume to start again)"});
@@ -226,6 +265,10 @@ void run_scenario(const Scenario& s, const RunOptions& options)
                                      "cannot write '" + scenario_relative(s, s.preparation.save_bed) +
                                          "' (a path in a writable folder)"});
     }
+    if (options.resume && !resuming)
+        notice("nothing to resume in " + options.out_dir + " (no checkpoint): the run starts from the beginning");
+    if (!options.resume && fs::exists(summary_path))
+        notice(options.out_dir + " holds a finished run: it is replaced");
     open_out_dir(options.out_dir);
 
     RunContext ctx(s);
@@ -241,19 +284,22 @@ void run_scenario(const Scenario& s, const RunOptions& options)
 
     // the output files: new, or cut back to the checkpoint and continued
     const std::string series_path = ctx.out_dir + "/series.csv", crush_path = ctx.out_dir + "/crush_events.csv";
+    const std::string preparation_path = ctx.out_dir + "/preparation.csv";
     if (resuming) {
         fs::resize_file(series_path, resumed.series_bytes);
         fs::resize_file(crush_path, resumed.crush_bytes);
+        fs::resize_file(preparation_path, resumed.preparation_bytes);
+        fs::remove(summary_path);   // of a run stopped unhealthy
+        remove_frames_from(ctx.out_dir, resumed.frames_written);
     } else {
         clear_earlier_run(ctx.out_dir);
         write_file_atomically(ctx.out_dir + "/run.yaml", "# crushbox " + options.version + "\n# command: " +
                                                              options.command_line + "\n" + options.resolved_yaml);
     }
-    CsvWriter preparation;
-    if (!resuming)
-        preparation = CsvWriter(ctx.out_dir + "/preparation.csv",
-                                {"stage", "time_s", "top_wall_y_m", "top_N", "bottom_N", "left_N", "right_N",
-                                 "max_contact_N", "kinetic_J", "particles"});
+    CsvWriter preparation(preparation_path,
+                          {"stage", "time_s", "top_wall_y_m", "top_N", "bottom_N", "left_N", "right_N", "max_contact_N",
+                           "kinetic_J", "particles"},
+                          resuming);
     CsvWriter series(series_path,
                      {"pile", "step", "time_s", "depth_m", "tip_elevation_m", "tip_N", "outer_shaft_N", "inner_shaft_N",
                       "total_N", "particles", "crushed", "max_generation", "wall_s"},
@@ -263,55 +309,80 @@ void run_scenario(const Scenario& s, const RunOptions& options)
                                "coordination", "max_force_N", "sigma_t_Pa", "strength_Pa", "fragments", "fines_kg"},
                               resuming);
 
-    // the engine: container and discs
-    ctx.engine = make_engine(engine_settings(s));
-    add_container(*ctx.engine, s.container);
-    for (std::size_t i = 0; i < ctx.particles.size(); ++i) ctx.engine->add_disc(ctx.particles.get(i), disc_material(s));
-
-    // prepare (unless the sample is a prepared bed or the run resumes), then the piles one after another
-    int first_pile = 0;
+    // the engine: container and discs, or the state of the checkpoint
+    PreparationState prep;
+    prep.stage = from_bed ? "done" : "start";
     DriveState drive;
+    std::unique_ptr<Checkpoint> last;   // the state at the last checkpoint step
     if (resuming) {
-        ctx.step = resumed.step;
-        ctx.time_s = resumed.time_s;
-        ctx.crushes = resumed.crushes;
-        ctx.fines_kg = resumed.fines_kg;
-        ctx.frames_written = resumed.frames_written;
-        ctx.diagnostics = resumed.diagnostics;
-        ctx.profile = resumed.profile;
-        ctx.started -= std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-            std::chrono::duration<double>(resumed.wall_s));
-        ctx.results = resumed.results;
-        for (int k = 0; k < int(ctx.results.size()); ++k) place_pile(ctx, k, ctx.results[k].tip_elevation_m);
+        restore_run_state(ctx, resumed);
+        prep = resumed.preparation;
         drive = resumed.drive;
-        place_pile(ctx, drive.pile, drive.tip);
-        first_pile = drive.pile;
-    } else if (!from_bed) {
-        prepare_sample(ctx, preparation);
-        if (!s.preparation.save_bed.empty()) {
-            const std::string path = scenario_relative(s, s.preparation.save_bed);
-            if (fs::path(path).has_parent_path()) fs::create_directories(fs::path(path).parent_path());
-            write_bed(path, Bed{s.container.width, s.container.height, ctx.particles});
-        }
+        notice("resumed " + ctx.out_dir + " at " + resume_point(s, resumed));
+        last = std::make_unique<Checkpoint>(std::move(resumed));
+    } else {
+        ctx.engine = make_engine(engine_settings(s));
+        add_container(*ctx.engine, s.container);
+        for (std::size_t i = 0; i < ctx.particles.size(); ++i) ctx.engine->add_disc(ctx.particles.get(i), disc_material(s));
     }
-    ctx.breakage_on = s.breakage.enabled;
 
-    double last_checkpoint_s = ctx.wall_s();
-    auto after_step = [&](const DriveState& d) {
-        if (ctx.wall_s() - last_checkpoint_s < s.output.checkpoint_every) return;
-        save_checkpoint(ctx, d, scenario_id);
-        last_checkpoint_s = ctx.wall_s();
+    // after every step: a signal stops the run with the last checkpoint; at every checkpoint step the
+    // state is captured, written when output.checkpoint_every has passed, and the engine rebuilt from it
+    double last_written_s = ctx.wall_s();
+    const char* stop_at_text = std::getenv("CRUSHBOX_STOP_AT_STEP");   // test hook: a kill after that checkpoint
+    const long long stop_at = stop_at_text ? std::atoll(stop_at_text) : -1;
+    auto after_step = [&]() {
+        if (const int signal = stop_signal()) {
+            if (!last)
+                throw Stopped(signal, "stopped at step " + std::to_string(ctx.step) +
+                                          ", before the first checkpoint step: nothing to resume");
+            write_checkpoint(ctx.out_dir, *last);
+            throw Stopped(signal, "stopped at step " + std::to_string(ctx.step) + "; --resume goes on from " +
+                                      resume_point(s, *last));
+        }
+        if (ctx.step % checkpoint_grid_steps != 0) return;
+        auto c = std::make_unique<Checkpoint>(capture_run_state(ctx, prep, drive, scenario_id));
+        if (ctx.wall_s() - last_written_s >= s.output.checkpoint_every || ctx.step == stop_at) {
+            write_checkpoint(ctx.out_dir, *c);
+            last_written_s = ctx.wall_s();
+            if (ctx.step == stop_at) std::raise(SIGKILL);
+        }
+        rebuild_engine(ctx, *c);
+        last = std::move(c);
     };
-    for (int k = first_pile; k < int(s.piles.size()); ++k) {
-        if (!(resuming && k == first_pile)) drive = start_drive(ctx, k);
-        continue_drive(ctx, drive, series, after_step);
+
+    try {
+        // prepare (unless the sample is a prepared bed), then the piles one after another
+        if (prep.stage != "done") {
+            prepare_sample(ctx, preparation, prep, after_step);
+            if (!s.preparation.save_bed.empty()) {
+                const std::string path = scenario_relative(s, s.preparation.save_bed);
+                if (fs::path(path).has_parent_path()) fs::create_directories(fs::path(path).parent_path());
+                write_bed(path, Bed{s.container.width, s.container.height, ctx.particles});
+            }
+        }
+        ctx.breakage_on = s.breakage.enabled;
+        for (int k = int(ctx.results.size()); k < int(s.piles.size()); ++k) {
+            if (drive.pile != k) drive = start_drive(ctx, k);
+            continue_drive(ctx, drive, series, [&](const DriveState&) { after_step(); });
+        }
+    } catch (const HealthError& e) {
+        // what the user needs to look at the failure: the summary so far, a last frame, the checkpoint
+        std::vector<PileResult> results = ctx.results;
+        if (ctx.active_pile >= 0 && drive.pile == ctx.active_pile) results.push_back(pile_result(ctx, drive));
+        save_frame(ctx);
+        write_summary(ctx, results, e.what());
+        if (last) write_checkpoint(ctx.out_dir, *last);
+        throw;
     }
 
     write_particles_final(ctx);
     save_frame(ctx);   // the end
     if (s.output.images) draw_charts(series_path, ctx.out_dir);
-    write_summary(ctx);
-    fs::remove(checkpoint_path(ctx.out_dir));
+    write_summary(ctx, ctx.results);
+    std::error_code ec;
+    fs::remove(checkpoint_path(ctx.out_dir), ec);
+    fs::remove(fs::path(ctx.out_dir) / "state", ec);   // only when empty
 }
 
 } // namespace crushbox

@@ -1,5 +1,6 @@
 #pragma once
 // A whole run: sample, preparation, the piles one after another, and the output folder of SPEC section 3.
+#include <functional>
 #include <string>
 
 #include "breakage_pass.hpp"
@@ -16,6 +17,8 @@ struct RunOptions {
     bool quiet = false;
     bool resume = false;          // continue from DIR/state/checkpoint.txt when there is one
     bool progress = true;         // the progress line (only shown on a terminal)
+    // what the user is told beside the progress line (where a run resumed, a finished run replaced)
+    std::function<void(const std::string&)> notice;
 };
 
 // The engine's and the breakage pass's settings from a scenario (also used by the benchmarks).
@@ -27,7 +30,9 @@ BreakageModel breakage_model(const Scenario& scenario);
 std::string default_out_dir(const Scenario& scenario);
 
 // Throws InputError for bad input found before anything is written (bed file, output folder),
-// HealthError when the simulation becomes unhealthy.
+// WriteError when an output file cannot be written (full disk, removed folder), HealthError when the
+// simulation becomes unhealthy (after writing summary.yaml with `stopped`, a frame and the last
+// checkpoint), Stopped after SIGINT / SIGTERM (after writing the last checkpoint).
 void run_scenario(const Scenario& scenario, const RunOptions& options);
 
 } // namespace crushbox

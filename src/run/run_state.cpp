@@ -1,0 +1,82 @@
+#include "run_state.hpp"
+
+#include <filesystem>
+
+#include "atomic_file.hpp"
+#include "run.hpp"
+
+namespace crushbox {
+namespace {
+
+// the size of an output file; a missing file means the folder was removed under the run
+std::uintmax_t size_of(const std::string& path)
+{
+    std::error_code ec;
+    const std::uintmax_t n = std::filesystem::file_size(path, ec);
+    if (ec) throw WriteError("cannot write " + path + ": the output folder or the file was removed during the run");
+    return n;
+}
+
+} // namespace
+
+Checkpoint capture_run_state(const RunContext& ctx, const PreparationState& preparation, const DriveState& drive,
+                             std::uint64_t scenario_fingerprint)
+{
+    Checkpoint c;
+    c.scenario_fingerprint = scenario_fingerprint;
+    c.step = ctx.step;
+    c.time_s = ctx.time_s;
+    c.crushes = ctx.crushes;
+    c.fines_kg = ctx.fines_kg;
+    c.wall_s = ctx.wall_s();
+    c.frames_written = ctx.frames_written;
+    c.diagnostics = ctx.diagnostics;
+    c.profile = ctx.profile;
+    c.series_bytes = size_of(ctx.out_dir + "/series.csv");
+    c.crush_bytes = size_of(ctx.out_dir + "/crush_events.csv");
+    c.preparation_bytes = size_of(ctx.out_dir + "/preparation.csv");
+    c.preparation = preparation;
+    // what the preparation's loops test after this step
+    c.preparation.max_contact_N = ctx.contacts.max_contact_N;
+    c.preparation.top_wall_N = ctx.contacts.wall_N[int(Wall::top)];
+    c.results = ctx.results;
+    c.drive = drive;
+    c.springs = ctx.engine->shear_springs();
+    c.particles = ctx.particles;
+    return c;
+}
+
+void rebuild_engine(RunContext& ctx, const Checkpoint& c)
+{
+    const Scenario& s = ctx.scenario;
+    ctx.engine = make_engine(engine_settings(s));
+    add_container(*ctx.engine, s.container);
+    const std::string& stage = c.preparation.stage;
+    if (stage == "compact" || stage == "unload") add_top_wall(ctx, c.preparation.top_wall_face_m);
+    if (c.preparation.frictionless) ctx.engine->set_frictionless(true);
+    const ContactMaterial material = disc_material(s);
+    for (std::size_t i = 0; i < ctx.particles.size(); ++i) ctx.engine->add_disc(ctx.particles.get(i), material);
+    ctx.placed.clear();
+    for (int k = 0; k < int(ctx.results.size()); ++k) place_pile(ctx, k, ctx.results[k].tip_elevation_m);
+    if (stage == "done" && c.drive.pile >= 0) place_pile(ctx, c.drive.pile, c.drive.tip);
+    ctx.engine->set_shear_springs(c.springs);
+}
+
+void restore_run_state(RunContext& ctx, const Checkpoint& c)
+{
+    ctx.step = c.step;
+    ctx.time_s = c.time_s;
+    ctx.crushes = c.crushes;
+    ctx.fines_kg = c.fines_kg;
+    ctx.frames_written = c.frames_written;
+    ctx.diagnostics = c.diagnostics;
+    ctx.profile = c.profile;
+    ctx.started -= std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(c.wall_s));
+    ctx.results = c.results;
+    ctx.particles = c.particles;
+    ctx.contacts.max_contact_N = c.preparation.max_contact_N;
+    ctx.contacts.wall_N[int(Wall::top)] = c.preparation.top_wall_N;
+    rebuild_engine(ctx, c);
+}
+
+} // namespace crushbox

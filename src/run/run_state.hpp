@@ -1,0 +1,33 @@
+#pragma once
+// Exact resume (SPEC section 5): the state a run carries from one step to the next, captured as a
+// Checkpoint at every checkpoint step, and the engine rebuilt from it.
+//
+// Box2D keeps state that cannot be exported (body and contact order, the broad-phase tree, the
+// warm-start impulses). So the run does not try to save it: at every checkpoint step (a multiple of
+// checkpoint_grid_steps, never chosen by wall time) both an uninterrupted run and a resumed one throw
+// their engine away and build a new one from the Checkpoint, whether or not it is written to disk.
+// From then on both go through the same operations, so a run resumed from any written checkpoint
+// repeats the uninterrupted run bit for bit. The cost is measured in the README (Exact resume).
+#include <cstdint>
+
+#include "checkpoint.hpp"
+#include "run_context.hpp"
+
+namespace crushbox {
+
+// steps between checkpoint steps
+constexpr long long checkpoint_grid_steps = 1000;
+
+// The run's state now: ctx plus the preparation's and the drive's (sizes of the output files included).
+// Throws WriteError when the output folder has gone.
+Checkpoint capture_run_state(const RunContext& ctx, const PreparationState& preparation, const DriveState& drive,
+                             std::uint64_t scenario_fingerprint);
+
+// A new engine from the checkpoint: container, the top wall while compacting, friction off if it
+// was, the discs in slot order, the piles placed so far, the engine's springs.
+void rebuild_engine(RunContext& ctx, const Checkpoint& checkpoint);
+
+// Everything of ctx from a checkpoint read back (a resumed run), the engine rebuilt.
+void restore_run_state(RunContext& ctx, const Checkpoint& checkpoint);
+
+} // namespace crushbox
