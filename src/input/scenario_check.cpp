@@ -123,6 +123,21 @@ void check_preparation(const PreparationSpec& p, Checker& c)
 }
 
 
+// the depth a pile is driven to: its own, or that of the earlier pile whose tip it follows
+double followed_depth(const Scenario& s, std::size_t index)
+{
+    for (std::size_t hops = 0; hops <= s.piles.size(); ++hops) {
+        const PileSpec& p = s.piles[index];
+        if (p.to_tip_of.empty()) return p.depth;
+        std::size_t next = index;
+        for (std::size_t j = 0; j < index; ++j)
+            if (s.piles[j].name == p.to_tip_of) next = j;
+        if (next == index) return 0;   // names no earlier pile: reported on its own
+        index = next;
+    }
+    return 0;
+}
+
 void check_pile(const Scenario& s, std::size_t index, std::set<std::string>& earlier, Checker& c)
 {
     const PileSpec& p = s.piles[index];
@@ -157,9 +172,12 @@ void check_pile(const Scenario& s, std::size_t index, std::set<std::string>& ear
         c.fail(at + "advance_per_step", format_number(p.advance_per_step) + " is not allowed (at most " +
                                             format_number(max_move_units * s.solver.length_unit) +
                                             " m: 2 x solver.length_unit, Box2D's largest move per step)");
-    if (p.depth >= s.container.height)
-        c.fail(at + "depth", format_number(p.depth) + " m is deeper than the container is tall (" +
-                                 format_number(s.container.height) + " m)");
+    // a pile with to_tip_of ignores its depth: it goes as deep as the tip it follows
+    const double depth = followed_depth(s, index);
+    if (depth >= s.container.height)
+        c.fail(at + (p.to_tip_of.empty() ? "depth" : "to_tip_of"),
+               format_number(depth) + " m is deeper than the container is tall (" + format_number(s.container.height) +
+                   " m)" + (p.to_tip_of.empty() ? "" : " (the depth of the pile it follows)"));
     c.positive(at + "length", p.length);
     c.non_negative(at + "start_gap", p.start_gap);
     c.positive(at + "advance_per_step", p.advance_per_step);

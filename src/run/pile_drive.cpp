@@ -87,9 +87,9 @@ DriveState start_drive(RunContext& ctx, int k)
     d.next_row = ctx.scenario.output.series_every;
     // a kinematic pile passes through the static floor: stop before it would
     if (d.tip_final < 0)
-        throw InputError(Problem{ctx.scenario.file, 0, 0, "piles." + std::to_string(k) + ".depth",
+        throw InputError(Problem{ctx.scenario.file, 0, 0, "piles." + std::to_string(k) + (spec.to_tip_of.empty() ? ".depth" : ".to_tip_of"),
                                  "the tip would end " + format_number(-d.tip_final) + " m below the floor (ground at " +
-                                     format_number(d.surface) + " m here): a smaller depth"});
+                                     format_number(d.surface) + " m here): a smaller depth" + std::string(spec.to_tip_of.empty() ? "" : " of the pile it follows")});
     d.crushes_before = ctx.crushes;
     d.steps_before = ctx.step;
     d.particles_start = ctx.particles.size();

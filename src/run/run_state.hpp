@@ -15,8 +15,12 @@
 
 namespace crushbox {
 
-// steps between checkpoint steps
-constexpr long long checkpoint_grid_steps = 1000;
+// steps between checkpoint steps (a compile-time macro only so that the benchmark of the README can
+// build a run without rebuilds; results depend on it)
+#ifndef CRUSHBOX_CHECKPOINT_GRID_STEPS
+#define CRUSHBOX_CHECKPOINT_GRID_STEPS 1000
+#endif
+constexpr long long checkpoint_grid_steps = CRUSHBOX_CHECKPOINT_GRID_STEPS;
 
 // The run's state now: ctx plus the preparation's and the drive's (sizes of the output files included).
 // Throws WriteError when the output folder has gone.
