@@ -8,7 +8,7 @@
 //   scenario <fingerprint of the resolved scenario>     resuming another scenario is refused
 //   run <step> <time_s> <crushes> <fines_kg> <wall_s> <frames written>
 //   files <bytes of series.csv> <bytes of crush_events.csv> <bytes of preparation.csv>   cut back to these
-//   diagnostics <max overlap> <balance window walls, load> <balance sum, max, rows> <solve_s gather_s break_s>
+//   diagnostics <max overlap> <balance window walls, load> <balance sum, max, rows> <solve_s gather_s break_s rebuild_s>
 //   preparation <stage> <next_row_s> <settle_end_s> <judge_from_s> <target_N> <top_wall_face_m>
 //       <frictionless 0|1> <max_contact_N> <top_wall_N>          stage: settle compact unload done
 //   results <n>, then n lines: name tip outer inner depth tip_elevation steps particles_start

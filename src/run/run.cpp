@@ -145,7 +145,7 @@ void write_summary(const RunContext& ctx, const std::vector<PileResult>& results
     s += "force_balance_error_mean: " + format_number(ctx.diagnostics.balance_error_mean()) + "\n";
     s += "force_balance_error_max: " + format_number(ctx.diagnostics.balance_error_max) + "\n";
     s += "profile_s: {solve: " + format_number(ctx.profile.solve_s) + ", gather: " + format_number(ctx.profile.gather_s) +
-         ", break: " + format_number(ctx.profile.break_s) + "}\n";
+         ", break: " + format_number(ctx.profile.break_s) + ", rebuild: " + format_number(ctx.profile.rebuild_s) + "}\n";
     if (!stopped.empty()) s += "stopped: {step: " + std::to_string(ctx.step) + ", reason: " + quoted(stopped) + "}\n";
     write_file_atomically(ctx.out_dir + "/summary.yaml", s);
 }

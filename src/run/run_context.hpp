@@ -23,6 +23,7 @@ struct StageProfile {
     double solve_s = 0;      // engine step
     double gather_s = 0;     // read discs, summarize contacts, health
     double break_s = 0;      // breakage pass
+    double rebuild_s = 0;    // engine rebuilt at checkpoint steps (run_state.hpp)
 };
 
 // accuracy diagnostics over the drives, for summary.yaml and the speed/accuracy benchmark

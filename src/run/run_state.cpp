@@ -48,6 +48,7 @@ Checkpoint capture_run_state(const RunContext& ctx, const PreparationState& prep
 
 void rebuild_engine(RunContext& ctx, const Checkpoint& c)
 {
+    const auto started = std::chrono::steady_clock::now();
     const Scenario& s = ctx.scenario;
     ctx.engine = make_engine(engine_settings(s));
     add_container(*ctx.engine, s.container);
@@ -60,6 +61,7 @@ void rebuild_engine(RunContext& ctx, const Checkpoint& c)
     for (int k = 0; k < int(ctx.results.size()); ++k) place_pile(ctx, k, ctx.results[k].tip_elevation_m);
     if (stage == "done" && c.drive.pile >= 0) place_pile(ctx, c.drive.pile, c.drive.tip);
     ctx.engine->set_shear_springs(c.springs);
+    ctx.profile.rebuild_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 }
 
 void restore_run_state(RunContext& ctx, const Checkpoint& c)

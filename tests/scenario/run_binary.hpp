@@ -18,15 +18,16 @@ struct Result {
     std::string output;   // stdout and stderr together
 };
 
-inline Result run_crushbox(const std::string& args)
+// `env`: VAR=VALUE assignments for the command (test hooks such as CRUSHBOX_STOP_AT_STEP)
+inline Result run_crushbox(const std::string& args, const std::string& env = "")
 {
-    const std::string command = std::string(CRUSHBOX_BIN) + " " + args + " 2>&1";
+    const std::string command = env + (env.empty() ? "" : " ") + std::string(CRUSHBOX_BIN) + " " + args + " 2>&1";
     Result r;
     std::FILE* pipe = popen(command.c_str(), "r");
     char buffer[4096];
     while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) r.output.append(buffer, n);
     const int raw = pclose(pipe);
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;   // -1: killed by a signal
     return r;
 }
 
