@@ -8,6 +8,18 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
+# make test-sanitize: AddressSanitizer + UndefinedBehaviorSanitizer over crushbox and its tests;
+# make fuzz: libFuzzer targets (clang) of tests/fuzz/, the library instrumented for coverage
+option(CRUSHBOX_SANITIZE "build with -fsanitize=address,undefined (stop at the first report)" OFF)
+option(CRUSHBOX_FUZZ "build the libFuzzer targets of tests/fuzz/ only (needs clang)" OFF)
+if(CRUSHBOX_SANITIZE OR CRUSHBOX_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+if(CRUSHBOX_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Debian ships CMake configs for all four
 find_package(box2d REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
@@ -31,6 +43,18 @@ target_include_directories(crushbox_model PUBLIC ${SOURCE_FOLDERS})
 target_link_libraries(crushbox_model PUBLIC Eigen3::Eigen PRIVATE box2d::box2d yaml-cpp PkgConfig::CAIRO)
 target_compile_options(crushbox_model PRIVATE -Wall -Wextra)
 target_compile_definitions(crushbox_model PUBLIC CRUSHBOX_VERSION="${PROJECT_VERSION}")
+
+if(CRUSHBOX_FUZZ)
+  # one executable per tests/fuzz/fuzz_*.cpp; nothing else is built
+  file(GLOB FUZZ_TARGETS CONFIGURE_DEPENDS tests/fuzz/fuzz_*.cpp)
+  foreach(target ${FUZZ_TARGETS})
+    get_filename_component(name ${target} NAME_WE)
+    add_executable(${name} ${target})
+    target_link_libraries(${name} PRIVATE crushbox_model)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+  return()
+endif()
 
 add_executable(crushbox src/main.cpp)
 target_link_libraries(crushbox PRIVATE crushbox_model)

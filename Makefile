@@ -3,7 +3,11 @@
 PACKAGES := cmake g++ make libbox2d-dev libeigen3-dev libyaml-cpp-dev doctest-dev libcairo2-dev pkg-config
 JOBS ?= 2
 
-.PHONY: demo test build deps reproduce clean
+# fuzzing: clang and its compiler-rt (libFuzzer, the sanitizer runtimes), from Debian
+FUZZ_PACKAGES := clang libclang-rt-dev
+FUZZ_RUNS ?= 50000 400000 400000
+
+.PHONY: demo test test-sanitize fuzz build deps fuzz-deps reproduce clean
 
 deps:
 	@missing=""; for p in $(PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
@@ -17,6 +21,26 @@ build: deps
 	cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 	cmake --build build -j $(JOBS)
 
+# the whole suite again, built with AddressSanitizer + UndefinedBehaviorSanitizer (first report fails)
+test-sanitize: deps
+	cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Release -DCRUSHBOX_SANITIZE=ON >/dev/null
+	cmake --build build-sanitize -j $(JOBS)
+	cd build-sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS)
+
+fuzz-deps: deps
+	@missing=""; for p in $(FUZZ_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+	  echo "installing:$$missing"; \
+	  SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing; \
+	fi
+
+# the libFuzzer targets of tests/fuzz/, a fixed number of executions each (FUZZ_RUNS: scenario bed checkpoint)
+fuzz: fuzz-deps
+	CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DCRUSHBOX_FUZZ=ON >/dev/null
+	cmake --build build-fuzz -j $(JOBS)
+	tests/fuzz/run.sh build-fuzz $(FUZZ_RUNS)
+
 demo: build
 	./build/crushbox run scenarios/quick.yaml --out runs/quick
 
@@ -27,4 +51,4 @@ reproduce: build
 	bash tools/reproduce.sh
 
 clean:
-	rm -rf build
+	rm -rf build build-sanitize build-fuzz

@@ -150,7 +150,8 @@ void continue_drive(RunContext& ctx, DriveState& d, CsvWriter& series,
         const PileForces& f = ctx.contacts.piles[k];
         d.row.add(f);
         d.recent.emplace_back(d.advance(), f);
-        while (!d.recent.empty() && d.recent.front().first < d.advance() - out.final_average - 1e-12) d.recent.pop_front();
+        // the steps of the last final_average of advance: (advance - final_average, advance]
+        while (!d.recent.empty() && d.recent.front().first <= d.advance() - out.final_average + 1e-12) d.recent.pop_front();
         if (d.advance() + 1e-12 >= d.next_row) {
             write_row();
             // the next multiple of series_every past this advance (one row per step at most)

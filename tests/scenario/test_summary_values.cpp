@@ -1,0 +1,144 @@
+// summary.yaml for value (SPEC section 3), recomputed by hand from the files the same run wrote:
+// the means over final_average from series.csv, crushed and fines from crush_events.csv, the
+// generations from particles_final.csv, ground_heave_m from the bed and particles_final.csv.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "run_binary.hpp"
+
+using namespace scenario_test;
+namespace fs = std::filesystem;
+
+namespace {
+
+// a number of summary.yaml (the first `key: value` line with that key)
+double figure(const std::string& summary, const std::string& key)
+{
+    std::size_t at = summary.find(" " + key + ": ");
+    if (at == std::string::npos) at = summary.find("\n" + key + ": ");
+    REQUIRE(at != std::string::npos);
+    return std::atof(summary.c_str() + at + key.size() + 3);
+}
+
+struct Disc {
+    double x, y, r;
+};
+
+// the discs of a bed file (lines after `columns`: id x y radius ...)
+std::vector<Disc> bed_discs(const std::string& path)
+{
+    std::stringstream in(read_text(path));
+    std::vector<Disc> discs;
+    bool body = false;
+    for (std::string line; std::getline(in, line);) {
+        if (line.rfind("end", 0) == 0) break;
+        if (body) {
+            std::stringstream f(line);
+            long long id;
+            Disc d;
+            f >> id >> d.x >> d.y >> d.r;
+            discs.push_back(d);
+        }
+        if (line.rfind("columns", 0) == 0) body = true;
+    }
+    return discs;
+}
+
+// the heave's surface, by hand: bands 1 to 3 pile widths either side of the axis (clipped to the
+// container), each cut into columns two largest radii wide; a band's surface is the mean of its
+// columns' highest disc tops; the side surface is the mean of the bands
+double side_surface(const std::vector<Disc>& discs, double axis, double width, double container)
+{
+    double largest = 0;
+    for (const Disc& d : discs) largest = std::max(largest, d.r);
+    const double column = 2 * largest;
+    const double bands[2][2] = {{std::max(0.0, axis - 3 * width), axis - width}, {axis + width, std::min(container, axis + 3 * width)}};
+    double sum = 0;
+    int used = 0;
+    for (const auto& band : bands) {
+        if (band[1] - band[0] < column) continue;
+        const int n = int(std::floor((band[1] - band[0]) / column));
+        std::vector<double> top(n, 0.0);
+        for (const Disc& d : discs) {
+            const int k = int(std::floor((d.x - band[0]) / column));
+            if (k >= 0 && k < n) top[k] = std::max(top[k], d.y + d.r);
+        }
+        double s = 0;
+        for (double t : top) s += t;
+        sum += s / n;
+        ++used;
+    }
+    return used ? sum / used : 0;
+}
+
+} // namespace
+
+TEST_CASE("summary: final forces, crushes, generations, fines and heave agree with the run's own files")
+{
+    // a bed (tiny_bed.yaml), then a drive into it: 2 mm of gap and 20 mm of depth at 0.01 mm a step
+    // = 2,200 steps; rows every 1 mm = 100 steps; final_average 3 mm = the last 3 rows' 300 steps
+    const std::string dir = fresh_dir("summary_values");
+    fs::create_directories(dir);
+    const Result bed = run_crushbox("run " + source("tests/scenario/files/tiny_bed.yaml") + " --quiet --out " + dir +
+                                    "/bed_run --set preparation.save_bed=" + dir + "/v.bed");
+    REQUIRE(bed.status == 0);
+    write_file(dir + "/drive.yaml", "name: values\nsolver: {time_step: 5.0e-5}\nbreakage: {strength_at_1mm: 6.0e5}\n"
+                                    "container: {width: 0.08, height: 0.12}\nsample: {bed: v.bed}\n"
+                                    "piles:\n  - {name: p, shape: flat, width: 0.016, x: 0.04, depth: 0.02, "
+                                    "advance_per_step: 1.0e-5}\n"
+                                    "output: {series_every: 0.001, final_average: 0.003, images: false, vtk: false}\n");
+    const std::string out = dir + "/out";
+    const Result r = run_crushbox("run " + dir + "/drive.yaml --quiet --out " + out);
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    const std::string summary = read_text(out + "/summary.yaml");
+    const Table series = read_csv(out + "/series.csv");
+    const Table events = read_csv(out + "/crush_events.csv");
+    const Table final_discs = read_csv(out + "/particles_final.csv");
+
+    // 22 rows of 100 steps; the final forces are the mean of the last 3 rows (equal weights)
+    REQUIRE(series.size() == 22);
+    CHECK(figure(summary, "steps") == 2200);
+    CHECK(figure(summary, "depth_m") == doctest::Approx(0.02).epsilon(1e-9));
+    for (const std::string face : {"tip_N", "outer_shaft_N", "inner_shaft_N", "total_N"}) {
+        CAPTURE(face);
+        double mean = 0;
+        for (std::size_t i = series.size() - 3; i < series.size(); ++i) mean += series.num(i, face) / 3;
+        CHECK(figure(summary, "final_" + face) == doctest::Approx(mean).epsilon(1e-12));
+    }
+    // each row's total is the sum of its faces
+    for (std::size_t i = 0; i < series.size(); ++i)
+        CHECK(series.num(i, "total_N") ==
+              doctest::Approx(series.num(i, "tip_N") + series.num(i, "outer_shaft_N") + series.num(i, "inner_shaft_N")));
+
+    // crushed: the pile's rows of crush_events.csv (some, at this strength); fines: their sum
+    REQUIRE(events.size() > 0);
+    double fines = 0;
+    for (std::size_t i = 0; i < events.size(); ++i) fines += events.num(i, "fines_kg");
+    CHECK(figure(summary, "crushed") == events.size());
+    CHECK(series.num(series.size() - 1, "crushed") == events.size());
+    CHECK(figure(summary, "fines_kg") == doctest::Approx(fines).epsilon(1e-12));
+
+    // generations: counted in particles_final.csv
+    std::vector<long long> counts;
+    for (std::size_t i = 0; i < final_discs.size(); ++i) {
+        const std::size_t g = std::size_t(final_discs.num(i, "generation"));
+        if (counts.size() <= g) counts.resize(g + 1, 0);
+        ++counts[g];
+    }
+    std::string listed;
+    for (long long c : counts) listed += (listed.empty() ? "" : ", ") + std::to_string(c);
+    CHECK(summary.find("generation_counts: [" + listed + "]") != std::string::npos);
+    CHECK(figure(summary, "max_generation") == counts.size() - 1);
+    CHECK(figure(summary, "particles_end") == final_discs.size());
+    CHECK(figure(summary, "particles_start") == bed_discs(dir + "/v.bed").size());
+
+    // heave: the side surface at the end (particles_final.csv) less the one at the start (the bed)
+    std::vector<Disc> end_discs;
+    for (std::size_t i = 0; i < final_discs.size(); ++i)
+        end_discs.push_back(Disc{final_discs.num(i, "x_m"), final_discs.num(i, "y_m"), final_discs.num(i, "radius_m")});
+    const double heave = side_surface(end_discs, 0.04, 0.016, 0.08) - side_surface(bed_discs(dir + "/v.bed"), 0.04, 0.016, 0.08);
+    CHECK(figure(summary, "ground_heave_m") == doctest::Approx(heave).epsilon(1e-9));
+}
