@@ -222,6 +222,9 @@ int main(int argc, char** argv)
     std::printf("  of which solve (engine step + contact gather) %.3f s, summary + health %.3f s, breakage %.3f s\n",
                 p.solve_s, p.gather_s, p.break_s);
     std::printf("ratio crushbox / bare: %.3f (goal <= 1.10)\n", crushbox_s / bare_s);
+    // the overhead split as the README gives it, in % of bare Box2D's time
+    std::printf("overhead over bare: contact reading %.1f %%, summary + health %.1f %%, breakage %.1f %%\n",
+                100 * (p.solve_s - bare_s) / bare_s, 100 * p.gather_s / bare_s, 100 * p.break_s / bare_s);
     std::printf("crushed: %lld; largest disc position difference between the two: %.3g m\n", ctx->crushes, max_diff);
     return 0;
 }
