@@ -52,11 +52,11 @@ void check_same_files(const std::string& a, const std::string& b)
     CHECK_FALSE(fs::exists(b + "/state"));   // no checkpoint and no empty state/ left
 }
 
-// the uninterrupted run, made once
+// the uninterrupted run, made once per process (ctest runs each test case in its own, in parallel)
 const std::string& reference()
 {
     static const std::string out = [] {
-        const std::string dir = fresh_dir("resume_reference");
+        const std::string dir = fresh_dir("resume_reference_" + std::to_string(getpid()));
         const Result r = run_crushbox("run " + scenario + " --quiet --out " + dir);
         REQUIRE(r.status == 0);
         return dir;
