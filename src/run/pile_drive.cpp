@@ -87,14 +87,35 @@ DriveState start_drive(RunContext& ctx, int k)
     d.next_row = ctx.scenario.output.series_every;
     // a kinematic pile passes through the static floor: stop before it would
     if (d.tip_final < 0)
-        throw InputError(Problem{ctx.scenario.file, 0, 0, "piles." + std::to_string(k) + ".depth",
+        throw InputError(Problem{ctx.scenario.file, 0, 0, "piles." + std::to_string(k) + (spec.to_tip_of.empty() ? ".depth" : ".to_tip_of"),
                                  "the tip would end " + format_number(-d.tip_final) + " m below the floor (ground at " +
-                                     format_number(d.surface) + " m here): a smaller depth"});
+                                     format_number(d.surface) + " m here): a smaller depth" + std::string(spec.to_tip_of.empty() ? "" : " of the pile it follows")});
     d.crushes_before = ctx.crushes;
     d.steps_before = ctx.step;
     d.particles_start = ctx.particles.size();
     place_pile(ctx, k, d.tip);
     return d;
+}
+
+PileResult pile_result(const RunContext& ctx, const DriveState& d)
+{
+    const PileSpec& spec = ctx.scenario.piles[d.pile];
+    ForceSum last;
+    for (const auto& [a, f] : d.recent) last.add(f);
+    PileResult r;
+    r.name = spec.name;
+    r.final_forces = last.mean();
+    r.depth_m = d.depth();
+    r.tip_elevation_m = d.tip;
+    r.steps = ctx.step - d.steps_before;
+    r.particles_start = d.particles_start;
+    r.particles_end = ctx.particles.size();
+    r.crushed = ctx.crushes - d.crushes_before;
+    r.max_generation = max_generation(ctx.particles);
+    r.generation_counts.assign(r.max_generation + 1, 0);
+    for (int g : ctx.particles.generation) ++r.generation_counts[g];
+    r.ground_heave_m = side_surface(ctx, spec.x, 2 * pile_half_width(spec)) - d.side_before;
+    return r;
 }
 
 void continue_drive(RunContext& ctx, DriveState& d, CsvWriter& series,
@@ -129,7 +150,8 @@ void continue_drive(RunContext& ctx, DriveState& d, CsvWriter& series,
         const PileForces& f = ctx.contacts.piles[k];
         d.row.add(f);
         d.recent.emplace_back(d.advance(), f);
-        while (!d.recent.empty() && d.recent.front().first < d.advance() - out.final_average - 1e-12) d.recent.pop_front();
+        // the steps of the last final_average of advance: (advance - final_average, advance]
+        while (!d.recent.empty() && d.recent.front().first <= d.advance() - out.final_average + 1e-12) d.recent.pop_front();
         if (d.advance() + 1e-12 >= d.next_row) {
             write_row();
             // the next multiple of series_every past this advance (one row per step at most)
@@ -153,23 +175,7 @@ void continue_drive(RunContext& ctx, DriveState& d, CsvWriter& series,
     if (d.row.steps) write_row();
     ctx.progress.finish();
 
-    // what the summary reports
-    ForceSum last;
-    for (const auto& [a, f] : d.recent) last.add(f);
-    PileResult r;
-    r.name = spec.name;
-    r.final_forces = last.mean();
-    r.depth_m = d.depth();
-    r.tip_elevation_m = d.tip;
-    r.steps = ctx.step - d.steps_before;
-    r.particles_start = d.particles_start;
-    r.particles_end = ctx.particles.size();
-    r.crushed = ctx.crushes - d.crushes_before;
-    r.max_generation = max_generation(ctx.particles);
-    r.generation_counts.assign(r.max_generation + 1, 0);
-    for (int g : ctx.particles.generation) ++r.generation_counts[g];
-    r.ground_heave_m = side_surface(ctx, spec.x, 2 * pile_half_width(spec)) - d.side_before;
-    ctx.results.push_back(r);
+    ctx.results.push_back(pile_result(ctx, d));
     ctx.active_pile = -1;
 }
 
