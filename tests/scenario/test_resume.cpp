@@ -6,6 +6,8 @@
 // of step N (a multiple of checkpoint_grid_steps) and then SIGKILLs itself, as a kill right after
 // that checkpoint would. The checkpoint's stage is read back to be sure each kill lands where it should.
 #include <doctest/doctest.h>
+
+#include <map>
 #include <signal.h>
 #include <unistd.h>
 
@@ -52,25 +54,29 @@ void check_same_files(const std::string& a, const std::string& b)
     CHECK_FALSE(fs::exists(b + "/state"));   // no checkpoint and no empty state/ left
 }
 
-// the uninterrupted run, made once per process (ctest runs each test case in its own, in parallel)
-const std::string& reference()
+// the soft method's resume scene: every shear spring must come back with the discs
+const std::string soft_scenario = source("tests/scenario/files/soft_resume.yaml");
+
+// the uninterrupted run of a scenario, made once per process (ctest runs each test case in its own)
+const std::string& reference(const std::string& of = scenario)
 {
-    static const std::string out = [] {
-        const std::string dir = fresh_dir("resume_reference_" + std::to_string(getpid()));
-        const Result r = run_crushbox("run " + scenario + " --quiet --out " + dir);
-        REQUIRE(r.status == 0);
-        return dir;
-    }();
-    return out;
+    static std::map<std::string, std::string> made;
+    auto it = made.find(of);
+    if (it != made.end()) return it->second;
+    const std::string dir = fresh_dir("resume_reference_" + std::to_string(made.size()) + "_" + std::to_string(getpid()));
+    const Result r = run_crushbox("run " + of + " --quiet --out " + dir);
+    REQUIRE(r.status == 0);
+    return made[of] = dir;
 }
 
 // the first `bytes` of a file
 std::string head(const std::string& path, std::uintmax_t bytes) { return read_text(path).substr(0, bytes); }
 
 // kills a run right after the checkpoint of `step`, checks its stage, resumes, compares with the reference
-void kill_and_resume(long long step, const std::string& stage, bool driving)
+void kill_and_resume(long long step, const std::string& stage, bool driving, const std::string& scenario = scenario)
 {
     CAPTURE(step);
+    CAPTURE(scenario);
     const std::string out = fresh_dir("resume_at_" + std::to_string(step));
     const Result killed = run_crushbox("run " + scenario + " --quiet --out " + out, "CRUSHBOX_STOP_AT_STEP=" + std::to_string(step));
     REQUIRE((killed.status == -1 || killed.status == 128 + SIGKILL));   // killed (the shell may report 137)
@@ -81,21 +87,21 @@ void kill_and_resume(long long step, const std::string& stage, bool driving)
     CHECK(c.step == step);
     CHECK(c.preparation.stage == stage);
     CHECK((c.drive.pile >= 0) == driving);
-    CHECK(head(out + "/preparation.csv", c.preparation_bytes) == head(reference() + "/preparation.csv", c.preparation_bytes));
-    CHECK(head(out + "/crush_events.csv", c.crush_bytes) == head(reference() + "/crush_events.csv", c.crush_bytes));
+    CHECK(head(out + "/preparation.csv", c.preparation_bytes) == head(reference(scenario) + "/preparation.csv", c.preparation_bytes));
+    CHECK(head(out + "/crush_events.csv", c.crush_bytes) == head(reference(scenario) + "/crush_events.csv", c.crush_bytes));
 
     // resumed from the checkpoint, not from the start: it says where, and takes fewer steps
     const Result resumed = run_crushbox("run " + scenario + " --resume --out " + out);
     INFO(resumed.output);
     REQUIRE(resumed.status == 0);
     CHECK(resumed.output.find("resumed " + out + " at step " + std::to_string(step) + ",") != std::string::npos);
-    check_same_files(reference(), out);
+    check_same_files(reference(scenario), out);
 }
 
 // the first checkpoint step at or after the first crush of the drive
-long long first_checkpoint_after_crush()
+long long first_checkpoint_after_crush(const std::string& of = scenario)
 {
-    const Table events = read_csv(reference() + "/crush_events.csv");
+    const Table events = read_csv(reference(of) + "/crush_events.csv");
     REQUIRE(events.size() > 0);
     const long long g = crushbox::checkpoint_grid_steps;
     const long long crush_step = (long long)events.num(0, "step");
@@ -204,4 +210,12 @@ TEST_CASE("resume: nothing to resume is said, a replaced finished run is said, n
     // --quiet: only errors
     r = run_crushbox("run " + tiny + " --quiet --out " + out);
     CHECK(r.output.empty());
+}
+
+TEST_CASE("resume: the soft method, killed while settling and just after a crush, resumes exactly (springs kept)")
+{
+    kill_and_resume(2000, "settle", false, soft_scenario);
+    const long long after_crush = first_checkpoint_after_crush(soft_scenario);
+    CHECK(after_crush > 2000);
+    kill_and_resume(after_crush, "done", true, soft_scenario);
 }
