@@ -1,7 +1,7 @@
 # scenarios/flat_tip.yaml with the soft method: see README.md in this folder for the settings.
 name: flat_tip_soft
 solver: {method: soft, time_step: 2.0e-6, min_inertial_radius: 0.0015}
-breakage: {min_fragment_radius: 5.0e-4}
+breakage: {min_fragment_radius: 9.0e-4}
 sample: {bed: ../beds/paper_soft.bed}
 piles:
   - {name: flat, shape: flat, width: 0.03, x: 0.20, depth: 0.45, advance_per_step: 1.0e-6}
