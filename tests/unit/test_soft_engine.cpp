@@ -52,46 +52,57 @@ const double kSafeStep = 0.2 * std::sqrt(kMass / (2 * kDiscWall));
 
 } // namespace
 
-TEST_CASE("soft: a head-on collision lasts pi sqrt(m_eff / k) and keeps all the speed without damping")
-{
-    // two paper discs at 0.1 m/s each, no gravity: m_eff = m / 2, k = 5e7 N/m (a linear spring's half period)
-    const double dt = 1e-7;
-    auto e = make_soft_engine(soft(dt, 0.0, 0.0));
-    const std::vector<Disc> discs{disc_at(0, 0.0, 0, kRadius, 0.1, 0), disc_at(1, 2 * kRadius + 1e-5, 0, kRadius, -0.1, 0)};
-    for (const Disc& d : discs) e->add_disc(d, disc_material());
-    int touching_steps = 0;
-    for (int i = 0; i < 3000; ++i) {
-        e->step();
-        touching_steps += !e->contacts().empty();
-    }
-    const double expected = kPi * std::sqrt(0.5 * kMass / kDiscDisc);   // 8.35e-5 s
-    CHECK(touching_steps * dt == doctest::Approx(expected).epsilon(3 * dt / expected));
-    const Particles p = read(*e, discs);
-    CHECK(p.vx[0] == doctest::Approx(-0.1).epsilon(1e-3));   // restitution 1: the speeds swap
-    CHECK(p.vx[1] == doctest::Approx(0.1).epsilon(1e-3));
-}
+namespace {
 
-TEST_CASE("soft: with viscous ratio z the restitution is exp(-pi z / sqrt(1 - z^2))")
+// two paper discs meeting head on at 0.1 m/s each, no gravity, normal dashpot z: the steps with a
+// loaded contact and the speeds after (dt 1e-7 s, 1/835 of the contact time)
+struct Collision {
+    int loaded_steps = 0;
+    double v0 = 0, v1 = 0;   // m/s after
+};
+constexpr double kCollisionStep = 1e-7;   // s
+
+Collision collide(double z)
 {
-    const double dt = 1e-7, z = 0.2;
-    EngineSettings s = soft(dt, 0.0, 0.0);
+    EngineSettings s = soft(kCollisionStep, 0.0, 0.0);
     s.viscous_damping = z;
     auto e = make_soft_engine(s);
     const std::vector<Disc> discs{disc_at(0, 0.0, 0, kRadius, 0.1, 0), disc_at(1, 2 * kRadius + 1e-5, 0, kRadius, -0.1, 0)};
     for (const Disc& d : discs) e->add_disc(d, disc_material());
-    int touching_steps = 0;
+    Collision c;
     for (int i = 0; i < 3000; ++i) {
         e->step();
-        touching_steps += !e->contacts().empty();
+        c.loaded_steps += !e->contacts().empty();
     }
     const Particles p = read(*e, discs);
-    const double restitution = (p.vx[1] - p.vx[0]) / 0.2;
+    c.v0 = p.vx[0];
+    c.v1 = p.vx[1];
+    return c;
+}
+
+} // namespace
+
+TEST_CASE("soft: a head-on collision lasts pi sqrt(m_eff / k) and keeps all the speed without damping")
+{
+    // m_eff = m / 2, k = 5e7 N/m: a linear spring's half period
+    const Collision c = collide(0.0);
+    const double expected = kPi * std::sqrt(0.5 * kMass / kDiscDisc);   // 8.35e-5 s
+    CHECK(c.loaded_steps * kCollisionStep == doctest::Approx(expected).epsilon(3 * kCollisionStep / expected));
+    CHECK(c.v0 == doctest::Approx(-0.1).epsilon(1e-3));   // restitution 1: the speeds swap
+    CHECK(c.v1 == doctest::Approx(0.1).epsilon(1e-3));
+}
+
+TEST_CASE("soft: with viscous ratio z the restitution is exp(-pi z / sqrt(1 - z^2))")
+{
+    const double z = 0.2;
+    const Collision c = collide(z);
+    const double restitution = (c.v1 - c.v0) / 0.2;
     CHECK(restitution == doctest::Approx(std::exp(-kPi * z / std::sqrt(1 - z * z))).epsilon(5e-3));   // 0.527
     // the overlap x = e^(-z w t) sin(w_d t) pushes while k x + c x' > 0, i.e. until
     // tan(w_d t) = -2 z sqrt(1 - z^2) / (1 - 2 z^2): w_d t = pi - 0.403 for z = 0.2 (then the dashpot pulls)
     const double w_d = std::sqrt(kDiscDisc / (0.5 * kMass)) * std::sqrt(1 - z * z);
     const double pushing = (kPi - std::atan(2 * z * std::sqrt(1 - z * z) / (1 - 2 * z * z))) / w_d;
-    CHECK(touching_steps * dt == doctest::Approx(pushing).epsilon(3 * dt / pushing));
+    CHECK(c.loaded_steps * kCollisionStep == doctest::Approx(pushing).epsilon(3 * kCollisionStep / pushing));
 }
 
 TEST_CASE("soft: a disc resting on the floor sinks m g / k and the floor carries m g")
