@@ -10,7 +10,7 @@
 #include "cairo_group_chart.hpp"
 #include "input_error.hpp"
 #include "number_format.hpp"
-#include "run_state.hpp"
+#include "sweep_run_state.hpp"
 #include "statistics.hpp"
 #include "sweep_grid.hpp"
 #include "sweep_table.hpp"

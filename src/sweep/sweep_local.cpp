@@ -14,7 +14,7 @@
 #include <fstream>
 #include <thread>
 
-#include "run_state.hpp"
+#include "sweep_run_state.hpp"
 
 namespace crushbox {
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "atomic_file.hpp"
-#include "run_state.hpp"
+#include "sweep_run_state.hpp"
 
 namespace crushbox {
 

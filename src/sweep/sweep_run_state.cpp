@@ -1,4 +1,4 @@
-#include "run_state.hpp"
+#include "sweep_run_state.hpp"
 
 #include <filesystem>
 #include <fstream>

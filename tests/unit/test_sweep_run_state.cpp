@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "run_state.hpp"
+#include "sweep_run_state.hpp"
 #include "test_support.hpp"
 
 using namespace crushbox;
