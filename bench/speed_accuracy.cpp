@@ -1,222 +1,69 @@
-// The speed/accuracy chart: the reference scene (bench/reference.yaml, a flat pile driven 6 cm into a
-// compacted bed of 900 discs) run by the real crushbox binary over a grid of solver settings, each against
-// the most refined run. A benchmark: it prints a table and writes files; it asserts nothing.
+// The speed/accuracy chart: the reference scene (bench/reference.yaml, a flat 2 cm pile driven 4 cm into a
+// compacted bed of 900 discs) run by the real crushbox binary with both contact methods over a grid of
+// solver settings (bench/speed_accuracy_grid.hpp), each on several beds, each run measured against its
+// method's converged reference on the same bed. A benchmark: it prints tables and writes files; it
+// asserts nothing.
 //
-//   speed_accuracy [CRUSHBOX] [--quick] [--only NAME]
+//   speed_accuracy [CRUSHBOX] [--quick] [--only NAME] [--beds N]
 //
 //   CRUSHBOX     the binary (default build/crushbox)
-//   --quick      3 settings (reference, defaults, time_step 5e-5) driven 2 cm instead of 6: a smoke test
-//   --only NAME  run one setting of the grid again; the table and chart are rebuilt from every run on disk
+//   --quick      each method's reference and one setting, driven 1 cm, on 2 beds: a smoke test
+//   --only NAME  run one setting again (on every bed); the tables and charts are rebuilt from every run on disk
+//   --beds N     beds (seeds 1..N, default 3)
 //
-// The bed is made once by bench/reference_bed.yaml (results/reference.bed, kept while it exists), so every
-// setting drives into the same bed. Each setting runs into results/runs/<setting>/ (quick: results/runs/quick/),
-// with crushbox's output, its stdout and stderr (output.txt) and its exit status (bench_status.txt).
-// From summary.yaml: final_tip_N, final_total_N, crushed, wall_s, max_overlap_fraction,
-// force_balance_error_mean; exit status 3 (unhealthy) is recorded as failed, with crushbox's message.
-// Errors are relative to the reference run: |tip - tip_ref| / |tip_ref|, the same for total and crushes.
-// Writes results/speed_accuracy.csv and results/speed_accuracy.png (quick: *_quick.csv, *_quick.png).
-#include <sys/wait.h>
-
+// Beds: per seed and method, bench/reference_bed.yaml with --set seed=N and the method (results/beds/,
+// kept while they exist): a soft bed holds the soft overlaps of its compaction, which a box2d bed
+// would turn into forces above the crushing force. Each setting runs on each bed into
+// results/runs/<setting>/seed<N>/ (quick: results/runs/quick/...), one run at a time, one thread.
+// Errors per bed against that bed's reference: |x - x_ref| / |x_ref| for the final tip and total
+// resistance and the crush count; a setting's error is their mean over the beds, its band their
+// smallest and largest; its wall time the median of its runs (one per bed). The reference's check:
+// the refined run's change against the bed-to-bed spread (standard deviation / mean) of the reference.
+// Writes results/speed_accuracy.csv (one row per setting), speed_accuracy_runs.csv (one per run),
+// speed_accuracy_reference.csv, speed_accuracy.png and speed_accuracy_crushes.png (quick: *_quick.*).
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "bench_runs.hpp"
 #include "cairo_scatter.hpp"
 #include "csv_writer.hpp"
+#include "speed_accuracy_grid.hpp"
 
 namespace fs = std::filesystem;
+using bench::Result;
+using bench::number;
 using crushbox::CsvWriter;
+using speed_accuracy::Role;
+using speed_accuracy::Setting;
 
 namespace {
 
-constexpr int exit_unhealthy = 3;   // crushbox's exit status for a run stopped by the health check
-constexpr double quick_depth_m = 0.02;
-constexpr double quick_final_average_m = 0.01;
-
-// one point of the grid: every solver key the benchmark varies, with the scenario defaults
-struct Setting {
-    std::string name;
-    double time_step = 1e-4;             // s
-    int velocity_iterations = 8;
-    int position_iterations = 3;
-    double advance_per_step = 1e-5;      // m
-    double min_fragment_radius = 2e-4;   // m
-    bool continuous = false;
-    int breakage_every = 1;              // steps
-};
-
-const char* reference_name = "reference";
-
-std::vector<Setting> full_grid()
-{
-    auto with = [](std::string name, auto change) {
-        Setting s;
-        s.name = std::move(name);
-        change(s);
-        return s;
-    };
-    return {
-        // the most refined run first: every other row is measured against it
-        with(reference_name, [](Setting& s) { s.time_step = 1.25e-5, s.velocity_iterations = 30, s.position_iterations = 10, s.advance_per_step = 2.5e-6; }),
-        with("defaults", [](Setting&) {}),
-        with("dt_5e-5", [](Setting& s) { s.time_step = 5e-5; }),
-        with("dt_2.5e-5", [](Setting& s) { s.time_step = 2.5e-5; }),
-        with("dt_1.25e-5", [](Setting& s) { s.time_step = 1.25e-5; }),
-        with("iterations_4_2", [](Setting& s) { s.velocity_iterations = 4, s.position_iterations = 2; }),
-        with("iterations_16_6", [](Setting& s) { s.velocity_iterations = 16, s.position_iterations = 6; }),
-        with("iterations_30_10", [](Setting& s) { s.velocity_iterations = 30, s.position_iterations = 10; }),
-        with("advance_2e-5", [](Setting& s) { s.advance_per_step = 2e-5; }),
-        with("advance_5e-6", [](Setting& s) { s.advance_per_step = 5e-6; }),
-        with("min_fragment_5e-4", [](Setting& s) { s.min_fragment_radius = 5e-4; }),
-        with("continuous", [](Setting& s) { s.continuous = true; }),
-        with("breakage_every_10", [](Setting& s) { s.breakage_every = 10; }),
-        with("dt_5e-5_advance_5e-6", [](Setting& s) { s.time_step = 5e-5, s.advance_per_step = 5e-6; }),
-        with("dt_2.5e-5_advance_5e-6", [](Setting& s) { s.time_step = 2.5e-5, s.advance_per_step = 5e-6; }),
-        with("dt_5e-5_iterations_16_6", [](Setting& s) { s.time_step = 5e-5, s.velocity_iterations = 16, s.position_iterations = 6; }),
-    };
-}
-
-std::vector<Setting> quick_grid()
-{
-    std::vector<Setting> grid;
-    for (const Setting& s : full_grid())
-        if (s.name == reference_name || s.name == "defaults" || s.name == "dt_5e-5") grid.push_back(s);
-    return grid;
-}
-
-// what one run left: crushbox's numbers, or why there are none
-struct Result {
-    std::string status = "not run";   // ok | failed (exit 3, unhealthy) | error N | not run
-    std::string message;              // crushbox's last words when not ok
-    double wall_s = NAN;              // s, summary.yaml (or measured here when the run stopped early)
-    double tip_N = NAN, total_N = NAN;
-    double crushed = NAN;
-    double max_overlap = NAN, balance_error = NAN;
-    bool ok() const { return status == "ok"; }
-};
-
-std::string number(double v)
-{
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.10g", v);
-    return buffer;
-}
-
-std::string shell_quote(const std::string& s)
-{
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
-
-std::string read_text(const fs::path& path)
-{
-    std::ifstream in(path);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-// the first `key: value` of a flat reading of summary.yaml (list dashes and indentation dropped)
-std::map<std::string, std::string> read_keys(const fs::path& path)
-{
-    std::map<std::string, std::string> keys;
-    std::istringstream in(read_text(path));
-    for (std::string line; std::getline(in, line);) {
-        std::size_t start = line.find_first_not_of(" -");
-        if (start == std::string::npos) continue;
-        const std::size_t colon = line.find(": ", start);
-        if (colon == std::string::npos) continue;
-        keys.emplace(line.substr(start, colon - start), line.substr(colon + 2));
-    }
-    return keys;
-}
-
-double key_number(const std::map<std::string, std::string>& keys, const std::string& key)
-{
-    const auto it = keys.find(key);
-    return it == keys.end() ? NAN : std::atof(it->second.c_str());
-}
-
-// the line of crushbox's output that says why it stopped
-std::string stop_message(const fs::path& output)
-{
-    std::istringstream in(read_text(output));
-    std::string last, flagged;
-    for (std::string line; std::getline(in, line);) {
-        if (line.find_first_not_of(" \r\t") == std::string::npos) continue;
-        last = line;
-        if (line.find("crushbox: unhealthy:") != std::string::npos || line.find("crushbox: error:") != std::string::npos)
-            flagged = line;
-    }
-    return flagged.empty() ? last : flagged;
-}
-
-// a run's result, from what it left in its folder
-Result collect(const fs::path& dir)
-{
-    Result r;
-    const auto status = read_keys(dir / "bench_status.txt");
-    if (!status.count("exit_status")) return r;
-    const int exit_status = std::atoi(status.at("exit_status").c_str());
-    r.wall_s = key_number(status, "wall_s");
-    if (exit_status != 0) {
-        r.status = exit_status == exit_unhealthy ? "failed" : "error " + std::to_string(exit_status);
-        r.message = stop_message(dir / "output.txt");
-        return r;
-    }
-    const auto summary = read_keys(dir / "summary.yaml");
-    if (!summary.count("final_total_N")) {
-        r.status = "error (no summary)";
-        return r;
-    }
-    r.status = "ok";
-    r.tip_N = key_number(summary, "final_tip_N");
-    r.total_N = key_number(summary, "final_total_N");
-    r.crushed = key_number(summary, "crushed");
-    r.wall_s = key_number(summary, "wall_s");
-    r.max_overlap = key_number(summary, "max_overlap_fraction");
-    r.balance_error = key_number(summary, "force_balance_error_mean");
-    return r;
-}
-
-// runs crushbox into `dir` (emptied first); its exit status and wall time go to bench_status.txt
-void run_crushbox(const std::string& binary, const fs::path& scenario, const fs::path& dir,
-                  const std::vector<std::string>& sets)
-{
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    std::string command = shell_quote(binary) + " run " + shell_quote(scenario.string()) + " --out " +
-                          shell_quote(dir.string()) + " --quiet";
-    for (const std::string& s : sets) command += " --set " + shell_quote(s);
-    command += " > " + shell_quote((dir / "output.txt").string()) + " 2>&1";
-    const auto start = std::chrono::steady_clock::now();
-    const int raw = std::system(command.c_str());
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const int exit_status = raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    std::ofstream(dir / "bench_status.txt") << "exit_status: " << exit_status << "\nwall_s: " << number(wall) << "\n";
-}
+constexpr double quick_depth_m = 0.01;
+constexpr double quick_final_average_m = 0.005;
+const std::vector<std::string> methods = {"box2d", "soft"};
 
 std::vector<std::string> overrides(const Setting& s, bool quick)
 {
     std::vector<std::string> sets = {
-        "solver.time_step=" + number(s.time_step),
-        "solver.velocity_iterations=" + std::to_string(s.velocity_iterations),
-        "solver.position_iterations=" + std::to_string(s.position_iterations),
-        "solver.continuous=" + std::string(s.continuous ? "true" : "false"),
-        "piles.0.advance_per_step=" + number(s.advance_per_step),
-        "breakage.min_fragment_radius=" + number(s.min_fragment_radius),
+        "solver.method=" + s.method,
+        "solver.time_step=" + number(speed_accuracy::time_step(s)),
+        "piles.0.advance_per_step=" + number(speed_accuracy::advance_per_step(s)),
         "breakage.every=" + std::to_string(s.breakage_every),
     };
+    if (s.method == "soft") {
+        sets.push_back("solver.damping=" + number(s.damping));
+        sets.push_back("solver.min_inertial_radius=" + number(s.min_inertial_radius));
+        sets.push_back("solver.threads=1");
+    } else {
+        sets.push_back("solver.velocity_iterations=" + std::to_string(s.velocity_iterations));
+        sets.push_back("solver.position_iterations=" + std::to_string(s.position_iterations));
+        sets.push_back("solver.continuous=" + std::string(s.continuous ? "true" : "false"));
+    }
     if (quick) {
         sets.push_back("piles.0.depth=" + number(quick_depth_m));
         sets.push_back("output.final_average=" + number(quick_final_average_m));
@@ -230,114 +77,256 @@ double relative_error(double value, double reference)
     return std::abs(value - reference) / std::abs(reference);
 }
 
-struct Row {
-    Setting setting;
-    Result result;
-    double err_tip = NAN, err_total = NAN, err_crushed = NAN;
+double median(std::vector<double> v)
+{
+    v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+    if (v.empty()) return NAN;
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// mean, smallest and largest of the finite values
+struct Band {
+    double mean = NAN, lo = NAN, hi = NAN;
+    int n = 0;
 };
 
-Row make_row(const Setting& s, const Result& r, const std::optional<Result>& reference)
+Band band(const std::vector<double>& v)
 {
-    Row row{s, r};
-    if (r.ok() && reference && reference->ok()) {
-        row.err_tip = relative_error(r.tip_N, reference->tip_N);
-        row.err_total = relative_error(r.total_N, reference->total_N);
-        row.err_crushed = relative_error(r.crushed, reference->crushed);
+    Band b;
+    double sum = 0;
+    for (double x : v) {
+        if (!std::isfinite(x)) continue;
+        b.lo = b.n ? std::min(b.lo, x) : x, b.hi = b.n ? std::max(b.hi, x) : x;
+        sum += x, ++b.n;
     }
+    if (b.n) b.mean = sum / b.n;
+    return b;
+}
+
+// sample standard deviation over mean of the finite values (the bed-to-bed spread)
+double spread(const std::vector<double>& v)
+{
+    const Band b = band(v);
+    if (b.n < 2 || b.mean == 0) return NAN;
+    double ss = 0;
+    for (double x : v)
+        if (std::isfinite(x)) ss += (x - b.mean) * (x - b.mean);
+    return std::sqrt(ss / (b.n - 1)) / std::abs(b.mean);
+}
+
+// one setting over the beds
+struct Row {
+    Setting setting;
+    std::vector<Result> runs;       // one per bed
+    std::vector<Result> references; // its method's reference, per bed
+    int failed = 0, done = 0;
+    double wall_s = NAN;            // median over its runs
+    Band err_tip, err_total, err_crushed;
+};
+
+Row make_row(const Setting& s, const std::vector<Result>& runs, const std::vector<Result>& references)
+{
+    Row row{s, runs, references};
+    std::vector<double> walls, tip, total, crushed;
+    for (std::size_t b = 0; b < runs.size(); ++b) {
+        const Result& r = runs[b];
+        if (r.status == "not run") continue;
+        ++row.done;
+        walls.push_back(r.wall_s);
+        if (!r.ok()) {
+            ++row.failed;
+            continue;
+        }
+        if (!references[b].ok()) continue;
+        tip.push_back(relative_error(r.tip_N, references[b].tip_N));
+        total.push_back(relative_error(r.total_N, references[b].total_N));
+        crushed.push_back(relative_error(r.crushed, references[b].crushed));
+    }
+    row.wall_s = median(walls);
+    row.err_tip = band(tip), row.err_total = band(total), row.err_crushed = band(crushed);
     return row;
 }
 
 std::string cell(double v) { return std::isfinite(v) ? number(v) : std::string(); }
 
-void print_header()
+std::string fixed(double v, const char* format)
 {
-    std::printf("%-26s %-18s %9s %10s %10s %7s %8s %9s %8s %8s %8s\n", "setting", "status", "wall_s", "tip_N", "total_N",
-                "crushed", "err_tip", "err_total", "err_crush", "overlap", "balance");
-    std::fflush(stdout);
+    if (!std::isfinite(v)) return "-";
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, format, v);
+    return buffer;
 }
 
-void print_row(const Row& row)
+void print_run(const Setting& s, int seed, const Result& r)
 {
-    const Result& r = row.result;
-    auto f = [](double v, const char* format) {
-        char buffer[32];
-        if (!std::isfinite(v)) return std::string("-");
-        std::snprintf(buffer, sizeof buffer, format, v);
-        return std::string(buffer);
-    };
-    std::printf("%-26s %-18s %9s %10s %10s %7s %8s %9s %8s %8s %8s\n", row.setting.name.c_str(), r.status.c_str(),
-                f(r.wall_s, "%.1f").c_str(), f(r.tip_N, "%.1f").c_str(), f(r.total_N, "%.1f").c_str(),
-                f(r.crushed, "%.0f").c_str(), f(row.err_tip, "%.3f").c_str(), f(row.err_total, "%.3f").c_str(),
-                f(row.err_crushed, "%.3f").c_str(), f(r.max_overlap, "%.3f").c_str(), f(r.balance_error, "%.3f").c_str());
+    std::printf("%-34s seed %d  %-10s %7s s  tip %8s N  total %8s N  crushed %5s  overlap %6s\n", s.name.c_str(), seed,
+                r.status.c_str(), fixed(r.wall_s, "%.1f").c_str(), fixed(r.tip_N, "%.0f").c_str(),
+                fixed(r.total_N, "%.0f").c_str(), fixed(r.crushed, "%.0f").c_str(), fixed(r.max_overlap, "%.3f").c_str());
     if (!r.ok() && !r.message.empty()) std::printf("    %s\n", r.message.c_str());
     std::fflush(stdout);
 }
 
-void write_csv(const fs::path& path, const std::vector<Row>& rows)
+std::string band_text(const Band& b)
 {
-    CsvWriter csv(path.string(), {"setting", "time_step", "velocity_iterations", "position_iterations", "advance_per_step",
-                                  "min_fragment_radius", "continuous", "breakage_every", "status", "wall_s", "tip_N",
-                                  "total_N", "crushed", "err_tip", "err_total", "err_crushed", "max_overlap",
-                                  "balance_error"});
+    return fixed(b.mean, "%.3f") + " [" + fixed(b.lo, "%.3f") + ", " + fixed(b.hi, "%.3f") + "]";
+}
+
+void print_rows(const std::vector<Row>& rows)
+{
+    std::printf("\n%-34s %9s %8s %26s %26s %6s\n", "setting", "median_s", "dt_s", "err_crushed mean [min, max]",
+                "err_total mean [min, max]", "failed");
+    for (const Row& row : rows)
+        std::printf("%-34s %9s %8.3g %26s %26s %3d/%d\n", row.setting.name.c_str(), fixed(row.wall_s, "%.1f").c_str(),
+                    speed_accuracy::time_step(row.setting), band_text(row.err_crushed).c_str(),
+                    band_text(row.err_total).c_str(), row.failed, row.done);
+}
+
+void write_rows_csv(const fs::path& path, const std::vector<Row>& rows)
+{
+    CsvWriter csv(path.string(),
+                  {"setting", "method", "role", "time_step", "advance_per_step", "pile_speed", "safety", "damping",
+                   "min_inertial_radius", "velocity_iterations", "position_iterations", "continuous", "breakage_every",
+                   "beds", "failed", "median_wall_s", "err_crushed_mean", "err_crushed_min", "err_crushed_max",
+                   "err_total_mean", "err_total_min", "err_total_max", "err_tip_mean", "err_tip_min", "err_tip_max"});
     for (const Row& row : rows) {
         const Setting& s = row.setting;
-        const Result& r = row.result;
-        csv.row({s.name, s.time_step, s.velocity_iterations, s.position_iterations, s.advance_per_step,
-                 s.min_fragment_radius, s.continuous ? "true" : "false", s.breakage_every, r.status, cell(r.wall_s),
-                 cell(r.tip_N), cell(r.total_N), cell(r.crushed), cell(row.err_tip), cell(row.err_total),
-                 cell(row.err_crushed), cell(r.max_overlap), cell(r.balance_error)});
+        const bool soft = s.method == "soft";
+        const char* role = s.role == Role::reference ? "reference" : s.role == Role::refined ? "refined" : "setting";
+        csv.row({s.name, s.method, role, speed_accuracy::time_step(s), speed_accuracy::advance_per_step(s), s.speed,
+                 soft ? cell(s.safety) : "", soft ? cell(s.damping) : "", soft ? cell(s.min_inertial_radius) : "",
+                 soft ? "" : std::to_string(s.velocity_iterations), soft ? "" : std::to_string(s.position_iterations),
+                 soft ? "" : (s.continuous ? "true" : "false"), s.breakage_every, row.done, row.failed, cell(row.wall_s),
+                 cell(row.err_crushed.mean), cell(row.err_crushed.lo), cell(row.err_crushed.hi),
+                 cell(row.err_total.mean), cell(row.err_total.lo), cell(row.err_total.hi), cell(row.err_tip.mean),
+                 cell(row.err_tip.lo), cell(row.err_tip.hi)});
+    }
+}
+
+void write_runs_csv(const fs::path& path, const std::vector<Row>& rows)
+{
+    CsvWriter csv(path.string(), {"setting", "seed", "status", "wall_s", "tip_N", "total_N", "crushed", "max_overlap",
+                                  "balance_error", "ref_tip_N", "ref_total_N", "ref_crushed"});
+    for (const Row& row : rows)
+        for (std::size_t b = 0; b < row.runs.size(); ++b) {
+            const Result &r = row.runs[b], &ref = row.references[b];
+            if (r.status == "not run") continue;
+            csv.row({row.setting.name, int(b + 1), r.status, cell(r.wall_s), cell(r.tip_N), cell(r.total_N),
+                     cell(r.crushed), cell(r.max_overlap), cell(r.balance_error), cell(ref.tip_N), cell(ref.total_N),
+                     cell(ref.crushed)});
+        }
+}
+
+// each method's reference check: the refined run's change against the reference's bed-to-bed spread
+void write_reference_check(const fs::path& path, const std::vector<Row>& rows)
+{
+    CsvWriter csv(path.string(), {"method", "beds", "reference_crushed_mean", "reference_total_N_mean",
+                                  "crushed_bed_spread", "total_bed_spread", "refined_crushed_change",
+                                  "refined_total_change", "crushed_converged", "total_converged"});
+    std::printf("\nreference check (refined = half the reference's time step, same pile speed):\n");
+    for (const std::string& method : methods) {
+        const Row* refined = nullptr;
+        for (const Row& row : rows)
+            if (row.setting.method == method && row.setting.role == Role::refined) refined = &row;
+        if (!refined) continue;
+        std::vector<double> crushed, total;
+        for (const Result& r : refined->references)
+            if (r.ok()) crushed.push_back(r.crushed), total.push_back(r.total_N);
+        const double crushed_spread = spread(crushed), total_spread = spread(total);
+        const Band c = refined->err_crushed, t = refined->err_total;
+        auto verdict = [](double change, double noise) {
+            return !std::isfinite(change) || !std::isfinite(noise) ? std::string("unknown")
+                                                                    : change < noise ? "yes" : "no";
+        };
+        csv.row({method, int(crushed.size()), cell(band(crushed).mean), cell(band(total).mean), cell(crushed_spread),
+                 cell(total_spread), cell(c.mean), cell(t.mean), verdict(c.mean, crushed_spread),
+                 verdict(t.mean, total_spread)});
+        std::printf("  %-6s crushes: refining changes them by %s (mean over beds), bed-to-bed spread %s; "
+                    "total resistance: %s against %s\n",
+                    method.c_str(), fixed(c.mean, "%.3f").c_str(), fixed(crushed_spread, "%.3f").c_str(),
+                    fixed(t.mean, "%.3f").c_str(), fixed(total_spread, "%.3f").c_str());
     }
 }
 
 // which error a chart plots against wall time
 enum class ChartError { total, crushed };
 
-// wall time against an error; the non-dominated runs joined by a line
-void write_chart(const fs::path& path, const std::vector<Row>& rows, bool quick, ChartError error)
+// wall time against an error, one series per method, each with its Pareto front over its settings
+void write_chart(const fs::path& path, const std::vector<Row>& rows, bool quick, int beds, ChartError error)
 {
     crushbox::ScatterChart chart;
-    chart.title = std::string("Speed and accuracy: flat pile driven ") + (quick ? "2" : "6") +
-                  " cm into 900 discs, against the most refined run";
-    chart.x_label = "Wall time of the run (s)";
-    chart.y_label = error == ChartError::total ? "Error in final total resistance |F - F_ref| / F_ref"
-                                               : "Error in the number of crushes |n - n_ref| / n_ref";
-    chart.failed_label = "failed (unhealthy)";
-    std::vector<std::size_t> candidates;   // runs that can be on the front
+    chart.title = std::string("Flat pile driven ") + (quick ? "1" : "4") + " cm at " +
+                  number(speed_accuracy::pile_speed) + " m/s into 900 discs, " + std::to_string(beds) +
+                  " beds: error against each method's reference";
+    chart.x_label = "Wall time of the run, median over the beds (s, one core)";
+    chart.y_label = error == ChartError::total ? "Error in final total resistance |F - F_ref| / F_ref (mean, min-max)"
+                                               : "Error in the number of crushes |n - n_ref| / n_ref (mean, min-max)";
+    chart.failed_label = "failed on a bed (unhealthy)";
+    chart.series = {{"box2d", 0x1f77b4, crushbox::MarkerShape::circle, {}},
+                    {"soft", 0xe66100, crushbox::MarkerShape::square, {}}};
+    std::vector<std::vector<std::size_t>> candidates(methods.size());   // runs that can be on a front
     for (const Row& row : rows) {
-        const Result& r = row.result;
-        if (r.status == "not run" || !std::isfinite(r.wall_s)) continue;
-        if (row.setting.name == reference_name) {
-            if (r.ok()) chart.x_marks.emplace_back(r.wall_s, "reference");
+        if (!row.done || !std::isfinite(row.wall_s)) continue;
+        const std::size_t series = row.setting.method == "soft" ? 1 : 0;
+        if (row.setting.role == Role::reference) {
+            chart.x_marks.emplace_back(row.wall_s, row.setting.name);
             continue;
         }
-        const double err = error == ChartError::total ? row.err_total : row.err_crushed;
-        if (r.ok() && !std::isfinite(err)) continue;   // no reference to compare with
+        const Band& err = error == ChartError::total ? row.err_total : row.err_crushed;
+        if (!row.failed && !std::isfinite(err.mean)) continue;   // no reference to compare with
         crushbox::ScatterPoint p;
-        p.label = row.setting.name;
-        p.x = r.wall_s;
-        p.failed = !r.ok();
-        p.y = p.failed ? 0 : err;
-        if (!p.failed) candidates.push_back(chart.points.size());
+        p.label = row.setting.name.substr(row.setting.method.size() + 1);
+        p.x = row.wall_s;
+        p.series = series;
+        p.failed = row.failed > 0;
+        p.y = p.failed ? 0 : err.mean;
+        p.y_lo = p.failed ? 0 : err.lo, p.y_hi = p.failed ? 0 : err.hi;
+        if (!p.failed && row.setting.role == Role::setting) candidates[series].push_back(chart.points.size());
         chart.points.push_back(p);
     }
-    // Pareto front: no other run is both faster (or as fast) and more accurate (or as accurate)
-    std::sort(candidates.begin(), candidates.end(), [&](std::size_t a, std::size_t b) {
-        const auto &pa = chart.points[a], &pb = chart.points[b];
-        return pa.x < pb.x || (pa.x == pb.x && pa.y < pb.y);
-    });
-    double best = INFINITY;
-    for (std::size_t i : candidates)
-        if (chart.points[i].y < best) {
-            chart.line.push_back(i);
-            best = chart.points[i].y;
-        }
+    // each method's Pareto front: no other of its runs is both faster (or as fast) and more accurate
+    for (std::size_t m = 0; m < methods.size(); ++m) {
+        std::vector<std::size_t>& c = candidates[m];
+        std::sort(c.begin(), c.end(), [&](std::size_t a, std::size_t b) {
+            const auto &pa = chart.points[a], &pb = chart.points[b];
+            return pa.x < pb.x || (pa.x == pb.x && pa.y < pb.y);
+        });
+        double best = INFINITY;
+        for (std::size_t i : c)
+            if (chart.points[i].y < best) {
+                chart.series[m].line.push_back(i);
+                best = chart.points[i].y;
+            }
+    }
     crushbox::draw_scatter_png(chart, path.string());
 }
 
 int usage(const char* message)
 {
-    std::fprintf(stderr, "speed_accuracy: %s\nusage: speed_accuracy [CRUSHBOX] [--quick] [--only NAME]\n", message);
+    std::fprintf(stderr, "speed_accuracy: %s\nusage: speed_accuracy [CRUSHBOX] [--quick] [--only NAME] [--beds N]\n",
+                 message);
     return 2;
+}
+
+// the bed of one seed and method, made once
+bool prepare_bed(const std::string& binary, const fs::path& bench, const fs::path& results, const std::string& method,
+                 int seed, const fs::path& bed)
+{
+    if (fs::exists(bed)) return true;
+    std::printf("preparing the %s bed of seed %d -> %s\n", method.c_str(), seed, bed.c_str());
+    std::fflush(stdout);
+    const fs::path dir = results / "runs" / "beds" / (method + "_seed" + std::to_string(seed));
+    bench::run_crushbox(binary, bench / "reference_bed.yaml", dir,
+                        {"seed=" + std::to_string(seed), "solver.method=" + method, "solver.threads=1",
+                         "preparation.save_bed=" + fs::absolute(bed).string()});
+    const Result r = bench::collect(dir);
+    if (!fs::exists(bed)) {
+        std::fprintf(stderr, "speed_accuracy: the bed run failed (%s): %s\n", r.status.c_str(), r.message.c_str());
+        return false;
+    }
+    std::printf("  bed ready (%.1f s)\n", r.wall_s);
+    return true;
 }
 
 } // namespace
@@ -346,26 +335,30 @@ int main(int argc, char** argv)
 {
     std::string binary = "build/crushbox", only;
     bool quick = false;
+    int beds = 3;
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         if (arg == "--quick") quick = true;
-        else if (arg == "--only") {
-            if (++i >= argc) return usage("--only needs a setting name");
-            only = argv[i];
+        else if (arg == "--only" || arg == "--beds") {
+            if (++i >= argc) return usage((arg + " needs a value").c_str());
+            if (arg == "--only") only = argv[i];
+            else beds = std::atoi(argv[i]);
+            if (arg == "--beds" && beds < 1) return usage("--beds needs a whole number >= 1");
         } else if (arg == "--help" || arg == "-h") {
-            std::printf("usage: speed_accuracy [CRUSHBOX] [--quick] [--only NAME]\n");
+            std::printf("usage: speed_accuracy [CRUSHBOX] [--quick] [--only NAME] [--beds N]\n");
             return 0;
         } else if (!arg.empty() && arg[0] == '-') return usage(("unknown option " + arg).c_str());
         else binary = arg;
     }
     if (!fs::exists(binary)) return usage(("no crushbox binary at " + binary).c_str());
+    if (quick && beds == 3) beds = 2;
 
     // the scenarios sit beside this source file (or in bench/ of the current folder)
     fs::path bench = fs::path(__FILE__).parent_path();
     if (!fs::exists(bench / "reference.yaml")) bench = "bench";
     const fs::path results = bench / "results";
     const fs::path runs = quick ? results / "runs" / "quick" : results / "runs";
-    const std::vector<Setting> grid = quick ? quick_grid() : full_grid();
+    const std::vector<Setting> grid = quick ? speed_accuracy::quick_grid() : speed_accuracy::full_grid();
     std::vector<Setting> to_run;
     for (const Setting& s : grid)
         if (only.empty() || s.name == only) to_run.push_back(s);
@@ -375,49 +368,48 @@ int main(int argc, char** argv)
         return usage(("no setting named '" + only + "' (the grid:" + names + ")").c_str());
     }
 
-    // the bed, once
-    const fs::path bed = results / "reference.bed";
-    if (!fs::exists(bed)) {
-        std::printf("preparing the bed: %s -> %s\n", (bench / "reference_bed.yaml").c_str(), bed.c_str());
-        std::fflush(stdout);
-        run_crushbox(binary, bench / "reference_bed.yaml", results / "runs" / "reference_bed", {});
-        const Result r = collect(results / "runs" / "reference_bed");
-        if (r.status != "ok" && !fs::exists(bed)) {
-            std::fprintf(stderr, "speed_accuracy: the bed run failed (%s): %s\n", r.status.c_str(), r.message.c_str());
-            return 1;
+    // the beds, once per seed and method
+    auto bed_path = [&](const std::string& method, int seed) {
+        return results / "beds" / (method + "_seed" + std::to_string(seed) + ".bed");
+    };
+    fs::create_directories(results / "beds");
+    for (int seed = 1; seed <= beds; ++seed)
+        for (const std::string& method : methods)
+            if (!prepare_bed(binary, bench, results, method, seed, bed_path(method, seed))) return 1;
+    std::printf("%s: %zu setting(s) on %d beds%s, pile %g m/s, runs in %s\n\n", binary.c_str(), to_run.size(), beds,
+                quick ? " driven 1 cm (--quick)" : "", speed_accuracy::pile_speed, runs.c_str());
+
+    // the runs, one at a time, the references first (the grid lists them first)
+    auto run_dir = [&](const Setting& s, int seed) { return runs / s.name / ("seed" + std::to_string(seed)); };
+    for (const Setting& s : to_run)
+        for (int seed = 1; seed <= beds; ++seed) {
+            std::vector<std::string> sets = overrides(s, quick);
+            sets.push_back("sample.bed=" + fs::absolute(bed_path(s.method, seed)).string());
+            bench::run_crushbox(binary, bench / "reference.yaml", run_dir(s, seed), sets);
+            print_run(s, seed, bench::collect(run_dir(s, seed)));
         }
-        std::printf("bed ready (%.1f s)\n", r.wall_s);
-    } else {
-        std::printf("bed: %s (delete it to prepare it again)\n", bed.c_str());
-    }
-    std::printf("%s: %zu setting(s)%s, runs in %s\n\n", binary.c_str(), to_run.size(),
-                quick ? " driven 2 cm (--quick)" : "", runs.c_str());
-    print_header();
 
-    // the runs, the reference first; each row printed as it finishes
-    std::optional<Result> reference;
-    if (only != reference_name && fs::exists(runs / reference_name)) reference = collect(runs / reference_name);
-    for (const Setting& s : to_run) {
-        run_crushbox(binary, bench / "reference.yaml", runs / s.name, overrides(s, quick));
-        const Result r = collect(runs / s.name);
-        if (s.name == reference_name) reference = r;
-        print_row(make_row(s, r, reference));
-    }
-
-    // the table and the chart, from every run of the grid on disk
+    // the tables and the charts, from every run of the grid on disk
+    std::map<std::string, std::vector<Result>> reference;   // per method, per bed
+    for (const Setting& s : grid)
+        if (s.role == Role::reference)
+            for (int seed = 1; seed <= beds; ++seed) reference[s.method].push_back(bench::collect(run_dir(s, seed)));
     std::vector<Row> rows;
-    int earlier = 0;
     for (const Setting& s : grid) {
-        const Result r = collect(runs / s.name);
-        if (r.status == "not run") continue;
-        rows.push_back(make_row(s, r, reference));
-        earlier += std::none_of(to_run.begin(), to_run.end(), [&](const Setting& t) { return t.name == s.name; });
+        std::vector<Result> results_per_bed;
+        for (int seed = 1; seed <= beds; ++seed) results_per_bed.push_back(bench::collect(run_dir(s, seed)));
+        Row row = make_row(s, results_per_bed, reference[s.method]);
+        if (row.done) rows.push_back(row);
     }
+    print_rows(rows);
     const std::string suffix = quick ? "_quick" : "";
-    const fs::path csv = results / ("speed_accuracy" + suffix + ".csv"), png = results / ("speed_accuracy" + suffix + ".png");
-    write_csv(csv, rows);
-    write_chart(png, rows, quick, ChartError::total);
-    write_chart(results / ("speed_accuracy_crushes" + suffix + ".png"), rows, quick, ChartError::crushed);
-    std::printf("\nwrote %s and %s (%zu rows, %d from earlier runs)\n", csv.c_str(), png.c_str(), rows.size(), earlier);
+    write_rows_csv(results / ("speed_accuracy" + suffix + ".csv"), rows);
+    write_runs_csv(results / ("speed_accuracy_runs" + suffix + ".csv"), rows);
+    write_reference_check(results / ("speed_accuracy_reference" + suffix + ".csv"), rows);
+    write_chart(results / ("speed_accuracy" + suffix + ".png"), rows, quick, beds, ChartError::total);
+    write_chart(results / ("speed_accuracy_crushes" + suffix + ".png"), rows, quick, beds, ChartError::crushed);
+    std::printf("\nwrote %s/speed_accuracy%s.{csv,png}, speed_accuracy_crushes%s.png, speed_accuracy_runs%s.csv, "
+                "speed_accuracy_reference%s.csv (%zu settings)\n",
+                results.c_str(), suffix.c_str(), suffix.c_str(), suffix.c_str(), suffix.c_str(), rows.size());
     return 0;
 }

@@ -26,7 +26,7 @@ constexpr double log_padding = 1.35;     // factor the data range is widened by 
 constexpr double linear_padding = 0.06;  // fraction the data range is widened by on a linear axis
 
 const Rgb grid_major = hex(0xdedede), grid_minor = hex(0xf0f0f0);
-const Rgb run_colour = hex(0x1f77b4), front_colour = hex(0xe66100), failed_colour = hex(0xc0142c);
+const Rgb failed_colour = hex(0xc0142c);
 const Rgb mark_colour = hex(0x555555);
 
 // one axis: its range and ticks, and the map from data to [0, 1]
@@ -102,10 +102,23 @@ void draw_cross(cairo_t* cr, double x, double y, double r)
     cairo_stroke(cr);
 }
 
-void draw_marker(cairo_t* cr, double x, double y, Rgb colour)
+void draw_marker(cairo_t* cr, double x, double y, Rgb colour, MarkerShape shape = MarkerShape::circle)
 {
     cairo_new_path(cr);   // text leaves a current point that an arc would join with a line
-    cairo_arc(cr, x, y, marker_radius, 0, 2 * pi);
+    const double r = marker_radius;
+    switch (shape) {
+    case MarkerShape::circle: cairo_arc(cr, x, y, r, 0, 2 * pi); break;
+    case MarkerShape::square: cairo_rectangle(cr, x - 0.9 * r, y - 0.9 * r, 1.8 * r, 1.8 * r); break;
+    case MarkerShape::triangle:
+        cairo_move_to(cr, x, y - 1.2 * r), cairo_line_to(cr, x + 1.1 * r, y + 0.8 * r), cairo_line_to(cr, x - 1.1 * r, y + 0.8 * r);
+        cairo_close_path(cr);
+        break;
+    case MarkerShape::diamond:
+        cairo_move_to(cr, x, y - 1.25 * r), cairo_line_to(cr, x + 1.25 * r, y), cairo_line_to(cr, x, y + 1.25 * r),
+            cairo_line_to(cr, x - 1.25 * r, y);
+        cairo_close_path(cr);
+        break;
+    }
     set_colour(cr, colour);
     cairo_fill_preserve(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);
@@ -113,22 +126,32 @@ void draw_marker(cairo_t* cr, double x, double y, Rgb colour)
     cairo_stroke(cr);
 }
 
-// the legend row under the title: marker, cross and line with their texts
+// the chart's series, or one unnamed series when it names none
+std::vector<ScatterSeries> series_of(const ScatterChart& chart)
+{
+    if (!chart.series.empty()) return chart.series;
+    ScatterSeries one;
+    one.name = "run";
+    one.colour = 0x1f77b4;
+    return {one};
+}
+
+// the legend row under the title: per series its marker, name and front line, then the failed cross
 void draw_legend(cairo_t* cr, const ScatterChart& chart, double x, double y)
 {
-    draw_marker(cr, x + 6, y, run_colour);
-    cairo_set_source_rgb(cr, 0, 0, 0);
-    draw_text(cr, "run", x + 16, y, legend_size, 0, 0.5);
-    x += 16 + text_width(cr, "run", legend_size) + 22;
-    if (!chart.line.empty()) {
-        set_colour(cr, front_colour);
-        cairo_set_line_width(cr, 2);
-        cairo_move_to(cr, x, y), cairo_line_to(cr, x + 30, y);
-        cairo_stroke(cr);
-        draw_marker(cr, x + 15, y, front_colour);
+    for (const ScatterSeries& s : series_of(chart)) {
+        const Rgb colour = hex(s.colour);
+        if (!s.line.empty()) {
+            set_colour(cr, colour);
+            cairo_set_line_width(cr, 2);
+            cairo_move_to(cr, x, y), cairo_line_to(cr, x + 30, y);
+            cairo_stroke(cr);
+        }
+        draw_marker(cr, x + 15, y, colour, s.shape);
+        const std::string text = s.line.empty() ? s.name : s.name + ", " + chart.line_label;
         cairo_set_source_rgb(cr, 0, 0, 0);
-        draw_text(cr, chart.line_label, x + 38, y, legend_size, 0, 0.5);
-        x += 38 + text_width(cr, chart.line_label, legend_size) + 22;
+        draw_text(cr, text, x + 38, y, legend_size, 0, 0.5);
+        x += 38 + text_width(cr, text, legend_size) + 22;
     }
     set_colour(cr, failed_colour);
     cairo_set_line_width(cr, 2);
@@ -156,7 +179,9 @@ void draw_scatter_png(const ScatterChart& chart, const std::string& path, int wi
     std::vector<double> xs, ys;
     for (const ScatterPoint& p : chart.points) {
         xs.push_back(p.x);
-        if (!p.failed) ys.push_back(p.y);
+        if (p.failed) continue;
+        ys.push_back(p.y);
+        if (p.y_lo < p.y_hi) ys.push_back(p.y_lo), ys.push_back(p.y_hi);
     }
     for (const auto& [x, text] : chart.x_marks) xs.push_back(x);
     const Axis ax = make_axis(xs, chart.log_x), ay = make_axis(ys, chart.log_y);
@@ -209,25 +234,35 @@ void draw_scatter_png(const ScatterChart& chart, const std::string& path, int wi
         placed.push_back(Box{px(x) - 4 - w, top + 4, px(x) - 4, top + 8 + point_label_size});
     }
 
-    // the joining line
+    // each series' joining line, then the bands
+    const std::vector<ScatterSeries> series = series_of(chart);
     cairo_save(cr);
     cairo_rectangle(cr, left, top, right - left, bottom - top);
     cairo_clip(cr);
-    if (chart.line.size() > 1) {
-        set_colour(cr, front_colour);
+    for (const ScatterSeries& s : series) {
+        if (s.line.size() < 2) continue;
+        set_colour(cr, hex(s.colour));
         cairo_set_line_width(cr, 2);
         cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-        for (std::size_t k = 0; k < chart.line.size(); ++k) {
-            const ScatterPoint& p = chart.points.at(chart.line[k]);
+        for (std::size_t k = 0; k < s.line.size(); ++k) {
+            const ScatterPoint& p = chart.points.at(s.line[k]);
             (k == 0 ? cairo_move_to : cairo_line_to)(cr, px(p.x), py(p.y));
         }
+        cairo_stroke(cr);
+    }
+    for (const ScatterPoint& p : chart.points) {
+        if (p.failed || !(p.y_lo < p.y_hi)) continue;
+        set_colour(cr, hex(series.at(std::min(p.series, series.size() - 1)).colour), 0.7);
+        cairo_set_line_width(cr, 1.5);
+        const double x = px(p.x), y0 = py(p.y_lo), y1 = py(p.y_hi);
+        cairo_move_to(cr, x, y0), cairo_line_to(cr, x, y1);
+        cairo_move_to(cr, x - 4, y0), cairo_line_to(cr, x + 4, y0);
+        cairo_move_to(cr, x - 4, y1), cairo_line_to(cr, x + 4, y1);
         cairo_stroke(cr);
     }
     cairo_restore(cr);
 
     // markers, then labels placed where they overlap no other label and no marker
-    std::vector<bool> on_line(chart.points.size(), false);
-    for (std::size_t i : chart.line) on_line.at(i) = true;
     std::vector<std::pair<double, double>> at;   // px of each point's marker
     for (std::size_t i = 0; i < chart.points.size(); ++i) {
         const ScatterPoint& p = chart.points[i];
@@ -238,7 +273,8 @@ void draw_scatter_png(const ScatterChart& chart, const std::string& path, int wi
             cairo_set_line_width(cr, 2);
             draw_cross(cr, x, y, marker_radius);
         } else {
-            draw_marker(cr, x, y, on_line[i] ? front_colour : run_colour);
+            const ScatterSeries& s = series.at(std::min(p.series, series.size() - 1));
+            draw_marker(cr, x, y, hex(s.colour), s.shape);
         }
     }
     for (const auto& [x, y] : at) placed.push_back(Box{x - marker_radius, y - marker_radius, x + marker_radius, y + marker_radius});
