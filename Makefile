@@ -3,8 +3,8 @@
 PACKAGES := cmake g++ make libbox2d-dev libeigen3-dev libyaml-cpp-dev doctest-dev libcairo2-dev pkg-config
 JOBS ?= 2
 
-# fuzzing: clang and its compiler-rt (libFuzzer, the sanitizer runtimes), from Debian
-FUZZ_PACKAGES := clang libclang-rt-dev
+# fuzzing: clang, its compiler-rt (libFuzzer, the sanitizer runtimes) and OpenMP runtime (the soft solver), from Debian
+FUZZ_PACKAGES := clang libclang-rt-dev libomp-dev
 FUZZ_RUNS ?= 50000 400000 400000
 
 .PHONY: demo test test-slurm test-sanitize fuzz build deps fuzz-deps reproduce docs clean
