@@ -72,8 +72,8 @@ bed_walls() { [ -f "$1" ] || { echo "| $2 | - | - |"; return; }; awk -F, -v m="$
   echo "**box2d**: \`scenarios/*.yaml\` as shipped (Box2D's rigid contacts, 8/3 iterations, time step 1.25e-5 s,"
   echo "advance 1e-5 m per step: the pile moves at 0.8 m/s), from \`scenarios/beds/paper.bed\`."
   echo "**soft**: \`scenarios/soft/*.yaml\` (the paper's linear contacts: discs 1e8 N/m, walls and piles 1e9, friction 0.7,"
-  echo "local damping 0.7; advance 1e-6 m per step at 2e-6 s, 0.5 m/s; fragments move with at least a 1.5 mm disc's"
-  echo "inertia; fragments under 0.5 mm are fines: see scenarios/soft/README.md), from \`scenarios/beds/paper_soft.bed\`."
+  echo "local damping 0.7; advance 1e-6 m per step at 2e-6 s, 0.5 m/s; fragments under 0.9 mm are fines:"
+  echo "see scenarios/soft/README.md), from \`scenarios/beds/paper_soft.bed\`."
   echo "Forces are N per metre of thickness, means over the last 3 cm of advance (\`output.final_average\`), ± the"
   echo "standard error of the series rows there (a lower bound: rows are correlated)."
   echo

@@ -1,6 +1,6 @@
 # scenarios/flat_tip.yaml with the soft method: see README.md in this folder for the settings.
 name: flat_tip_soft
-solver: {method: soft, time_step: 2.0e-6, min_inertial_radius: 0.0015}
+solver: {method: soft, time_step: 2.0e-6}
 breakage: {min_fragment_radius: 9.0e-4}
 sample: {bed: ../beds/paper_soft.bed}
 piles:
