@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # bench/drive_speed.sh: the speed of a paper drive, both methods (issue: 45 cm in 3 minutes).
 #
-# Drives the flat paper pile (scenarios/flat_tip.yaml) from the paper's bed to TO m and times the
+# Drives the flat paper pile (box2d: scenarios/flat_tip.yaml; soft: scenarios/soft/flat_tip.yaml, each
+# method's shipped settings) from the method's paper bed to TO m and times the
 # segment FROM..TO, where crushing is under way, from the wall_s column of series.csv; prints per
 # method: wall time per cm, particle-steps per second over the segment, the stage profile of
 # summary.yaml (whole run), and the time 45 cm would take at the segment's pace.
@@ -30,9 +31,9 @@ bin=./build/crushbox
 echo "drive_speed: flat pile, $from..$to m, $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')${label:+, $label}"
 printf "%-6s %10s %12s %14s %12s %10s  %s\n" method "s per cm" "steps/s" "particle-st/s" "45 cm (s)" particles "profile (solve gather break, s)"
 for m in $methods; do
-  bed=beds/paper.bed; [ "$m" = soft ] && bed=beds/paper_soft.bed
+  scenario=scenarios/flat_tip.yaml; [ "$m" = soft ] && scenario=scenarios/soft/flat_tip.yaml
   out=runs/bench_drive_speed/$m${label:+_$label}
-  $bin run scenarios/flat_tip.yaml --quiet --out "$out" --set solver.method=$m --set sample.bed=$bed \
+  $bin run $scenario --quiet --out "$out" \
     --set piles.0.depth=$to --set output.images=false --set output.vtk=false --set output.frames_at=[] "${extra[@]}"
   awk -F, -v from="$from" -v to="$to" -v m="$m" -v summary="$out/summary.yaml" '
     NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
