@@ -1,6 +1,7 @@
 #pragma once
 // Runs the real crushbox binary and reads what it wrote: the scenario tests' only way in.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -100,6 +101,21 @@ inline std::string without_column(const std::string& path, const std::string& co
         s += "\n";
     }
     return s;
+}
+
+// starts crushbox with `args` in the background, its stderr into `log`; returns its pid
+inline pid_t spawn(const std::vector<std::string>& args, const std::string& log)
+{
+    const pid_t pid = fork();
+    if (pid == 0) {
+        std::vector<char*> argv{const_cast<char*>(CRUSHBOX_BIN)};
+        for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+        argv.push_back(nullptr);
+        (void)!std::freopen(log.c_str(), "w", stderr);
+        execv(CRUSHBOX_BIN, argv.data());
+        _exit(127);
+    }
+    return pid;
 }
 
 } // namespace scenario_test

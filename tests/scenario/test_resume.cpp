@@ -108,20 +108,6 @@ long long first_checkpoint_after_crush(const std::string& of = scenario)
     return (crush_step / g + 1) * g;
 }
 
-// starts crushbox in the background, its output into `log`
-pid_t spawn(const std::vector<std::string>& args, const std::string& log)
-{
-    const pid_t pid = fork();
-    if (pid == 0) {
-        std::vector<char*> argv{const_cast<char*>(CRUSHBOX_BIN)};
-        for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-        argv.push_back(nullptr);
-        (void)!std::freopen(log.c_str(), "w", stderr);
-        execv(CRUSHBOX_BIN, argv.data());
-        _exit(127);
-    }
-    return pid;
-}
 
 std::size_t rows_of(const std::string& path) { return read_csv(path).size(); }
 

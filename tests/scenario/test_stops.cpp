@@ -19,19 +19,6 @@ namespace {
 
 const std::string scenario = source("tests/scenario/files/resume_drive.yaml");
 
-pid_t spawn(const std::vector<std::string>& args, const std::string& log)
-{
-    const pid_t pid = fork();
-    if (pid == 0) {
-        std::vector<char*> argv{const_cast<char*>(CRUSHBOX_BIN)};
-        for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-        argv.push_back(nullptr);
-        (void)!std::freopen(log.c_str(), "w", stderr);
-        execv(CRUSHBOX_BIN, argv.data());
-        _exit(127);
-    }
-    return pid;
-}
 
 // "step: N" of summary.yaml's stopped line, -1 when there is none
 long long stopped_step(const std::string& summary)
