@@ -315,7 +315,6 @@ void SoftSolver::step()
     const std::int64_t m = std::int64_t(contacts_.size());
 #pragma omp parallel for schedule(static) num_threads(settings_.threads > 0 ? settings_.threads : 1) if (m > 4000)
     for (std::int64_t k = 0; k < m; ++k) contact_force(contacts_[k], scratch_[k]);
-    if (reset_energy_) energy_.work_J = 0;
     accumulate(scratch_);
     integrate();
     if (reset_energy_) {
