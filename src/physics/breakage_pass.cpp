@@ -9,8 +9,15 @@ std::vector<CrushEvent> break_particles(Particles& particles, Engine& engine, co
 {
     // decide first, on one set of forces
     std::vector<std::size_t> failing;
-    for (std::size_t i = 0; i < particles.size(); ++i)
-        if (breaks(summary.load[i], particles.radius[i], model.strength)) failing.push_back(i);
+    double last_radius = -1, last_strength = 0;   // discs come in few sizes: one pow per size change
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+        const double r = particles.radius[i];
+        auto strength_of = [&] {
+            if (r != last_radius) last_radius = r, last_strength = strength(r, model.strength);
+            return last_strength;
+        };
+        if (breaks(summary.load[i], r, model.strength, strength_of)) failing.push_back(i);
+    }
     if (failing.empty()) return {};
 
     std::vector<Disc> parents;

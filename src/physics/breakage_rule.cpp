@@ -32,25 +32,9 @@ double crushing_force(double radius, const StrengthModel& model)
     return strength(radius, model) * pi * radius * model.thickness;
 }
 
-void add_contact(LoadState& state, double normal_force_N, const Eigen::Vector2d& normal)
-{
-    // unloaded contacts (and NaN) do not count toward coordination
-    if (!(normal_force_N > 0.0)) return;
-    ++state.coordination;
-
-    // the largest force so far becomes P1, with its direction
-    if (normal_force_N > state.p1) {
-        assert(normal.squaredNorm() > 0.0);
-        state.p1 = normal_force_N;
-        state.p1_direction = normal.normalized();
-    }
-}
-
 bool breaks(const LoadState& state, double radius, const StrengthModel& model)
 {
-    // paper section 3: only discs with c <= max_coordination, when sigma_t > sigma_max(r)
-    if (state.coordination > model.max_coordination || !(state.p1 > 0.0)) return false;
-    return tensile_stress(state.p1, radius, model.thickness) > strength(radius, model);
+    return breaks(state, radius, model, [&] { return strength(radius, model); });
 }
 
 } // namespace crushbox

@@ -30,9 +30,28 @@ struct LoadState {
 
 // Accumulates one contact of the disc: normal force in N (forces <= 0 are ignored) and its
 // normal (any nonzero vector, normalised inside). On equal forces the first contact keeps P1.
-void add_contact(LoadState&, double normal_force_N, const Eigen::Vector2d& normal);
+// Inline: called twice per contact per step.
+inline void add_contact(LoadState& state, double normal_force_N, const Eigen::Vector2d& normal)
+{
+    // unloaded contacts (and NaN) do not count toward coordination
+    if (!(normal_force_N > 0.0)) return;
+    ++state.coordination;
+    // the largest force so far becomes P1, with its direction
+    if (normal_force_N > state.p1) {
+        state.p1 = normal_force_N;
+        state.p1_direction = normal.normalized();
+    }
+}
 
 // c <= max_coordination && sigma_t > sigma_max(r) (strictly greater); radius in m.
 bool breaks(const LoadState&, double radius, const StrengthModel&);
+// the same with sigma_max(r) from `strength_Pa()`, asked only when the coordination allows a break
+// (the breakage pass remembers it per radius)
+template <class Strength> bool breaks(const LoadState& state, double radius, const StrengthModel& model, Strength strength_Pa)
+{
+    // paper section 3: only discs with c <= max_coordination, when sigma_t > sigma_max(r)
+    if (state.coordination > model.max_coordination || !(state.p1 > 0.0)) return false;
+    return tensile_stress(state.p1, radius, model.thickness) > strength_Pa();
+}
 
 } // namespace crushbox

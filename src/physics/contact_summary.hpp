@@ -1,7 +1,9 @@
 #pragma once
 // What the model needs from one step's contacts: per-disc loads for the breakage rule,
 // the forces on walls and piles, the largest force and the deepest overlap.
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "breakage_rule.hpp"
@@ -27,7 +29,60 @@ struct ContactSummary {
     std::int64_t overlap_ids[2] = {-1, -1};   // the pair with that overlap
 };
 
+// the summary of a list of contacts (what Engine::summarize does unless an engine walks its own)
 void summarize_contacts(const std::vector<ContactForce>& contacts, const Particles& particles, int pile_count,
                         ContactSummary& summary);
+
+// the two halves of summarize_contacts, for an engine that walks its own contact records
+void begin_summary(const Particles& particles, int pile_count, ContactSummary& summary);
+// one loaded contact: normal force (N), signed tangential force along (normal.y, -normal.x) (N), unit
+// normal a to b; two discs' overlap (m) where the engine knows it, else < 0 (taken from the positions)
+inline void add_to_summary(ContactSummary& s, const Particles& particles, const BodyRef& a, const BodyRef& b,
+                           double normal_N, double tangent_N, const Eigen::Vector2d& normal, double overlap_m = -1)
+{
+    s.max_contact_N = std::max(s.max_contact_N, normal_N);
+    const Eigen::Vector2d on_b = normal_N * normal + tangent_N * Eigen::Vector2d(normal.y(), -normal.x());
+    // each side: a disc gets a loaded contact; a wall or pile gets the force the other side puts on it
+    for (int side = 0; side < 2; ++side) {
+        const BodyRef& self = side == 0 ? a : b;
+        const Eigen::Vector2d force_on_self = side == 0 ? Eigen::Vector2d(-on_b) : on_b;
+        switch (self.kind) {
+        case BodyKind::disc: {
+            // a disc removed by a breakage pass since the step has no slot
+            const std::int64_t slot = particles.slot_of_id[self.index];
+            if (slot >= 0) add_contact(s.load[slot], normal_N, normal);
+            break;
+        }
+        case BodyKind::wall:
+            s.wall_N[self.index] += normal_N;
+            s.container_down_N -= force_on_self.y();
+            break;
+        case BodyKind::pile: {
+            PileForces& p = s.piles[self.index];
+            const double up = force_on_self.y();
+            if (self.face == Face::tip) p.tip_N += up;
+            else if (self.face == Face::outer_shaft) p.outer_shaft_N += up;
+            else p.inner_shaft_N += up;
+            break;
+        }
+        }
+    }
+    // overlap of two discs, relative to the smaller one
+    if (a.kind == BodyKind::disc && b.kind == BodyKind::disc) {
+        const std::int64_t i = particles.slot_of_id[a.index], j = particles.slot_of_id[b.index];
+        if (i < 0 || j < 0) return;
+        const double ri = particles.radius[i], rj = particles.radius[j];
+        if (overlap_m < 0) {
+            const double dx = particles.x[i] - particles.x[j], dy = particles.y[i] - particles.y[j];
+            overlap_m = ri + rj - std::sqrt(dx * dx + dy * dy);
+        }
+        const double fraction = overlap_m / std::min(ri, rj);
+        if (fraction > s.max_overlap_fraction) {
+            s.max_overlap_fraction = fraction;
+            s.overlap_ids[0] = a.index;
+            s.overlap_ids[1] = b.index;
+        }
+    }
+}
 
 } // namespace crushbox

@@ -14,6 +14,8 @@
 
 namespace crushbox {
 
+struct ContactSummary;   // contact_summary.hpp
+
 enum class BodyKind : std::uint8_t { disc, wall, pile };
 enum class Wall : std::uint8_t { bottom, left, right, top };
 
@@ -104,6 +106,9 @@ public:
     virtual void step() = 0;
     // the contacts of the last step that carried a normal force (touching but unloaded ones are left out)
     virtual const std::vector<ContactForce>& contacts() const = 0;
+    // the model's summary of those contacts for `particles` (contact_summary.hpp); an engine may walk
+    // its own records instead of contacts() (soft: no list is built unless someone asks for it)
+    virtual void summarize(const Particles& particles, int pile_count, ContactSummary& summary) const;
     // copies position, velocity and spin of every disc of `particles` (found by id) from the engine
     virtual void read_discs(Particles& particles) const = 0;
     virtual const EngineSettings& settings() const = 0;

@@ -10,8 +10,7 @@
 namespace crushbox {
 namespace {
 
-// 2D cross products: w x r for a spin w, and r x F for a torque
-Eigen::Vector2d spin_cross(double w, const Eigen::Vector2d& r) { return Eigen::Vector2d(-w * r.y(), w * r.x()); }
+// the 2D cross product r x F: a torque
 double cross(const Eigen::Vector2d& r, const Eigen::Vector2d& f) { return r.x() * f.y() - r.y() * f.x(); }
 
 // what contact_force leaves per contact for the serial accumulation
@@ -62,7 +61,7 @@ void SoftSolver::remove_disc(std::int64_t id)
     if (std::size_t(slot) != last) slot_of_id_[discs_[last].id] = slot;
     auto move = [&](auto& v) { v[slot] = v[last]; v.pop_back(); };
     move(discs_); move(fx_); move(fy_); move(torque_);
-    slots_stale_ = true;
+    contacts_stale_ = true;
     reset_energy_ = true;
 }
 
@@ -75,6 +74,7 @@ void SoftSolver::set_wall(Wall wall, Eigen::Vector2d lo, Eigen::Vector2d hi, con
     b.velocity.setZero();
     b.target_centre = 0.5 * (lo + hi);
     b.material = m;
+    contacts_stale_ = true;   // a wall made again may have another material
     reset_energy_ = true;
 }
 
@@ -100,6 +100,7 @@ void SoftSolver::add_pile(int pile, const PileOutline& outline, Eigen::Vector2d 
     }
     if (std::size_t(pile) >= piles_.size()) piles_.resize(pile + 1);
     piles_[pile] = p;
+    contacts_stale_ = true;
 }
 
 void SoftSolver::move_wall_to(Wall wall, Eigen::Vector2d centre)
@@ -139,6 +140,7 @@ void SoftSolver::add_candidates(std::vector<SoftContact>& fresh)
         if (p != pending_springs_.end() && p->key == f.key) f.shear_N = p->shear_N;
         f.slot_a = std::int32_t(slot_of(f.key.a));
         f.slot_b = f.key.kind == BodyKind::disc ? std::int32_t(slot_of(f.key.b)) : -1;
+        cache_law(f);
         fresh[n_new++] = f;
     }
     if (n_new == 0) return;
@@ -151,89 +153,118 @@ void SoftSolver::add_candidates(std::vector<SoftContact>& fresh)
     }
 }
 
-void SoftSolver::refresh_slots()
+void SoftSolver::refresh_contacts()
 {
     for (SoftContact& c : contacts_) {
         c.slot_a = std::int32_t(slot_of(c.key.a));
         c.slot_b = c.key.kind == BodyKind::disc ? std::int32_t(slot_of(c.key.b)) : -1;
+        // a contact of a removed body is dropped at the next broad-phase update; until then it stays apart
+        const bool present = c.slot_a >= 0 && (c.key.kind != BodyKind::disc || c.slot_b >= 0) &&
+                             (c.key.kind != BodyKind::wall || walls_[c.key.b].present);
+        if (present) cache_law(c);
     }
-    slots_stale_ = false;
+    contacts_stale_ = false;
+}
+
+// what a contact's law needs from its two bodies, fixed while they exist (kept in the contact)
+void SoftSolver::cache_law(SoftContact& c) const
+{
+    const DiscState& A = discs_[c.slot_a];
+    double kn_b = 0, ks_b = 0, mu_b = 0, inv_mass_b = 0;
+    switch (c.key.kind) {
+    case BodyKind::disc: {
+        const DiscState& B = discs_[c.slot_b];
+        kn_b = B.kn, ks_b = B.ks, mu_b = B.mu, inv_mass_b = B.inv_mass;
+        break;
+    }
+    case BodyKind::wall: {
+        const ContactMaterial& m = walls_[c.key.b].material;
+        kn_b = m.normal_stiffness, ks_b = m.shear_stiffness, mu_b = m.friction;
+        break;
+    }
+    case BodyKind::pile: {
+        const ContactMaterial& m = piles_[c.key.b].material;
+        kn_b = m.normal_stiffness, ks_b = m.shear_stiffness, mu_b = m.friction;
+        break;
+    }
+    }
+    c.kn = series_stiffness(A.kn, kn_b);
+    c.ks = series_stiffness(A.ks, ks_b);
+    c.mu = std::min(A.mu, mu_b);
+    const double m_eff = 1 / (A.inv_mass + inv_mass_b);   // a wall or pile: infinite mass
+    c.damping_c = settings_.viscous_damping > 0 ? viscous_dashpot(settings_.viscous_damping, m_eff, c.kn) : 0.0;
 }
 
 // the geometry and force of one candidate, at x(t) with v(t - dt/2); writes only to c and out
 void SoftSolver::contact_force(SoftContact& c, std::array<double, 6>& out) const
 {
-    out = {0, 0, 0, 0, 0, 0};
     c.touching = false;
     const DiscState& A = discs_[c.slot_a];
-    const Eigen::Vector2d xa(A.x, A.y);
     const double ra = A.r;
 
-    // the other body: its closest point to a's centre, stiffness, friction, velocity
-    Eigen::Vector2d closest{0, 0}, vb{0, 0};
-    double kn_b = 0, ks_b = 0, mu_b = 0, wb = 0, inv_mass_b = 0;
-    Eigen::Vector2d xb{0, 0};
-    double rb = 0;
+    // the normal n (a to b), the overlap, and b's velocity at the contact point
+    Eigen::Vector2d n{0, 1}, vb{0, 0};
+    double overlap = 0, wb = 0, rb_lever = 0;   // rb_lever: b's centre to the contact point, along -n (discs)
     switch (c.key.kind) {
     case BodyKind::disc: {
         const DiscState& B = discs_[c.slot_b];
-        xb = Eigen::Vector2d(B.x, B.y);
-        rb = B.r;
-        const Eigen::Vector2d d = xb - xa;
-        const double dist = d.norm();
-        if (dist >= ra + rb || dist <= 0) { c.shear_N = 0; return; }
-        closest = xa + d * ((dist - rb) / dist);   // b's surface point nearest a's centre
+        const double dx = B.x - A.x, dy = B.y - A.y, reach = ra + B.r;
+        const double d2 = dx * dx + dy * dy;
+        if (!(d2 < reach * reach) || d2 <= 0) { c.shear_N = 0; return; }   // apart: no square root
+        const double dist = std::sqrt(d2);
+        n = Eigen::Vector2d(dx, dy) / dist;
+        overlap = reach - dist;
         vb = Eigen::Vector2d(B.vx, B.vy);
         wb = B.w;
-        kn_b = B.kn, ks_b = B.ks, mu_b = B.mu, inv_mass_b = B.inv_mass;
+        rb_lever = B.r - 0.5 * overlap;
         break;
     }
     case BodyKind::wall: {
         const Box& w = walls_[c.key.b];
-        closest = xa.cwiseMax(w.lo).cwiseMin(w.hi);
-        if (closest == xa) { c.shear_N = 0; return; }   // centre inside the wall: the health check's case
+        const Eigen::Vector2d xa(A.x, A.y);
+        const Eigen::Vector2d to_b = xa.cwiseMax(w.lo).cwiseMin(w.hi) - xa;   // to the wall's nearest point
+        const double g2 = to_b.squaredNorm();
+        if (!(g2 < ra * ra) || g2 <= 0) { c.shear_N = 0; return; }   // g2 = 0: centre inside the wall, the health check's case
+        const double gap = std::sqrt(g2);
+        n = to_b / gap;
+        overlap = ra - gap;
         vb = w.velocity;
-        kn_b = w.material.normal_stiffness, ks_b = w.material.shear_stiffness, mu_b = w.material.friction;
         break;
     }
     case BodyKind::pile: {
         const Pile& p = piles_[c.key.b];
         const Edge& e = p.edges[c.key.feature];
+        const Eigen::Vector2d xa(A.x, A.y);
         const Eigen::Vector2d p0 = p.position + e.p0, seg = e.p1 - e.p0;
         const double t = (xa - p0).dot(seg) / seg.squaredNorm();
         // a vertex belongs to the edge that starts there, so a disc on a corner has one contact
         if (t >= 1) { c.shear_N = 0; return; }
-        closest = p0 + std::max(t, 0.0) * seg;
+        const Eigen::Vector2d to_b = p0 + std::max(t, 0.0) * seg - xa;
+        const double g2 = to_b.squaredNorm();
+        if (!(g2 < ra * ra) || g2 <= 0) { c.shear_N = 0; return; }
+        const double gap = std::sqrt(g2);
+        n = to_b / gap;
+        overlap = ra - gap;
         c.face = t <= 0 && e.start_is_tip_corner ? Face::tip : e.face;
         vb = p.velocity;
-        kn_b = p.material.normal_stiffness, ks_b = p.material.shear_stiffness, mu_b = p.material.friction;
         break;
     }
     }
-    const Eigen::Vector2d to_b = closest - xa;
-    const double gap_centre = to_b.norm();                   // a's centre to b's surface
-    const double overlap = ra - gap_centre;
-    if (!(overlap > 0)) { c.shear_N = 0; return; }
-    const Eigen::Vector2d n = to_b / gap_centre;
     const Eigen::Vector2d t(n.y(), -n.x());
-    const Eigen::Vector2d point = xa + (ra - 0.5 * overlap) * n;   // midway through the overlap
+    const double ra_lever = ra - 0.5 * overlap;                  // a's centre to the point, midway through the overlap
+    const Eigen::Vector2d point = Eigen::Vector2d(A.x, A.y) + ra_lever * n;
 
-    // b's velocity relative to a's at the contact point
-    const Eigen::Vector2d va = Eigen::Vector2d(A.vx, A.vy) + spin_cross(A.w, point - xa);
-    const Eigen::Vector2d vb_point = vb + (c.key.kind == BodyKind::disc ? spin_cross(wb, point - xb) : Eigen::Vector2d(0, 0));
-    const Eigen::Vector2d v = vb_point - va;
+    // b's velocity relative to a's at the contact point (w x r for r = lever n: w lever (-n.y, n.x) = -w lever t)
+    const Eigen::Vector2d v = vb + (wb * rb_lever) * t - Eigen::Vector2d(A.vx, A.vy) + (A.w * ra_lever) * t;
 
     LinearContactInput in;
     in.overlap = overlap;
     in.vn = v.dot(n);
     in.vt = v.dot(t);
-    in.kn = series_stiffness(A.kn, kn_b);
-    in.ks = series_stiffness(A.ks, ks_b);
-    in.mu = frictionless_ ? 0.0 : std::min(A.mu, mu_b);
-    if (settings_.viscous_damping > 0) {
-        const double m_eff = 1 / (A.inv_mass + inv_mass_b);    // a wall or pile: infinite mass
-        in.damping_c = viscous_dashpot(settings_.viscous_damping, m_eff, in.kn);
-    }
+    in.kn = c.kn;
+    in.ks = c.ks;
+    in.mu = frictionless_ ? 0.0 : c.mu;
+    in.damping_c = c.damping_c;
     in.dt = settings_.time_step;
     in.shear_N = c.shear_N;
     const LinearContactForce f = linear_contact(in);
@@ -241,6 +272,7 @@ void SoftSolver::contact_force(SoftContact& c, std::array<double, 6>& out) const
     c.touching = true;
     c.shear_N = f.shear_N;
     c.normal_N = f.normal_N;
+    c.overlap = overlap;
     c.point = point;
     c.normal = n;
     const Eigen::Vector2d on_b = f.normal_N * n + f.shear_N * t;
@@ -250,58 +282,82 @@ void SoftSolver::contact_force(SoftContact& c, std::array<double, 6>& out) const
     out[py] = point.y();
     out[energy_out] = f.energy_J;
     // a moving wall or pile works on a through the contact: -on_b . v_b dt
-    if (c.key.kind != BodyKind::disc) out[work_out] = -on_b.dot(vb) * settings_.time_step;
+    out[work_out] = c.key.kind != BodyKind::disc ? -on_b.dot(vb) * settings_.time_step : 0.0;
 }
 
-// contact forces summed onto the discs in key order (one thread: the order fixes the rounding)
-void SoftSolver::accumulate(std::vector<std::array<double, 6>>& per)
+// one contact's force onto its discs (the serial half of a step: key order fixes the rounding)
+inline void SoftSolver::apply(const SoftContact& c, const std::array<double, 6>& o, double& elastic, double& work)
+{
+    const Eigen::Vector2d f(o[fx_on_b], o[fy_on_b]), p(o[px], o[py]);
+    const std::int32_t a = c.slot_a;
+    fx_[a] -= f.x();
+    fy_[a] -= f.y();
+    torque_[a] -= cross(p - Eigen::Vector2d(discs_[a].x, discs_[a].y), f);
+    if (c.slot_b >= 0) {
+        const std::int32_t b = c.slot_b;
+        fx_[b] += f.x();
+        fy_[b] += f.y();
+        torque_[b] += cross(p - Eigen::Vector2d(discs_[b].x, discs_[b].y), f);
+    }
+    elastic += o[energy_out];
+    work += o[work_out];
+}
+
+// contact forces at x(t) summed onto the discs in key order. Several threads: each contact on its
+// own, then one serial sum; one thread: both in one walk. The sums are the same either way.
+void SoftSolver::contact_forces(bool parallel)
 {
     std::fill(fx_.begin(), fx_.end(), 0.0);
     std::fill(fy_.begin(), fy_.end(), 0.0);
     std::fill(torque_.begin(), torque_.end(), 0.0);
     double elastic = 0, work = 0;
-    for (std::size_t k = 0; k < contacts_.size(); ++k) {
-        const SoftContact& c = contacts_[k];
-        if (!c.touching) continue;
-        const std::array<double, 6>& o = per[k];
-        const Eigen::Vector2d f(o[fx_on_b], o[fy_on_b]), p(o[px], o[py]);
-        const std::int32_t a = c.slot_a;
-        fx_[a] -= f.x();
-        fy_[a] -= f.y();
-        torque_[a] -= cross(p - Eigen::Vector2d(discs_[a].x, discs_[a].y), f);
-        if (c.slot_b >= 0) {
-            const std::int32_t b = c.slot_b;
-            fx_[b] += f.x();
-            fy_[b] += f.y();
-            torque_[b] += cross(p - Eigen::Vector2d(discs_[b].x, discs_[b].y), f);
+    const std::int64_t m = std::int64_t(contacts_.size());
+    if (parallel) {
+        scratch_.resize(contacts_.size());
+#pragma omp parallel for schedule(static) num_threads(settings_.threads)
+        for (std::int64_t k = 0; k < m; ++k) contact_force(contacts_[k], scratch_[k]);
+        for (std::int64_t k = 0; k < m; ++k)
+            if (contacts_[k].touching) apply(contacts_[k], scratch_[k], elastic, work);
+    } else {
+        std::array<double, 6> o;
+        for (SoftContact& c : contacts_) {
+            contact_force(c, o);
+            if (c.touching) apply(c, o, elastic, work);
         }
-        elastic += o[energy_out];
-        work += o[work_out];
     }
     energy_.elastic_J = elastic;
     energy_.work_J += work;
 }
 
-// leapfrog with PFC's local damping on each degree of freedom (independent per disc)
-void SoftSolver::integrate()
+// leapfrog with PFC's local damping on each degree of freedom (independent per disc); the energy
+// sums (kinetic now, gravity's work over the step) in slot order, however many threads
+void SoftSolver::integrate(bool parallel)
 {
     const double dt = settings_.time_step, alpha = settings_.damping;
-    const std::int64_t n = std::int64_t(discs_.size());
-#pragma omp parallel for schedule(static) num_threads(settings_.threads > 0 ? settings_.threads : 1) if (n > 2000)
-    for (std::int64_t i = 0; i < n; ++i) {
-        DiscState& d = discs_[i];
-        const double fx = fx_[i] + d.mass * gravity_.x(), fy = fy_[i] + d.mass * gravity_.y();
+    const Eigen::Vector2d g = gravity_;
+    auto move = [&](DiscState& d, std::size_t i) {
+        const double fx = fx_[i] + d.mass * g.x(), fy = fy_[i] + d.mass * g.y();
         d.vx += dt * locally_damped(fx, d.vx, alpha) * d.inv_mass;
         d.vy += dt * locally_damped(fy, d.vy, alpha) * d.inv_mass;
         d.w += dt * locally_damped(torque_[i], d.w, alpha) * d.inv_inertia;
         d.x += dt * d.vx;
         d.y += dt * d.vy;
-    }
-    // energy: kinetic now, gravity's work over the step (serial: a fixed order of the sums)
+    };
     double kinetic = 0, gravity_work = 0;
-    for (const DiscState& d : discs_) {
+    auto add_energy = [&](const DiscState& d) {
         kinetic += 0.5 * d.inertial_mass * (d.vx * d.vx + d.vy * d.vy) + 0.5 * d.inertia * d.w * d.w;
-        gravity_work += d.mass * (gravity_.x() * d.vx + gravity_.y() * d.vy) * dt;
+        gravity_work += d.mass * (g.x() * d.vx + g.y() * d.vy) * dt;
+    };
+    const std::int64_t n = std::int64_t(discs_.size());
+    if (parallel) {
+#pragma omp parallel for schedule(static) num_threads(settings_.threads)
+        for (std::int64_t i = 0; i < n; ++i) move(discs_[i], std::size_t(i));
+        for (const DiscState& d : discs_) add_energy(d);
+    } else {
+        for (std::int64_t i = 0; i < n; ++i) {
+            move(discs_[i], std::size_t(i));
+            add_energy(discs_[i]);
+        }
     }
     energy_.kinetic_J = kinetic;
     energy_.work_J += gravity_work;
@@ -309,14 +365,11 @@ void SoftSolver::integrate()
 
 void SoftSolver::step()
 {
-    // forces at x(t): each contact on its own (any thread), then summed in key order
-    if (slots_stale_) refresh_slots();
-    scratch_.resize(contacts_.size());
-    const std::int64_t m = std::int64_t(contacts_.size());
-#pragma omp parallel for schedule(static) num_threads(settings_.threads > 0 ? settings_.threads : 1) if (m > 4000)
-    for (std::int64_t k = 0; k < m; ++k) contact_force(contacts_[k], scratch_[k]);
-    accumulate(scratch_);
-    integrate();
+    if (contacts_stale_) refresh_contacts();
+    // threads pay only on large scenes
+    const bool threaded = settings_.threads > 1;
+    contact_forces(threaded && contacts_.size() > 4000);
+    integrate(threaded && discs_.size() > 2000);
     if (reset_energy_) {
         double scale = 0;
         const double g = gravity_.norm();

@@ -40,10 +40,13 @@ struct SoftContact {
     std::int32_t proxy_a = -1, proxy_b = -1;   // the broad phase's, for the overlap test
     std::int32_t slot_a = -1, slot_b = -1;     // the discs' slots (b: -1 unless a disc), kept current by the solver
     double shear_N = 0;                        // N, the shear spring (0 while apart)
+    // the law's constants of the two bodies (cache_law): series stiffnesses, friction, dashpot
+    double kn = 0, ks = 0, mu = 0, damping_c = 0;
     // the last step
     bool touching = false;
     Face face = Face::tip;                     // pile: the face (a corner of a tip face counts as tip)
     double normal_N = 0;                       // N, on b along normal
+    double overlap = 0;                        // m
     Eigen::Vector2d point{0, 0};               // m
     Eigen::Vector2d normal{0, 1};              // unit, a to b
 };
@@ -113,9 +116,11 @@ private:
         ContactMaterial material;
     };
 
+    void cache_law(SoftContact& c) const;
     void contact_force(SoftContact& c, std::array<double, 6>& out) const;
-    void accumulate(std::vector<std::array<double, 6>>& per_contact);
-    void integrate();
+    void apply(const SoftContact& c, const std::array<double, 6>& force, double& elastic, double& work);
+    void contact_forces(bool parallel);
+    void integrate(bool parallel);
 
     // one disc, what a contact reads first (two cache lines)
     struct DiscState {
@@ -130,13 +135,13 @@ private:
         std::int64_t id = -1;
         std::int32_t proxy = -1;
     };
-    void refresh_slots();
+    void refresh_contacts();
 
     EngineSettings settings_;
     Eigen::Vector2d gravity_;
     bool frictionless_ = false;
     bool reset_energy_ = true;
-    bool slots_stale_ = false;                      // a removal moved a disc: contacts' slots to refresh
+    bool contacts_stale_ = false;                   // a removal moved a disc, or a wall or pile was made: contacts' slots and laws to refresh
     std::vector<DiscState> discs_;                  // by slot
     std::vector<double> fx_, fy_, torque_;          // N, N m: contact forces of this step, by slot
     std::vector<std::int64_t> slot_of_id_;

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <thread>
 
 #include "atomic_file.hpp"
 #include "bed_file.hpp"
@@ -95,7 +96,7 @@ void clear_earlier_run(const std::string& dir)
 void write_particles_final(RunContext& ctx)
 {
     if (ctx.contacts.load.size() != ctx.particles.size())
-        summarize_contacts(ctx.engine->contacts(), ctx.particles, int(ctx.scenario.piles.size()), ctx.contacts);
+        ctx.engine->summarize(ctx.particles, int(ctx.scenario.piles.size()), ctx.contacts);
     CsvWriter csv(ctx.out_dir + "/particles_final.csv", csv_columns("particles_final.csv"));
     const Particles& p = ctx.particles;
     for (std::size_t i = 0; i < p.size(); ++i)
@@ -173,7 +174,8 @@ EngineSettings engine_settings(const Scenario& s, double time_step)
     es.damping = s.solver.damping;
     es.viscous_damping = s.solver.viscous_damping;
     es.min_inertial_radius = s.solver.min_inertial_radius;
-    es.threads = s.solver.threads;
+    // 0: all cores (results do not depend on it)
+    es.threads = s.solver.threads > 0 ? s.solver.threads : int(std::max(1u, std::thread::hardware_concurrency()));
     return es;
 }
 

@@ -83,7 +83,7 @@ void advance_step(RunContext& ctx)
     t = std::chrono::steady_clock::now();
     ctx.engine->read_discs(ctx.particles);
     const int pile_count = int(ctx.scenario.piles.size());
-    summarize_contacts(ctx.engine->contacts(), ctx.particles, pile_count, ctx.contacts);
+    ctx.engine->summarize(ctx.particles, pile_count, ctx.contacts);
     check_health(ctx.step, ctx.particles, ctx.contacts, ctx.placed, ctx.health);
     if (const EnergyBalance* energy = ctx.engine->energy()) check_energy(ctx.step, *energy, ctx.health);
     record_diagnostics(ctx);
@@ -96,7 +96,7 @@ void advance_step(RunContext& ctx)
     if (!events.empty()) {
         log_crushes(ctx, events);
         // the per-slot loads of the removed parents are gone: summarize again for what follows
-        summarize_contacts(ctx.engine->contacts(), ctx.particles, pile_count, ctx.contacts);
+        ctx.engine->summarize(ctx.particles, pile_count, ctx.contacts);
         // time_step: auto follows the smallest disc
         if (ctx.scenario.solver.time_step.automatic) {
             const TimeStepChoice c = choose_time_step(ctx.scenario, ctx.particles);

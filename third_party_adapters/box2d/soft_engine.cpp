@@ -12,6 +12,7 @@
 
 #include <cassert>
 
+#include "contact_summary.hpp"
 #include "soft_solver.hpp"
 
 namespace crushbox {
@@ -44,7 +45,7 @@ Owner unpack(void* p)
 
 class SoftEngine final : public Engine {
 public:
-    explicit SoftEngine(const EngineSettings& s) : settings_(s), unit_(s.length_unit), solver_(s) {}
+    explicit SoftEngine(const EngineSettings& s) : settings_(s), per_unit_(1 / s.length_unit), solver_(s) {}
 
     void add_disc(const Disc& d, const ContactMaterial& material) override
     {
@@ -103,10 +104,25 @@ public:
     {
         update_broad_phase();
         solver_.step();
-        report_contacts();
+        contacts_current_ = false;
     }
 
-    const std::vector<ContactForce>& contacts() const override { return contacts_; }
+    // built on demand (pictures, frames): a step's summary walks the solver's candidates instead
+    const std::vector<ContactForce>& contacts() const override
+    {
+        if (!contacts_current_) report_contacts();
+        return contacts_;
+    }
+
+    void summarize(const Particles& particles, int pile_count, ContactSummary& summary) const override
+    {
+        begin_summary(particles, pile_count, summary);
+        for (const SoftContact& c : solver_.candidates()) {
+            if (!c.touching || !(c.normal_N > 0)) continue;
+            add_to_summary(summary, particles, BodyRef{BodyKind::disc, c.key.a, Face::tip}, BodyRef{c.key.kind, c.key.b, c.face},
+                           c.normal_N, c.shear_N, c.normal, c.key.kind == BodyKind::disc ? c.overlap : -1.0);
+        }
+    }
 
     void read_discs(Particles& p) const override
     {
@@ -149,8 +165,8 @@ private:
     b2AABB box(Eigen::Vector2d lo, Eigen::Vector2d hi) const
     {
         b2AABB aabb;
-        aabb.lowerBound = b2Vec2(float(lo.x() / unit_), float(lo.y() / unit_));
-        aabb.upperBound = b2Vec2(float(hi.x() / unit_), float(hi.y() / unit_));
+        aabb.lowerBound = b2Vec2(float(lo.x() * per_unit_), float(lo.y() * per_unit_));
+        aabb.upperBound = b2Vec2(float(hi.x() * per_unit_), float(hi.y() * per_unit_));
         return aabb;
     }
     b2AABB disc_box(Eigen::Vector2d centre, double r) const
@@ -183,7 +199,7 @@ private:
             any_moved = true;
         };
         for (std::size_t slot = 0; slot < solver_.disc_count(); ++slot) {
-            const Eigen::Vector2d v = solver_.velocity(slot) * settings_.time_step / unit_;
+            const Eigen::Vector2d v = solver_.velocity(slot) * (settings_.time_step * per_unit_);
             follow(solver_.proxy(slot), disc_box(solver_.position(slot), solver_.radius(slot)), b2Vec2(float(v.x()), float(v.y())));
         }
         for (int w = 0; w < 4; ++w)
@@ -206,7 +222,7 @@ private:
     }
 
     // the loaded contacts, in the solver's key order
-    void report_contacts()
+    void report_contacts() const
     {
         contacts_.clear();
         for (const SoftContact& c : solver_.candidates()) {
@@ -220,10 +236,11 @@ private:
             f.normal = c.normal;
             contacts_.push_back(f);
         }
+        contacts_current_ = true;
     }
 
     EngineSettings settings_;
-    double unit_;                                     // m per broad-phase length unit
+    double per_unit_;                                 // broad-phase length units (solver.length_unit) per m
     SoftSolver solver_;
     b2BroadPhase broad_phase_;
     std::array<std::int32_t, 4> wall_proxy_{-1, -1, -1, -1};
@@ -231,7 +248,8 @@ private:
     std::vector<SoftContact> fresh_;                  // scratch of update_broad_phase
     std::vector<char> moved_;                         // by proxy: re-inserted this step
     bool removed_ = false;                            // a body was removed since the last step
-    std::vector<ContactForce> contacts_;
+    mutable std::vector<ContactForce> contacts_;      // contacts(), built on demand
+    mutable bool contacts_current_ = false;
 };
 
 } // namespace
