@@ -36,9 +36,10 @@ void summarize_contacts(const std::vector<ContactForce>& contacts, const Particl
 // the two halves of summarize_contacts, for an engine that walks its own contact records
 void begin_summary(const Particles& particles, int pile_count, ContactSummary& summary);
 // one loaded contact: normal force (N), signed tangential force along (normal.y, -normal.x) (N), unit
-// normal a to b; two discs' overlap (m) where the engine knows it, else < 0 (taken from the positions)
+// normal a to b; two discs' overlap / smaller radius where the engine knows it, else < 0 (taken from
+// the positions)
 inline void add_to_summary(ContactSummary& s, const Particles& particles, const BodyRef& a, const BodyRef& b,
-                           double normal_N, double tangent_N, const Eigen::Vector2d& normal, double overlap_m = -1)
+                           double normal_N, double tangent_N, const Eigen::Vector2d& normal, double overlap_fraction = -1)
 {
     s.max_contact_N = std::max(s.max_contact_N, normal_N);
     const Eigen::Vector2d on_b = normal_N * normal + tangent_N * Eigen::Vector2d(normal.y(), -normal.x());
@@ -69,14 +70,14 @@ inline void add_to_summary(ContactSummary& s, const Particles& particles, const 
     }
     // overlap of two discs, relative to the smaller one
     if (a.kind == BodyKind::disc && b.kind == BodyKind::disc) {
-        const std::int64_t i = particles.slot_of_id[a.index], j = particles.slot_of_id[b.index];
-        if (i < 0 || j < 0) return;
-        const double ri = particles.radius[i], rj = particles.radius[j];
-        if (overlap_m < 0) {
+        double fraction = overlap_fraction;
+        if (fraction < 0) {
+            const std::int64_t i = particles.slot_of_id[a.index], j = particles.slot_of_id[b.index];
+            if (i < 0 || j < 0) return;
+            const double ri = particles.radius[i], rj = particles.radius[j];
             const double dx = particles.x[i] - particles.x[j], dy = particles.y[i] - particles.y[j];
-            overlap_m = ri + rj - std::sqrt(dx * dx + dy * dy);
+            fraction = (ri + rj - std::sqrt(dx * dx + dy * dy)) / std::min(ri, rj);
         }
-        const double fraction = overlap_m / std::min(ri, rj);
         if (fraction > s.max_overlap_fraction) {
             s.max_overlap_fraction = fraction;
             s.overlap_ids[0] = a.index;

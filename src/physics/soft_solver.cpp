@@ -217,6 +217,7 @@ void SoftSolver::contact_force(SoftContact& c, std::array<double, 6>& out) const
         vb = Eigen::Vector2d(B.vx, B.vy);
         wb = B.w;
         rb_lever = B.r - 0.5 * overlap;
+        c.overlap_fraction = overlap / std::min(ra, B.r);
         break;
     }
     case BodyKind::wall: {
@@ -272,7 +273,6 @@ void SoftSolver::contact_force(SoftContact& c, std::array<double, 6>& out) const
     c.touching = true;
     c.shear_N = f.shear_N;
     c.normal_N = f.normal_N;
-    c.overlap = overlap;
     c.point = point;
     c.normal = n;
     const Eigen::Vector2d on_b = f.normal_N * n + f.shear_N * t;

@@ -46,7 +46,7 @@ struct SoftContact {
     bool touching = false;
     Face face = Face::tip;                     // pile: the face (a corner of a tip face counts as tip)
     double normal_N = 0;                       // N, on b along normal
-    double overlap = 0;                        // m
+    double overlap_fraction = 0;               // two discs: overlap / the smaller radius
     Eigen::Vector2d point{0, 0};               // m
     Eigen::Vector2d normal{0, 1};              // unit, a to b
 };
@@ -160,7 +160,9 @@ template <class StillClose> void SoftSolver::drop_candidates(StillClose still_cl
         const SoftContact& c = contacts_[i];
         const bool alive = slot_of(c.key.a) >= 0 && (c.key.kind != BodyKind::disc || slot_of(c.key.b) >= 0) &&
                            (c.key.kind != BodyKind::wall || walls_[c.key.b].present);
-        if (alive && still_close(c.proxy_a, c.proxy_b)) contacts_[keep++] = c;
+        if (!alive || !still_close(c.proxy_a, c.proxy_b)) continue;
+        if (keep != i) contacts_[keep] = c;   // most contacts stay where they are
+        ++keep;
     }
     contacts_.resize(keep);
 }

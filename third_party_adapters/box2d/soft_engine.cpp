@@ -120,7 +120,7 @@ public:
         for (const SoftContact& c : solver_.candidates()) {
             if (!c.touching || !(c.normal_N > 0)) continue;
             add_to_summary(summary, particles, BodyRef{BodyKind::disc, c.key.a, Face::tip}, BodyRef{c.key.kind, c.key.b, c.face},
-                           c.normal_N, c.shear_N, c.normal, c.key.kind == BodyKind::disc ? c.overlap : -1.0);
+                           c.normal_N, c.shear_N, c.normal, c.key.kind == BodyKind::disc ? c.overlap_fraction : -1.0);
         }
     }
 
