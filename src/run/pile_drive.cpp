@@ -139,6 +139,8 @@ void continue_drive(RunContext& ctx, DriveState& d, CsvWriter& series,
     // drive, one advance per step, rows every series_every
     const long long steps_at_entry = ctx.step;
     const double wall_at_entry = ctx.wall_s();
+    const double particles_at_entry = double(ctx.particles.size());
+    double particle_steps = 0;   // since entry: what the time left is scaled by
     while (d.tip > d.tip_final + 1e-12) {
         d.tip = std::max(d.tip - spec.advance_per_step, d.tip_final);
         const Eigen::Vector2d origin = pile_origin(ctx, k, d.tip);
@@ -166,10 +168,13 @@ void continue_drive(RunContext& ctx, DriveState& d, CsvWriter& series,
         if (after_step) after_step(d);
 
         const double wall = ctx.wall_s();
-        const double rate = (ctx.step - steps_at_entry) / std::max(wall - wall_at_entry, 1e-9);
-        const double steps_left = (d.tip - d.tip_final) / spec.advance_per_step;
+        const long long steps = ctx.step - steps_at_entry;
+        const double rate = steps / std::max(wall - wall_at_entry, 1e-9);
+        particle_steps += double(ctx.particles.size());
+        const double left = time_left(wall - wall_at_entry, particle_steps, double(steps), particles_at_entry,
+                                      double(ctx.particles.size()), (d.tip - d.tip_final) / spec.advance_per_step);
         ctx.progress.show(ProgressInfo{ctx.stage, "depth", "m", "%.3f", d.depth(), d.surface - d.tip_final,
-                                       ctx.particles.size(), ctx.crushes, rate, wall, rate > 0 ? steps_left / rate : -1},
+                                       ctx.particles.size(), ctx.crushes, rate, wall, left},
                           wall);
     }
     if (d.row.steps) write_row();

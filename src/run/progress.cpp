@@ -13,6 +13,14 @@ constexpr double log_every_s = 60;    // s: a log line at least this often
 constexpr double log_step = 0.1;      // and one each time another tenth of the target is reached
 }
 
+double time_left(double elapsed_s, double particle_steps, double steps, double n_start, double n_now, double steps_left)
+{
+    if (!(steps > 0) || !(particle_steps > 0)) return -1;
+    const double cost = elapsed_s / particle_steps;   // s per particle-step
+    const double growth = (n_now - n_start) / steps;   // particles per step
+    return cost * (steps_left * n_now + 0.5 * growth * steps_left * steps_left);
+}
+
 std::string progress_text(const ProgressInfo& i)
 {
     char done[32], target[32], eta[32] = "?", text[256];

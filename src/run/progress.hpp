@@ -19,6 +19,12 @@ struct ProgressInfo {
     double remaining_s = -1;      // < 0 when unknown
 };
 
+// s, a drive's time left: a step costs in proportion to the particles (crushing adds them), whose
+// number is taken to keep growing as it has since the start. elapsed_s and particle_steps (the
+// sum of the particle count over the `steps` done) since the start; -1 before the first step.
+//   left = c (L n + g L^2 / 2),  c = elapsed_s / particle_steps,  g = (n - n_start) / steps
+double time_left(double elapsed_s, double particle_steps, double steps, double n_start, double n_now, double steps_left);
+
 // "settle t 0.09 / 0.60 s  particles 600  crushes 0  21000 steps/s  3 s elapsed, ? left"
 std::string progress_text(const ProgressInfo& info);
 
