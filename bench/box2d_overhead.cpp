@@ -219,11 +219,11 @@ int main(int argc, char** argv)
     std::printf("%-26s %10s %12s %12s\n", "", "steps", "wall_s", "ms_per_step");
     std::printf("%-26s %10d %12.3f %12.3f\n", "bare Box2D (b2World)", steps, bare_s, 1e3 * bare_s / steps);
     std::printf("%-26s %10d %12.3f %12.3f\n", "crushbox advance_step", steps, crushbox_s, 1e3 * crushbox_s / steps);
-    std::printf("  of which solve (engine step + contact gather) %.3f s, summary + health %.3f s, breakage %.3f s\n",
+    std::printf("  of which solve (engine step) %.3f s, contact read-out + summary + health %.3f s, breakage %.3f s\n",
                 p.solve_s, p.gather_s, p.break_s);
     std::printf("ratio crushbox / bare: %.3f (goal <= 1.10)\n", crushbox_s / bare_s);
     // the overhead split as the README gives it, in % of bare Box2D's time
-    std::printf("overhead over bare: contact reading %.1f %%, summary + health %.1f %%, breakage %.1f %%\n",
+    std::printf("overhead over bare: engine step %.1f %%, contact read-out + summary + health %.1f %%, breakage %.1f %%\n",
                 100 * (p.solve_s - bare_s) / bare_s, 100 * p.gather_s / bare_s, 100 * p.break_s / bare_s);
     std::printf("crushed: %lld; largest disc position difference between the two: %.3g m\n", ctx->crushes, max_diff);
     return 0;

@@ -7,24 +7,25 @@
 # method: wall time per cm, particle-steps per second over the segment, the stage profile of
 # summary.yaml (whole run), and the time 45 cm would take at the segment's pace.
 #
-#   bench/drive_speed.sh [--from 0.02] [--to 0.05] [--methods "box2d soft"] [--label NAME] [-- --set KEY=VALUE ...]
+#   bench/drive_speed.sh [--from 0.02] [--to 0.05] [--methods "box2d soft"] [--label NAME] [--bin BINARY] [-- --set KEY=VALUE ...]
 #
 # Beds: scenarios/beds/paper.bed (box2d) and paper_soft.bed (soft) are made first when missing
 # (scenarios/paper_bed.yaml, paper_bed_soft.yaml). Run from the repository root after `make build`.
 set -euo pipefail
-from=0.02 to=0.05 methods="box2d soft" label=""
+from=0.02 to=0.05 methods="box2d soft" label="" bin=./build/crushbox
 while [ $# -gt 0 ]; do
   case "$1" in
     --from) from=$2; shift 2 ;;
     --to) to=$2; shift 2 ;;
     --methods) methods=$2; shift 2 ;;
     --label) label=$2; shift 2 ;;
+    --bin) bin=$2; shift 2 ;;
     --) shift; break ;;
     *) echo "drive_speed: unknown option $1" >&2; exit 2 ;;
   esac
 done
 extra=("$@")
-bin=./build/crushbox
+
 [ -f scenarios/beds/paper.bed ] || $bin run scenarios/paper_bed.yaml --quiet
 [ -f scenarios/beds/paper_soft.bed ] || $bin run scenarios/paper_bed_soft.yaml --quiet
 

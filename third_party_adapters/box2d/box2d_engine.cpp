@@ -13,6 +13,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "contact_summary.hpp"
 #include "engine.hpp"
 
 namespace crushbox {
@@ -151,7 +152,7 @@ public:
     void step() override
     {
         world_.Step(float(settings_.time_step), settings_.velocity_iterations, settings_.position_iterations);
-        gather_contacts();
+        contacts_current_ = false;
         // kinematic bodies stop unless told to move again
         for (b2Body* b : piles_)
             if (b) b->SetLinearVelocity(b2Vec2(0, 0));
@@ -159,7 +160,39 @@ public:
             if (b && b->GetType() == b2_kinematicBody) b->SetLinearVelocity(b2Vec2(0, 0));
     }
 
-    const std::vector<ContactForce>& contacts() const override { return contacts_; }
+    // built on demand (pictures, frames, tests): a step's summary reads Box2D's contacts in one walk
+    const std::vector<ContactForce>& contacts() const override
+    {
+        if (!contacts_current_) {
+            contacts_.clear();
+            contacts_.reserve(std::size_t(world_.GetContactCount()));
+            ContactForce f;
+            double fraction = 0;
+            for (b2Contact* c = contact_list(); c; c = c->GetNext())
+                if (read_contact(c, f, fraction)) contacts_.push_back(f);
+            merge_corner_contacts(contacts_);
+            contacts_current_ = true;
+        }
+        return contacts_;
+    }
+
+    void summarize(const Particles& particles, int pile_count, ContactSummary& summary) const override
+    {
+        begin_summary(particles, pile_count, summary);
+        others_.clear();
+        ContactForce f;
+        double fraction = 0;
+        for (b2Contact* c = contact_list(); c; c = c->GetNext()) {
+            if (!read_contact(c, f, fraction)) continue;
+            // two discs go straight in; walls and piles after their corner contacts are merged
+            if (f.a.kind == BodyKind::disc && f.b.kind == BodyKind::disc)
+                add_to_summary(summary, particles, f.a, f.b, f.normal_N, f.tangent_N, f.normal, fraction);
+            else
+                others_.push_back(f);
+        }
+        merge_corner_contacts(others_);
+        for (const ContactForce& o : others_) add_to_summary(summary, particles, o.a, o.b, o.normal_N, o.tangent_N, o.normal);
+    }
 
     void read_discs(Particles& p) const override
     {
@@ -178,6 +211,9 @@ public:
     void set_time_step(double seconds) override { settings_.time_step = seconds; }
 
 private:
+    // Box2D 2.4.1 has no const access to a fixture's user data: the read-outs walk the list as non-const
+    b2Contact* contact_list() const { return const_cast<b2World&>(world_).GetContactList(); }
+
     double disc_density() const { return settings_.areal_density * unit_ * unit_; }   // kg per unit^2
 
     b2Vec2 to_b2(const Eigen::Vector2d& v) const { return b2Vec2(float(v.x() / unit_), float(v.y() / unit_)); }
@@ -215,69 +251,65 @@ private:
         body->SetLinearVelocity(b2Vec2(float(v.x() / unit_), float(v.y() / unit_)));
     }
 
-    // loaded contacts with the regular solve's impulses, once per contact (never the TOI reports)
-    void gather_contacts()
+    // one contact with the regular solve's impulses (never the TOI reports): false when it carried no
+    // force; two discs: also their overlap / the smaller radius
+    bool read_contact(b2Contact* c, ContactForce& f, double& overlap_fraction) const
     {
-        contacts_.clear();
-        contacts_.reserve(std::size_t(world_.GetContactCount()));
+        if (!c->IsTouching()) return false;
+        const b2Manifold* m = c->GetManifold();
+        // a touching contact that carried no force counts for nothing downstream: skip it cheaply
+        float impulse = 0;
+        for (int i = 0; i < m->pointCount; ++i) impulse += m->points[i].normalImpulse;
+        if (!(impulse > 0)) return false;
         const double impulse_to_force = unit_ / settings_.time_step;   // (kg unit / s) -> N
-        for (b2Contact* c = world_.GetContactList(); c; c = c->GetNext()) {
-            if (!c->IsTouching()) continue;
-            const b2Manifold* m = c->GetManifold();
-            // a touching contact that carried no force counts for nothing downstream: skip it cheaply
-            float impulse = 0;
-            for (int i = 0; i < m->pointCount; ++i) impulse += m->points[i].normalImpulse;
-            if (!(impulse > 0)) continue;
-            ContactForce f;
-            f.a = decode(c->GetFixtureA()->GetUserData().pointer);
-            f.b = decode(c->GetFixtureB()->GetUserData().pointer);
-            if (f.a.kind == BodyKind::disc && f.b.kind == BodyKind::disc) {
-                // two discs (most contacts): the normal joins the centres, the point lies between the
-                // surfaces; cheaper than GetWorldManifold, and the same for circles
-                const b2Vec2 ca = c->GetFixtureA()->GetBody()->GetPosition();
-                const b2Vec2 cb = c->GetFixtureB()->GetBody()->GetPosition();
-                const b2Vec2 d = cb - ca;
-                const float length = d.Length();
-                const b2Vec2 n = length > b2_epsilon ? (1.0f / length) * d : b2Vec2(1, 0);
-                const float ra = c->GetFixtureA()->GetShape()->m_radius, rb = c->GetFixtureB()->GetShape()->m_radius;
-                f.normal_N = impulse * impulse_to_force;
-                f.tangent_N = m->points[0].tangentImpulse * impulse_to_force;
-                f.normal = Eigen::Vector2d(n.x, n.y);
-                f.point = from_b2(0.5f * ((ca + ra * n) + (cb - rb * n)));
-                contacts_.push_back(f);
-                continue;
-            }
-            b2WorldManifold wm;
-            c->GetWorldManifold(&wm);
-            if (f.a.kind == BodyKind::pile) f.a.face = pile_face(c, c->GetFixtureA(), f.a.face);
-            if (f.b.kind == BodyKind::pile) f.b.face = pile_face(c, c->GetFixtureB(), f.b.face);
-            b2Vec2 point(0, 0);
-            for (int i = 0; i < m->pointCount; ++i) {
-                f.normal_N += m->points[i].normalImpulse * impulse_to_force;
-                f.tangent_N += m->points[i].tangentImpulse * impulse_to_force;
-                point += (1.0f / m->pointCount) * wm.points[i];
-            }
-            f.point = from_b2(point);
-            f.normal = Eigen::Vector2d(wm.normal.x, wm.normal.y);   // unit already (b2WorldManifold)
-            contacts_.push_back(f);
+        f = ContactForce{};
+        f.a = decode(c->GetFixtureA()->GetUserData().pointer);
+        f.b = decode(c->GetFixtureB()->GetUserData().pointer);
+        if (f.a.kind == BodyKind::disc && f.b.kind == BodyKind::disc) {
+            // two discs (most contacts): the normal joins the centres, the point lies between the
+            // surfaces; cheaper than GetWorldManifold, and the same for circles
+            const b2Vec2 ca = c->GetFixtureA()->GetBody()->GetPosition();
+            const b2Vec2 cb = c->GetFixtureB()->GetBody()->GetPosition();
+            const b2Vec2 d = cb - ca;
+            const float length = d.Length();
+            const b2Vec2 n = length > b2_epsilon ? (1.0f / length) * d : b2Vec2(1, 0);
+            const float ra = c->GetFixtureA()->GetShape()->m_radius, rb = c->GetFixtureB()->GetShape()->m_radius;
+            f.normal_N = impulse * impulse_to_force;
+            f.tangent_N = m->points[0].tangentImpulse * impulse_to_force;
+            f.normal = Eigen::Vector2d(n.x, n.y);
+            f.point = from_b2(0.5f * ((ca + ra * n) + (cb - rb * n)));
+            overlap_fraction = (double(ra) + double(rb) - double(length)) / double(std::min(ra, rb));
+            return true;
         }
-        merge_corner_contacts();
+        b2WorldManifold wm;
+        c->GetWorldManifold(&wm);
+        if (f.a.kind == BodyKind::pile) f.a.face = pile_face(c, c->GetFixtureA(), f.a.face);
+        if (f.b.kind == BodyKind::pile) f.b.face = pile_face(c, c->GetFixtureB(), f.b.face);
+        b2Vec2 point(0, 0);
+        for (int i = 0; i < m->pointCount; ++i) {
+            f.normal_N += m->points[i].normalImpulse * impulse_to_force;
+            f.tangent_N += m->points[i].tangentImpulse * impulse_to_force;
+            point += (1.0f / m->pointCount) * wm.points[i];
+        }
+        f.point = from_b2(point);
+        f.normal = Eigen::Vector2d(wm.normal.x, wm.normal.y);   // unit already (b2WorldManifold)
+        return true;
     }
 
     // Two-sided edges do not know their neighbours: a disc on a pile corner touches the vertex of
     // both edges that meet there and Box2D solves two contacts at one point. The disc has one
     // contact there (coordination and P1 of the breakage rule): merge them, forces added.
-    void merge_corner_contacts()
+    void merge_corner_contacts(std::vector<ContactForce>& list) const
     {
         const double same_point = 1e-6 * unit_;   // m: both contacts lie on the one vertex
         pile_contacts_.clear();
-        for (std::size_t i = 0; i < contacts_.size(); ++i)
-            if (contacts_[i].a.kind == BodyKind::pile || contacts_[i].b.kind == BodyKind::pile) pile_contacts_.push_back(i);
+        for (std::size_t i = 0; i < list.size(); ++i)
+            if (list[i].a.kind == BodyKind::pile || list[i].b.kind == BodyKind::pile) pile_contacts_.push_back(i);
         bool merged = false;
         for (std::size_t x = 0; x < pile_contacts_.size(); ++x) {
-            ContactForce& keep = contacts_[pile_contacts_[x]];
+            ContactForce& keep = list[pile_contacts_[x]];
             for (std::size_t y = x + 1; y < pile_contacts_.size(); ++y) {
-                ContactForce& twin = contacts_[pile_contacts_[y]];
+                ContactForce& twin = list[pile_contacts_[y]];
                 if (twin.a.kind != keep.a.kind || twin.a.index != keep.a.index || twin.b.kind != keep.b.kind ||
                     twin.b.index != keep.b.index || (twin.point - keep.point).norm() > same_point)
                     continue;
@@ -290,9 +322,9 @@ private:
             }
         }
         if (merged)
-            contacts_.erase(std::remove_if(contacts_.begin(), contacts_.end(),
+            list.erase(std::remove_if(list.begin(), list.end(),
                                            [](const ContactForce& c) { return c.a.index == -1 && c.b.index == -1; }),
-                            contacts_.end());
+                            list.end());
     }
 
     EngineSettings settings_;
@@ -303,8 +335,10 @@ private:
     std::vector<b2Body*> piles_;                    // indexed by pile
     std::map<b2Fixture*, float> nominal_friction_;  // only looked up, never iterated to decide an order
     bool frictionless_ = false;
-    std::vector<ContactForce> contacts_;
-    std::vector<std::size_t> pile_contacts_;        // scratch of merge_corner_contacts
+    mutable std::vector<ContactForce> contacts_;    // contacts(), built on demand
+    mutable bool contacts_current_ = false;
+    mutable std::vector<ContactForce> others_;      // scratch of summarize: contacts with walls and piles
+    mutable std::vector<std::size_t> pile_contacts_;   // scratch of merge_corner_contacts
 };
 
 } // namespace
