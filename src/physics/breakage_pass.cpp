@@ -40,7 +40,7 @@ std::vector<CrushEvent> break_particles(Particles& particles, Engine& engine, co
         const LoadState& load = loads[k];
         const Eigen::Vector2d centre(p.x, p.y);
         const FragmentSet set =
-            brazilian_fragments(centre, p.radius, load.p1_direction, model.orientation, model.min_fragment_radius);
+            brazilian_fragments(centre, p.radius, load.p1_unit(), model.orientation, model.min_fragment_radius);
         for (const Fragment& f : set.kept) {
             const Eigen::Vector2d v = fragment_velocity(Eigen::Vector2d(p.vx, p.vy), p.omega, f.centre - centre);
             Disc d{-1, f.centre.x(), f.centre.y(), f.radius, v.x(), v.y(), p.omega, p.generation + 1};

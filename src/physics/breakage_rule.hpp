@@ -25,12 +25,13 @@ double crushing_force(double radius, const StrengthModel&);
 struct LoadState {
     int coordination = 0;                  // contacts (discs, walls, piles) that carried normal force > 0
     double p1 = 0;                         // N, the largest of those normal forces
-    Eigen::Vector2d p1_direction{0, 1};    // unit vector along that contact's normal
+    Eigen::Vector2d p1_direction{0, 1};    // that contact's normal as given (normalised only when asked: p1_unit)
+    Eigen::Vector2d p1_unit() const { return p1_direction.normalized(); }
 };
 
 // Accumulates one contact of the disc: normal force in N (forces <= 0 are ignored) and its
-// normal (any nonzero vector, normalised inside). On equal forces the first contact keeps P1.
-// Inline: called twice per contact per step.
+// normal (any nonzero vector; p1_unit() normalises it). On equal forces the first contact keeps P1.
+// Inline and without a square root: called twice per contact per step.
 inline void add_contact(LoadState& state, double normal_force_N, const Eigen::Vector2d& normal)
 {
     // unloaded contacts (and NaN) do not count toward coordination
@@ -39,7 +40,7 @@ inline void add_contact(LoadState& state, double normal_force_N, const Eigen::Ve
     // the largest force so far becomes P1, with its direction
     if (normal_force_N > state.p1) {
         state.p1 = normal_force_N;
-        state.p1_direction = normal.normalized();
+        state.p1_direction = normal;
     }
 }
 

@@ -2,9 +2,9 @@
 
 namespace crushbox {
 
-void begin_summary(const Particles& particles, int pile_count, ContactSummary& s)
+void begin_summary(std::size_t disc_count, int pile_count, ContactSummary& s)
 {
-    s.load.assign(particles.size(), LoadState{});
+    s.load.assign(disc_count, LoadState{});
     s.wall_N.fill(0);
     s.container_down_N = 0;
     s.piles.assign(pile_count, PileForces{});
@@ -16,7 +16,7 @@ void begin_summary(const Particles& particles, int pile_count, ContactSummary& s
 void summarize_contacts(const std::vector<ContactForce>& contacts, const Particles& particles, int pile_count,
                         ContactSummary& s)
 {
-    begin_summary(particles, pile_count, s);
+    begin_summary(particles.size(), pile_count, s);
     for (const ContactForce& c : contacts) add_to_summary(s, particles, c.a, c.b, c.normal_N, c.tangent_N, c.normal);
 }
 

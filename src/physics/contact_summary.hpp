@@ -34,24 +34,27 @@ void summarize_contacts(const std::vector<ContactForce>& contacts, const Particl
                         ContactSummary& summary);
 
 // the two halves of summarize_contacts, for an engine that walks its own contact records
-void begin_summary(const Particles& particles, int pile_count, ContactSummary& summary);
+void begin_summary(std::size_t disc_count, int pile_count, ContactSummary& summary);
+
 // one loaded contact: normal force (N), signed tangential force along (normal.y, -normal.x) (N), unit
-// normal a to b; two discs' overlap / smaller radius where the engine knows it, else < 0 (taken from
-// the positions)
-inline void add_to_summary(ContactSummary& s, const Particles& particles, const BodyRef& a, const BodyRef& b,
-                           double normal_N, double tangent_N, const Eigen::Vector2d& normal, double overlap_fraction = -1)
+// normal a to b; two discs' overlap / the smaller radius. `slot_of(id)` gives a disc's slot in
+// summary.load (< 0: removed since the step, its side is skipped).
+template <class SlotOf>
+inline void add_to_summary_at(ContactSummary& s, SlotOf slot_of, const BodyRef& a, const BodyRef& b, double normal_N,
+                              double tangent_N, const Eigen::Vector2d& normal, double overlap_fraction)
 {
     s.max_contact_N = std::max(s.max_contact_N, normal_N);
     const Eigen::Vector2d on_b = normal_N * normal + tangent_N * Eigen::Vector2d(normal.y(), -normal.x());
     // each side: a disc gets a loaded contact; a wall or pile gets the force the other side puts on it
+    bool both_present = true;
     for (int side = 0; side < 2; ++side) {
         const BodyRef& self = side == 0 ? a : b;
         const Eigen::Vector2d force_on_self = side == 0 ? Eigen::Vector2d(-on_b) : on_b;
         switch (self.kind) {
         case BodyKind::disc: {
-            // a disc removed by a breakage pass since the step has no slot
-            const std::int64_t slot = particles.slot_of_id[self.index];
+            const std::int64_t slot = slot_of(self.index);
             if (slot >= 0) add_contact(s.load[slot], normal_N, normal);
+            else both_present = false;
             break;
         }
         case BodyKind::wall:
@@ -68,22 +71,29 @@ inline void add_to_summary(ContactSummary& s, const Particles& particles, const 
         }
         }
     }
-    // overlap of two discs, relative to the smaller one
-    if (a.kind == BodyKind::disc && b.kind == BodyKind::disc) {
-        double fraction = overlap_fraction;
-        if (fraction < 0) {
-            const std::int64_t i = particles.slot_of_id[a.index], j = particles.slot_of_id[b.index];
-            if (i < 0 || j < 0) return;
+    // the deepest overlap of two discs, relative to the smaller one
+    if (a.kind == BodyKind::disc && b.kind == BodyKind::disc && both_present && overlap_fraction > s.max_overlap_fraction) {
+        s.max_overlap_fraction = overlap_fraction;
+        s.overlap_ids[0] = a.index;
+        s.overlap_ids[1] = b.index;
+    }
+}
+
+// the same for `particles` (load by particle slot); an unknown overlap (NaN) is taken from the positions
+inline void add_to_summary(ContactSummary& s, const Particles& particles, const BodyRef& a, const BodyRef& b,
+                           double normal_N, double tangent_N, const Eigen::Vector2d& normal,
+                           double overlap_fraction = std::nan(""))
+{
+    auto slot_of = [&](std::int64_t id) { return particles.slot_of_id[id]; };
+    if (std::isnan(overlap_fraction) && a.kind == BodyKind::disc && b.kind == BodyKind::disc) {
+        const std::int64_t i = slot_of(a.index), j = slot_of(b.index);
+        if (i >= 0 && j >= 0) {
             const double ri = particles.radius[i], rj = particles.radius[j];
             const double dx = particles.x[i] - particles.x[j], dy = particles.y[i] - particles.y[j];
-            fraction = (ri + rj - std::sqrt(dx * dx + dy * dy)) / std::min(ri, rj);
-        }
-        if (fraction > s.max_overlap_fraction) {
-            s.max_overlap_fraction = fraction;
-            s.overlap_ids[0] = a.index;
-            s.overlap_ids[1] = b.index;
+            overlap_fraction = (ri + rj - std::sqrt(dx * dx + dy * dy)) / std::min(ri, rj);
         }
     }
+    add_to_summary_at(s, slot_of, a, b, normal_N, tangent_N, normal, overlap_fraction);
 }
 
 } // namespace crushbox

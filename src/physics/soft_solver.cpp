@@ -49,6 +49,7 @@ void SoftSolver::add_disc(const Disc& d, const ContactMaterial& m, std::int32_t 
     if (std::size_t(d.id) >= slot_of_id_.size()) slot_of_id_.resize(d.id + 1, -1);
     assert(slot_of_id_[d.id] < 0);
     slot_of_id_[d.id] = std::int64_t(discs_.size() - 1);
+    summary_current_ = false;
     reset_energy_ = true;
 }
 
@@ -62,6 +63,7 @@ void SoftSolver::remove_disc(std::int64_t id)
     auto move = [&](auto& v) { v[slot] = v[last]; v.pop_back(); };
     move(discs_); move(fx_); move(fy_); move(torque_);
     contacts_stale_ = true;
+    summary_current_ = false;
     reset_energy_ = true;
 }
 
@@ -81,6 +83,7 @@ void SoftSolver::set_wall(Wall wall, Eigen::Vector2d lo, Eigen::Vector2d hi, con
 void SoftSolver::remove_wall(Wall wall)
 {
     walls_[int(wall)].present = false;
+    summary_current_ = false;
     reset_energy_ = true;
 }
 
@@ -101,6 +104,7 @@ void SoftSolver::add_pile(int pile, const PileOutline& outline, Eigen::Vector2d 
     if (std::size_t(pile) >= piles_.size()) piles_.resize(pile + 1);
     piles_[pile] = p;
     contacts_stale_ = true;
+    summary_current_ = false;
 }
 
 void SoftSolver::move_wall_to(Wall wall, Eigen::Vector2d centre)
@@ -301,6 +305,12 @@ inline void SoftSolver::apply(const SoftContact& c, const std::array<double, 6>&
     }
     elastic += o[energy_out];
     work += o[work_out];
+    // the model's summary of the step, in the same key order as a walk over the contacts would take it
+    if (c.normal_N > 0) {
+        auto slot = [&](std::int64_t id) -> std::int64_t { return id == c.key.a ? c.slot_a : c.slot_b; };
+        add_to_summary_at(summary_, slot, BodyRef{BodyKind::disc, c.key.a, Face::tip}, BodyRef{c.key.kind, c.key.b, c.face},
+                          c.normal_N, c.shear_N, c.normal, c.key.kind == BodyKind::disc ? c.overlap_fraction : std::nan(""));
+    }
 }
 
 // contact forces at x(t) summed onto the discs in key order. Several threads: each contact on its
@@ -311,6 +321,7 @@ void SoftSolver::contact_forces(bool parallel)
     std::fill(fy_.begin(), fy_.end(), 0.0);
     std::fill(torque_.begin(), torque_.end(), 0.0);
     double elastic = 0, work = 0;
+    begin_summary(discs_.size(), int(piles_.size()), summary_);
     const std::int64_t m = std::int64_t(contacts_.size());
     if (parallel) {
         scratch_.resize(contacts_.size());
@@ -381,6 +392,7 @@ void SoftSolver::step()
         reset_energy_ = false;
     }
     ++energy_.reference_step;
+    summary_current_ = true;
     pending_springs_.clear();   // the first step after a restore has found every touching pair
     // kinematic bodies land on their targets and stop unless told to move again
     for (Box& b : walls_) {

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "contact_summary.hpp"
 #include "engine.hpp"
 
 namespace crushbox {
@@ -90,6 +91,9 @@ public:
     std::array<Eigen::Vector2d, 2> pile_edge(int pile, int edge) const;
     int pile_edge_count(int pile) const { return int(piles_.at(pile).edges.size()); }
     const std::vector<SoftContact>& candidates() const { return contacts_; }
+    // the last step's contact summary, taken while its forces were summed (loads by the solver's disc
+    // slots); nullptr once a body was added or removed since
+    const ContactSummary* step_summary() const { return summary_current_ ? &summary_ : nullptr; }
     const EnergyBalance& energy() const { return energy_; }
     // the reference of the energy check is taken again (bodies or friction changed)
     void reset_energy_reference() { reset_energy_ = true; }
@@ -151,6 +155,8 @@ private:
     std::vector<SoftContact> pending_springs_;      // sorted by key: restored springs the broad phase has not found yet
     std::vector<std::array<double, 6>> scratch_;    // per contact: force on b (x, y), point (x, y), energy, work
     EnergyBalance energy_;
+    ContactSummary summary_;                        // step_summary()
+    bool summary_current_ = false;
 };
 
 template <class StillClose> void SoftSolver::drop_candidates(StillClose still_close)

@@ -129,16 +129,16 @@ TEST_CASE("breakage_rule: P1 and its direction follow the largest force")
     LoadState s;
     add_contact(s, 100.0, {1.0, 0.0});
     CHECK(s.p1 == 100.0);
-    CHECK((s.p1_direction - Eigen::Vector2d(1.0, 0.0)).norm() < k_tol);
+    CHECK((s.p1_unit() - Eigen::Vector2d(1.0, 0.0)).norm() < k_tol);
 
     // a larger force takes over, its normal normalised: (3, 4) / 5
     add_contact(s, 250.0, {3.0, 4.0});
     CHECK(s.p1 == 250.0);
-    CHECK((s.p1_direction - Eigen::Vector2d(0.6, 0.8)).norm() < k_tol);
+    CHECK((s.p1_unit() - Eigen::Vector2d(0.6, 0.8)).norm() < k_tol);
 
     // a smaller one only adds to coordination
     add_contact(s, 50.0, {0.0, -1.0});
     CHECK(s.coordination == 3);
     CHECK(s.p1 == 250.0);
-    CHECK((s.p1_direction - Eigen::Vector2d(0.6, 0.8)).norm() < k_tol);
+    CHECK((s.p1_unit() - Eigen::Vector2d(0.6, 0.8)).norm() < k_tol);
 }

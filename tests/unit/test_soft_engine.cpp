@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "contact_summary.hpp"
 #include "engine.hpp"
 #include "health.hpp"
 #include "particles.hpp"
@@ -292,4 +293,40 @@ TEST_CASE("soft: threads do not change a single bit, and springs carried over re
     bool repeated = true;
     for (std::size_t i = 0; i < a.size(); ++i) repeated = repeated && a.x[i] == b.x[i] && a.y[i] == b.y[i] && a.vx[i] == b.vx[i];
     CHECK(repeated);
+}
+
+TEST_CASE("soft: the summary the solver takes as it sums the forces equals one taken from its contacts afterwards")
+{
+    // 500 discs in 10 rows on a floor, a flat pile pressing on the top row; the particles are listed
+    // in reverse, so the solver's loads must reach them by id
+    std::vector<Disc> discs;
+    for (int k = 0; k < 500; ++k) discs.push_back(disc_at(k, (k % 50) * 2.05 * kRadius - 0.15, kRadius + (k / 50) * 2.0 * kRadius, kRadius));
+    auto e = make_soft_engine(soft(kSafeStep, 0.7));
+    add_floor(*e);
+    for (const Disc& d : discs) e->add_disc(d, disc_material());
+    const double top = 10 * 2.0 * kRadius;   // the top row's tops
+    e->add_pile(0, flat_pile(0.03, 0.1), Vec(0.0, top - 2e-5), ContactMaterial(0.7, kWallK, kWallK));
+    for (int i = 0; i < 200; ++i) e->step();
+    const Particles p = read(*e, std::vector<Disc>(discs.rbegin(), discs.rend()));
+
+    ContactSummary own, walked;
+    e->summarize(p, 1, own);
+    summarize_contacts(e->contacts(), p, 1, walked);
+    REQUIRE(own.load.size() == walked.load.size());
+    int loaded = 0;
+    bool same = true;
+    for (std::size_t i = 0; i < own.load.size(); ++i) {
+        same = same && own.load[i].coordination == walked.load[i].coordination && own.load[i].p1 == walked.load[i].p1 &&
+               own.load[i].p1_direction == walked.load[i].p1_direction;
+        loaded += own.load[i].coordination > 0;
+    }
+    CHECK(same);
+    CHECK(loaded == 500);                       // every disc rests on something
+    CHECK(own.wall_N == walked.wall_N);
+    CHECK(own.container_down_N == walked.container_down_N);
+    CHECK(own.piles[0].tip_N == walked.piles[0].tip_N);
+    CHECK(own.piles[0].tip_N > 0);              // the pile presses on the top row
+    CHECK(own.max_contact_N == walked.max_contact_N);
+    // the overlap: the solver's at the force's time, the walk's from the positions after the step
+    CHECK(own.max_overlap_fraction == doctest::Approx(walked.max_overlap_fraction).epsilon(1e-3));
 }

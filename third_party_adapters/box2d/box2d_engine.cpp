@@ -178,7 +178,7 @@ public:
 
     void summarize(const Particles& particles, int pile_count, ContactSummary& summary) const override
     {
-        begin_summary(particles, pile_count, summary);
+        begin_summary(particles.size(), pile_count, summary);
         others_.clear();
         ContactForce f;
         double fraction = 0;

@@ -116,11 +116,19 @@ public:
 
     void summarize(const Particles& particles, int pile_count, ContactSummary& summary) const override
     {
-        begin_summary(particles, pile_count, summary);
+        // the solver's own, taken as it summed the forces: loads from its slots to the particles'
+        if (const ContactSummary* own = solver_.step_summary(); own && own->load.size() == particles.size()) {
+            summary = *own;
+            summary.piles.resize(std::size_t(pile_count));
+            for (std::size_t i = 0; i < particles.size(); ++i) summary.load[i] = own->load[std::size_t(solver_.slot_of(particles.id[i]))];
+            return;
+        }
+        // after a breakage pass: a walk over the candidates (the same sums, in the same order)
+        begin_summary(particles.size(), pile_count, summary);
         for (const SoftContact& c : solver_.candidates()) {
             if (!c.touching || !(c.normal_N > 0)) continue;
             add_to_summary(summary, particles, BodyRef{BodyKind::disc, c.key.a, Face::tip}, BodyRef{c.key.kind, c.key.b, c.face},
-                           c.normal_N, c.shear_N, c.normal, c.key.kind == BodyKind::disc ? c.overlap_fraction : -1.0);
+                           c.normal_N, c.shear_N, c.normal, c.key.kind == BodyKind::disc ? c.overlap_fraction : std::nan(""));
         }
     }
 
