@@ -377,10 +377,10 @@ void SoftSolver::integrate(bool parallel)
 void SoftSolver::step()
 {
     if (contacts_stale_) refresh_contacts();
-    // threads pay only on large scenes
-    const bool threaded = settings_.threads > 1;
-    contact_forces(threaded && contacts_.size() > 4000);
-    integrate(threaded && discs_.size() > 2000);
+    // threads pay only on large scenes (solver.threads_from)
+    const bool threaded = settings_.threads > 1 && contacts_.size() >= settings_.threads_from;
+    contact_forces(threaded);
+    integrate(threaded);
     if (reset_energy_) {
         double scale = 0;
         const double g = gravity_.norm();

@@ -175,6 +175,7 @@ EngineSettings engine_settings(const Scenario& s, double time_step)
     es.viscous_damping = s.solver.viscous_damping;
     es.min_inertial_radius = s.solver.min_inertial_radius;
     // 0: all cores (results do not depend on it)
+    es.threads_from = std::size_t(s.solver.threads_from);
     es.threads = s.solver.threads > 0 ? s.solver.threads : int(std::max(1u, std::thread::hardware_concurrency()));
     return es;
 }

@@ -75,12 +75,13 @@ TEST_CASE("soft: a pile drive through a small bed runs healthy and meets resista
 
 TEST_CASE("soft: one thread or two give the same files, byte for byte")
 {
-    // 2,500 discs: above the solver's threshold for sharing a step between threads
+    // 2,500 discs, threads used from 1,000 candidate pairs on (the default would keep this scene on one)
     auto run = [](int threads) {
         const std::string out = fresh_dir("soft_threads_" + std::to_string(threads));
         const Result r = run_crushbox("run " + source("tests/scenario/files/soft_settle.yaml") + " --quiet --out " + out +
                                       " --set sample.generate.count=2500 --set container.width=0.3 --set container.height=0.2"
-                                      " --set preparation.settle.max_time=0.02 --set solver.threads=" + std::to_string(threads));
+                                      " --set preparation.settle.max_time=0.02 --set solver.threads_from=1000 --set solver.threads=" +
+                                      std::to_string(threads));
         INFO(r.output);
         REQUIRE(r.status == 0);
         return out;

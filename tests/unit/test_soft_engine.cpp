@@ -262,12 +262,13 @@ TEST_CASE("soft: a disc on a pile corner has one contact, on the tip face")
 
 TEST_CASE("soft: threads do not change a single bit, and springs carried over repeat the run exactly")
 {
-    // 2,500 discs (above the solver's threshold for threads) dropped in rows onto a floor
+    // 2,500 discs dropped in rows onto a floor, threads used from 1,000 candidate pairs on
     std::vector<Disc> discs;
     for (int k = 0; k < 2500; ++k) discs.push_back(disc_at(k, (k % 50) * 2.05 * kRadius - 0.15, kRadius + (k / 50) * 2.01 * kRadius, kRadius, 0.01 * (k % 7 - 3), 0));
     auto run = [&](int threads, int steps) {
         EngineSettings s = soft(kSafeStep, 0.7);
         s.threads = threads;
+        s.threads_from = 1000;
         auto e = make_soft_engine(s);
         add_floor(*e);
         for (const Disc& d : discs) e->add_disc(d, disc_material());

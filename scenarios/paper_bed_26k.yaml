@@ -1,0 +1,13 @@
+# Beyond the paper: its bed with a pile-to-grain ratio of 10 (pile studies recommend 10-20; the paper
+# used 5 because the 26,000 discs cost too much). 26,000 discs of 1.5 mm in the same 40 x 80 cm box,
+# settled and compacted as scenarios/paper_bed.yaml (box2d). The crushing force of a 1.5 mm disc
+# equals that of a 3 mm one (strength ~ 1/r), so the compaction target is the same 9.42 kN x 0.9.
+# Not run on the 2-core development machine (an estimated hour or more); see the README, Limitations.
+name: paper_bed_26k
+sample:
+  generate: {count: 26000, radius: 0.0015}
+preparation:
+  settle: {max_time: 3.0, speed_tolerance: 1.0e-3}
+  compact: {enabled: true, force_fraction: 0.9, wall_speed: 0.05, frictionless: true}
+  save_bed: beds/paper_26k.bed
+piles: []
