@@ -21,7 +21,11 @@ SweepJob job_of(const TableRow& row, const std::vector<std::string>& keys, const
     job.folder = row.folder;
     job.dir = (std::filesystem::path(paths.sweep_dir) / row.folder).string();
     job.arguments = {"run", scenario, "--out", job.dir, "--quiet", "--set", "solver.threads=1"};
-    for (std::size_t k = 0; k < keys.size(); ++k) job.arguments.insert(job.arguments.end(), {"--set", keys[k] + "=" + row.values[k]});
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+        // a drive from a bed is not given the grid's sample.* keys (the bed is its sample; they name its folder)
+        if (!is_bed && !row.bed.empty() && keys[k].rfind("sample.", 0) == 0) continue;
+        job.arguments.insert(job.arguments.end(), {"--set", keys[k] + "=" + row.values[k]});
+    }
     if (!row.bed.empty()) {
         const std::string bed_file = (std::filesystem::path(paths.sweep_dir) / row.bed).string();
         job.arguments.insert(job.arguments.end(),

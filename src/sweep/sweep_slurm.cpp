@@ -88,9 +88,13 @@ bed=${BASH_REMATCH[2]}
 IFS=, read -r -a values <<< "${BASH_REMATCH[3]}"
 IFS=, read -r -a keys < <(head -n 1 "$TABLE" | cut -d, -f4-)
 
-# the run's --set values: one thread (Slurm gives one core), the grid's, the bed file
+# the run's --set values: one thread (Slurm gives one core), the grid's, the bed file (a drive from a
+# bed is not given the grid's sample.* keys: the bed is its sample)
 sets=(--set solver.threads=1)
-for k in "${!keys[@]}"; do sets+=(--set "${keys[k]}=${values[k]}"); done
+for k in "${!keys[@]}"; do
+    if [ "$BED_KEY" = sample.bed ] && [ -n "$bed" ] && [[ ${keys[k]} == sample.* ]]; then continue; fi
+    sets+=(--set "${keys[k]}=${values[k]}")
+done
 if [ -n "$bed" ]; then sets+=(--set "$BED_KEY='$SWEEP/$bed'"); fi
 
 # a finished run (summary.yaml, no checkpoint, exit status 0 or none) is skipped; one with a checkpoint resumed
