@@ -120,8 +120,13 @@ public:
         if (const ContactSummary* own = solver_.step_summary(); own && own->load.size() == particles.size()) {
             summary = *own;
             summary.piles.resize(std::size_t(pile_count));
-            for (std::size_t i = 0; i < particles.size(); ++i) summary.load[i] = own->load[std::size_t(solver_.slot_of(particles.id[i]))];
-            return;
+            bool same_discs = true;
+            for (std::size_t i = 0; i < particles.size() && same_discs; ++i) {
+                const std::int64_t slot = solver_.slot_of(particles.id[i]);
+                if (slot >= 0) summary.load[i] = own->load[std::size_t(slot)];
+                else same_discs = false;   // not the solver's discs: the walk below
+            }
+            if (same_discs) return;
         }
         // after a breakage pass: a walk over the candidates (the same sums, in the same order)
         begin_summary(particles.size(), pile_count, summary);
