@@ -95,8 +95,14 @@ void advance_step(RunContext& ctx)
     const std::vector<CrushEvent> events = break_particles(ctx.particles, *ctx.engine, ctx.contacts, ctx.breakage);
     if (!events.empty()) {
         log_crushes(ctx, events);
-        // the per-slot loads of the removed parents are gone: summarize again for what follows
+        // the per-slot loads of the removed parents are gone: summarize again for what follows, but
+        // keep the step's forces on walls and piles (a removed parent's contacts pushed on them)
+        const ContactSummary step_forces = ctx.contacts;
         ctx.engine->summarize(ctx.particles, pile_count, ctx.contacts);
+        ctx.contacts.wall_N = step_forces.wall_N;
+        ctx.contacts.container_down_N = step_forces.container_down_N;
+        ctx.contacts.piles = step_forces.piles;
+        ctx.contacts.max_contact_N = step_forces.max_contact_N;
         // time_step: auto follows the smallest disc
         if (ctx.scenario.solver.time_step.automatic) {
             const TimeStepChoice c = choose_time_step(ctx.scenario, ctx.particles);
