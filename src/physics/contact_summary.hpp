@@ -36,6 +36,21 @@ void summarize_contacts(const std::vector<ContactForce>& contacts, const Particl
 // the two halves of summarize_contacts, for an engine that walks its own contact records
 void begin_summary(std::size_t disc_count, int pile_count, ContactSummary& summary);
 
+// what a loaded contact puts on a wall or pile: `force_on_body` (N) is the force on that body
+inline void add_body_force(ContactSummary& s, const BodyRef& body, double normal_N, const Eigen::Vector2d& force_on_body)
+{
+    if (body.kind == BodyKind::wall) {
+        s.wall_N[body.index] += normal_N;
+        s.container_down_N -= force_on_body.y();
+    } else if (body.kind == BodyKind::pile) {
+        PileForces& p = s.piles[body.index];
+        const double up = force_on_body.y();
+        if (body.face == Face::tip) p.tip_N += up;
+        else if (body.face == Face::outer_shaft) p.outer_shaft_N += up;
+        else p.inner_shaft_N += up;
+    }
+}
+
 // one loaded contact: normal force (N), signed tangential force along (normal.y, -normal.x) (N), unit
 // normal a to b; two discs' overlap / the smaller radius. `slot_of(id)` gives a disc's slot in
 // summary.load (< 0: removed since the step, its side is skipped).
@@ -44,32 +59,18 @@ inline void add_to_summary_at(ContactSummary& s, SlotOf slot_of, const BodyRef& 
                               double tangent_N, const Eigen::Vector2d& normal, double overlap_fraction)
 {
     s.max_contact_N = std::max(s.max_contact_N, normal_N);
-    const Eigen::Vector2d on_b = normal_N * normal + tangent_N * Eigen::Vector2d(normal.y(), -normal.x());
+    const Eigen::Vector2d on_b = contact_force_on_b(normal_N, tangent_N, normal);
     // each side: a disc gets a loaded contact; a wall or pile gets the force the other side puts on it
     bool both_present = true;
     for (int side = 0; side < 2; ++side) {
         const BodyRef& self = side == 0 ? a : b;
-        const Eigen::Vector2d force_on_self = side == 0 ? Eigen::Vector2d(-on_b) : on_b;
-        switch (self.kind) {
-        case BodyKind::disc: {
-            const std::int64_t slot = slot_of(self.index);
-            if (slot >= 0) add_contact(s.load[slot], normal_N, normal);
-            else both_present = false;
-            break;
+        if (self.kind != BodyKind::disc) {
+            add_body_force(s, self, normal_N, side == 0 ? Eigen::Vector2d(-on_b) : on_b);
+            continue;
         }
-        case BodyKind::wall:
-            s.wall_N[self.index] += normal_N;
-            s.container_down_N -= force_on_self.y();
-            break;
-        case BodyKind::pile: {
-            PileForces& p = s.piles[self.index];
-            const double up = force_on_self.y();
-            if (self.face == Face::tip) p.tip_N += up;
-            else if (self.face == Face::outer_shaft) p.outer_shaft_N += up;
-            else p.inner_shaft_N += up;
-            break;
-        }
-        }
+        const std::int64_t slot = slot_of(self.index);
+        if (slot >= 0) add_contact(s.load[slot], normal_N, normal);
+        else both_present = false;
     }
     // the deepest overlap of two discs, relative to the smaller one
     if (a.kind == BodyKind::disc && b.kind == BodyKind::disc && both_present && overlap_fraction > s.max_overlap_fraction) {

@@ -26,6 +26,13 @@ struct BodyRef {
     Face face = Face::tip;    // pile only: the face fixture touched
 };
 
+// the force on b of a contact: normal force along the unit normal (a to b) and the signed
+// tangential force along (normal.y, -normal.x)
+inline Eigen::Vector2d contact_force_on_b(double normal_N, double tangent_N, const Eigen::Vector2d& normal)
+{
+    return normal_N * normal + tangent_N * Eigen::Vector2d(normal.y(), -normal.x());
+}
+
 // a loaded contact after a step, from the regular solve only (never the TOI sub-steps)
 struct ContactForce {
     BodyRef a, b;
@@ -33,7 +40,7 @@ struct ContactForce {
     double tangent_N = 0;                 // N, signed along the tangent (normal.y, -normal.x)
     Eigen::Vector2d point{0, 0};          // m
     Eigen::Vector2d normal{0, 1};         // unit, from a to b
-    Eigen::Vector2d force_on_b() const { return normal_N * normal + tangent_N * Eigen::Vector2d(normal.y(), -normal.x()); }
+    Eigen::Vector2d force_on_b() const { return contact_force_on_b(normal_N, tangent_N, normal); }
 };
 
 // what one body brings to its contacts; a contact combines its two bodies' (linear_contact.hpp)

@@ -25,6 +25,7 @@ struct LinearContactInput {
     double damping_c = 0;     // N s/m, normal dashpot (viscous_dashpot below)
     double dt = 0;            // s
     double shear_N = 0;       // N, the shear force carried from the previous step
+    double half_compliance = -1;   // 1 / (2 ks) when the caller keeps it (no division per step); < 0: from ks
 };
 
 struct LinearContactForce {
@@ -55,7 +56,8 @@ inline LinearContactForce linear_contact(const LinearContactInput& in)
         out.sliding = true;
     }
     out.shear_N = shear;
-    out.energy_J = 0.5 * spring_N * in.overlap + (in.ks > 0 ? 0.5 * shear * shear / in.ks : 0.0);
+    const double half_compliance = in.half_compliance >= 0 ? in.half_compliance : in.ks > 0 ? 0.5 / in.ks : 0.0;
+    out.energy_J = 0.5 * spring_N * in.overlap + shear * shear * half_compliance;
     return out;
 }
 

@@ -16,41 +16,9 @@
 
 #include "contact_summary.hpp"
 #include "engine.hpp"
+#include "soft_contact.hpp"
 
 namespace crushbox {
-
-// the two bodies a contact joins, in an order that does not depend on how it was found
-struct PairKey {
-    std::int64_t a = 0;                 // disc id
-    BodyKind kind = BodyKind::disc;     // of b
-    std::int64_t b = 0;                 // disc id (> a), Wall, or pile index
-    std::int32_t feature = 0;           // pile: edge index over all its loops; else 0
-    bool operator<(const PairKey& o) const
-    {
-        if (a != o.a) return a < o.a;
-        if (kind != o.kind) return kind < o.kind;
-        if (b != o.b) return b < o.b;
-        return feature < o.feature;
-    }
-    bool operator==(const PairKey& o) const { return a == o.a && kind == o.kind && b == o.b && feature == o.feature; }
-};
-
-// a candidate contact: kept while the broad phase says the two may touch
-struct SoftContact {
-    PairKey key;
-    std::int32_t proxy_a = -1, proxy_b = -1;   // the broad phase's, for the overlap test
-    std::int32_t slot_a = -1, slot_b = -1;     // the discs' slots (b: -1 unless a disc), kept current by the solver
-    double shear_N = 0;                        // N, the shear spring (0 while apart)
-    // the law's constants of the two bodies (cache_law): series stiffnesses, friction, dashpot
-    double kn = 0, ks = 0, mu = 0, damping_c = 0;
-    // the last step
-    bool touching = false;
-    Face face = Face::tip;                     // pile: the face (a corner of a tip face counts as tip)
-    double normal_N = 0;                       // N, on b along normal
-    double overlap_fraction = 0;               // two discs: overlap / the smaller radius
-    Eigen::Vector2d point{0, 0};               // m
-    Eigen::Vector2d normal{0, 1};              // unit, a to b
-};
 
 class SoftSolver {
 public:
@@ -71,9 +39,12 @@ public:
     // candidates: new pairs from the broad phase (duplicates and known pairs are fine), then those
     // whose proxies no longer overlap are dropped by `still_close(proxy_a, proxy_b)`
     void add_candidates(std::vector<SoftContact>& fresh);
-    template <class StillClose> void drop_candidates(StillClose still_close);
+    // (`bodies_removed`: a body was removed since the last call, so its pairs go too)
+    template <class StillClose> void drop_candidates(StillClose still_close, bool bodies_removed);
 
     void step();
+    // whether a step uses the threads (solver.threads > 1, from solver.threads_from candidate pairs)
+    bool threaded() const { return settings_.threads > 1 && contacts_.size() >= settings_.threads_from; }
 
     // read-out
     std::size_t disc_count() const { return discs_.size(); }
@@ -120,24 +91,28 @@ private:
         ContactMaterial material;
     };
 
+    // the contact walk (soft_contact_forces.cpp)
     void cache_law(SoftContact& c) const;
-    void contact_force(SoftContact& c, std::array<double, 6>& out) const;
-    void apply(const SoftContact& c, const std::array<double, 6>& force, double& elastic, double& work);
-    void contact_forces(bool parallel);
+    bool contact_force(SoftContact& c, ContactLoad& out) const;
+    void apply(const SoftContact& c, const ContactLoad& load, double& work);
+    void add_body_side(const SoftContact& c, const ContactLoad& load, double& work);
+    void contact_forces_serial();
+    void contact_forces_threaded();
+    void build_incidence();
     void integrate(bool parallel);
 
-    // one disc, what a contact reads first (two cache lines)
+    // one disc: the first cache line holds what a contact and the broad phase read
     struct DiscState {
         double x = 0, y = 0;           // m
         double vx = 0, vy = 0, w = 0;  // m/s, rad/s (mid-step)
         double r = 0;                  // m
         double inv_mass = 0;           // 1/kg, inertial
-        double kn = 0, ks = 0, mu = 0; // N/m, N/m, friction
+        std::int32_t proxy = -1;
         double inv_inertia = 0;        // 1/(kg m^2), inertial
         double mass = 0;               // kg, true (gravity)
         double inertial_mass = 0, inertia = 0;   // kg, kg m^2
+        double kn = 0, ks = 0, mu = 0; // N/m, N/m, friction
         std::int64_t id = -1;
-        std::int32_t proxy = -1;
     };
     void refresh_contacts();
 
@@ -153,23 +128,30 @@ private:
     std::vector<Pile> piles_;
     std::vector<SoftContact> contacts_;             // sorted by key
     std::vector<SoftContact> pending_springs_;      // sorted by key: restored springs the broad phase has not found yet
-    std::vector<std::array<double, 6>> scratch_;    // per contact: force on b (x, y), point (x, y), energy, work
+    std::vector<double> elastic_of_;                // J, by slot: the springs of the contacts where the disc is a
+    // threads (contact_forces_threaded): each contact's load, then sums by disc over its contacts in key order
+    std::vector<ContactLoad> loads_;                // by contact
+    std::vector<std::uint32_t> incident_begin_;     // by slot, into incident_ (one more than the discs)
+    std::vector<std::uint32_t> incident_;           // contact index * 2 + (1: the disc is b), key order per disc
+    std::vector<std::uint32_t> body_contacts_;      // contacts with a wall or pile, key order
+    bool incidence_stale_ = true;                   // contacts were added, dropped or re-slotted
     EnergyBalance energy_;
     ContactSummary summary_;                        // step_summary()
     bool summary_current_ = false;
 };
 
-template <class StillClose> void SoftSolver::drop_candidates(StillClose still_close)
+template <class StillClose> void SoftSolver::drop_candidates(StillClose still_close, bool bodies_removed)
 {
     std::size_t keep = 0;
     for (std::size_t i = 0; i < contacts_.size(); ++i) {
         const SoftContact& c = contacts_[i];
-        const bool alive = slot_of(c.key.a) >= 0 && (c.key.kind != BodyKind::disc || slot_of(c.key.b) >= 0) &&
-                           (c.key.kind != BodyKind::wall || walls_[c.key.b].present);
+        const bool alive = !bodies_removed || (slot_of(c.key.a) >= 0 && (c.key.kind != BodyKind::disc || slot_of(c.key.b) >= 0) &&
+                                               (c.key.kind != BodyKind::wall || walls_[c.key.b].present));
         if (!alive || !still_close(c.proxy_a, c.proxy_b)) continue;
         if (keep != i) contacts_[keep] = c;   // most contacts stay where they are
         ++keep;
     }
+    if (keep != contacts_.size()) incidence_stale_ = true;
     contacts_.resize(keep);
 }
 

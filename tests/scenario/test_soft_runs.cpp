@@ -90,3 +90,26 @@ TEST_CASE("soft: one thread or two give the same files, byte for byte")
     CHECK(read_text(one + "/preparation.csv") == read_text(two + "/preparation.csv"));
     CHECK(read_text(one + "/particles_final.csv") == read_text(two + "/particles_final.csv"));
 }
+
+TEST_CASE("soft: one thread or two give the same pile drive, crushes included")
+{
+    // the threads' sums by disc feed the pile's forces and the breakage rule: 200 discs, a flat pile
+    // 4 mm down (about 20 crushes), threads on every step (threads_from 1)
+    auto run = [](int threads) {
+        const std::string out = fresh_dir("soft_threads_drive_" + std::to_string(threads));
+        const Result r = run_crushbox("run " + source("tests/scenario/files/tiny_drive.yaml") + " --quiet --out " + out +
+                                      " --set solver.method=soft --set solver.time_step=auto --set piles.0.depth=0.004"
+                                      " --set piles.0.advance_per_step=5e-7 --set preparation.settle.max_time=0.15"
+                                      " --set solver.threads_from=1 --set solver.threads=" + std::to_string(threads),
+                                      "OMP_WAIT_POLICY=passive");   // the test suite may keep the other core busy
+        INFO(r.output);
+        REQUIRE(r.status == 0);
+        return out;
+    };
+    const std::string one = run(1), two = run(2);
+    const Table crushes = read_csv(one + "/crush_events.csv");
+    CHECK(crushes.size() >= 5);
+    CHECK(read_text(one + "/crush_events.csv") == read_text(two + "/crush_events.csv"));
+    CHECK(without_column(one + "/series.csv", "wall_s") == without_column(two + "/series.csv", "wall_s"));
+    CHECK(read_text(one + "/particles_final.csv") == read_text(two + "/particles_final.csv"));
+}

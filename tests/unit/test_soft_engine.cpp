@@ -302,32 +302,54 @@ TEST_CASE("soft: the summary the solver takes as it sums the forces equals one t
     // in reverse, so the solver's loads must reach them by id
     std::vector<Disc> discs;
     for (int k = 0; k < 500; ++k) discs.push_back(disc_at(k, (k % 50) * 2.05 * kRadius - 0.15, kRadius + (k / 50) * 2.0 * kRadius, kRadius));
-    auto e = make_soft_engine(soft(kSafeStep, 0.7));
-    add_floor(*e);
-    for (const Disc& d : discs) e->add_disc(d, disc_material());
-    const double top = 10 * 2.0 * kRadius;   // the top row's tops
-    e->add_pile(0, flat_pile(0.03, 0.1), Vec(0.0, top - 2e-5), ContactMaterial(0.7, kWallK, kWallK));
-    for (int i = 0; i < 200; ++i) e->step();
-    const Particles p = read(*e, std::vector<Disc>(discs.rbegin(), discs.rend()));
+    // one thread, or two summing by disc (threads_from 1: every step)
+    std::vector<ContactSummary> by_threads;
+    for (int threads : {1, 2}) {
+        CAPTURE(threads);
+        EngineSettings settings = soft(kSafeStep, 0.7);
+        settings.threads = threads;
+        settings.threads_from = 1;
+        auto e = make_soft_engine(settings);
+        add_floor(*e);
+        for (const Disc& d : discs) e->add_disc(d, disc_material());
+        const double top = 10 * 2.0 * kRadius;   // the top row's tops
+        e->add_pile(0, flat_pile(0.03, 0.1), Vec(0.0, top - 2e-5), ContactMaterial(0.7, kWallK, kWallK));
+        for (int i = 0; i < 200; ++i) e->step();
+        const Particles p = read(*e, std::vector<Disc>(discs.rbegin(), discs.rend()));
 
-    ContactSummary own, walked;
-    e->summarize(p, 1, own);
-    summarize_contacts(e->contacts(), p, 1, walked);
-    REQUIRE(own.load.size() == walked.load.size());
-    int loaded = 0;
-    bool same = true;
-    for (std::size_t i = 0; i < own.load.size(); ++i) {
-        same = same && own.load[i].coordination == walked.load[i].coordination && own.load[i].p1 == walked.load[i].p1 &&
-               own.load[i].p1_direction == walked.load[i].p1_direction;
-        loaded += own.load[i].coordination > 0;
+        ContactSummary own, walked;
+        e->summarize(p, 1, own);
+        summarize_contacts(e->contacts(), p, 1, walked);
+        REQUIRE(own.load.size() == walked.load.size());
+        int loaded = 0;
+        bool same = true;
+        for (std::size_t i = 0; i < own.load.size(); ++i) {
+            same = same && own.load[i].coordination == walked.load[i].coordination && own.load[i].p1 == walked.load[i].p1 &&
+                   own.load[i].p1_direction == walked.load[i].p1_direction;
+            loaded += own.load[i].coordination > 0;
+        }
+        CHECK(same);
+        CHECK(loaded == 500);                       // every disc rests on something
+        CHECK(own.wall_N == walked.wall_N);
+        CHECK(own.container_down_N == walked.container_down_N);
+        CHECK(own.piles[0].tip_N == walked.piles[0].tip_N);
+        CHECK(own.piles[0].tip_N > 0);              // the pile presses on the top row
+        CHECK(own.max_contact_N == walked.max_contact_N);
+        // the overlap: the solver's at the force's time, the walk's from the positions after the step
+        CHECK(own.max_overlap_fraction == doctest::Approx(walked.max_overlap_fraction).epsilon(1e-3));
+        by_threads.push_back(own);
     }
-    CHECK(same);
-    CHECK(loaded == 500);                       // every disc rests on something
-    CHECK(own.wall_N == walked.wall_N);
-    CHECK(own.container_down_N == walked.container_down_N);
-    CHECK(own.piles[0].tip_N == walked.piles[0].tip_N);
-    CHECK(own.piles[0].tip_N > 0);              // the pile presses on the top row
-    CHECK(own.max_contact_N == walked.max_contact_N);
-    // the overlap: the solver's at the force's time, the walk's from the positions after the step
-    CHECK(own.max_overlap_fraction == doctest::Approx(walked.max_overlap_fraction).epsilon(1e-3));
+    // and the two threads' summary is the one thread's, bit for bit, the deepest pair included
+    const ContactSummary& one = by_threads[0];
+    const ContactSummary& two = by_threads[1];
+    CHECK(one.wall_N == two.wall_N);
+    CHECK(one.piles[0].tip_N == two.piles[0].tip_N);
+    CHECK(one.max_contact_N == two.max_contact_N);
+    CHECK(one.max_overlap_fraction == two.max_overlap_fraction);
+    CHECK(one.overlap_ids[0] == two.overlap_ids[0]);
+    CHECK(one.overlap_ids[1] == two.overlap_ids[1]);
+    bool same_loads = true;
+    for (std::size_t i = 0; i < one.load.size(); ++i)
+        same_loads = same_loads && one.load[i].p1 == two.load[i].p1 && one.load[i].coordination == two.load[i].coordination;
+    CHECK(same_loads);
 }

@@ -51,6 +51,7 @@ public:
     {
         const std::int32_t proxy = broad_phase_.CreateProxy(disc_box(Eigen::Vector2d(d.x, d.y), d.radius),
                                                             pack(Owner{BodyKind::disc, d.id, 0}));
+        keep_fat_box(proxy);
         solver_.add_disc(d, material, proxy);
     }
 
@@ -139,7 +140,9 @@ public:
 
     void read_discs(Particles& p) const override
     {
-        for (std::size_t i = 0; i < p.size(); ++i) {
+        const std::int64_t n = std::int64_t(p.size());
+#pragma omp parallel for schedule(static) num_threads(settings_.threads) if (solver_.threaded())
+        for (std::int64_t i = 0; i < n; ++i) {
             const std::size_t slot = std::size_t(solver_.slot_of(p.id[i]));
             const Eigen::Vector2d x = solver_.position(slot), v = solver_.velocity(slot);
             p.x[i] = x.x();
@@ -187,6 +190,13 @@ private:
         return box(centre - Eigen::Vector2d(r, r), centre + Eigen::Vector2d(r, r));
     }
 
+    // a disc proxy's fat box as Box2D made it, for update_broad_phase's test
+    void keep_fat_box(std::int32_t proxy)
+    {
+        if (std::size_t(proxy) >= fat_box_.size()) fat_box_.resize(2 * std::size_t(proxy) + 1);
+        fat_box_[std::size_t(proxy)] = broad_phase_.GetFatAABB(proxy);
+    }
+
     std::int32_t proxy_of(const Owner& o) const
     {
         switch (o.kind) {
@@ -204,16 +214,38 @@ private:
         moved_.assign(moved_.size(), 0);
         bool any_moved = false;
         // a proxy still inside its fat box is left alone (most of a bed, most steps)
-        auto follow = [&](std::int32_t proxy, const b2AABB& aabb, b2Vec2 displacement) {
-            if (broad_phase_.GetFatAABB(proxy).Contains(aabb)) return;
+        auto move = [&](std::int32_t proxy, const b2AABB& aabb, b2Vec2 displacement) {
             broad_phase_.MoveProxy(proxy, aabb, displacement);
+            keep_fat_box(proxy);
             if (std::size_t(proxy) >= moved_.size()) moved_.resize(2 * proxy + 1, 0);
             moved_[proxy] = 1;
             any_moved = true;
         };
-        for (std::size_t slot = 0; slot < solver_.disc_count(); ++slot) {
+        auto follow = [&](std::int32_t proxy, const b2AABB& aabb, b2Vec2 displacement) {
+            if (!broad_phase_.GetFatAABB(proxy).Contains(aabb)) move(proxy, aabb, displacement);
+        };
+        // discs: the fat boxes kept here, in a flat array, are read instead of Box2D's tree nodes;
+        // with threads, which discs left theirs is judged in parallel, and they move in slot order
+        auto left_fat_box = [this](std::size_t slot) {
+            const b2AABB aabb = disc_box(solver_.position(slot), solver_.radius(slot));
+            const b2AABB& fat = fat_box_[std::size_t(solver_.proxy(slot))];
+            return !(fat.lowerBound.x <= aabb.lowerBound.x && fat.lowerBound.y <= aabb.lowerBound.y &&
+                     aabb.upperBound.x <= fat.upperBound.x && aabb.upperBound.y <= fat.upperBound.y);   // b2AABB::Contains
+        };
+        auto follow_disc = [&](std::size_t slot) {
             const Eigen::Vector2d v = solver_.velocity(slot) * (settings_.time_step * per_unit_);
-            follow(solver_.proxy(slot), disc_box(solver_.position(slot), solver_.radius(slot)), b2Vec2(float(v.x()), float(v.y())));
+            move(solver_.proxy(slot), disc_box(solver_.position(slot), solver_.radius(slot)), b2Vec2(float(v.x()), float(v.y())));
+        };
+        const std::int64_t n = std::int64_t(solver_.disc_count());
+        if (solver_.threaded()) {
+            left_.resize(std::size_t(n));
+#pragma omp parallel for schedule(static) num_threads(settings_.threads)
+            for (std::int64_t slot = 0; slot < n; ++slot) left_[std::size_t(slot)] = left_fat_box(std::size_t(slot));
+            for (std::int64_t slot = 0; slot < n; ++slot)
+                if (left_[std::size_t(slot)]) follow_disc(std::size_t(slot));
+        } else {
+            for (std::int64_t slot = 0; slot < n; ++slot)
+                if (left_fat_box(std::size_t(slot))) follow_disc(std::size_t(slot));
         }
         for (int w = 0; w < 4; ++w)
             if (wall_proxy_[w] >= 0) follow(wall_proxy_[w], box(solver_.wall_lo(Wall(w)), solver_.wall_hi(Wall(w))), b2Vec2(0, 0));
@@ -230,7 +262,7 @@ private:
             solver_.drop_candidates([this](std::int32_t a, std::int32_t b) {
                 const bool moved = (std::size_t(a) < moved_.size() && moved_[a]) || (std::size_t(b) < moved_.size() && moved_[b]);
                 return !moved || broad_phase_.TestOverlap(a, b);
-            });
+            }, removed_);
         removed_ = false;
     }
 
@@ -239,13 +271,16 @@ private:
     {
         contacts_.clear();
         for (const SoftContact& c : solver_.candidates()) {
-            if (!c.touching || !(c.normal_N > 0)) continue;
+            const std::int64_t slot_a = solver_.slot_of(c.key.a);   // current, also after a breakage pass
+            if (!c.touching || !(c.normal_N > 0) || slot_a < 0) continue;
             ContactForce f;
             f.a = BodyRef{BodyKind::disc, c.key.a, Face::tip};
             f.b = BodyRef{c.key.kind, c.key.b, c.face};
             f.normal_N = c.normal_N;
             f.tangent_N = c.shear_N;
-            f.point = c.point;
+            // midway through the overlap, from a's centre at the end of the step (the force was taken
+            // at its start: dt |v| apart, below a picture's or frame's resolution)
+            f.point = solver_.position(std::size_t(slot_a)) + c.lever_a * c.normal;
             f.normal = c.normal;
             contacts_.push_back(f);
         }
@@ -260,6 +295,8 @@ private:
     std::vector<std::vector<std::int32_t>> pile_proxies_;   // per pile, per edge
     std::vector<SoftContact> fresh_;                  // scratch of update_broad_phase
     std::vector<char> moved_;                         // by proxy: re-inserted this step
+    std::vector<char> left_;                          // by slot: left its fat box this step (threads)
+    std::vector<b2AABB> fat_box_;                     // by proxy: Box2D's fat box (discs; walls and piles ask Box2D)
     bool removed_ = false;                            // a body was removed since the last step
     mutable std::vector<ContactForce> contacts_;      // contacts(), built on demand
     mutable bool contacts_current_ = false;

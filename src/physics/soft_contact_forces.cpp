@@ -1,0 +1,289 @@
+// The soft solver's contact walk: each candidate's geometry and law at x(t), and the sums onto the
+// discs, the walls and piles, the energy and the model's contact summary.
+//
+// One thread walks the contacts in key order and adds each to its two bodies as it goes. Several
+// threads compute every contact on its own, then each disc sums its contacts in the same key order
+// (incident_ lists them), and one thread adds the contacts with walls and piles: every sum sees the
+// same terms in the same order either way, so the files do not depend on solver.threads.
+#include <algorithm>
+#include <cmath>
+#include <omp.h>
+
+#include "linear_contact.hpp"
+#include "soft_solver.hpp"
+
+namespace crushbox {
+
+// what a contact's law needs from its two bodies, fixed while they exist (kept in the contact)
+void SoftSolver::cache_law(SoftContact& c) const
+{
+    const DiscState& A = discs_[c.slot_a];
+    double kn_b = 0, ks_b = 0, mu_b = 0, inv_mass_b = 0;
+    c.inv_min_radius = 0;
+    switch (c.key.kind) {
+    case BodyKind::disc: {
+        const DiscState& B = discs_[c.slot_b];
+        kn_b = B.kn, ks_b = B.ks, mu_b = B.mu, inv_mass_b = B.inv_mass;
+        c.inv_min_radius = 1 / std::min(A.r, B.r);
+        break;
+    }
+    case BodyKind::wall: {
+        const ContactMaterial& m = walls_[c.key.b].material;
+        kn_b = m.normal_stiffness, ks_b = m.shear_stiffness, mu_b = m.friction;
+        break;
+    }
+    case BodyKind::pile: {
+        const ContactMaterial& m = piles_[c.key.b].material;
+        kn_b = m.normal_stiffness, ks_b = m.shear_stiffness, mu_b = m.friction;
+        break;
+    }
+    }
+    c.kn = series_stiffness(A.kn, kn_b);
+    c.ks = series_stiffness(A.ks, ks_b);
+    c.mu = std::min(A.mu, mu_b);
+    c.half_compliance = c.ks > 0 ? 0.5 / c.ks : 0.0;
+    const double m_eff = 1 / (A.inv_mass + inv_mass_b);   // a wall or pile: infinite mass
+    c.damping_c = settings_.viscous_damping > 0 ? viscous_dashpot(settings_.viscous_damping, m_eff, c.kn) : 0.0;
+}
+
+// the geometry and force of one candidate, at x(t) with v(t - dt/2); writes only to c and out.
+// False when apart (the shear spring is released).
+[[gnu::always_inline]] inline bool SoftSolver::contact_force(SoftContact& c, ContactLoad& out) const
+{
+    c.touching = false;
+    const DiscState& A = discs_[c.slot_a];
+    const double ra = A.r;
+
+    // the normal n (a to b), the overlap, and b's velocity at the contact point
+    double nx = 0, ny = 1, overlap = 0, vbx = 0, vby = 0, wb = 0, rb_lever = 0;   // rb_lever: b's centre to the point (discs)
+    switch (c.key.kind) {
+    case BodyKind::disc: {
+        const DiscState& B = discs_[c.slot_b];
+        const double dx = B.x - A.x, dy = B.y - A.y, reach = ra + B.r;
+        const double d2 = dx * dx + dy * dy;
+        if (!(d2 < reach * reach) || d2 <= 0) { c.shear_N = 0; return false; }   // apart: no square root
+        const double dist = std::sqrt(d2), inv = 1 / dist;
+        nx = dx * inv, ny = dy * inv;
+        overlap = reach - dist;
+        vbx = B.vx, vby = B.vy, wb = B.w;
+        rb_lever = B.r - 0.5 * overlap;
+        c.overlap_fraction = overlap * c.inv_min_radius;
+        break;
+    }
+    case BodyKind::wall: {
+        const Box& w = walls_[c.key.b];
+        const double gx = std::min(std::max(A.x, w.lo.x()), w.hi.x()) - A.x;   // to the wall's nearest point
+        const double gy = std::min(std::max(A.y, w.lo.y()), w.hi.y()) - A.y;
+        const double g2 = gx * gx + gy * gy;
+        if (!(g2 < ra * ra) || g2 <= 0) { c.shear_N = 0; return false; }   // g2 = 0: centre inside the wall, the health check's case
+        const double gap = std::sqrt(g2), inv = 1 / gap;
+        nx = gx * inv, ny = gy * inv;
+        overlap = ra - gap;
+        vbx = w.velocity.x(), vby = w.velocity.y();
+        break;
+    }
+    case BodyKind::pile: {
+        const Pile& p = piles_[c.key.b];
+        const Edge& e = p.edges[c.key.feature];
+        const Eigen::Vector2d xa(A.x, A.y);
+        const Eigen::Vector2d p0 = p.position + e.p0, seg = e.p1 - e.p0;
+        const double t = (xa - p0).dot(seg) / seg.squaredNorm();
+        // a vertex belongs to the edge that starts there, so a disc on a corner has one contact
+        if (t >= 1) { c.shear_N = 0; return false; }
+        const Eigen::Vector2d to_b = p0 + std::max(t, 0.0) * seg - xa;
+        const double g2 = to_b.squaredNorm();
+        if (!(g2 < ra * ra) || g2 <= 0) { c.shear_N = 0; return false; }
+        const double gap = std::sqrt(g2), inv = 1 / gap;
+        nx = to_b.x() * inv, ny = to_b.y() * inv;
+        overlap = ra - gap;
+        c.face = t <= 0 && e.start_is_tip_corner ? Face::tip : e.face;
+        vbx = p.velocity.x(), vby = p.velocity.y();
+        break;
+    }
+    }
+    const double tx = ny, ty = -nx;                 // the tangent
+    const double ra_lever = ra - 0.5 * overlap;     // a's centre to the point, midway through the overlap
+
+    // b's velocity relative to a's at the contact point (w x r for r = lever n: w lever (-n.y, n.x) = -w lever t)
+    const double spin = wb * rb_lever + A.w * ra_lever;
+    const double vx = vbx + spin * tx - A.vx, vy = vby + spin * ty - A.vy;
+
+    LinearContactInput in;
+    in.overlap = overlap;
+    in.vn = vx * nx + vy * ny;
+    in.vt = vx * tx + vy * ty;
+    in.kn = c.kn;
+    in.ks = c.ks;
+    in.half_compliance = c.half_compliance;
+    in.mu = frictionless_ ? 0.0 : c.mu;
+    in.damping_c = c.damping_c;
+    in.dt = settings_.time_step;
+    in.shear_N = c.shear_N;
+    const LinearContactForce f = linear_contact(in);
+
+    c.touching = true;
+    c.shear_N = f.shear_N;
+    c.normal_N = f.normal_N;
+    c.lever_a = ra_lever;
+    c.normal = Eigen::Vector2d(nx, ny);
+    const Eigen::Vector2d on_b = contact_force_on_b(f.normal_N, f.shear_N, c.normal);
+    out.fx = on_b.x();
+    out.fy = on_b.y();
+    // r x F with r = -lever n from each centre... : the normal part has no moment, the tangential one
+    // turns a by ra_lever Fs and b by rb_lever Fs (n x t = -1)
+    out.torque_a = ra_lever * f.shear_N;
+    out.torque_b = rb_lever * f.shear_N;
+    out.energy_J = f.energy_J;
+    // a moving wall or pile works on a through the contact: -on_b . v_b dt
+    out.work_J = c.key.kind != BodyKind::disc ? -(out.fx * vbx + out.fy * vby) * settings_.time_step : 0.0;
+    return true;
+}
+
+// a wall's or pile's side of a touching contact: its force in the summary, its work on the disc
+inline void SoftSolver::add_body_side(const SoftContact& c, const ContactLoad& o, double& work)
+{
+    work += o.work_J;
+    if (c.normal_N > 0) add_body_force(summary_, BodyRef{c.key.kind, c.key.b, c.face}, c.normal_N, Eigen::Vector2d(o.fx, o.fy));
+}
+
+// one touching contact onto its bodies and into the model's summary (key order fixes the rounding)
+inline void SoftSolver::apply(const SoftContact& c, const ContactLoad& o, double& work)
+{
+    const std::int32_t a = c.slot_a;
+    fx_[a] -= o.fx;
+    fy_[a] -= o.fy;
+    torque_[a] += o.torque_a;
+    elastic_of_[a] += o.energy_J;
+    const bool loaded = c.normal_N > 0;
+    if (loaded) {
+        summary_.max_contact_N = std::max(summary_.max_contact_N, c.normal_N);
+        add_contact(summary_.load[a], c.normal_N, c.normal);
+    }
+    if (c.slot_b < 0) {
+        add_body_side(c, o, work);
+        return;
+    }
+    const std::int32_t b = c.slot_b;
+    fx_[b] += o.fx;
+    fy_[b] += o.fy;
+    torque_[b] += o.torque_b;
+    if (!loaded) return;
+    add_contact(summary_.load[b], c.normal_N, c.normal);
+    if (c.overlap_fraction > summary_.max_overlap_fraction) {
+        summary_.max_overlap_fraction = c.overlap_fraction;
+        summary_.overlap_ids[0] = c.key.a;
+        summary_.overlap_ids[1] = c.key.b;
+    }
+}
+
+void SoftSolver::contact_forces_serial()
+{
+    double work = 0;
+    ContactLoad o;
+    for (SoftContact& c : contacts_)
+        if (contact_force(c, o)) apply(c, o, work);
+    energy_.work_J += work;
+}
+
+// each disc's contacts in key order (the contact index and whether the disc is b), and the
+// contacts with walls and piles
+void SoftSolver::build_incidence()
+{
+    const std::size_t n = discs_.size();
+    incident_begin_.assign(n + 1, 0);
+    for (const SoftContact& c : contacts_) {
+        ++incident_begin_[std::size_t(c.slot_a) + 1];
+        if (c.slot_b >= 0) ++incident_begin_[std::size_t(c.slot_b) + 1];
+    }
+    for (std::size_t i = 0; i < n; ++i) incident_begin_[i + 1] += incident_begin_[i];
+    incident_.resize(incident_begin_[n]);
+    std::vector<std::uint32_t> next(incident_begin_.begin(), incident_begin_.end() - 1);
+    body_contacts_.clear();
+    for (std::uint32_t k = 0; k < std::uint32_t(contacts_.size()); ++k) {
+        const SoftContact& c = contacts_[k];
+        incident_[next[std::size_t(c.slot_a)]++] = 2 * k;
+        if (c.slot_b >= 0) incident_[next[std::size_t(c.slot_b)]++] = 2 * k + 1;
+        else body_contacts_.push_back(k);
+    }
+    incidence_stale_ = false;
+}
+
+void SoftSolver::contact_forces_threaded()
+{
+    if (incidence_stale_) build_incidence();
+    loads_.resize(contacts_.size());
+    const std::int64_t m = std::int64_t(contacts_.size()), n = std::int64_t(discs_.size());
+    // the deepest two-disc overlap: the largest, ties to the first contact in key order (as one thread finds it)
+    double deepest = summary_.max_overlap_fraction;
+    std::int64_t deepest_k = -1;
+    double max_N = summary_.max_contact_N;
+#pragma omp parallel num_threads(settings_.threads)
+    {
+#pragma omp for schedule(static)
+        for (std::int64_t k = 0; k < m; ++k) {
+            SoftContact& c = contacts_[k];
+            ContactLoad& o = loads_[k];
+            o.touching = contact_force(c, o);
+            o.two_discs = c.slot_b >= 0;
+            o.normal_N = c.normal_N;
+            o.nx = c.normal.x();
+            o.ny = c.normal.y();
+            o.overlap_fraction = c.overlap_fraction;
+        }
+        double my_deepest = deepest, my_max_N = max_N;
+        std::int64_t my_k = -1;
+#pragma omp for schedule(static)
+        for (std::int64_t i = 0; i < n; ++i) {
+            double fx = 0, fy = 0, torque = 0, elastic = 0;
+            LoadState& load = summary_.load[i];
+            for (std::uint32_t e = incident_begin_[i]; e < incident_begin_[i + 1]; ++e) {
+                const std::uint32_t k = incident_[e] >> 1;
+                const ContactLoad& o = loads_[k];
+                if (!o.touching) continue;
+                if (incident_[e] & 1) {
+                    fx += o.fx;
+                    fy += o.fy;
+                    torque += o.torque_b;
+                } else {
+                    fx -= o.fx;
+                    fy -= o.fy;
+                    torque += o.torque_a;
+                    elastic += o.energy_J;
+                    if (o.normal_N > 0) {
+                        my_max_N = std::max(my_max_N, o.normal_N);
+                        if (o.two_discs && (o.overlap_fraction > my_deepest ||
+                                            (o.overlap_fraction == my_deepest && my_k >= 0 && std::int64_t(k) < my_k))) {
+                            my_deepest = o.overlap_fraction;
+                            my_k = k;
+                        }
+                    }
+                }
+                if (o.normal_N > 0) add_contact(load, o.normal_N, Eigen::Vector2d(o.nx, o.ny));
+            }
+            fx_[i] = fx;
+            fy_[i] = fy;
+            torque_[i] = torque;
+            elastic_of_[i] = elastic;
+        }
+#pragma omp critical
+        {
+            max_N = std::max(max_N, my_max_N);
+            if (my_k >= 0 && (my_deepest > deepest || (my_deepest == deepest && (deepest_k < 0 || my_k < deepest_k)))) {
+                deepest = my_deepest;
+                deepest_k = my_k;
+            }
+        }
+    }
+    summary_.max_contact_N = max_N;
+    if (deepest_k >= 0) {
+        summary_.max_overlap_fraction = deepest;
+        summary_.overlap_ids[0] = contacts_[deepest_k].key.a;
+        summary_.overlap_ids[1] = contacts_[deepest_k].key.b;
+    }
+    double work = 0;
+    for (std::uint32_t k : body_contacts_)
+        if (contacts_[k].touching) add_body_side(contacts_[k], loads_[k], work);
+    energy_.work_J += work;
+}
+
+} // namespace crushbox
