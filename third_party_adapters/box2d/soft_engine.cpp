@@ -18,6 +18,13 @@
 namespace crushbox {
 namespace {
 
+// A disc's proxy is its box grown by this fraction of its radius (then by Box2D's 0.1-unit margin),
+// while the test of whether it left that box uses the disc's own box: a disc is re-inserted only
+// after moving 0.3 r, like the skin of LAMMPS's neighbour lists. More pairs become candidates (those
+// apart cost a squared distance each), far fewer re-insertions; the forces are the same bit for bit
+// whatever the skin, since only touching pairs add anything, in key order.
+constexpr double skin_fraction = 0.3;
+
 // a proxy's owner packed in its user data: kind, feature (pile edge), index
 constexpr int kind_shift = 60;
 constexpr int feature_shift = 40;
@@ -49,7 +56,7 @@ public:
 
     void add_disc(const Disc& d, const ContactMaterial& material) override
     {
-        const std::int32_t proxy = broad_phase_.CreateProxy(disc_box(Eigen::Vector2d(d.x, d.y), d.radius),
+        const std::int32_t proxy = broad_phase_.CreateProxy(disc_box(Eigen::Vector2d(d.x, d.y), d.radius * (1 + skin_fraction)),
                                                             pack(Owner{BodyKind::disc, d.id, 0}));
         keep_fat_box(proxy);
         solver_.add_disc(d, material, proxy);
@@ -234,7 +241,7 @@ private:
         };
         auto follow_disc = [&](std::size_t slot) {
             const Eigen::Vector2d v = solver_.velocity(slot) * (settings_.time_step * per_unit_);
-            move(solver_.proxy(slot), disc_box(solver_.position(slot), solver_.radius(slot)), b2Vec2(float(v.x()), float(v.y())));
+            move(solver_.proxy(slot), disc_box(solver_.position(slot), solver_.radius(slot) * (1 + skin_fraction)), b2Vec2(float(v.x()), float(v.y())));
         };
         const std::int64_t n = std::int64_t(solver_.disc_count());
         if (solver_.threaded()) {
