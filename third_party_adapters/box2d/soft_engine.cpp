@@ -218,7 +218,6 @@ private:
     // pairs join the solver's candidates, pairs whose fat boxes parted leave them
     void update_broad_phase()
     {
-        moved_.assign(moved_.size(), 0);
         bool any_moved = false;
         // a proxy still inside its fat box is left alone (most of a bed, most steps)
         auto move = [&](std::int32_t proxy, const b2AABB& aabb, b2Vec2 displacement) {
@@ -264,12 +263,19 @@ private:
         fresh_.clear();
         broad_phase_.UpdatePairs(this);
         solver_.add_candidates(fresh_);
-        // only a pair with a re-inserted proxy can have parted (new and removed bodies were re-inserted too)
-        if (any_moved || removed_)
+        // only a pair with a re-inserted proxy can have parted (new and removed bodies were re-inserted
+        // too). Parted pairs are dropped every drop_every steps, or at once when a body went: until
+        // then they cost a squared distance each and add nothing (the same forces, bit for bit).
+        moves_pending_ = moves_pending_ || any_moved;
+        if (removed_ || (moves_pending_ && ++steps_since_drop_ >= drop_every)) {
             solver_.drop_candidates([this](std::int32_t a, std::int32_t b) {
                 const bool moved = (std::size_t(a) < moved_.size() && moved_[a]) || (std::size_t(b) < moved_.size() && moved_[b]);
                 return !moved || broad_phase_.TestOverlap(a, b);
             }, removed_);
+            moved_.assign(moved_.size(), 0);
+            moves_pending_ = false;
+            steps_since_drop_ = 0;
+        }
         removed_ = false;
     }
 
@@ -301,7 +307,10 @@ private:
     std::array<std::int32_t, 4> wall_proxy_{-1, -1, -1, -1};
     std::vector<std::vector<std::int32_t>> pile_proxies_;   // per pile, per edge
     std::vector<SoftContact> fresh_;                  // scratch of update_broad_phase
-    std::vector<char> moved_;                         // by proxy: re-inserted this step
+    static constexpr int drop_every = 8;              // steps between passes that drop parted pairs
+    std::vector<char> moved_;                         // by proxy: re-inserted since the last drop pass
+    bool moves_pending_ = false;                      // a proxy was re-inserted since the last drop pass
+    int steps_since_drop_ = 0;
     std::vector<char> left_;                          // by slot: left its fat box this step (threads)
     std::vector<b2AABB> fat_box_;                     // by proxy: Box2D's fat box (discs; walls and piles ask Box2D)
     bool removed_ = false;                            // a body was removed since the last step
