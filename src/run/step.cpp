@@ -1,5 +1,6 @@
 // The step pipeline: solve contacts -> gather contact forces -> check health -> break particles.
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 
@@ -97,12 +98,14 @@ void advance_step(RunContext& ctx)
         log_crushes(ctx, events);
         // the per-slot loads of the removed parents are gone: summarize again for what follows, but
         // keep the step's forces on walls and piles (a removed parent's contacts pushed on them)
-        const ContactSummary step_forces = ctx.contacts;
+        const std::array<double, 4> wall_N = ctx.contacts.wall_N;
+        const double container_down_N = ctx.contacts.container_down_N, max_contact_N = ctx.contacts.max_contact_N;
+        std::vector<PileForces> piles = std::move(ctx.contacts.piles);
         ctx.engine->summarize(ctx.particles, pile_count, ctx.contacts);
-        ctx.contacts.wall_N = step_forces.wall_N;
-        ctx.contacts.container_down_N = step_forces.container_down_N;
-        ctx.contacts.piles = step_forces.piles;
-        ctx.contacts.max_contact_N = step_forces.max_contact_N;
+        ctx.contacts.wall_N = wall_N;
+        ctx.contacts.container_down_N = container_down_N;
+        ctx.contacts.piles = std::move(piles);
+        ctx.contacts.max_contact_N = max_contact_N;
         // time_step: auto follows the smallest disc
         if (ctx.scenario.solver.time_step.automatic) {
             const TimeStepChoice c = choose_time_step(ctx.scenario, ctx.particles);
