@@ -35,6 +35,15 @@ EngineSettings soft(double dt, double damping, double gravity = -9.81)
     return s;
 }
 
+// the same with `threads`, used from `threads_from` candidate pairs on
+EngineSettings soft_threaded(double dt, double damping, int threads, std::size_t threads_from)
+{
+    EngineSettings s = soft(dt, damping);
+    s.threads = threads;
+    s.threads_from = threads_from;
+    return s;
+}
+
 ContactMaterial disc_material(double mu = 0.7) { return ContactMaterial(mu, kDiscK, kDiscK); }
 ContactMaterial wall_material(double mu = 0.7) { return ContactMaterial(mu, kWallK, kWallK); }
 
@@ -266,10 +275,7 @@ TEST_CASE("soft: threads do not change a single bit, and springs carried over re
     std::vector<Disc> discs;
     for (int k = 0; k < 2500; ++k) discs.push_back(disc_at(k, (k % 50) * 2.05 * kRadius - 0.15, kRadius + (k / 50) * 2.01 * kRadius, kRadius, 0.01 * (k % 7 - 3), 0));
     auto run = [&](int threads, int steps) {
-        EngineSettings s = soft(kSafeStep, 0.7);
-        s.threads = threads;
-        s.threads_from = 1000;
-        auto e = make_soft_engine(s);
+        auto e = make_soft_engine(soft_threaded(kSafeStep, 0.7, threads, 1000));
         add_floor(*e);
         for (const Disc& d : discs) e->add_disc(d, disc_material());
         for (int i = 0; i < steps; ++i) e->step();
@@ -306,10 +312,7 @@ TEST_CASE("soft: the summary the solver takes as it sums the forces equals one t
     std::vector<ContactSummary> by_threads;
     for (int threads : {1, 2}) {
         CAPTURE(threads);
-        EngineSettings settings = soft(kSafeStep, 0.7);
-        settings.threads = threads;
-        settings.threads_from = 1;
-        auto e = make_soft_engine(settings);
+        auto e = make_soft_engine(soft_threaded(kSafeStep, 0.7, threads, 1));
         add_floor(*e);
         for (const Disc& d : discs) e->add_disc(d, disc_material());
         const double top = 10 * 2.0 * kRadius;   // the top row's tops
