@@ -75,7 +75,7 @@ struct SolverSettings {
     double viscous_damping = 0.0;     // soft: normal viscous damping, fraction of critical
     double min_inertial_radius = 0.0; // m, soft: smaller discs move with this radius's inertia; 0 = off
     int threads = 0;                  // soft: worker threads, 0 = all cores
-    int threads_from = 10000;         // soft: candidate pairs from which a step is shared between threads
+    int threads_from = 50000;         // soft: candidate pairs from which a step is shared between threads
     double max_overlap = 1.0;         // health: deepest disc-disc overlap allowed, fraction of the smaller radius
 
     template <class V> void describe(V& v)
@@ -93,7 +93,7 @@ struct SolverSettings {
           doc("m", "smaller discs move with the inertia of a disc this size (gravity and breakage keep the true mass); 0 = off").soft());
         v("threads", threads, doc("", "worker threads, 0 = all cores; results do not depend on it").soft());
         v("threads_from", threads_from,
-          doc("contacts", "candidate contact pairs from which a step is shared between the threads; below it one thread is faster (the paper drive's 6,500 discs ran 1.2x faster on 2 threads)").soft());
+          doc("contacts", "candidate contact pairs from which a step is shared between the threads (the paper drive's 6,500 discs, about 19,000 pairs, ran 1.2x faster on 2 idle cores but 2x slower with one core busy, so it stays on one thread)").soft());
         v("max_overlap", max_overlap, doc("", "health check: deepest disc-disc overlap allowed, fraction of the smaller radius"));
     }
 };

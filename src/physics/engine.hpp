@@ -84,7 +84,7 @@ struct EngineSettings {
     double viscous_damping = 0;           // soft: normal viscous damping, fraction of critical
     double min_inertial_radius = 0;       // m, soft: smaller discs move with this radius's inertia
     int threads = 1;                      // soft: worker threads
-    std::size_t threads_from = 10000;     // soft: candidate pairs from which a step uses the threads
+    std::size_t threads_from = 50000;     // soft: candidate pairs from which a step uses the threads
 };
 
 class Engine {
