@@ -19,6 +19,7 @@ struct PileForces {
     double total_N() const { return tip_N + outer_shaft_N + inner_shaft_N; }
 };
 
+// (SoftEngine::summarize copies these one by one to map the loads: a new field goes there too)
 struct ContactSummary {
     std::vector<LoadState> load;              // per particle slot: coordination, P1 and its direction
     std::array<double, 4> wall_N{};           // N, normal force on each Wall (>= 0)

@@ -60,6 +60,14 @@ TEST_CASE("linear contact: the shear spring grows by -ks vt dt and is capped at 
     CHECK(g.shear_N == doctest::Approx(-350.0).epsilon(1e-14));
     CHECK(g.sliding);
     CHECK(g.energy_J == doctest::Approx(0.5 * 5e7 * 1e-10 + 0.5 * 350.0 * 350.0 / 5e7).epsilon(1e-14));
+
+    // the soft solver passes 1 / (2 ks) it keeps per contact: the same energy without the division
+    in.half_compliance = 0.5 / 5e7;
+    const LinearContactForce h = linear_contact(in);
+    CHECK(h.energy_J == doctest::Approx(g.energy_J).epsilon(1e-15));
+    CHECK(h.shear_N == g.shear_N);
+    in.half_compliance = 0;   // a wrong compliance shows: the shear spring's energy is gone
+    CHECK(linear_contact(in).energy_J == doctest::Approx(0.5 * 5e7 * 1e-10).epsilon(1e-14));
 }
 
 TEST_CASE("linear contact: the dashpot is z times critical, 2 z sqrt(m k), against the normal velocity")
