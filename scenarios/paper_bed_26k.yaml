@@ -3,7 +3,7 @@
 # settled and compacted as scenarios/paper_bed.yaml (box2d). The crushing force of a 1.5 mm disc
 # equals that of a 3 mm one (strength ~ 1/r), so the compaction target is the same 9.42 kN x 0.9.
 # On the 2-core development machine it ran at about 12 steps/s and had not reached the compaction
-# target after 63,000 steps (1.3 hours); see the README, Limitations.
+# target after 63,000 steps; see the README, Limitations.
 name: paper_bed_26k
 sample:
   generate: {count: 26000, radius: 0.0015}
