@@ -93,7 +93,7 @@ struct SolverSettings {
           doc("m", "smaller discs move with the inertia of a disc this size (gravity and breakage keep the true mass); 0 = off").soft());
         v("threads", threads, doc("", "worker threads, 0 = all cores; results do not depend on it").soft());
         v("threads_from", threads_from,
-          doc("contacts", "candidate contact pairs from which a step is shared between the threads (the paper drive's 6,500 discs, about 19,000 pairs, ran 1.2x faster on 2 idle cores but 2x slower with one core busy, so it stays on one thread)").soft());
+          doc("contacts", "candidate contact pairs from which a step is shared between the threads (the paper drive's 6,500 discs, about 19,000 pairs, ran 1.2x faster on 2 idle cores but 3.3x slower with one core busy, so it stays on one thread)").soft());
         v("max_overlap", max_overlap, doc("", "health check: deepest disc-disc overlap allowed, fraction of the smaller radius"));
     }
 };
