@@ -19,15 +19,20 @@ struct PileForces {
     double total_N() const { return tip_N + outer_shaft_N + inner_shaft_N; }
 };
 
-// (SoftEngine::summarize copies these one by one to map the loads: a new field goes there too)
-struct ContactSummary {
-    std::vector<LoadState> load;              // per particle slot: coordination, P1 and its direction
+// what one step's contacts put on the walls and piles, and its extremes: copied as a unit (an
+// engine's own summary into the model's; kept through the re-summary after a breakage pass, whose
+// removed parents pushed on walls and piles during the step)
+struct StepForces {
     std::array<double, 4> wall_N{};           // N, normal force on each Wall (>= 0)
     double container_down_N = 0;              // N, downward force of the discs on all walls (normal and friction)
     std::vector<PileForces> piles;            // per pile
     double max_contact_N = 0;                 // N, the largest normal force of any contact
     double max_overlap_fraction = 0;          // deepest disc-disc overlap / smaller radius
     std::int64_t overlap_ids[2] = {-1, -1};   // the pair with that overlap
+};
+
+struct ContactSummary : StepForces {
+    std::vector<LoadState> load;              // per particle slot: coordination, P1 and its direction
 };
 
 // the summary of a list of contacts (what Engine::summarize does unless an engine walks its own)

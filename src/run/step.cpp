@@ -97,15 +97,10 @@ void advance_step(RunContext& ctx)
     if (!events.empty()) {
         log_crushes(ctx, events);
         // the per-slot loads of the removed parents are gone: summarize again for what follows, but
-        // keep the step's forces on walls and piles (a removed parent's contacts pushed on them)
-        const std::array<double, 4> wall_N = ctx.contacts.wall_N;
-        const double container_down_N = ctx.contacts.container_down_N, max_contact_N = ctx.contacts.max_contact_N;
-        std::vector<PileForces> piles = std::move(ctx.contacts.piles);
+        // keep the step's forces (a removed parent's contacts pushed on walls and piles)
+        StepForces step_forces = std::move(static_cast<StepForces&>(ctx.contacts));
         ctx.engine->summarize(ctx.particles, pile_count, ctx.contacts);
-        ctx.contacts.wall_N = wall_N;
-        ctx.contacts.container_down_N = container_down_N;
-        ctx.contacts.piles = std::move(piles);
-        ctx.contacts.max_contact_N = max_contact_N;
+        static_cast<StepForces&>(ctx.contacts) = std::move(step_forces);
         // time_step: auto follows the smallest disc
         if (ctx.scenario.solver.time_step.automatic) {
             const TimeStepChoice c = choose_time_step(ctx.scenario, ctx.particles);

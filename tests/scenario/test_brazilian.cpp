@@ -101,3 +101,30 @@ TEST_CASE("brazilian: a 1 mm disc breaks at 9425 N (soft defaults, within 0.5 %)
     const double R = 0.001;
     check_squeeze("brazilian_1mm", R, {R / 3, R / 3, R / 2, R / 2}, "soft", soft_platen, 0.005);
 }
+
+TEST_CASE("brazilian: the series row of the step a disc breaks keeps the platen's force of that step (both methods)")
+{
+    // one step per row (series_every = the advance per step): the crush step's row is that step's
+    // forces. The parent carried the platen's whole load during the step; its fragments have no
+    // contacts yet, so a summary taken after the breakage pass alone would read 0 there.
+    for (const std::string method : {"box2d", "soft"}) {
+        CAPTURE(method);
+        const std::string out = fresh_dir("brazilian_step_forces_" + method);
+        const std::string platen = method == "soft" ? soft_platen + " --set output.series_every=1e-7"
+                                                    : std::string("--set output.series_every=1e-6");
+        const Result r = run_crushbox("run " + source("tests/scenario/files/brazilian_3mm.yaml") + " --quiet --out " + out +
+                                      " --set solver.method=" + method + " " + platen);
+        INFO(r.output);
+        REQUIRE(r.status == 0);
+        const Table events = read_csv(out + "/crush_events.csv");
+        REQUIRE(events.size() >= 1);
+        const Table series = read_csv(out + "/series.csv");
+        bool found = false;
+        for (std::size_t i = 0; i < series.size(); ++i) {
+            if (series.num(i, "step") != events.num(0, "step")) continue;
+            found = true;
+            CHECK(series.num(i, "tip_N") > 0.9 * crushing_force_N);
+        }
+        CHECK(found);
+    }
+}

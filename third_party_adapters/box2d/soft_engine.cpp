@@ -127,14 +127,8 @@ public:
         // the solver's own, taken as it summed the forces: loads from its slots to the particles'
         if (const ContactSummary* own = solver_.step_summary(); own && own->load.size() == particles.size()) {
             // everything but the loads as it is; the loads moved from slots to particles
-            summary.wall_N = own->wall_N;
-            summary.container_down_N = own->container_down_N;
-            summary.piles = own->piles;
+            static_cast<StepForces&>(summary) = *own;
             summary.piles.resize(std::size_t(pile_count));
-            summary.max_contact_N = own->max_contact_N;
-            summary.max_overlap_fraction = own->max_overlap_fraction;
-            summary.overlap_ids[0] = own->overlap_ids[0];
-            summary.overlap_ids[1] = own->overlap_ids[1];
             summary.load.resize(particles.size());
             bool same_discs = true;
             for (std::size_t i = 0; i < particles.size() && same_discs; ++i) {
