@@ -5,10 +5,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <map>
 #include <stdexcept>
 
 #include "cairo_plot.hpp"
+#include "cairo_snapshot_window.hpp"
 
 namespace crushbox {
 
@@ -17,13 +17,8 @@ using namespace plot;
 
 namespace {
 
-
 // layout of a snapshot, px: title band on top, legend band at the bottom, the view between
 constexpr double band_top = 62, band_bottom = 58, side_margin = 12;
-
-// the window around the piles, in pile widths (header comment)
-constexpr double above_ground_widths = 1.5, below_tip_widths = 3.0, min_window_widths = 6.0;
-constexpr double container_pad = 0.01;   // of the container width, so the walls show
 
 // crushing generations, light (original) to dark; the last colour serves every deeper generation
 const Rgb generation_colours[] = {hex(0xeee3c4), hex(0xf7c266), hex(0xe8832a), hex(0xc2421b),
@@ -32,85 +27,6 @@ constexpr int n_generation_colours = sizeof generation_colours / sizeof generati
 const Rgb pile_colour = hex(0x4a4a4a), faint_disc = hex(0xe6e6e6), arrow_colour = hex(0x1d3c8f);
 
 Rgb generation_colour(int g) { return generation_colours[std::clamp(g, 0, n_generation_colours - 1)]; }
-
-bool is_wall(const FramePolyline& l) { return l.name == "container" || l.name == "top wall"; }
-
-struct Window {
-    double x0, y0, x1, y1;   // m
-};
-
-// world (m) to picture (px), y up to y down
-struct Mapping {
-    double scale = 1, ox = 0, oy = 0;   // px/m; px of the window's top-left corner
-    Window w{0, 0, 1, 1};
-    double px(double x) const { return ox + (x - w.x0) * scale; }
-    double py(double y) const { return oy + (w.y1 - y) * scale; }
-};
-
-// the window of the header comment, shaped like the view area (aspect = width / height)
-Window choose_window(const Frame& f, double aspect)
-{
-    const double pad = container_pad * f.container_width;
-    std::map<std::string, Window> piles;
-    for (const FramePolyline& l : f.lines) {
-        if (is_wall(l) || l.points.empty()) continue;
-        Window& b = piles.try_emplace(l.name, Window{1e300, 1e300, -1e300, -1e300}).first->second;
-        for (const Eigen::Vector2d& p : l.points)
-            b = {std::min(b.x0, p.x()), std::min(b.y0, p.y()), std::max(b.x1, p.x()), std::max(b.y1, p.y())};
-    }
-    if (piles.empty()) return {-pad, -pad, f.container_width + pad, f.container_height + pad};
-
-    double pile_width = 0, left = 1e300, right = -1e300, deepest = 1e300, highest_tip = -1e300;
-    for (const auto& [name, b] : piles) {
-        pile_width = std::max(pile_width, b.x1 - b.x0);
-        left = std::min(left, b.x0), right = std::max(right, b.x1);
-        deepest = std::min(deepest, b.y0), highest_tip = std::max(highest_tip, b.y0);
-    }
-    const double margin = (min_window_widths - 1) / 2 * pile_width;
-    Window w{left - margin, 0, right + margin, 0};
-
-    // local ground: the top of the discs near the piles (a rare flying disc ignored)
-    std::vector<double> tops;
-    for (const FrameDisc& d : f.discs)
-        if (d.x >= w.x0 && d.x <= w.x1) tops.push_back(d.y + d.radius);
-    double ground = f.container_height;
-    if (!tops.empty()) {
-        std::sort(tops.begin(), tops.end());
-        ground = tops[tops.size() - 1 - tops.size() / 500];
-    }
-    w.y1 = std::max(ground, highest_tip) + above_ground_widths * pile_width;
-    w.y0 = deepest - below_tip_widths * pile_width;
-
-    // to the shape of the view: wider around the piles, or deeper below them
-    if ((w.x1 - w.x0) / (w.y1 - w.y0) < aspect) {
-        const double half = (w.y1 - w.y0) * aspect / 2, mid = (w.x0 + w.x1) / 2;
-        w.x0 = mid - half, w.x1 = mid + half;
-    } else {
-        w.y0 = w.y1 - (w.x1 - w.x0) / aspect;
-    }
-    // inside the container
-    const double lo = -pad, hi = f.container_width + pad;
-    if (w.x1 - w.x0 >= hi - lo) w.x0 = lo, w.x1 = hi;
-    else if (w.x0 < lo) w.x1 += lo - w.x0, w.x0 = lo;
-    else if (w.x1 > hi) w.x0 -= w.x1 - hi, w.x1 = hi;
-    w.y0 = std::max(w.y0, -pad);
-    return w;
-}
-
-Mapping fit(const Window& w, double left, double top, double width, double height)
-{
-    Mapping m;
-    m.w = w;
-    m.scale = std::min(width / (w.x1 - w.x0), height / (w.y1 - w.y0));
-    m.ox = left + (width - (w.x1 - w.x0) * m.scale) / 2;
-    m.oy = top + (height - (w.y1 - w.y0) * m.scale) / 2;
-    return m;
-}
-
-bool visible(const Mapping& m, double x, double y, double r)
-{
-    return x + r >= m.w.x0 && x - r <= m.w.x1 && y + r >= m.w.y0 && y - r <= m.w.y1;
-}
 
 // one snapshot in the making: white picture, view clipped to the window
 struct Snapshot {
