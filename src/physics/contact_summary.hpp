@@ -31,6 +31,7 @@ struct StepForces {
     std::int64_t overlap_ids[2] = {-1, -1};   // the pair with that overlap
 };
 
+// a step's forces and the per-disc loads the breakage rule reads (re-summarized after a breakage pass)
 struct ContactSummary : StepForces {
     std::vector<LoadState> load;              // per particle slot: coordination, P1 and its direction
 };
