@@ -39,6 +39,7 @@ void SoftSolver::add_disc(const Disc& d, const ContactMaterial& m, std::int32_t 
     fy_.push_back(0);
     torque_.push_back(0);
     elastic_of_.push_back(0);
+    id_of_slot_.push_back(d.id);
     if (std::size_t(d.id) >= slot_of_id_.size()) slot_of_id_.resize(d.id + 1, -1);
     assert(slot_of_id_[d.id] < 0);
     slot_of_id_[d.id] = std::int64_t(discs_.size() - 1);
@@ -54,7 +55,7 @@ void SoftSolver::remove_disc(std::int64_t id)
     slot_of_id_[id] = -1;
     if (std::size_t(slot) != last) slot_of_id_[discs_[last].id] = slot;
     auto move = [&](auto& v) { v[slot] = v[last]; v.pop_back(); };
-    move(discs_); move(fx_); move(fy_); move(torque_); move(elastic_of_);
+    move(discs_); move(fx_); move(fy_); move(torque_); move(elastic_of_); move(id_of_slot_);
     contacts_stale_ = true;
     summary_current_ = false;
     reset_energy_ = true;

@@ -49,6 +49,9 @@ public:
     // read-out
     std::size_t disc_count() const { return discs_.size(); }
     std::int64_t slot_of(std::int64_t id) const { return id < std::int64_t(slot_of_id_.size()) ? slot_of_id_[id] : -1; }
+    // whether slot i holds the disc ids[i] for every i: the caller added and removed discs in the
+    // solver's own way (append, last into the hole), so its order is the solver's
+    bool slots_are(const std::vector<std::int64_t>& ids) const { return ids == id_of_slot_; }
     Eigen::Vector2d position(std::size_t slot) const { return {discs_[slot].x, discs_[slot].y}; }
     Eigen::Vector2d velocity(std::size_t slot) const { return {discs_[slot].vx, discs_[slot].vy}; }
     double spin(std::size_t slot) const { return discs_[slot].w; }
@@ -124,6 +127,7 @@ private:
     std::vector<DiscState> discs_;                  // by slot
     std::vector<double> fx_, fy_, torque_;          // N, N m: contact forces of this step, by slot
     std::vector<std::int64_t> slot_of_id_;
+    std::vector<std::int64_t> id_of_slot_;          // DiscState::id by slot, packed (slots_are)
     std::array<Box, 4> walls_{};
     std::vector<Pile> piles_;
     std::vector<SoftContact> contacts_;             // sorted by key

@@ -129,6 +129,11 @@ public:
             // everything but the loads as it is; the loads moved from slots to particles
             static_cast<StepForces&>(summary) = *own;
             summary.piles.resize(std::size_t(pile_count));
+            // the particles in the solver's slot order (the run adds and removes both alike): one copy
+            if (solver_.slots_are(particles.id)) {
+                summary.load = own->load;
+                return;
+            }
             summary.load.resize(particles.size());
             bool same_discs = true;
             for (std::size_t i = 0; i < particles.size() && same_discs; ++i) {
@@ -150,9 +155,10 @@ public:
     void read_discs(Particles& p) const override
     {
         const std::int64_t n = std::int64_t(p.size());
+        const bool in_slot_order = solver_.slots_are(p.id);   // then slot i is particle i: no look-up
 #pragma omp parallel for schedule(static) num_threads(settings_.threads) if (solver_.threaded())
         for (std::int64_t i = 0; i < n; ++i) {
-            const std::size_t slot = std::size_t(solver_.slot_of(p.id[i]));
+            const std::size_t slot = in_slot_order ? std::size_t(i) : std::size_t(solver_.slot_of(p.id[i]));
             const Eigen::Vector2d x = solver_.position(slot), v = solver_.velocity(slot);
             p.x[i] = x.x();
             p.y[i] = x.y();
