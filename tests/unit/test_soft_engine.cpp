@@ -341,6 +341,33 @@ TEST_CASE("soft: the summary the solver takes as it sums the forces equals one t
         // the overlap: the solver's at the force's time, the walk's from the positions after the step
         CHECK(own.max_overlap_fraction == doctest::Approx(walked.max_overlap_fraction).epsilon(1e-3));
         by_threads.push_back(own);
+
+        // listed in the solver's own order (a run's case: no look-up by id), also after a removal
+        // moved the last disc into the hole, the same positions and loads as by id
+        Particles q = read(*e, discs);
+        e->remove_disc(7);
+        q.remove_slot(std::size_t(q.slot_of_id[7]));
+        e->step();
+        e->read_discs(q);
+        const Particles by_id = read(*e, [&] {
+            std::vector<Disc> rest;
+            for (std::size_t i = q.size(); i-- > 0;) rest.push_back(q.get(i));
+            return rest;
+        }());
+        ContactSummary in_order, looked_up;
+        e->summarize(q, 1, in_order);
+        e->summarize(by_id, 1, looked_up);
+        REQUIRE(q.size() == 499);
+        CHECK(q.id[7] == 499);   // the last disc took the removed one's slot
+        bool same_in_order = true;
+        for (std::size_t i = 0; i < q.size(); ++i) {
+            const std::size_t j = std::size_t(by_id.slot_of_id[q.id[i]]);
+            same_in_order = same_in_order && q.x[i] == by_id.x[j] && q.vy[i] == by_id.vy[j] && q.omega[i] == by_id.omega[j] &&
+                            in_order.load[i].coordination == looked_up.load[j].coordination &&
+                            in_order.load[i].p1 == looked_up.load[j].p1;
+        }
+        CHECK(same_in_order);
+        CHECK(in_order.load[7].coordination > 0);
     }
     // and the two threads' summary is the one thread's, bit for bit, the deepest pair included
     const ContactSummary& one = by_threads[0];
