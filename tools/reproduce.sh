@@ -112,7 +112,7 @@ bed_walls() { [ -f "$1" ] || { echo "| $2 | - | - |"; return; }; awk -F, -v m="$
     echo "beside the second while it was driven: $(awk -v h="$(pile_value $s second ground_heave_m)" 'BEGIN { printf "%.1f", 1000 * h }') mm."
   done
   echo
-  echo "## The paper's ordering claims (one bed each; docs/reproduction.md's sweep section has many)"
+  echo "## The paper's ordering claims (one bed each; the sweep section below has many)"
   echo
   echo "| claim | $(echo $methods | sed 's/ / | /g') |"
   echo "|---|$(for m in $methods; do printf -- '---|'; done)"
