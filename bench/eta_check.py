@@ -49,7 +49,7 @@ def recent_cost(rows, from_step, last):
     """Wall time per particle-step over the rows after from_step, up to the row `last`."""
     wall, particle_steps, prev = None, 0.0, None
     for r in rows:
-        s, n, w = int(r["step"]), int(r["particles"]), float(r["wall_s"])
+        s, n = int(r["step"]), int(r["particles"])
         if prev is not None and s > from_step:
             if wall is None:
                 wall = float(prev["wall_s"])
