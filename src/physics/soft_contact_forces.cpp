@@ -150,10 +150,11 @@ inline void SoftSolver::add_body_side(const SoftContact& c, const ContactLoad& o
 inline void SoftSolver::apply(const SoftContact& c, const ContactLoad& o, double& work)
 {
     const std::int32_t a = c.slot_a;
-    fx_[a] -= o.fx;
-    fy_[a] -= o.fy;
-    torque_[a] += o.torque_a;
-    elastic_of_[a] += o.energy_J;
+    DiscSum& sa = sums_[a];
+    sa.fx -= o.fx;
+    sa.fy -= o.fy;
+    sa.torque += o.torque_a;
+    sa.elastic_J += o.energy_J;
     const bool loaded = c.normal_N > 0;
     if (loaded) {
         summary_.max_contact_N = std::max(summary_.max_contact_N, c.normal_N);
@@ -164,9 +165,10 @@ inline void SoftSolver::apply(const SoftContact& c, const ContactLoad& o, double
         return;
     }
     const std::int32_t b = c.slot_b;
-    fx_[b] += o.fx;
-    fy_[b] += o.fy;
-    torque_[b] += o.torque_b;
+    DiscSum& sb = sums_[b];
+    sb.fx += o.fx;
+    sb.fy += o.fy;
+    sb.torque += o.torque_b;
     if (!loaded) return;
     add_contact(summary_.load[b], c.normal_N, c.normal);
     if (c.overlap_fraction > summary_.max_overlap_fraction) {
@@ -260,10 +262,7 @@ void SoftSolver::contact_forces_threaded()
                 }
                 if (o.normal_N > 0) add_contact(load, o.normal_N, Eigen::Vector2d(o.nx, o.ny));
             }
-            fx_[i] = fx;
-            fy_[i] = fy;
-            torque_[i] = torque;
-            elastic_of_[i] = elastic;
+            sums_[i] = DiscSum{fx, fy, torque, elastic};
         }
 #pragma omp critical
         {

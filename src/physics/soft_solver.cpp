@@ -35,10 +35,7 @@ void SoftSolver::add_disc(const Disc& d, const ContactMaterial& m, std::int32_t 
     b.id = d.id;
     b.proxy = proxy;
     discs_.push_back(b);
-    fx_.push_back(0);
-    fy_.push_back(0);
-    torque_.push_back(0);
-    elastic_of_.push_back(0);
+    sums_.push_back(DiscSum{});
     id_of_slot_.push_back(d.id);
     if (std::size_t(d.id) >= slot_of_id_.size()) slot_of_id_.resize(d.id + 1, -1);
     assert(slot_of_id_[d.id] < 0);
@@ -55,7 +52,7 @@ void SoftSolver::remove_disc(std::int64_t id)
     slot_of_id_[id] = -1;
     if (std::size_t(slot) != last) slot_of_id_[discs_[last].id] = slot;
     auto move = [&](auto& v) { v[slot] = v[last]; v.pop_back(); };
-    move(discs_); move(fx_); move(fy_); move(torque_); move(elastic_of_); move(id_of_slot_);
+    move(discs_); move(sums_); move(id_of_slot_);
     contacts_stale_ = true;
     summary_current_ = false;
     reset_energy_ = true;
@@ -173,10 +170,11 @@ void SoftSolver::integrate(bool parallel)
     const double dt = settings_.time_step, alpha = settings_.damping;
     const Eigen::Vector2d g = gravity_;
     auto move = [&](DiscState& d, std::size_t i) {
-        const double fx = fx_[i] + d.mass * g.x(), fy = fy_[i] + d.mass * g.y();
+        const DiscSum& f = sums_[i];
+        const double fx = f.fx + d.mass * g.x(), fy = f.fy + d.mass * g.y();
         d.vx += dt * locally_damped(fx, d.vx, alpha) * d.inv_mass;
         d.vy += dt * locally_damped(fy, d.vy, alpha) * d.inv_mass;
-        d.w += dt * locally_damped(torque_[i], d.w, alpha) * d.inv_inertia;
+        d.w += dt * locally_damped(f.torque, d.w, alpha) * d.inv_inertia;
         d.x += dt * d.vx;
         d.y += dt * d.vy;
     };
@@ -208,14 +206,11 @@ void SoftSolver::step()
     begin_summary(discs_.size(), int(piles_.size()), summary_);
     if (threaded) contact_forces_threaded();
     else {
-        std::fill(fx_.begin(), fx_.end(), 0.0);
-        std::fill(fy_.begin(), fy_.end(), 0.0);
-        std::fill(torque_.begin(), torque_.end(), 0.0);
-        std::fill(elastic_of_.begin(), elastic_of_.end(), 0.0);
+        std::fill(sums_.begin(), sums_.end(), DiscSum{});
         contact_forces_serial();
     }
     double elastic = 0;   // slot order
-    for (double e : elastic_of_) elastic += e;
+    for (const DiscSum& f : sums_) elastic += f.elastic_J;
     energy_.elastic_J = elastic;
     integrate(threaded);
     if (reset_energy_) {

@@ -35,6 +35,8 @@ public:
     void move_pile_to(int pile, Eigen::Vector2d position);
     void set_frictionless(bool frictionless) { frictionless_ = frictionless; }
     void set_time_step(double seconds) { settings_.time_step = seconds; }
+    // the broad phase's proxy of the disc in `slot` (-1: none yet)
+    void set_proxy(std::size_t slot, std::int32_t proxy) { discs_[slot].proxy = proxy; }
 
     // candidates: new pairs from the broad phase (duplicates and known pairs are fine), then those
     // whose proxies no longer overlap are dropped by `still_close(proxy_a, proxy_b)`
@@ -52,6 +54,7 @@ public:
     // whether slot i holds the disc ids[i] for every i: the caller added and removed discs in the
     // solver's own way (append, last into the hole), so its order is the solver's
     bool slots_are(const std::vector<std::int64_t>& ids) const { return ids == id_of_slot_; }
+    std::int64_t id_of(std::size_t slot) const { return id_of_slot_[slot]; }
     Eigen::Vector2d position(std::size_t slot) const { return {discs_[slot].x, discs_[slot].y}; }
     Eigen::Vector2d velocity(std::size_t slot) const { return {discs_[slot].vx, discs_[slot].vy}; }
     double spin(std::size_t slot) const { return discs_[slot].w; }
@@ -125,14 +128,19 @@ private:
     bool reset_energy_ = true;
     bool contacts_stale_ = false;                   // a removal moved a disc, or a wall or pile was made: contacts' slots and laws to refresh
     std::vector<DiscState> discs_;                  // by slot
-    std::vector<double> fx_, fy_, torque_;          // N, N m: contact forces of this step, by slot
+    // what the contacts of this step put on a disc (one line per disc: a contact adds to two)
+    struct DiscSum {
+        double fx = 0, fy = 0;          // N
+        double torque = 0;              // N m
+        double elastic_J = 0;           // J, the springs of the contacts where the disc is a
+    };
+    std::vector<DiscSum> sums_;                     // by slot
     std::vector<std::int64_t> slot_of_id_;
     std::vector<std::int64_t> id_of_slot_;          // DiscState::id by slot, packed (slots_are)
     std::array<Box, 4> walls_{};
     std::vector<Pile> piles_;
     std::vector<SoftContact> contacts_;             // sorted by key
     std::vector<SoftContact> pending_springs_;      // sorted by key: restored springs the broad phase has not found yet
-    std::vector<double> elastic_of_;                // J, by slot: the springs of the contacts where the disc is a
     // threads (contact_forces_threaded): each contact's load, then sums by disc over its contacts in key order
     std::vector<ContactLoad> loads_;                // by contact
     std::vector<std::uint32_t> incident_begin_;     // by slot, into incident_ (one more than the discs)

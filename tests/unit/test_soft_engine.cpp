@@ -302,6 +302,39 @@ TEST_CASE("soft: threads do not change a single bit, and springs carried over re
     CHECK(repeated);
 }
 
+TEST_CASE("soft: the order the discs come in, and a disc removed before the first step, change no bit")
+{
+    // proxies are made at the next step, in Z-order (soft_engine.cpp place_discs): 600 discs in rows
+    // on a floor, added in id order, or in reverse with one more disc (id 600, overlapping disc 0)
+    // that is removed again before any step, so it never gets a proxy
+    std::vector<Disc> discs;
+    for (int k = 0; k < 600; ++k) discs.push_back(disc_at(k, (k % 30) * 2.05 * kRadius - 0.09, kRadius + (k / 30) * 2.01 * kRadius, kRadius, 0.01 * (k % 5 - 2), 0));
+    auto forward = make_soft_engine(soft(kSafeStep, 0.7));
+    auto reverse = make_soft_engine(soft(kSafeStep, 0.7));
+    add_floor(*forward);
+    add_floor(*reverse);
+    for (const Disc& d : discs) forward->add_disc(d, disc_material());
+    reverse->add_disc(disc_at(600, discs[0].x + kRadius, discs[0].y, kRadius), disc_material());
+    for (auto d = discs.rbegin(); d != discs.rend(); ++d) reverse->add_disc(*d, disc_material());
+    reverse->remove_disc(600);
+    for (int i = 0; i < 200; ++i) {
+        forward->step();
+        reverse->step();
+    }
+    const Particles a = read(*forward, discs), b = read(*reverse, discs);
+    bool same = true, moved = false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        same = same && a.x[i] == b.x[i] && a.y[i] == b.y[i] && a.vx[i] == b.vx[i] && a.omega[i] == b.omega[i];
+        moved = moved || a.x[i] != discs[i].x;
+    }
+    CHECK(same);
+    CHECK(moved);   // the discs did move: the comparison is not of two untouched beds
+    // the removed disc left no candidate pair behind
+    bool stale = false;
+    for (const ContactForce& c : reverse->contacts()) stale = stale || c.a.index == 600 || c.b.index == 600;
+    CHECK(!stale);
+}
+
 TEST_CASE("soft: the summary the solver takes as it sums the forces equals one taken from its contacts afterwards")
 {
     // 500 discs in 10 rows on a floor, a flat pile pressing on the top row; the particles are listed

@@ -14,6 +14,7 @@
 
 #include "contact_summary.hpp"
 #include "soft_solver.hpp"
+#include "z_order.hpp"
 
 namespace crushbox {
 namespace {
@@ -54,17 +55,17 @@ class SoftEngine final : public Engine {
 public:
     explicit SoftEngine(const EngineSettings& s) : settings_(s), per_unit_(1 / s.length_unit), solver_(s) {}
 
+    // the disc's proxy is made at the next step, with the others added since (place_discs)
     void add_disc(const Disc& d, const ContactMaterial& material) override
     {
-        const std::int32_t proxy = broad_phase_.CreateProxy(disc_box(Eigen::Vector2d(d.x, d.y), d.radius * (1 + skin_fraction)),
-                                                            pack(Owner{BodyKind::disc, d.id, 0}));
-        keep_fat_box(proxy);
-        solver_.add_disc(d, material, proxy);
+        solver_.add_disc(d, material, -1);
+        unplaced_.push_back(d.id);
     }
 
     void remove_disc(std::int64_t id) override
     {
-        broad_phase_.DestroyProxy(solver_.proxy(std::size_t(solver_.slot_of(id))));
+        const std::int32_t proxy = solver_.proxy(std::size_t(solver_.slot_of(id)));
+        if (proxy >= 0) broad_phase_.DestroyProxy(proxy);
         solver_.remove_disc(id);
         removed_ = true;
     }
@@ -222,10 +223,37 @@ private:
         return -1;
     }
 
+    // proxies for the discs added since the last step. Box2D's tree takes one leaf at a time, each
+    // beside the node that grows least; a whole bed inserted in its file order (row by row) gives a
+    // tree of overlapping boxes whose queries visit a large part of it, so the discs go in along a
+    // Z-order curve (bench/broad_phase_order: tree quality 346 against 561 on the soft paper bed). Which
+    // pairs are found does not depend on the order, so neither do the forces.
+    void place_discs()
+    {
+        if (unplaced_.empty()) return;
+        std::vector<std::size_t> slots;
+        std::vector<Eigen::Vector2d> points;
+        for (std::int64_t id : unplaced_) {
+            const std::int64_t slot = solver_.slot_of(id);
+            if (slot < 0) continue;   // removed again before a step
+            slots.push_back(std::size_t(slot));
+            points.push_back(solver_.position(std::size_t(slot)));
+        }
+        unplaced_.clear();
+        for (std::size_t k : z_order(points)) {
+            const std::size_t slot = slots[k];
+            const std::int32_t proxy = broad_phase_.CreateProxy(disc_box(solver_.position(slot), solver_.radius(slot) * (1 + skin_fraction)),
+                                                                pack(Owner{BodyKind::disc, solver_.id_of(slot), 0}));
+            keep_fat_box(proxy);
+            solver_.set_proxy(slot, proxy);
+        }
+    }
+
     // proxies follow their bodies (Box2D re-inserts only those that left their fat boxes); new
     // pairs join the solver's candidates, pairs whose fat boxes parted leave them
     void update_broad_phase()
     {
+        place_discs();
         bool any_moved = false;
         // a proxy still inside its fat box is left alone (most of a bed, most steps)
         auto move = [&](std::int32_t proxy, const b2AABB& aabb, b2Vec2 displacement) {
@@ -322,6 +350,7 @@ private:
     std::vector<char> left_;                          // by slot: left its fat box this step (threads)
     std::vector<b2AABB> fat_box_;                     // by proxy: Box2D's fat box (discs; walls and piles ask Box2D)
     bool removed_ = false;                            // a body was removed since the last step
+    std::vector<std::int64_t> unplaced_;              // ids of discs added since the last step (no proxy yet)
     mutable std::vector<ContactForce> contacts_;      // contacts(), built on demand
     mutable bool contacts_current_ = false;
 };
