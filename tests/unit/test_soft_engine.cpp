@@ -2,6 +2,7 @@
 // against the closed forms of a linear spring contact, through the Engine interface alone.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "contact_summary.hpp"
@@ -333,6 +334,46 @@ TEST_CASE("soft: the order the discs come in, and a disc removed before the firs
     bool stale = false;
     for (const ContactForce& c : reverse->contacts()) stale = stale || c.a.index == 600 || c.b.index == 600;
     CHECK(!stale);
+}
+
+TEST_CASE("soft: every overlapping pair is a contact, while fast discs keep leaving their broad-phase boxes")
+{
+    // 400 discs in a closed box at up to 5 m/s (20 um a step: a disc leaves its fat box, 0.3 r + 0.1
+    // mm wider than itself, every ~50 steps), no dashpot, so every overlap carries a force: the
+    // contacts of each step are exactly the pairs a brute-force search finds overlapping at its start
+    const double side = 0.15;
+    auto e = make_soft_engine(soft(kSafeStep, 0.0, 0.0));
+    e->add_wall(Wall::bottom, Vec(-0.02, -0.02), Vec(side + 0.02, 0), wall_material(), false);
+    e->add_wall(Wall::top, Vec(-0.02, side), Vec(side + 0.02, side + 0.02), wall_material(), false);
+    e->add_wall(Wall::left, Vec(-0.02, 0), Vec(0, side), wall_material(), false);
+    e->add_wall(Wall::right, Vec(side, 0), Vec(side + 0.02, side), wall_material(), false);
+    std::vector<Disc> discs;
+    for (int k = 0; k < 400; ++k)
+        discs.push_back(disc_at(k, 0.01 + (k % 20) * 2.5 * kRadius, 0.01 + (k / 20) * 2.5 * kRadius, kRadius, (k * 7919 % 11) - 5.0,
+                                (k * 104729 % 11) - 5.0));
+    for (const Disc& d : discs) e->add_disc(d, disc_material());
+    int steps_checked = 0, touching_seen = 0;
+    bool complete = true;
+    for (int step = 0; step < 400 && complete; ++step) {
+        const Particles p = read(*e, discs);
+        std::vector<std::pair<std::int64_t, std::int64_t>> overlapping;
+        for (std::size_t i = 0; i < p.size(); ++i)
+            for (std::size_t j = i + 1; j < p.size(); ++j) {
+                const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], reach = p.radius[i] + p.radius[j];
+                if (dx * dx + dy * dy < reach * reach) overlapping.emplace_back(p.id[i], p.id[j]);
+            }
+        e->step();
+        std::vector<std::pair<std::int64_t, std::int64_t>> found;
+        for (const ContactForce& c : e->contacts())
+            if (c.b.kind == BodyKind::disc) found.emplace_back(std::min(c.a.index, c.b.index), std::max(c.a.index, c.b.index));
+        std::sort(found.begin(), found.end());
+        complete = found == overlapping;
+        touching_seen += int(overlapping.size());
+        ++steps_checked;
+    }
+    CHECK(complete);
+    CHECK(steps_checked == 400);
+    CHECK(touching_seen > 400);   // the discs did collide (about 2 pairs a step)
 }
 
 TEST_CASE("soft: the summary the solver takes as it sums the forces equals one taken from its contacts afterwards")

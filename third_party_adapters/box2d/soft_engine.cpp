@@ -11,6 +11,7 @@
 #include <box2d/b2_broad_phase.h>
 
 #include <cassert>
+#include <cmath>
 
 #include "contact_summary.hpp"
 #include "soft_solver.hpp"
@@ -59,14 +60,18 @@ public:
     void add_disc(const Disc& d, const ContactMaterial& material) override
     {
         solver_.add_disc(d, material, -1);
+        centre_box_.emplace_back();
         unplaced_.push_back(d.id);
     }
 
     void remove_disc(std::int64_t id) override
     {
-        const std::int32_t proxy = solver_.proxy(std::size_t(solver_.slot_of(id)));
+        const std::size_t slot = std::size_t(solver_.slot_of(id));
+        const std::int32_t proxy = solver_.proxy(slot);
         if (proxy >= 0) broad_phase_.DestroyProxy(proxy);
-        solver_.remove_disc(id);
+        solver_.remove_disc(id);   // the last disc moves into the hole: its centre box with it
+        centre_box_[slot] = centre_box_.back();
+        centre_box_.pop_back();
         removed_ = true;
     }
 
@@ -206,11 +211,19 @@ private:
         return box(centre - Eigen::Vector2d(r, r), centre + Eigen::Vector2d(r, r));
     }
 
-    // a disc proxy's fat box as Box2D made it, for update_broad_phase's test
-    void keep_fat_box(std::int32_t proxy)
+    // where the centre of the disc in `slot` may go while its own box stays inside the fat box Box2D
+    // just gave its proxy: the fat box (float, in units) in metres, shrunk by the radius and by a
+    // guard of a few float roundings, so that the test errs towards re-inserting
+    void keep_centre_box(std::size_t slot)
     {
-        if (std::size_t(proxy) >= fat_box_.size()) fat_box_.resize(2 * std::size_t(proxy) + 1);
-        fat_box_[std::size_t(proxy)] = broad_phase_.GetFatAABB(proxy);
+        const b2AABB& fat = broad_phase_.GetFatAABB(solver_.proxy(slot));
+        const double unit = settings_.length_unit, r = solver_.radius(slot);
+        auto inward = [&](float edge, double by) {
+            const double m = double(edge) * unit;
+            return m + by + (by > 0 ? 1 : -1) * centre_guard * std::abs(m);
+        };
+        centre_box_[slot] = CentreBox{inward(fat.lowerBound.x, r), inward(fat.lowerBound.y, r), inward(fat.upperBound.x, -r),
+                                      inward(fat.upperBound.y, -r)};
     }
 
     std::int32_t proxy_of(const Owner& o) const
@@ -244,8 +257,8 @@ private:
             const std::size_t slot = slots[k];
             const std::int32_t proxy = broad_phase_.CreateProxy(disc_box(solver_.position(slot), solver_.radius(slot) * (1 + skin_fraction)),
                                                                 pack(Owner{BodyKind::disc, solver_.id_of(slot), 0}));
-            keep_fat_box(proxy);
             solver_.set_proxy(slot, proxy);
+            keep_centre_box(slot);
         }
     }
 
@@ -258,7 +271,6 @@ private:
         // a proxy still inside its fat box is left alone (most of a bed, most steps)
         auto move = [&](std::int32_t proxy, const b2AABB& aabb, b2Vec2 displacement) {
             broad_phase_.MoveProxy(proxy, aabb, displacement);
-            keep_fat_box(proxy);
             if (std::size_t(proxy) >= moved_.size()) moved_.resize(2 * proxy + 1, 0);
             moved_[proxy] = 1;
             any_moved = true;
@@ -266,17 +278,18 @@ private:
         auto follow = [&](std::int32_t proxy, const b2AABB& aabb, b2Vec2 displacement) {
             if (!broad_phase_.GetFatAABB(proxy).Contains(aabb)) move(proxy, aabb, displacement);
         };
-        // discs: the fat boxes kept here, in a flat array, are read instead of Box2D's tree nodes;
-        // with threads, which discs left theirs is judged in parallel, and they move in slot order
+        // discs: the centre boxes kept here by slot, in a flat array, are read instead of Box2D's
+        // tree nodes; with threads, which discs left theirs is judged in parallel, and they move in
+        // slot order
         auto left_fat_box = [this](std::size_t slot) {
-            const b2AABB aabb = disc_box(solver_.position(slot), solver_.radius(slot));
-            const b2AABB& fat = fat_box_[std::size_t(solver_.proxy(slot))];
-            return !(fat.lowerBound.x <= aabb.lowerBound.x && fat.lowerBound.y <= aabb.lowerBound.y &&
-                     aabb.upperBound.x <= fat.upperBound.x && aabb.upperBound.y <= fat.upperBound.y);   // b2AABB::Contains
+            const Eigen::Vector2d x = solver_.position(slot);
+            const CentreBox& b = centre_box_[slot];
+            return !((x.x() >= b.lo_x) & (x.x() <= b.hi_x) & (x.y() >= b.lo_y) & (x.y() <= b.hi_y));   // NaN: left
         };
         auto follow_disc = [&](std::size_t slot) {
             const Eigen::Vector2d v = solver_.velocity(slot) * (settings_.time_step * per_unit_);
             move(solver_.proxy(slot), disc_box(solver_.position(slot), solver_.radius(slot) * (1 + skin_fraction)), b2Vec2(float(v.x()), float(v.y())));
+            keep_centre_box(slot);
         };
         const std::int64_t n = std::int64_t(solver_.disc_count());
         if (solver_.threaded()) {
@@ -348,7 +361,11 @@ private:
     bool moves_pending_ = false;                      // a proxy was re-inserted since the last drop pass
     int steps_since_drop_ = 0;
     std::vector<char> left_;                          // by slot: left its fat box this step (threads)
-    std::vector<b2AABB> fat_box_;                     // by proxy: Box2D's fat box (discs; walls and piles ask Box2D)
+    struct CentreBox {
+        double lo_x = 0, lo_y = 0, hi_x = -1, hi_y = -1;   // m (empty until the disc has a proxy)
+    };
+    static constexpr double centre_guard = 1e-6;      // relative: about 16 float roundings of a coordinate
+    std::vector<CentreBox> centre_box_;               // by slot (keep_centre_box; walls and piles ask Box2D)
     bool removed_ = false;                            // a body was removed since the last step
     std::vector<std::int64_t> unplaced_;              // ids of discs added since the last step (no proxy yet)
     mutable std::vector<ContactForce> contacts_;      // contacts(), built on demand
