@@ -1,5 +1,8 @@
 // The command line of SPEC section 1: run, check, render, sweep, gather, --help, --version; exit statuses 0/1/2/3.
 #include <cstdio>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -224,10 +227,23 @@ int dispatch(const Arguments& a, int argc, char** argv)
     return exit_done;
 }
 
+// glibc returns large freed blocks to the system and takes fresh pages for the next ones. A run
+// throws its engine away at every checkpoint step (exact resume) and builds one of the same size,
+// so each rebuild faulted its arrays in again: 32,000 page faults in the 10 cm drive of the
+// LAMMPS bench scene, 6,500 with freed memory kept (README, Speed and accuracy). Kept, it is reused.
+void keep_freed_memory()
+{
+#ifdef __GLIBC__
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);   // blocks below 32 MB (glibc's upper limit) from the heap
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);    // and the heap's free top kept up to 1 GB
+#endif
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
+    keep_freed_memory();
     Arguments a;
     if (const int status = parse(argc, argv, a); status >= 0) return status;
     if (a.version) return std::printf("crushbox %s\n", CRUSHBOX_VERSION), exit_done;
