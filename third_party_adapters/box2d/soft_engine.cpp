@@ -212,8 +212,8 @@ private:
     }
 
     // where the centre of the disc in `slot` may go while its own box stays inside the fat box Box2D
-    // just gave its proxy: the fat box (float, in units) in metres, shrunk by the radius and by a
-    // guard of a few float roundings, so that the test errs towards re-inserting
+    // just gave its proxy: the fat box (exact floats, in units) in metres, shrunk by the radius and
+    // by a guard far above the rounding of that conversion, so that the test errs towards re-inserting
     void keep_centre_box(std::size_t slot)
     {
         const b2AABB& fat = broad_phase_.GetFatAABB(solver_.proxy(slot));
@@ -364,7 +364,7 @@ private:
     struct CentreBox {
         double lo_x = 0, lo_y = 0, hi_x = -1, hi_y = -1;   // m (empty until the disc has a proxy)
     };
-    static constexpr double centre_guard = 1e-6;      // relative: about 16 float roundings of a coordinate
+    static constexpr double centre_guard = 1e-6;      // relative to the coordinate (the conversion rounds at 1e-16)
     std::vector<CentreBox> centre_box_;               // by slot (keep_centre_box; walls and piles ask Box2D)
     bool removed_ = false;                            // a body was removed since the last step
     std::vector<std::int64_t> unplaced_;              // ids of discs added since the last step (no proxy yet)
