@@ -210,6 +210,8 @@ private:
     {
         return box(centre - Eigen::Vector2d(r, r), centre + Eigen::Vector2d(r, r));
     }
+    // the box a disc's proxy is given: its own, grown by the skin
+    b2AABB skin_box(std::size_t slot) const { return disc_box(solver_.position(slot), solver_.radius(slot) * (1 + skin_fraction)); }
 
     // where the centre of the disc in `slot` may go while its own box stays inside the fat box Box2D
     // just gave its proxy: the fat box (exact floats, in units) in metres, shrunk by the radius and
@@ -255,8 +257,7 @@ private:
         unplaced_.clear();
         for (std::size_t k : z_order(points)) {
             const std::size_t slot = slots[k];
-            const std::int32_t proxy = broad_phase_.CreateProxy(disc_box(solver_.position(slot), solver_.radius(slot) * (1 + skin_fraction)),
-                                                                pack(Owner{BodyKind::disc, solver_.id_of(slot), 0}));
+            const std::int32_t proxy = broad_phase_.CreateProxy(skin_box(slot), pack(Owner{BodyKind::disc, solver_.id_of(slot), 0}));
             solver_.set_proxy(slot, proxy);
             keep_centre_box(slot);
         }
@@ -288,7 +289,7 @@ private:
         };
         auto follow_disc = [&](std::size_t slot) {
             const Eigen::Vector2d v = solver_.velocity(slot) * (settings_.time_step * per_unit_);
-            move(solver_.proxy(slot), disc_box(solver_.position(slot), solver_.radius(slot) * (1 + skin_fraction)), b2Vec2(float(v.x()), float(v.y())));
+            move(solver_.proxy(slot), skin_box(slot), b2Vec2(float(v.x()), float(v.y())));
             keep_centre_box(slot);
         };
         const std::int64_t n = std::int64_t(solver_.disc_count());
