@@ -80,7 +80,15 @@ file(GLOB UNIT_TESTS CONFIGURE_DEPENDS tests/unit/*.cpp)
 add_executable(crushbox_tests ${UNIT_TESTS})
 target_link_libraries(crushbox_tests PRIVATE crushbox_model doctest::doctest box2d::box2d)
 target_compile_options(crushbox_tests PRIVATE -Wall -Wextra)
-doctest_discover_tests(crushbox_tests)
+# every ctest entry must run exactly one doctest case: a name that CMake splits (a ';') or that
+# doctest's filter reads otherwise would run none and pass; doctest's summary line tells. A test that
+# cannot set up its condition prints CRUSHBOX-SKIP and ctest reports it skipped, not passed.
+# OpenMP's idle threads sleep instead of spinning: two tests share the two cores of a small machine.
+set(ONE_CASE_PROPERTIES
+  FAIL_REGULAR_EXPRESSION "test cases: +([02-9]|[1-9][0-9]+) [|]"
+  SKIP_REGULAR_EXPRESSION "CRUSHBOX-SKIP"
+  ENVIRONMENT "OMP_WAIT_POLICY=passive")
+doctest_discover_tests(crushbox_tests PROPERTIES ${ONE_CASE_PROPERTIES})
 
 file(GLOB SCENARIO_TESTS CONFIGURE_DEPENDS tests/scenario/*.cpp)
 add_executable(crushbox_scenario_tests ${SCENARIO_TESTS})
@@ -89,7 +97,7 @@ target_compile_definitions(crushbox_scenario_tests PRIVATE
   CRUSHBOX_BIN="$<TARGET_FILE:crushbox>"
   CRUSHBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(crushbox_scenario_tests crushbox)
-doctest_discover_tests(crushbox_scenario_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+doctest_discover_tests(crushbox_scenario_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} PROPERTIES ${ONE_CASE_PROPERTIES})
 
 # benchmarks print numbers; they are not tests
 file(GLOB BENCHES CONFIGURE_DEPENDS bench/*.cpp)

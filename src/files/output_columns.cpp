@@ -91,7 +91,10 @@ const std::vector<OutputFile>& output_files()
            "vertical balance of the container over each series row, |walls' downward force - weight - piles' resistance| / "
            "(weight + piles' resistance), mean over the rows"},
           {"force_balance_error_max", "", "the largest row of the same"},
-          {"profile_s", "s", "wall-clock time per stage of the step: solve, gather, break"},
+          {"profile_s", "s", "wall-clock time per stage of the step: solve, gather, break, rebuild (at checkpoint steps)"},
+          {"threaded_steps", "",
+           "steps whose contact forces were summed on solver.threads threads (soft, from solver.threads_from candidate "
+           "pairs; the files are the same either way)"},
           {"stopped", "", "only when the health check stopped the run: {step, reason}"}}},
         {"frames/NNNN.vtp",
          "ParaView PolyData at each output.frames_at depth and at the end: discs as points (arrays radius [m], "

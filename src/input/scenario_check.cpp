@@ -230,6 +230,7 @@ void check_output(const OutputSpec& o, Checker& c)
     }
     c.non_negative("output.final_average", o.final_average);
     c.positive("output.checkpoint_every", o.checkpoint_every);
+    c.at_least("output.checkpoint_steps", o.checkpoint_steps, 0);
 }
 
 } // namespace

@@ -285,6 +285,7 @@ struct OutputSpec {
     bool images = true;
     bool vtk = true;
     double checkpoint_every = 60;                      // s of wall time
+    long long checkpoint_steps = 1000;                 // steps between checkpoint steps; 0: none
 
     template <class V> void describe(V& v)
     {
@@ -295,6 +296,9 @@ struct OutputSpec {
         v("images", images, doc("", "draw PNG pictures and charts"));
         v("vtk", vtk, doc("", "write ParaView frames (.vtp)"));
         v("checkpoint_every", checkpoint_every, doc("s", "wall time between checkpoints (for --resume)"));
+        v("checkpoint_steps", checkpoint_steps,
+          doc("", "steps between checkpoint steps, where the state is captured and the engine rebuilt from it "
+                  "(README, Exact resume); 0: none, and a killed run cannot resume"));
     }
 };
 

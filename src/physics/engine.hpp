@@ -129,6 +129,9 @@ public:
     virtual void set_shear_springs(const std::vector<ShearSpring>&) {}
     // soft: the energy balance of the last step; box2d: nullptr (rigid contacts hold no energy)
     virtual const EnergyBalance* energy() const { return nullptr; }
+    // whether the last step summed its contact forces on solver.threads threads (soft, from
+    // solver.threads_from candidate pairs); box2d: never (Box2D solves on one thread)
+    virtual bool last_step_threaded() const { return false; }
 };
 
 std::unique_ptr<Engine> make_box2d_engine(const EngineSettings& settings);

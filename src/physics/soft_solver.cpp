@@ -203,6 +203,7 @@ void SoftSolver::step()
     if (contacts_stale_) refresh_contacts();
     // threads pay only on large scenes (solver.threads_from)
     const bool threaded = this->threaded();
+    last_step_threaded_ = threaded;
     begin_summary(discs_.size(), int(piles_.size()), summary_);
     if (threaded) contact_forces_threaded();
     else {
@@ -242,14 +243,29 @@ void SoftSolver::step()
 
 std::vector<ShearSpring> SoftSolver::shear_springs() const
 {
+    // the contacts' springs and, until the first step has found their contacts again, the restored
+    // ones (set_shear_springs) of pairs not known yet, in key order: an engine just rebuilt from
+    // springs gives them back
+    auto by_key = [](const SoftContact& l, const SoftContact& r) { return l.key < r.key; };
+    std::vector<const SoftContact*> with_spring;
+    for (const SoftContact& c : contacts_)
+        if (c.shear_N != 0) with_spring.push_back(&c);
+    const std::size_t known = with_spring.size();
+    for (const SoftContact& p : pending_springs_) {
+        const auto at = std::lower_bound(contacts_.begin(), contacts_.end(), p, by_key);
+        if (p.shear_N != 0 && (at == contacts_.end() || !(at->key == p.key))) with_spring.push_back(&p);
+    }
+    if (with_spring.size() > known)
+        std::inplace_merge(with_spring.begin(), with_spring.begin() + std::ptrdiff_t(known), with_spring.end(),
+                           [](const SoftContact* l, const SoftContact* r) { return l->key < r->key; });
     std::vector<ShearSpring> springs;
-    for (const SoftContact& c : contacts_) {
-        if (c.shear_N == 0) continue;
+    springs.reserve(with_spring.size());
+    for (const SoftContact* c : with_spring) {
         ShearSpring s;
-        s.a = BodyRef{BodyKind::disc, c.key.a, Face::tip};
-        s.b = BodyRef{c.key.kind, c.key.b, c.face};
-        s.feature = c.key.feature;
-        s.shear_N = c.shear_N;
+        s.a = BodyRef{BodyKind::disc, c->key.a, Face::tip};
+        s.b = BodyRef{c->key.kind, c->key.b, c->face};
+        s.feature = c->key.feature;
+        s.shear_N = c->shear_N;
         springs.push_back(s);
     }
     return springs;
@@ -262,6 +278,7 @@ void SoftSolver::set_shear_springs(const std::vector<ShearSpring>& springs)
     for (const ShearSpring& s : springs) {
         SoftContact c;
         c.key = PairKey{s.a.index, s.b.kind, s.b.index, s.feature};
+        c.face = s.b.face;
         c.shear_N = s.shear_N;
         fresh.push_back(c);
     }

@@ -47,6 +47,8 @@ public:
     void step();
     // whether a step uses the threads (solver.threads > 1, from solver.threads_from candidate pairs)
     bool threaded() const { return settings_.threads > 1 && contacts_.size() >= settings_.threads_from; }
+    // whether the last step() did
+    bool last_step_threaded() const { return last_step_threaded_; }
 
     // read-out
     std::size_t disc_count() const { return discs_.size(); }
@@ -150,6 +152,7 @@ private:
     EnergyBalance energy_;
     ContactSummary summary_;                        // step_summary()
     bool summary_current_ = false;
+    bool last_step_threaded_ = false;
 };
 
 template <class StillClose> void SoftSolver::drop_candidates(StillClose still_close, bool bodies_removed)

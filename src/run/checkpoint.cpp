@@ -12,7 +12,7 @@
 namespace crushbox {
 namespace {
 
-constexpr int format_version = 3;
+constexpr int format_version = 4;
 constexpr long long max_next_id = 100000000;   // ids a checkpoint may hold (memory for the id tables)
 
 const char* stage_names[] = {"settle", "compact", "unload", "done"};
@@ -89,7 +89,7 @@ void write_checkpoint(const std::string& out_dir, const Checkpoint& c)
     const RunDiagnostics& g = c.diagnostics;
     s += (Line("diagnostics") << g.max_overlap_fraction << g.window_walls_N << g.window_load_N << g.balance_error_sum
                               << g.balance_error_max << g.balance_rows << c.profile.solve_s << c.profile.gather_s
-                              << c.profile.break_s << c.profile.rebuild_s)
+                              << c.profile.break_s << c.profile.rebuild_s << c.profile.threaded_steps)
              .str();
     const PreparationState& q = c.preparation;
     s += (Line("preparation") << q.stage << q.next_row_s << q.settle_end_s << q.judge_from_s << q.target_N
@@ -160,7 +160,8 @@ Checkpoint parse_checkpoint(std::istream& in, const std::string& path)
         auto& s = r.expect("diagnostics");
         RunDiagnostics& g = c.diagnostics;
         s >> g.max_overlap_fraction >> g.window_walls_N >> g.window_load_N >> g.balance_error_sum >> g.balance_error_max >>
-            g.balance_rows >> c.profile.solve_s >> c.profile.gather_s >> c.profile.break_s >> c.profile.rebuild_s;
+            g.balance_rows >> c.profile.solve_s >> c.profile.gather_s >> c.profile.break_s >> c.profile.rebuild_s >>
+            c.profile.threaded_steps;
         r.check(s, "diagnostics");
     }
     {

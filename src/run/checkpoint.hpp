@@ -2,13 +2,13 @@
 // Checkpoints for `crushbox run --resume` (SPEC sections 3 and 5): the state of a pile drive,
 // written to DIR/state/checkpoint.txt atomically (temporary file, then rename).
 //
-// Format `crushbox-checkpoint 3`, text, one record per line, numbers in their shortest exact form
+// Format `crushbox-checkpoint 4`, text, one record per line, numbers in their shortest exact form
 // (doubles as format_number writes them: they read back to the same bits):
-//   crushbox-checkpoint 3
+//   crushbox-checkpoint 4
 //   scenario <fingerprint of the resolved scenario>     resuming another scenario is refused
 //   run <step> <time_s> <crushes> <fines_kg> <wall_s> <frames written>
 //   files <bytes of series.csv> <bytes of crush_events.csv> <bytes of preparation.csv>   cut back to these
-//   diagnostics <max overlap> <balance window walls, load> <balance sum, max, rows> <solve_s gather_s break_s rebuild_s>
+//   diagnostics <max overlap> <balance window walls, load> <balance sum, max, rows> <solve_s gather_s break_s rebuild_s threaded_steps>
 //   preparation <stage> <next_row_s> <settle_end_s> <judge_from_s> <target_N> <top_wall_face_m>
 //       <frictionless 0|1> <max_contact_N> <top_wall_N>          stage: settle compact unload done
 //   results <n>, then n lines: name tip outer inner depth tip_elevation steps particles_start

@@ -1,7 +1,6 @@
 #include "run.hpp"
 
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -149,6 +148,7 @@ void write_summary(const RunContext& ctx, const std::vector<PileResult>& results
     s += "force_balance_error_max: " + format_number(ctx.diagnostics.balance_error_max) + "\n";
     s += "profile_s: {solve: " + format_number(ctx.profile.solve_s) + ", gather: " + format_number(ctx.profile.gather_s) +
          ", break: " + format_number(ctx.profile.break_s) + ", rebuild: " + format_number(ctx.profile.rebuild_s) + "}\n";
+    s += "threaded_steps: " + std::to_string(ctx.profile.threaded_steps) + "\n";
     if (!stopped.empty()) s += "stopped: {step: " + std::to_string(ctx.step) + ", reason: " + quoted(stopped) + "}\n";
     write_file_atomically(ctx.out_dir + "/summary.yaml", s);
 }
@@ -329,26 +329,26 @@ void run_scenario(const Scenario& s, const RunOptions& options)
         if (s.solver.method == "soft") ctx.engine->set_shear_springs(bed_springs);
     }
 
-    // after every step: a signal stops the run with the last checkpoint; at every checkpoint step the
-    // state is captured, written when output.checkpoint_every has passed, and the engine rebuilt from it
+    // after every step: a signal stops the run with the last checkpoint; at every checkpoint step
+    // (output.checkpoint_steps) the state is captured, written when output.checkpoint_every has
+    // passed, and the engine rebuilt from it
     double last_written_s = ctx.wall_s();
-    const char* stop_at_text = std::getenv("CRUSHBOX_STOP_AT_STEP");   // test hook: a kill after that checkpoint
-    const long long stop_at = stop_at_text ? std::atoll(stop_at_text) : -1;
+    const long long grid = s.output.checkpoint_steps;
     auto after_step = [&]() {
         if (const int signal = stop_signal()) {
             if (!last)
                 throw Stopped(signal, "stopped at step " + std::to_string(ctx.step) +
-                                          ", before the first checkpoint step: nothing to resume");
+                                          (grid == 0 ? " (output.checkpoint_steps 0: no checkpoints)"
+                                                     : ", before the first checkpoint step") + ": nothing to resume");
             write_checkpoint(ctx.out_dir, *last);
             throw Stopped(signal, "stopped at step " + std::to_string(ctx.step) + "; --resume goes on from " +
                                       resume_point(s, *last));
         }
-        if (ctx.step % checkpoint_grid_steps != 0) return;
+        if (grid == 0 || ctx.step % grid != 0) return;
         auto c = std::make_unique<Checkpoint>(capture_run_state(ctx, prep, drive, scenario_id));
-        if (ctx.wall_s() - last_written_s >= s.output.checkpoint_every || ctx.step == stop_at) {
+        if (ctx.wall_s() - last_written_s >= s.output.checkpoint_every) {
             write_checkpoint(ctx.out_dir, *c);
             last_written_s = ctx.wall_s();
-            if (ctx.step == stop_at) std::raise(SIGKILL);
         }
         rebuild_engine(ctx, *c);
         last = std::move(c);

@@ -24,6 +24,7 @@ struct StageProfile {
     double gather_s = 0;     // read discs, summarize contacts, health
     double break_s = 0;      // breakage pass
     double rebuild_s = 0;    // engine rebuilt at checkpoint steps (run_state.hpp)
+    long long threaded_steps = 0;   // steps whose contact forces were summed on several threads (soft)
 };
 
 // accuracy diagnostics over the drives, for summary.yaml and the speed/accuracy benchmark

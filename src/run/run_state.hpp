@@ -4,7 +4,7 @@
 //
 // Box2D keeps state that cannot be exported (body and contact order, the broad-phase tree, the
 // warm-start impulses). So the run does not try to save it: at every checkpoint step (a multiple of
-// checkpoint_grid_steps, never chosen by wall time) both an uninterrupted run and a resumed one throw
+// output.checkpoint_steps, never chosen by wall time) both an uninterrupted run and a resumed one throw
 // their engine away and build a new one from the Checkpoint, whether or not it is written to disk.
 // From then on both go through the same operations, so a run resumed from any written checkpoint
 // repeats the uninterrupted run bit for bit. The cost is measured in the README (Exact resume).
@@ -15,12 +15,9 @@
 
 namespace crushbox {
 
-// steps between checkpoint steps (a compile-time macro only so that the benchmark of the README can
-// build a run without rebuilds; results depend on it)
-#ifndef CRUSHBOX_CHECKPOINT_GRID_STEPS
-#define CRUSHBOX_CHECKPOINT_GRID_STEPS 1000
-#endif
-constexpr long long checkpoint_grid_steps = CRUSHBOX_CHECKPOINT_GRID_STEPS;
+// The steps between checkpoint steps are output.checkpoint_steps (0: none, the engine is never
+// rebuilt). box2d's trajectory depends on them (each rebuild starts Box2D's solver cold); soft's
+// does not (positions, velocities, spins and shear springs are its whole state).
 
 // The run's state now: ctx plus the preparation's and the drive's (sizes of the output files included).
 // Throws WriteError when the output folder has gone.

@@ -77,6 +77,7 @@ void advance_step(RunContext& ctx)
     auto t = std::chrono::steady_clock::now();
     ctx.engine->step();
     ctx.step += 1;
+    ctx.profile.threaded_steps += ctx.engine->last_step_threaded();
     ctx.time_s += ctx.engine->settings().time_step;
     ctx.profile.solve_s += seconds_since(t);
 

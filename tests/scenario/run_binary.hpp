@@ -1,5 +1,6 @@
 #pragma once
 // Runs the real crushbox binary and reads what it wrote: the scenario tests' only way in.
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -19,7 +20,7 @@ struct Result {
     std::string output;   // stdout and stderr together
 };
 
-// `env`: VAR=VALUE assignments for the command (test hooks such as CRUSHBOX_STOP_AT_STEP)
+// `env`: VAR=VALUE assignments for the command
 inline Result run_crushbox(const std::string& args, const std::string& env = "")
 {
     const std::string command = env + (env.empty() ? "" : " ") + std::string(CRUSHBOX_BIN) + " " + args + " 2>&1";
@@ -116,6 +117,33 @@ inline pid_t spawn(const std::vector<std::string>& args, const std::string& log)
         _exit(127);
     }
     return pid;
+}
+
+// the step of the checkpoint written in run folder `out` (its "run <step> ..." line), -1 when none
+inline long long checkpoint_step(const std::string& out)
+{
+    std::ifstream in(out + "/state/checkpoint.txt");
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind("run ", 0) == 0) return std::atoll(line.c_str() + 4);
+    return -1;
+}
+
+// runs crushbox with `args` and kills it with SIGKILL from outside, as an out-of-memory killer or a
+// lost node would, as soon as run folder `out` holds a checkpoint of step `step` or later (the
+// checkpoint is written atomically; it is looked at every millisecond). Returns the checkpoint's
+// step, or -1 when the run ended first.
+inline long long kill_after_checkpoint(const std::vector<std::string>& args, const std::string& out, long long step)
+{
+    const pid_t pid = spawn(args, out + ".log");
+    int status = 0;
+    for (;;) {
+        if (waitpid(pid, &status, WNOHANG) == pid) return -1;
+        if (checkpoint_step(out) >= step) break;
+        usleep(1000);
+    }
+    kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+    return checkpoint_step(out);
 }
 
 } // namespace scenario_test

@@ -34,14 +34,14 @@ void check_squeeze(const std::string& name, double radius, const std::vector<dou
     INFO(r.output);
     REQUIRE(r.status == 0);
 
-    // the first break: generation 1, at the crushing force or at most `tolerance` above
+    // the first break: generation 1, at the crushing force to within `tolerance` either way
     const Table events = read_csv(out + "/crush_events.csv");
     REQUIRE(events.size() >= 1);
     CHECK(events.num(0, "generation") == 1);
     CHECK(events.num(0, "radius_m") == doctest::Approx(radius));
     CHECK(events.num(0, "coordination") == 2);   // the pile and the floor
     const double force = events.num(0, "max_force_N");
-    CHECK(force <= (1 + tolerance) * crushing_force_N);
+    CHECK(std::abs(force / crushing_force_N - 1) <= tolerance);
     CHECK(events.num(0, "sigma_t_Pa") > events.num(0, "strength_Pa"));
     // and not early: the platen's mean force over the last series row before the break was below P
     const Table series = read_csv(out + "/series.csv");

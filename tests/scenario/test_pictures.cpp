@@ -4,6 +4,7 @@
 
 #include "cairo_pictures.hpp"
 #include "run_binary.hpp"
+#include "vtp_writer.hpp"
 
 using namespace scenario_test;
 namespace fs = std::filesystem;
@@ -69,8 +70,16 @@ TEST_CASE("frames: one frame per frames_at depth passed, and the end when it is 
                                   " --set output.vtk=true --set output.frames_at=[0.01]");
     INFO(r.output);
     REQUIRE(r.status == 0);
-    // 0.01 m on the way down, then the end at 0.02 m
-    CHECK(fs::exists(out + "/frames/0000.vtp"));
-    CHECK(fs::exists(out + "/frames/0001.vtp"));
+    // 0.01 m on the way down (the first step at or past it: the pile moves 1e-5 m a step), then the
+    // end at 0.02 m; each frame says its depth (FieldData depth_m)
+    REQUIRE(fs::exists(out + "/frames/0000.vtp"));
+    REQUIRE(fs::exists(out + "/frames/0001.vtp"));
     CHECK_FALSE(fs::exists(out + "/frames/0002.vtp"));
+    const double first = crushbox::read_vtp(out + "/frames/0000.vtp").depth_m;
+    const double end = crushbox::read_vtp(out + "/frames/0001.vtp").depth_m;
+    CHECK(first >= 0.01 - 1e-12);
+    CHECK(first < 0.01 + 1e-5);
+    CHECK(end == doctest::Approx(0.02).epsilon(1e-3));
+    const Table series = read_csv(out + "/series.csv");
+    CHECK(end == series.num(series.size() - 1, "depth_m"));
 }

@@ -2,9 +2,12 @@
 // early and late in a drive, just after a crush - and resumed writes the same files, byte for byte
 // (the wall_s column and the timings of summary.yaml aside), as the run that was never killed.
 //
-// The kill uses the test hook CRUSHBOX_STOP_AT_STEP=N (src/run/run.cpp): the run writes the checkpoint
-// of step N (a multiple of checkpoint_grid_steps) and then SIGKILLs itself, as a kill right after
-// that checkpoint would. The checkpoint's stage is read back to be sure each kill lands where it should.
+// The kill comes from outside, as a user's or the machine's would: the scenarios write a checkpoint
+// at every checkpoint step (output.checkpoint_every 1e-9 s), and the test sends SIGKILL as soon as
+// the checkpoint of the step it aims at is on disk (kill_after_checkpoint, run_binary.hpp). The kill
+// may land one checkpoint step later; the checkpoint's stage is read back to be sure each kill lands
+// where the test says. The soft method's rebuilds are also checked against a run that never
+// rebuilds (output.checkpoint_steps 0), so that state a capture forgets cannot hide.
 #include <doctest/doctest.h>
 
 #include <map>
@@ -72,19 +75,24 @@ const std::string& reference(const std::string& of = scenario)
 // the first `bytes` of a file
 std::string head(const std::string& path, std::uintmax_t bytes) { return read_text(path).substr(0, bytes); }
 
-// kills a run right after the checkpoint of `step`, checks its stage, resumes, compares with the reference
-void kill_and_resume(long long step, const std::string& stage, bool driving, const std::string& scenario = scenario)
+// the steps between checkpoint steps of the test scenarios (output.checkpoint_steps, the default)
+constexpr long long grid = 1000;
+
+// kills a run right after the checkpoint of `step` (or the next), checks its stage, resumes, compares
+// with the reference; returns the step of the checkpoint it resumed from
+long long kill_and_resume(long long step, const std::string& stage, bool driving, const std::string& scenario = scenario)
 {
     CAPTURE(step);
     CAPTURE(scenario);
     const std::string out = fresh_dir("resume_at_" + std::to_string(step));
-    const Result killed = run_crushbox("run " + scenario + " --quiet --out " + out, "CRUSHBOX_STOP_AT_STEP=" + std::to_string(step));
-    REQUIRE((killed.status == -1 || killed.status == 128 + SIGKILL));   // killed (the shell may report 137)
+    const long long at = kill_after_checkpoint({"run", scenario, "--quiet", "--out", out}, out, step);
+    REQUIRE(at >= step);
+    REQUIRE(at <= step + grid);
     REQUIRE_FALSE(fs::exists(out + "/summary.yaml"));
 
     // the kill landed where it should, and the rows before the checkpoint are the reference's
     const crushbox::Checkpoint c = crushbox::read_checkpoint(out);
-    CHECK(c.step == step);
+    CHECK(c.step == at);
     CHECK(c.preparation.stage == stage);
     CHECK((c.drive.pile >= 0) == driving);
     CHECK(head(out + "/preparation.csv", c.preparation_bytes) == head(reference(scenario) + "/preparation.csv", c.preparation_bytes));
@@ -94,8 +102,9 @@ void kill_and_resume(long long step, const std::string& stage, bool driving, con
     const Result resumed = run_crushbox("run " + scenario + " --resume --out " + out);
     INFO(resumed.output);
     REQUIRE(resumed.status == 0);
-    CHECK(resumed.output.find("resumed " + out + " at step " + std::to_string(step) + ",") != std::string::npos);
+    CHECK(resumed.output.find("resumed " + out + " at step " + std::to_string(at) + ",") != std::string::npos);
     check_same_files(reference(scenario), out);
+    return at;
 }
 
 // the first checkpoint step at or after the first crush of the drive
@@ -103,18 +112,36 @@ long long first_checkpoint_after_crush(const std::string& of = scenario)
 {
     const Table events = read_csv(reference(of) + "/crush_events.csv");
     REQUIRE(events.size() > 0);
-    const long long g = crushbox::checkpoint_grid_steps;
     const long long crush_step = (long long)events.num(0, "step");
-    return (crush_step / g + 1) * g;
+    return (crush_step / grid + 1) * grid;
 }
 
 
 std::size_t rows_of(const std::string& path) { return read_csv(path).size(); }
 
+// starts a run (its stderr in out.log), sends `signal` once its series.csv has more than `rows` rows,
+// and returns its exit status
+int signal_in_drive(const std::vector<std::string>& args, const std::string& out, int signal, std::size_t rows)
+{
+    const pid_t pid = spawn(args, out + ".log");
+    bool driving = false;
+    for (int i = 0; i < 600 && !driving; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        driving = fs::exists(out + "/series.csv") && rows_of(out + "/series.csv") > rows;
+    }
+    REQUIRE(driving);
+    kill(pid, signal);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    REQUIRE(WIFEXITED(status));
+    return WEXITSTATUS(status);
+}
+
 } // namespace
 
 // resume_drive (dt 5e-5 s, checkpoint steps every 1000): settles in about 5,800 steps, compacts
-// until about 7,800, unloads for about 70 steps and drives from about 7,900 to 23,900
+// until about 7,800, unloads for about 70 steps and drives from about 7,900 to 23,900 (a kill
+// aimed at a step may land at the next checkpoint step, which is in the same stage)
 TEST_CASE("resume: killed while settling, the resumed run is the uninterrupted one")
 {
     kill_and_resume(3000, "settle", false);
@@ -122,7 +149,7 @@ TEST_CASE("resume: killed while settling, the resumed run is the uninterrupted o
 
 TEST_CASE("resume: killed while compacting")
 {
-    kill_and_resume(7000, "compact", false);
+    kill_and_resume(6000, "compact", false);
 }
 
 TEST_CASE("resume: killed early in the drive")
@@ -138,10 +165,10 @@ TEST_CASE("resume: killed late in the drive")
 TEST_CASE("resume: killed just after a crush")
 {
     const long long step = first_checkpoint_after_crush();
-    kill_and_resume(step, "done", true);
-    // a crush between the previous checkpoint step and this one (the break happened just before)
+    const long long at = kill_and_resume(step, "done", true);
+    // a crush in the last checkpoint interval or the one before (the break happened just before)
     const Table events = read_csv(reference() + "/crush_events.csv");
-    CHECK(events.num(0, "step") > step - crushbox::checkpoint_grid_steps);
+    CHECK(events.num(0, "step") > at - 2 * grid);
 }
 
 TEST_CASE("resume: SIGTERM and SIGINT write the last checkpoint, exit 143 / 130, and --resume goes on exactly")
@@ -149,21 +176,8 @@ TEST_CASE("resume: SIGTERM and SIGINT write the last checkpoint, exit 143 / 130,
     for (const int signal : {SIGTERM, SIGINT}) {
         CAPTURE(signal);
         const std::string out = fresh_dir("resume_signal_" + std::to_string(signal));
-        const std::string log = out + ".log";
-        const pid_t pid = spawn({"run", scenario, "--quiet", "--out", out}, log);
-        // in the drive: some series rows
-        bool driving = false;
-        for (int i = 0; i < 600 && !driving; ++i) {
-            std::this_thread::sleep_for(std::chrono::milliseconds(20));
-            driving = fs::exists(out + "/series.csv") && rows_of(out + "/series.csv") > 10;
-        }
-        REQUIRE(driving);
-        kill(pid, signal);
-        int status = 0;
-        waitpid(pid, &status, 0);
-        REQUIRE(WIFEXITED(status));
-        CHECK(WEXITSTATUS(status) == 128 + signal);
-        CHECK(read_text(log).find("--resume goes on from step") != std::string::npos);
+        CHECK(signal_in_drive({"run", scenario, "--quiet", "--out", out}, out, signal, 10) == 128 + signal);
+        CHECK(read_text(out + ".log").find("--resume goes on from step") != std::string::npos);
         REQUIRE(fs::exists(crushbox::checkpoint_path(out)));
         const Result resumed = run_crushbox("run " + scenario + " --quiet --resume --out " + out);
         REQUIRE(resumed.status == 0);
@@ -204,4 +218,47 @@ TEST_CASE("resume: the soft method, killed while settling and just after a crush
     const long long after_crush = first_checkpoint_after_crush(soft_scenario);
     CHECK(after_crush > 2000);
     kill_and_resume(after_crush, "done", true, soft_scenario);
+}
+
+TEST_CASE("resume: the soft method's rebuilds at checkpoint steps change no bit against a run that never rebuilds")
+{
+    // soft_resume settles, is driven into and crushes, with its engine rebuilt from the captured
+    // state every 1000 steps (the default) or every 300; with output.checkpoint_steps 0 it is never
+    // rebuilt. A capture that forgot a field (the shear springs, a disc's spin) would show here,
+    // where a resume test cannot see it (the uninterrupted run rebuilds from the same capture).
+    auto run = [](const std::string& steps) {
+        const std::string out = fresh_dir("resume_rebuilds_" + steps);
+        const Result r = run_crushbox("run " + soft_scenario + " --quiet --out " + out + " --set output.checkpoint_steps=" + steps);
+        INFO(r.output);
+        REQUIRE(r.status == 0);
+        return out;
+    };
+    const std::string never = run("0"), often = run("300"), standard = run("1000");
+    const Table events = read_csv(never + "/crush_events.csv");
+    CHECK(events.size() >= 3);
+    for (const std::string& other : {often, standard}) {
+        CAPTURE(other);
+        for (const std::string name : {"preparation.csv", "crush_events.csv", "particles_final.csv"}) {
+            CAPTURE(name);
+            CHECK(read_text(never + "/" + name) == read_text(other + "/" + name));
+        }
+        CHECK(without_column(never + "/series.csv", "wall_s") == without_column(other + "/series.csv", "wall_s"));
+    }
+    // the rebuilds happened, and the run without them has none
+    auto rebuild_s = [](const std::string& dir) {
+        const std::string text = read_text(dir + "/summary.yaml");
+        const std::size_t at = text.find("rebuild: ");
+        REQUIRE(at != std::string::npos);
+        return std::atof(text.c_str() + at + 9);
+    };
+    CHECK(rebuild_s(never) == 0);
+    CHECK(rebuild_s(often) > 0);
+}
+
+TEST_CASE("resume: without checkpoint steps a signal stops the run with nothing to resume, said so")
+{
+    const std::string out = fresh_dir("resume_no_checkpoints");
+    CHECK(signal_in_drive({"run", scenario, "--quiet", "--out", out, "--set", "output.checkpoint_steps=0"}, out, SIGTERM, 3) == 143);
+    CHECK(read_text(out + ".log").find("(output.checkpoint_steps 0: no checkpoints): nothing to resume") != std::string::npos);
+    CHECK_FALSE(fs::exists(crushbox::checkpoint_path(out)));
 }

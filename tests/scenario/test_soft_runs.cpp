@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "bed_file.hpp"
 #include "run_binary.hpp"
 
 using namespace scenario_test;
@@ -46,8 +47,11 @@ TEST_CASE("soft: a settled bed on frictionless walls rests on the floor with its
     // 40 discs of 2 mm, 2500 kg/m^3, 1 m thick: 40 * 2500 * pi * (0.002 m)^2 * 9.81 m/s^2 = 12.33 N
     const double weight = 40 * 2500 * 3.14159265358979323846 * 0.002 * 0.002 * 9.81;
     const std::size_t last = prep.size() - 1;
+    // the floor carries the whole weight: the frictionless side walls carry none of it
     CHECK(prep.num(last, "bottom_N") == doctest::Approx(weight).epsilon(0.005));
-    // frictionless side walls take no weight, only the bed's sideways push
+    // they take the bed's sideways push only, the same from both sides (the bed is at rest)
+    CHECK(prep.num(last, "left_N") > 0);
+    CHECK(std::abs(prep.num(last, "left_N") - prep.num(last, "right_N")) < 0.005 * weight);
     CHECK(prep.num(last, "kinetic_J") < 1e-6);
     // the auto step is recorded: 0.2 sqrt(m / k) of a 2 mm disc on the stiffest contact (2 x 9.09e7 N/m)
     const std::string run_yaml = read_text(out + "/run.yaml");
@@ -73,21 +77,66 @@ TEST_CASE("soft: a pile drive through a small bed runs healthy and meets resista
     CHECK(series.num(series.size() - 1, "tip_N") > 0);
 }
 
-TEST_CASE("soft: one thread or two give the same files, byte for byte")
+namespace {
+
+// the summary.yaml figure `key` (a whole number)
+long long summary_count(const std::string& dir, const std::string& key)
 {
-    // 2,500 discs, threads used from 1,000 candidate pairs on (the default would keep this scene on one)
-    auto run = [](int threads) {
-        const std::string out = fresh_dir("soft_threads_" + std::to_string(threads));
-        const Result r = run_crushbox("run " + source("tests/scenario/files/soft_settle.yaml") + " --quiet --out " + out +
-                                      " --set sample.generate.count=2500 --set container.width=0.3 --set container.height=0.2"
-                                      " --set preparation.settle.max_time=0.02 --set solver.threads_from=1000 --set solver.threads=" +
-                                      std::to_string(threads));
+    const std::string text = read_text(dir + "/summary.yaml");
+    const std::size_t at = text.find("\n" + key + ": ");
+    REQUIRE_MESSAGE(at != std::string::npos, dir << "/summary.yaml has no " << key);
+    return std::atoll(text.c_str() + at + key.size() + 3);
+}
+
+// discs of particles_final.csv with at least three loaded contacts
+int discs_with_three_contacts(const std::string& dir)
+{
+    const Table t = read_csv(dir + "/particles_final.csv");
+    int n = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) n += t.num(i, "coordination") >= 3;
+    return n;
+}
+
+} // namespace
+
+TEST_CASE("soft: one thread or two give the same files, byte for byte, on a packed bed that a pile crushes")
+{
+    // 2,500 discs of 2 mm on a hexagonal lattice whose neighbours overlap 1 um (six loaded contacts
+    // each from the start), written as a bed; a flat pile pressed 2 mm in, every disc breakable
+    // (max_coordination 6) at 628 N; threads from 1 candidate pair on, so every step of the
+    // two-thread run takes the threaded path (summary.yaml: threaded_steps)
+    const std::string dir = fresh_dir("soft_threads_packed");
+    const double r = 0.002, overlap = 1e-6, pitch = 2 * r - overlap, rise = pitch * std::sqrt(3.0) / 2;
+    crushbox::Bed bed;
+    bed.width = 0.202;   // 2 r + 49.5 pitch = 0.20195 m: the shifted rows 50 um off the right wall
+    bed.height = 0.3;
+    for (int j = 0; j < 50; ++j)
+        for (int i = 0; i < 50; ++i)
+            bed.discs.add(crushbox::Disc{-1, r + i * pitch + (j % 2) * 0.5 * pitch, r - overlap / 2 + j * rise, r, 0, 0, 0, 0});
+    fs::create_directories(dir);
+    crushbox::write_bed(dir + "/packed.bed", bed);
+    const std::string scenario = write_file(dir + "/packed.yaml", "name: soft_threads\n"
+        "solver: {method: soft, time_step: auto, threads_from: 1}\n"
+        "breakage: {strength_at_1mm: 2.0e5, max_coordination: 6, min_fragment_radius: 9.0e-4}\n"
+        "container: {width: 0.202, height: 0.3}\n"
+        "sample: {bed: packed.bed}\n"
+        "piles:\n  - {name: p, shape: flat, width: 0.02, x: 0.1, start_gap: 0.0002, depth: 0.002, advance_per_step: 5.0e-7}\n"
+        "output: {series_every: 0.0005, final_average: 0.001, images: false, vtk: false}\n");
+    auto run = [&](int threads) {
+        const std::string out = dir + "/threads_" + std::to_string(threads);
+        const Result r = run_crushbox("run " + scenario + " --quiet --out " + out + " --set solver.threads=" + std::to_string(threads));
         INFO(r.output);
         REQUIRE(r.status == 0);
         return out;
     };
     const std::string one = run(1), two = run(2);
-    CHECK(read_text(one + "/preparation.csv") == read_text(two + "/preparation.csv"));
+    const long long steps = summary_count(two, "steps");
+    CHECK(summary_count(one, "threaded_steps") == 0);
+    CHECK(summary_count(two, "threaded_steps") == steps);   // the threaded path, every step
+    CHECK(read_csv(one + "/crush_events.csv").size() >= 10);
+    CHECK(discs_with_three_contacts(one) > 2000);
+    CHECK(read_text(one + "/crush_events.csv") == read_text(two + "/crush_events.csv"));
+    CHECK(without_column(one + "/series.csv", "wall_s") == without_column(two + "/series.csv", "wall_s"));
     CHECK(read_text(one + "/particles_final.csv") == read_text(two + "/particles_final.csv"));
 }
 
@@ -100,13 +149,13 @@ TEST_CASE("soft: one thread or two give the same pile drive, crushes included")
         const Result r = run_crushbox("run " + source("tests/scenario/files/tiny_drive.yaml") + " --quiet --out " + out +
                                       " --set solver.method=soft --set solver.time_step=auto --set piles.0.depth=0.004"
                                       " --set piles.0.advance_per_step=5e-7 --set preparation.settle.max_time=0.15"
-                                      " --set solver.threads_from=1 --set solver.threads=" + std::to_string(threads),
-                                      "OMP_WAIT_POLICY=passive");   // the test suite may keep the other core busy
+                                      " --set solver.threads_from=1 --set solver.threads=" + std::to_string(threads));
         INFO(r.output);
         REQUIRE(r.status == 0);
         return out;
     };
     const std::string one = run(1), two = run(2);
+    CHECK(summary_count(two, "threaded_steps") == summary_count(two, "steps"));
     const Table crushes = read_csv(one + "/crush_events.csv");
     CHECK(crushes.size() >= 5);
     CHECK(read_text(one + "/crush_events.csv") == read_text(two + "/crush_events.csv"));

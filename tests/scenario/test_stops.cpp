@@ -70,11 +70,12 @@ TEST_CASE("stops: a full disk ends the run with exit 2 and a message")
 
 TEST_CASE("stops: a disk that fills during the run: exit 2, the checkpoint readable, resumed elsewhere it is the same run")
 {
-    // a small tmpfs (needs root; skipped with a message otherwise)
+    // a small tmpfs (needs root): without it the test cannot set up its condition, and says so in the
+    // line that makes ctest report it skipped, not passed (CMakeLists.txt, SKIP_REGULAR_EXPRESSION)
     const std::string mount_point = fresh_dir("stops_tmpfs");
     fs::create_directories(mount_point);
     if (mount("tmpfs", mount_point.c_str(), "tmpfs", 0, "size=160k") != 0) {
-        MESSAGE("no tmpfs (not root): the filling disk is not tested here");
+        std::printf("CRUSHBOX-SKIP: no tmpfs (mounting one needs root): the filling disk is not tested here\n");
         return;
     }
     struct Unmount {

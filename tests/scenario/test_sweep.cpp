@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "cairo_pictures.hpp"
+#include "checkpoint.hpp"
 #include "run_binary.hpp"
 
 using namespace scenario_test;
@@ -159,32 +160,35 @@ TEST_CASE("sweep: a run killed mid-drive is resumed from its checkpoint")
     const std::string file = write_file(dir + "/resume.yaml", "scenario: " + scenario + "\ngrid: {piles.0.depth: [0.03]}\n");
     const std::string run_dir = dir + "/out/piles.0.depth=0.03";
 
-    // the run as the sweep starts it, killed once it has a checkpoint
-    const pid_t pid = fork();
-    if (pid == 0) {
-        std::freopen("/dev/null", "w", stderr);
-        execl(CRUSHBOX_BIN, CRUSHBOX_BIN, "run", scenario.c_str(), "--out", run_dir.c_str(), "--quiet", "--set",
-              "solver.threads=1", "--set", "piles.0.depth=0.03", (char*)nullptr);
-        _exit(127);
-    }
-    bool ready = false;
-    for (int i = 0; i < 600 && !ready; ++i) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-        ready = fs::exists(run_dir + "/state/checkpoint.txt") && read_csv(run_dir + "/series.csv").size() > 10;
-    }
-    REQUIRE(ready);
-    kill(pid, SIGKILL);
-    int status = 0;
-    waitpid(pid, &status, 0);
+    // the run as the sweep starts it (its --set values), killed from outside mid-drive, right after
+    // the checkpoint of step 12,000 (the drive runs from about step 7,900 to 23,900)
+    const std::vector<std::string> args{"run", scenario, "--quiet", "--set", "solver.threads=1", "--set", "piles.0.depth=0.03"};
+    std::vector<std::string> killed_args = args;
+    killed_args.insert(killed_args.end(), {"--out", run_dir});
+    const long long at = kill_after_checkpoint(killed_args, run_dir, 12000);
+    REQUIRE(at >= 12000);
     REQUIRE_FALSE(fs::exists(run_dir + "/summary.yaml"));
+    // the rows before the checkpoint, with the wall_s of the killed run (a run started afresh writes its own)
+    const std::uintmax_t kept_bytes = crushbox::read_checkpoint(run_dir).series_bytes;
+    const std::string kept_rows = read_text(run_dir + "/series.csv").substr(0, kept_bytes);
+    REQUIRE(read_csv(run_dir + "/series.csv").size() > 10);
 
     const Result r = run_crushbox("sweep " + file + " --quiet --out " + dir + "/out");
     INFO(r.output);
     REQUIRE(r.status == 0);
-    // resumed, not started again: run.yaml still names the first command (a fresh run rewrites it)
-    CHECK(read_text(run_dir + "/run.yaml").find("# command: " + std::string(CRUSHBOX_BIN)) != std::string::npos);
+    // resumed, not started again: the killed run's rows are still there, wall_s and all
+    CHECK(read_text(run_dir + "/series.csv").substr(0, kept_bytes) == kept_rows);
+    // and the resumed run is the one that was never killed
+    const std::string whole = dir + "/whole";
+    std::vector<std::string> whole_args = args;
+    whole_args.insert(whole_args.end(), {"--out", whole});
+    std::string command;
+    for (const std::string& a : whole_args) command += " '" + a + "'";
+    REQUIRE(run_crushbox(command.substr(1)).status == 0);
+    CHECK(without_column(run_dir + "/series.csv", "wall_s") == without_column(whole + "/series.csv", "wall_s"));
+    CHECK(read_text(run_dir + "/crush_events.csv") == read_text(whole + "/crush_events.csv"));
+    CHECK(read_text(run_dir + "/particles_final.csv") == read_text(whole + "/particles_final.csv"));
     const Table series = read_csv(run_dir + "/series.csv");
-    for (std::size_t k = 1; k < series.size(); ++k) CHECK(series.num(k, "depth_m") > series.num(k - 1, "depth_m"));
     CHECK(series.num(series.size() - 1, "depth_m") == doctest::Approx(0.03).epsilon(0.02));
 }
 
@@ -259,7 +263,7 @@ TEST_CASE("sweep --slurm: the shipped paper_shapes sweep, submitted to a stand-i
     CHECK(lines[2] == "--parsable --dependency=afterany:4242 " + dir + "/out/gather.sbatch");
 }
 
-TEST_CASE("sweep: SIGTERM stops the sweep and its runs (exit 143); the same command again finishes it")
+TEST_CASE("sweep: SIGTERM stops the sweep and its runs (exit 143), and the same command again finishes it")
 {
     const std::string dir = fresh_dir("sweep_stop");
     const std::string file = write_file(dir + "/stop.yaml", "scenario: " + source("tests/scenario/files/resume_drive.yaml") +

@@ -154,6 +154,21 @@ while IFS= read -r line; do
     rows=$((rows + 1))
 done < <(tail -n +2 "$sweep/sweep.csv")
 [ "$rows" = 4 ] || fail "sweep.csv has $rows rows, not 4"
+# each job ran its own grid point: the resolved scenario of its run.yaml (not the command line in
+# its comment) holds its seed, its shape and its seed's bed; each bed job made its own bed
+resolved() { grep -v '^#' "$1"; }
+for dir in "$sweep"/seed=*; do
+    folder=$(basename "$dir")
+    seed=${folder#seed=}; seed=${seed%%,*}
+    shape=${folder##*piles.0.shape=}
+    resolved "$dir/run.yaml" | grep -qx "seed: $seed" || fail "run $folder: run.yaml does not resolve seed: $seed"
+    resolved "$dir/run.yaml" | grep -qx "    shape: \"$shape\"" || fail "run $folder: run.yaml does not resolve shape: $shape"
+    resolved "$dir/run.yaml" | grep -q "^  bed: \".*/beds/seed=$seed/bed.bed\"$" || fail "run $folder: run.yaml does not name the bed of seed $seed"
+done
+for seed in 1 2; do
+    resolved "$sweep/beds/seed=$seed/run.yaml" | grep -qx "seed: $seed" || fail "bed of seed $seed: run.yaml does not resolve seed: $seed"
+done
+cmp -s "$sweep/beds/seed=1/bed.bed" "$sweep/beds/seed=2/bed.bed" && fail "the beds of seeds 1 and 2 are the same file"
 # the drives started after the beds were written (afterok)
 newest_bed=$(stat -c %.9Y "$sweep"/beds/*/bed.bed | sort -g | tail -n 1)
 oldest_drive=$(stat -c %.9Y "$sweep"/seed=*/run.yaml | sort -g | head -n 1)
@@ -161,4 +176,4 @@ awk -v b="$newest_bed" -v d="$oldest_drive" 'BEGIN { exit !(b <= d) }' || fail "
 grep -q '^flat,final_total_N,2,' "$sweep/groups.csv" || fail "groups.csv has no flat final_total_N group of 2"
 grep -q '^triangular,final_total_N,2,' "$sweep/groups.csv" || fail "groups.csv has no triangular final_total_N group of 2"
 [ -s "$sweep/charts/final_total_N.png" ] || fail "no chart"
-say "passed: 2 beds and 4 drives on Slurm, tables consistent with the runs"
+say "passed: 2 beds and 4 drives on Slurm, each with its own grid values, tables consistent with the runs"

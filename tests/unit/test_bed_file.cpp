@@ -186,7 +186,7 @@ TEST_CASE("bed file: another format version is refused, naming both versions")
     CHECK(p.line == 1);
 }
 
-TEST_CASE("bed file: a soft bed's shear springs round-trip in version 2; a bed without springs stays version 1")
+TEST_CASE("bed file: a soft bed's shear springs round-trip in version 2, and a bed without springs stays version 1")
 {
     TempDir dir;
     Bed bed = sample_bed();

@@ -21,7 +21,7 @@ TEST_CASE("key list: every key once, in file order, each with a meaning, items n
     CHECK(list.keys.front().path == "name");
     CHECK(seen.count("piles.1.faces.inner_shaft"));
     CHECK(seen.count("sample.discs"));   // all three sample sources
-    CHECK(list_keys(s, "N").keys.back().path == "output.checkpoint_every");
+    CHECK(list_keys(s, "N").keys.back().path == "output.checkpoint_steps");
     CHECK(seen.count("solver.time_step"));
 }
 

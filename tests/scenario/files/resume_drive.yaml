@@ -15,4 +15,4 @@ output:
   final_average: 0.005
   images: false
   vtk: false
-  checkpoint_every: 0.3
+  checkpoint_every: 1.0e-9      # a checkpoint written at every checkpoint step: a kill from outside lands on any

@@ -1,5 +1,5 @@
 # The soft method's resume scene: a small bed settles and is driven into until discs crush, with
-# checkpoint steps every 1000 steps (the test kills right after one of them).
+# checkpoint steps every 1000 steps, each written (the test kills right after one of them).
 name: soft_resume
 solver: {method: soft}
 breakage: {strength_at_1mm: 2.0e5}
@@ -16,4 +16,4 @@ output:
   final_average: 0.002
   images: false
   vtk: false
-  checkpoint_every: 0.1
+  checkpoint_every: 1.0e-9      # written at every checkpoint step (the test kills right after one)

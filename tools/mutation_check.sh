@@ -1,0 +1,116 @@
+#!/usr/bin/env bash
+# The mutation check: breaks the code (or a test's set-up) the way each claim of the test suite
+# says it cannot be broken, one mutation at a time, and reports which tests catch each. Every
+# mutation should be caught by at least one test (for threads-reverse-sum: two, one a unit test).
+#
+#   bash tools/mutation_check.sh [--full] [NAME...]
+#
+# It works on a copy of the tree (git ls-files: tracked and new files) in a temporary folder, built with its own build
+# folder, so the working tree is never touched. Each mutation is an exact text replacement that
+# must match once (a mutation that no longer applies is an error, not a pass). Per mutation the
+# tests of its family are run (the ctest -R filter below; --full: the whole suite), after a
+# baseline run that must pass. slurm-drops-grid-sets runs tests/slurm/test_slurm.sh (root or sudo,
+# slurm-wlm and munge; `make test-slurm` installs them) and is reported "not run" without them.
+# About 10 minutes on two cores.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+full=0
+only=()
+for a in "$@"; do
+    case "$a" in
+        --full) full=1 ;;
+        -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+        *) only+=("$a") ;;
+    esac
+done
+jobs=${JOBS:-2}
+
+# name | file | text | replacement | ctest -R filter of the tests that should catch it
+# (fields separated by '|'; \n in text and replacement is a newline)
+mutations=$(cat <<'EOF'
+semicolon-name|tests/unit/test_bed_file.cpp|round-trip in version 2, and a bed without springs|round-trip in version 2; a bed without springs|^bed file
+threads-reverse-sum|src/physics/soft_contact_forces.cpp|for (std::uint32_t e = incident_begin_[i]; e < incident_begin_[i + 1]; ++e) {|for (std::uint32_t e = incident_begin_[i + 1]; e-- > incident_begin_[i];) {|^soft
+capture-drops-springs|src/run/run_state.cpp|    c.springs = ctx.engine->shear_springs();\n||^resume|^soft
+capture-drops-fines|src/run/run_state.cpp|    c.fines_kg = ctx.fines_kg;\n||^resume
+capture-drops-drive|src/run/run_state.cpp|    c.drive = drive;\n||^resume
+capture-drops-contact-max|src/run/run_state.cpp|    c.preparation.max_contact_N = ctx.contacts.max_contact_N;\n||^resume
+slurm-drops-grid-sets|src/sweep/sweep_slurm.cpp|    sets+=(--set "${keys[k]}=${values[k]}")\n||SLURM
+strength-2pc-low|src/physics/breakage_rule.cpp|return model.strength_at_1mm * std::pow(|return 0.98 * model.strength_at_1mm * std::pow(|^brazilian
+sweep-restarts-killed-run|src/sweep/sweep_local.cpp|    if (resume) args.push_back("--resume");\n||^sweep
+frames-late|src/run/pile_drive.cpp|d.depth() + 1e-12 >= frames_at[d.next_frame]|d.depth() + 1e-12 >= frames_at[d.next_frame] + 5e-5|^frames|^pictures
+tmpfs-unavailable|tests/scenario/test_stops.cpp|mount("tmpfs", mount_point.c_str(), "tmpfs"|mount("tmpfs", mount_point.c_str(), "no-such-fs"|^stops
+walls-take-weight|src/physics/soft_contact_forces.cpp|    c.mu = std::min(A.mu, mu_b);|    c.mu = std::max(A.mu, mu_b);|^soft
+EOF
+)
+
+work=$(mktemp -d /tmp/crushbox-mutation.XXXXXX)
+trap 'rm -rf "$work"' EXIT
+echo "mutation check: copying the tree to $work"
+(cd "$root" && git ls-files -z --cached --others --exclude-standard | xargs -0 cp --parents -t "$work")
+build="$work/build"
+
+build_tree() { cmake --build "$build" -j "$jobs" > "$work/build.log" 2>&1; }
+# the tests of `filter` that fail or are skipped, one per line ("name (Failed)" / "name (Skipped)")
+run_tests() {
+    local filter=$1
+    local args=(-j "$jobs")
+    [ "$full" = 1 ] || args+=(-R "$filter")
+    (cd "$build" && ctest "${args[@]}" > "$work/ctest.log" 2>&1) || true
+    sed -n 's/^[[:space:]]*[0-9]\+ - \(.*\) (\([^()]*\))$/\1 (\2)/p' "$work/ctest.log" | sort -u
+}
+have_slurm() { command -v slurmctld >/dev/null && command -v munged >/dev/null && { [ "$(id -u)" = 0 ] || sudo -n true 2>/dev/null; }; }
+run_slurm() { bash "$work/tests/slurm/test_slurm.sh" "$build/crushbox" > "$work/slurm.log" 2>&1 && echo pass || echo fail; }
+
+cmake -S "$work" -B "$build" -DCMAKE_BUILD_TYPE=Release > /dev/null
+echo "mutation check: building (first build, a few minutes)"
+build_tree || { tail -n 30 "$work/build.log"; echo "mutation check: the unmutated tree does not build" >&2; exit 1; }
+
+# the baseline: every filter's tests pass on the unmutated tree
+filters=$(cut -d'|' -f5- <<< "$mutations" | grep -v '^SLURM$' | paste -sd'|')
+baseline=$(run_tests "$filters")
+if [ -n "$baseline" ]; then
+    echo "mutation check: the unmutated tree fails these tests, fix them first:" >&2
+    echo "$baseline" >&2
+    exit 1
+fi
+
+report="$work/report.md"
+printf '| mutation | caught by |\n|---|---|\n' > "$report"
+missed=0
+while IFS='|' read -r name file text replacement filter rest; do
+    [ -n "$rest" ] && filter="$filter|$rest"
+    if [ ${#only[@]} -gt 0 ] && [[ ! " ${only[*]} " == *" $name "* ]]; then continue; fi
+    echo "mutation check: $name ($file)"
+    cp "$work/$file" "$work/$file.orig"
+    python3 - "$work/$file" "$text" "$replacement" <<'PY' || { echo "mutation $name no longer applies to $file" >&2; exit 1; }
+import sys
+path, text, repl = sys.argv[1], sys.argv[2].replace('\\n', '\n'), sys.argv[3].replace('\\n', '\n')
+s = open(path).read()
+if s.count(text) != 1:
+    sys.exit(1)
+open(path, 'w').write(s.replace(text, repl))
+PY
+    caught=""
+    if ! build_tree; then
+        caught="the build"
+    elif [ "$filter" = SLURM ]; then
+        if have_slurm; then
+            if [ "$(run_slurm)" = fail ]; then
+                caught="tests/slurm/test_slurm.sh ($(grep -m1 'FAILED' "$work/slurm.log" | sed 's/^test-slurm: //'))"
+            fi
+        else
+            caught="not run (no Slurm here: make test-slurm installs it)"
+        fi
+    else
+        caught=$(run_tests "$filter" | sed 's/$/;/' | tr '\n' ' ' | sed 's/; $//')
+    fi
+    if [ -z "$caught" ]; then caught="**nothing**"; missed=$((missed + 1)); fi
+    printf '| %s | %s |\n' "$name" "$caught" >> "$report"
+    mv "$work/$file.orig" "$work/$file"
+    touch "$work/$file"
+done <<< "$mutations"
+build_tree   # back to the unmutated binaries (nothing is kept, but a failed restore would show)
+
+echo
+cat "$report"
+[ "$missed" = 0 ] || { echo "mutation check: $missed mutation(s) caught by no test" >&2; exit 1; }
