@@ -30,10 +30,11 @@ jobs=${JOBS:-2}
 mutations=$(cat <<'EOF'
 semicolon-name|tests/unit/test_bed_file.cpp|round-trip in version 2, and a bed without springs|round-trip in version 2; a bed without springs|^bed file
 threads-reverse-sum|src/physics/soft_contact_forces.cpp|for (std::uint32_t e = incident_begin_[i]; e < incident_begin_[i + 1]; ++e) {|for (std::uint32_t e = incident_begin_[i + 1]; e-- > incident_begin_[i];) {|^soft
-capture-drops-springs|src/run/run_state.cpp|    c.springs = ctx.engine->shear_springs();\n||^resume|^soft
-capture-drops-fines|src/run/run_state.cpp|    c.fines_kg = ctx.fines_kg;\n||^resume
-capture-drops-drive|src/run/run_state.cpp|    c.drive = drive;\n||^resume
-capture-drops-contact-max|src/run/run_state.cpp|    c.preparation.max_contact_N = ctx.contacts.max_contact_N;\n||^resume
+capture-drops-springs|src/run/run_state.cpp|    c.springs = ctx.engine->shear_springs();\n||^resume|^soft|^run state
+capture-drops-fines|src/run/run_state.cpp|    c.fines_kg = ctx.fines_kg;\n||^resume|^run state
+capture-drops-drive|src/run/run_state.cpp|    c.drive = drive;\n||^resume|^run state
+capture-drops-contact-max|src/run/run_state.cpp|    c.preparation.max_contact_N = ctx.contacts.max_contact_N;\n||^resume|^run state
+restore-drops-profile|src/run/run_state.cpp|    ctx.profile = c.profile;\n||^resume|^run state
 slurm-drops-grid-sets|src/sweep/sweep_slurm.cpp|    sets+=(--set "${keys[k]}=${values[k]}")\n||SLURM
 strength-2pc-low|src/physics/breakage_rule.cpp|return model.strength_at_1mm * std::pow(|return 0.98 * model.strength_at_1mm * std::pow(|^brazilian
 sweep-restarts-killed-run|src/sweep/sweep_local.cpp|    if (resume) args.push_back("--resume");\n||^sweep
@@ -71,6 +72,11 @@ baseline=$(run_tests "$filters")
 if [ -n "$baseline" ]; then
     echo "mutation check: the unmutated tree fails these tests, fix them first:" >&2
     echo "$baseline" >&2
+    exit 1
+fi
+if have_slurm && [ "$(run_slurm)" = fail ]; then
+    echo "mutation check: tests/slurm/test_slurm.sh fails on the unmutated tree:" >&2
+    tail -n 20 "$work/slurm.log" >&2
     exit 1
 fi
 
