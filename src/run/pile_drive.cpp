@@ -8,6 +8,7 @@
 #include "input_error.hpp"
 #include "number_format.hpp"
 #include "scenario_check.hpp"
+#include "stage_loop.hpp"
 
 namespace crushbox {
 namespace {
@@ -118,66 +119,94 @@ PileResult pile_result(const RunContext& ctx, const DriveState& d)
     return r;
 }
 
-void continue_drive(RunContext& ctx, DriveState& d, CsvWriter& series,
-                    const std::function<void(const DriveState&)>& after_step)
-{
-    const int k = d.pile;
-    const PileSpec& spec = ctx.scenario.piles[k];
-    const OutputSpec& out = ctx.scenario.output;
-    ctx.active_pile = k;
-    ctx.stage = "drive " + spec.name;
+namespace {
 
-    auto write_row = [&]() {
-        const PileForces m = d.row.mean();
-        series.row({spec.name, ctx.step, ctx.time_s, d.depth(), d.tip, m.tip_N, m.outer_shaft_N, m.inner_shaft_N,
-                    m.total_N(), ctx.particles.size(), ctx.crushes - d.crushes_before, max_generation(ctx.particles),
-                    ctx.wall_s()});
-        d.row = ForceSum{};
-        ctx.diagnostics.close_row();
-    };
-
-    // drive, one advance per step, rows every series_every
-    const long long steps_at_entry = ctx.step;
-    const double wall_at_entry = ctx.wall_s();
-    const double particles_at_entry = double(ctx.particles.size());
-    double particle_steps = 0;   // since entry: what the time left is scaled by
-    while (d.tip > d.tip_final + 1e-12) {
-        d.tip = std::max(d.tip - spec.advance_per_step, d.tip_final);
-        const Eigen::Vector2d origin = pile_origin(ctx, k, d.tip);
-        ctx.engine->move_pile_to(k, origin);
-        ctx.placed.back().position = origin;
-        ctx.active_depth_m = d.depth();
-        advance_step(ctx);
-
-        const PileForces& f = ctx.contacts.piles[k];
-        d.row.add(f);
-        d.recent.emplace_back(d.advance(), f);
+// a pile down by its advance each step, a series.csv row every series_every, frames at the
+// output.frames_at depths; it goes on from every step (the checkpoint step may be its last)
+class Drive final : public Stage {
+public:
+    Drive(RunContext& ctx, DriveState& d, CsvWriter& series)
+        : ctx_(ctx), d_(d), series_(series), spec_(ctx.scenario.piles[d.pile]), out_(ctx.scenario.output),
+          steps_at_entry_(ctx.step), wall_at_entry_(ctx.wall_s()), particles_at_entry_(double(ctx.particles.size()))
+    {
+        ctx.active_pile = d.pile;
+        ctx.stage = std::string(stage_name(StageKind::drive)) + " " + spec_.name;
+    }
+    StageKind kind() const override { return StageKind::drive; }
+    bool more() const override { return d_.tip > d_.tip_final + 1e-12; }
+    void before_step() override
+    {
+        d_.tip = std::max(d_.tip - spec_.advance_per_step, d_.tip_final);
+        const Eigen::Vector2d origin = pile_origin(ctx_, d_.pile, d_.tip);
+        ctx_.engine->move_pile_to(d_.pile, origin);
+        ctx_.placed.back().position = origin;
+        ctx_.active_depth_m = d_.depth();
+    }
+    void after_step() override
+    {
+        const PileForces& f = ctx_.contacts.piles[d_.pile];
+        d_.row.add(f);
+        d_.recent.emplace_back(d_.advance(), f);
         // the steps of the last final_average of advance: (advance - final_average, advance]
-        while (!d.recent.empty() && d.recent.front().first <= d.advance() - out.final_average + 1e-12) d.recent.pop_front();
-        if (d.advance() + 1e-12 >= d.next_row) {
+        while (!d_.recent.empty() && d_.recent.front().first <= d_.advance() - out_.final_average + 1e-12) d_.recent.pop_front();
+        if (d_.advance() + 1e-12 >= d_.next_row) {
             write_row();
             // the next multiple of series_every past this advance (one row per step at most)
-            d.next_row = out.series_every * (std::floor(d.advance() / out.series_every + 1e-9) + 1);
+            d_.next_row = out_.series_every * (std::floor(d_.advance() / out_.series_every + 1e-9) + 1);
         }
         // frames at the output.frames_at depths this pile passes
-        const std::vector<double>& frames_at = out.frames_at;
-        while (d.next_frame < int(frames_at.size()) && d.depth() + 1e-12 >= frames_at[d.next_frame]) {
-            save_frame(ctx);
-            ++d.next_frame;
+        const std::vector<double>& frames_at = out_.frames_at;
+        while (d_.next_frame < int(frames_at.size()) && d_.depth() + 1e-12 >= frames_at[d_.next_frame]) {
+            save_frame(ctx_);
+            ++d_.next_frame;
         }
-        if (after_step) after_step(d);
-
-        const double wall = ctx.wall_s();
-        const long long steps = ctx.step - steps_at_entry;
-        const double rate = steps / std::max(wall - wall_at_entry, 1e-9);
-        particle_steps += double(ctx.particles.size());
-        const double left = time_left(wall - wall_at_entry, particle_steps, double(steps), particles_at_entry,
-                                      double(ctx.particles.size()), (d.tip - d.tip_final) / spec.advance_per_step);
-        ctx.progress.show(ProgressInfo{ctx.stage, "depth", "m", "%.3f", d.depth(), d.surface - d.tip_final,
-                                       ctx.particles.size(), ctx.crushes, rate, wall, left},
-                          wall);
+        show_progress();
     }
-    if (d.row.steps) write_row();
+    bool finished() const override { return false; }
+
+    // the rows since the last one, averaged
+    void write_row()
+    {
+        const PileForces m = d_.row.mean();
+        series_.row({spec_.name, ctx_.step, ctx_.time_s, d_.depth(), d_.tip, m.tip_N, m.outer_shaft_N, m.inner_shaft_N,
+                     m.total_N(), ctx_.particles.size(), ctx_.crushes - d_.crushes_before, max_generation(ctx_.particles),
+                     ctx_.wall_s()});
+        d_.row = ForceSum{};
+        ctx_.diagnostics.close_row();
+    }
+
+private:
+    void show_progress()
+    {
+        const double wall = ctx_.wall_s();
+        const long long steps = ctx_.step - steps_at_entry_;
+        const double rate = steps / std::max(wall - wall_at_entry_, 1e-9);
+        particle_steps_ += double(ctx_.particles.size());
+        const double left = time_left(wall - wall_at_entry_, particle_steps_, double(steps), particles_at_entry_,
+                                      double(ctx_.particles.size()), (d_.tip - d_.tip_final) / spec_.advance_per_step);
+        ctx_.progress.show(ProgressInfo{ctx_.stage, "depth", "m", "%.3f", d_.depth(), d_.surface - d_.tip_final,
+                                        ctx_.particles.size(), ctx_.crushes, rate, wall, left},
+                           wall);
+    }
+
+    RunContext& ctx_;
+    DriveState& d_;
+    CsvWriter& series_;
+    const PileSpec& spec_;
+    const OutputSpec& out_;
+    const long long steps_at_entry_;
+    const double wall_at_entry_;
+    const double particles_at_entry_;
+    double particle_steps_ = 0;   // since entry: what the time left is scaled by
+};
+
+} // namespace
+
+void continue_drive(RunContext& ctx, DriveState& d, CsvWriter& series, const std::function<void()>& run_hook)
+{
+    Drive drive(ctx, d, series);
+    run_stage(ctx, drive, run_hook);
+    if (d.row.steps) drive.write_row();
     ctx.progress.finish();
 
     ctx.results.push_back(pile_result(ctx, d));

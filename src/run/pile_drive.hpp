@@ -44,10 +44,9 @@ void place_pile(RunContext& ctx, int k, double tip);
 // Measures the ground, places pile k start_gap above it: the state of a drive about to begin.
 DriveState start_drive(RunContext& ctx, int k);
 
-// Drives until the pile stops, writing series.csv rows; `after_step` runs after every step
-// (frames, checkpoints). Appends the pile's PileResult to ctx.results.
-void continue_drive(RunContext& ctx, DriveState& drive, CsvWriter& series_csv,
-                    const std::function<void(const DriveState&)>& after_step);
+// Drives until the pile stops, writing series.csv rows and frames; `run_hook` runs after every
+// step (the run's checkpoints, stage_loop.hpp). Appends the pile's PileResult to ctx.results.
+void continue_drive(RunContext& ctx, DriveState& drive, CsvWriter& series_csv, const std::function<void()>& run_hook);
 
 // What the summary reports of a drive, from its state now (at its end, or where a run stopped).
 PileResult pile_result(const RunContext& ctx, const DriveState& drive);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "ground_surface.hpp"
+#include "stage_loop.hpp"
 
 namespace crushbox {
 namespace {
@@ -49,18 +50,73 @@ void start_settle(RunContext& ctx, PreparationState& st)
     st.stage = "settle";
 }
 
-void settle(RunContext& ctx, CsvWriter& csv, PreparationState& st, const std::function<void()>& after_step)
-{
-    ctx.stage = "settle";
-    while (ctx.time_s < st.settle_end_s) {
-        advance_step(ctx);
-        maybe_write_row(ctx, csv, st, false);
-        const double max_time = ctx.scenario.preparation.settle.max_time;
-        show_progress(ctx, "t", "s", "%.2f", ctx.time_s - (st.settle_end_s - max_time), max_time);
-        if (ctx.time_s >= st.judge_from_s && max_speed(ctx.particles) < ctx.scenario.preparation.settle.speed_tolerance) break;
-        if (ctx.time_s < st.settle_end_s) after_step();
+// what the preparation's stages share: the run, its preparation.csv and the state a checkpoint keeps
+class PreparationStage : public Stage {
+protected:
+    PreparationStage(RunContext& ctx, CsvWriter& csv, PreparationState& st, StageKind kind)
+        : ctx_(ctx), csv_(csv), st_(st), kind_(kind), compact_(ctx.scenario.preparation.compact),
+          dt_(ctx.engine->settings().time_step)
+    {
+        ctx.stage = stage_name(kind);
     }
-}
+    StageKind kind() const override { return kind_; }
+    // the top wall's bottom face moved by `dm` (m), the wall told to be there after the step
+    void move_top_wall(double dm)
+    {
+        st_.top_wall_face_m += dm;
+        ctx_.engine->move_wall_to(Wall::top, Eigen::Vector2d(ctx_.scenario.container.width / 2,
+                                                             st_.top_wall_face_m + wall_thickness_m / 2));
+    }
+    RunContext& ctx_;
+    CsvWriter& csv_;
+    PreparationState& st_;
+    StageKind kind_;
+    const CompactSettings& compact_;
+    double dt_;   // s, the step in force (no breakage while preparing, so it stays)
+};
+
+// settle: until the fastest disc is slow (judged once the highest could have landed), or max_time
+class Settle final : public PreparationStage {
+public:
+    Settle(RunContext& ctx, CsvWriter& csv, PreparationState& st) : PreparationStage(ctx, csv, st, StageKind::settle) {}
+    bool more() const override { return ctx_.time_s < st_.settle_end_s; }
+    void after_step() override
+    {
+        maybe_write_row(ctx_, csv_, st_, false);
+        const double max_time = ctx_.scenario.preparation.settle.max_time;
+        show_progress(ctx_, "t", "s", "%.2f", ctx_.time_s - (st_.settle_end_s - max_time), max_time);
+    }
+    bool finished() const override
+    {
+        const bool slow = ctx_.time_s >= st_.judge_from_s &&
+                          max_speed(ctx_.particles) < ctx_.scenario.preparation.settle.speed_tolerance;
+        return slow || !more();
+    }
+};
+
+// load: the top wall down until the largest contact force reaches the target
+class Compact final : public PreparationStage {
+public:
+    Compact(RunContext& ctx, CsvWriter& csv, PreparationState& st) : PreparationStage(ctx, csv, st, StageKind::compact) {}
+    bool more() const override { return ctx_.contacts.max_contact_N < st_.target_N && st_.top_wall_face_m > 0; }
+    void before_step() override { move_top_wall(-compact_.wall_speed * dt_); }
+    void after_step() override
+    {
+        maybe_write_row(ctx_, csv_, st_, true);
+        show_progress(ctx_, "force", "N", "%.4g", ctx_.contacts.max_contact_N, st_.target_N);
+    }
+    bool finished() const override { return !more(); }
+};
+
+// unload: the top wall up until it carries nothing
+class Unload final : public PreparationStage {
+public:
+    Unload(RunContext& ctx, CsvWriter& csv, PreparationState& st) : PreparationStage(ctx, csv, st, StageKind::unload) {}
+    bool more() const override { return true; }
+    void before_step() override { move_top_wall(compact_.wall_speed * dt_); }
+    void after_step() override { maybe_write_row(ctx_, csv_, st_, true); }
+    bool finished() const override { return !(ctx_.contacts.wall_N[int(Wall::top)] > 0); }
+};
 
 // the top wall starts one radius above the highest disc; friction goes for the compaction
 void start_compact(RunContext& ctx, PreparationState& st)
@@ -75,47 +131,6 @@ void start_compact(RunContext& ctx, PreparationState& st)
     st.stage = "compact";
 }
 
-// load: down until the largest contact force reaches the target
-void compact(RunContext& ctx, CsvWriter& csv, PreparationState& st, const std::function<void()>& after_step)
-{
-    const CompactSettings& c = ctx.scenario.preparation.compact;
-    const double width = ctx.scenario.container.width;
-    const double dt = ctx.engine->settings().time_step;
-    ctx.stage = "compact";
-    auto loading = [&] { return ctx.contacts.max_contact_N < st.target_N && st.top_wall_face_m > 0; };
-    while (loading()) {
-        st.top_wall_face_m -= c.wall_speed * dt;
-        ctx.engine->move_wall_to(Wall::top, Eigen::Vector2d(width / 2, st.top_wall_face_m + wall_thickness_m / 2));
-        advance_step(ctx);
-        maybe_write_row(ctx, csv, st, true);
-        show_progress(ctx, "force", "N", "%.4g", ctx.contacts.max_contact_N, st.target_N);
-        if (loading()) after_step();
-    }
-    // friction comes back before the wall rises (what it locks in stays in the bed) or after it is gone
-    if (c.frictionless && c.restore_friction == "before_unload") ctx.engine->set_frictionless(false), st.frictionless = false;
-    st.stage = "unload";
-}
-
-// unload: up until the wall carries nothing, then remove it
-void unload(RunContext& ctx, CsvWriter& csv, PreparationState& st, const std::function<void()>& after_step)
-{
-    const CompactSettings& c = ctx.scenario.preparation.compact;
-    const double width = ctx.scenario.container.width;
-    const double dt = ctx.engine->settings().time_step;
-    ctx.stage = "unload";
-    for (;;) {
-        st.top_wall_face_m += c.wall_speed * dt;
-        ctx.engine->move_wall_to(Wall::top, Eigen::Vector2d(width / 2, st.top_wall_face_m + wall_thickness_m / 2));
-        advance_step(ctx);
-        maybe_write_row(ctx, csv, st, true);
-        if (!(ctx.contacts.wall_N[int(Wall::top)] > 0)) break;
-        after_step();
-    }
-    // the last row: the forces the unloaded sample leaves on the walls, as the wall goes
-    write_row(ctx, csv, true);
-    ctx.engine->remove_wall(Wall::top);
-    if (st.frictionless) ctx.engine->set_frictionless(false), st.frictionless = false;
-}
 
 } // namespace
 
@@ -140,14 +155,29 @@ double max_speed(const Particles& p)
 // each stage from where `st` stands: a resumed run enters the stage its checkpoint was made in
 void prepare_sample(RunContext& ctx, CsvWriter& csv, PreparationState& st, const std::function<void()>& after_step)
 {
+    const CompactSettings& c = ctx.scenario.preparation.compact;
     if (st.stage == "start") start_settle(ctx, st);
     if (st.stage == "settle") {
-        settle(ctx, csv, st, after_step);
-        if (ctx.scenario.preparation.compact.enabled) start_compact(ctx, st);
+        Settle settle(ctx, csv, st);
+        run_stage(ctx, settle, after_step);
+        if (c.enabled) start_compact(ctx, st);
         else st.stage = "done";
     }
-    if (st.stage == "compact") compact(ctx, csv, st, after_step);
-    if (st.stage == "unload") unload(ctx, csv, st, after_step);
+    if (st.stage == "compact") {
+        Compact compact(ctx, csv, st);
+        run_stage(ctx, compact, after_step);
+        // friction comes back before the wall rises (what it locks in stays in the bed) or after it is gone
+        if (c.frictionless && c.restore_friction == "before_unload") ctx.engine->set_frictionless(false), st.frictionless = false;
+        st.stage = "unload";
+    }
+    if (st.stage == "unload") {
+        Unload unload(ctx, csv, st);
+        run_stage(ctx, unload, after_step);
+        // the last row: the forces the unloaded sample leaves on the walls, as the wall goes
+        write_row(ctx, csv, true);
+        ctx.engine->remove_wall(Wall::top);
+        if (st.frictionless) ctx.engine->set_frictionless(false), st.frictionless = false;
+    }
     st.stage = "done";
     ctx.progress.finish();
 }

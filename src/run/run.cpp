@@ -1,8 +1,5 @@
 #include "run.hpp"
 
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <thread>
@@ -10,17 +7,15 @@
 #include "atomic_file.hpp"
 #include "bed_file.hpp"
 #include "cairo_pictures.hpp"
-#include "frame_capture.hpp"
 #include "checkpoint.hpp"
-#include "input_error.hpp"
+#include "frame_capture.hpp"
 #include "number_format.hpp"
 #include "output_columns.hpp"
 #include "pile_drive.hpp"
 #include "preparation.hpp"
 #include "run_context.hpp"
+#include "run_start.hpp"
 #include "run_state.hpp"
-#include "stop_signal.hpp"
-#include "sample_generation.hpp"
 #include "time_step_choice.hpp"
 
 namespace crushbox {
@@ -28,69 +23,6 @@ namespace crushbox {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string scenario_relative(const Scenario& s, const std::string& path)
-{
-    return (fs::path(s.folder) / path).lexically_normal().string();
-}
-
-// the discs a run starts from; a bed file is read and checked here, before any output exists
-Particles initial_particles(const Scenario& s, bool& from_bed, std::vector<ShearSpring>* springs = nullptr)
-{
-    from_bed = s.sample.source == "bed";
-    if (s.sample.source == "generate") {
-        GenerateSpec g{s.sample.generate.count, s.sample.generate.radius, s.sample.generate.radius_spread,
-                       s.sample.generate.pattern == "random"};
-        try {
-            return generate_sample(g, s.container.width, s.container.height, std::uint64_t(s.seed)).discs;
-        } catch (const std::invalid_argument& e) {
-            throw InputError(Problem{s.file, 0, 0, "sample.generate", std::string(e.what()) + " (fewer or smaller discs, or a wider container)"});
-        }
-    }
-    if (s.sample.source == "discs") {
-        Particles p;
-        for (const auto& [x, y, r] : s.sample.discs) p.add(Disc{-1, x, y, r, 0, 0, 0, 0});
-        return p;
-    }
-    const std::string path = scenario_relative(s, s.sample.bed);
-    Bed bed = read_bed(path);
-    if (std::abs(bed.width - s.container.width) > 1e-9 * s.container.width)
-        throw InputError(Problem{path, 0, 0, "sample.bed",
-                                 "the bed's container is " + format_number(bed.width) + " m wide, the scenario's " +
-                                     format_number(s.container.width) + " m (they must match)"});
-    if (springs) *springs = bed.springs;
-    return bed.discs;
-}
-
-// a folder must be creatable and writable; `create` = false removes what the probe made
-bool writable_folder(const fs::path& dir, bool create)
-{
-    std::error_code ec;
-    const bool existed = fs::exists(dir);
-    fs::create_directories(dir, ec);
-    const std::string probe = (dir / ".crushbox-write-test").string();
-    std::FILE* f = ec ? nullptr : std::fopen(probe.c_str(), "w");
-    if (f) {
-        std::fclose(f);
-        fs::remove(probe);
-    }
-    if (!create && !existed) fs::remove_all(dir, ec);
-    return f != nullptr;
-}
-
-void open_out_dir(const std::string& dir)
-{
-    if (!writable_folder(dir, true))
-        throw InputError(Problem{dir, 0, 0, "output.directory",
-                                 "cannot create or write the output folder (a writable folder is needed)"});
-}
-
-// what a fresh run replaces: the files of an earlier run in the same folder
-void clear_earlier_run(const std::string& dir)
-{
-    for (const char* name : {"frames", "charts", "state", "summary.yaml", "particles_final.csv"})
-        fs::remove_all(fs::path(dir) / name);
-}
 
 void write_particles_final(RunContext& ctx)
 {
@@ -199,89 +131,11 @@ std::string default_out_dir(const Scenario& s)
 
 namespace {
 
-// frames/NNNN* written after the checkpoint: a resumed run writes them again
-void remove_frames_from(const std::string& out_dir, int first_index)
+// the run's context for `s`: its limits, breakage model and pile outlines
+void set_up(RunContext& ctx, const RunOptions& options, const TimeStepChoice& time_step)
 {
-    std::error_code ec;
-    const fs::path dir = fs::path(out_dir) / "frames";
-    if (!fs::is_directory(dir, ec)) return;
-    std::vector<fs::path> stale;
-    for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
-        const std::string stem = e.path().stem().string();
-        if (stem.size() < 4) continue;
-        const std::string digits = stem.substr(stem.size() - 4);
-        if (digits.find_first_not_of("0123456789") == std::string::npos && std::stoi(digits) >= first_index)
-            stale.push_back(e.path());
-    }
-    for (const fs::path& p : stale) fs::remove(p, ec);
-}
-
-// where a resumed run goes on from, for the user
-std::string resume_point(const Scenario& s, const Checkpoint& c)
-{
-    std::string where = "step " + std::to_string(c.step) + ", ";
-    if (c.preparation.stage != "done")
-        return where + "preparation (" + c.preparation.stage + ", t = " + format_number(c.time_s) + " s)";
-    return where + "pile " + s.piles[c.drive.pile].name + " at depth " + format_number(c.drive.depth()) + " m";
-}
-
-// a checkpoint that this scenario cannot continue from (it was checked to be this scenario's)
-void check_fits(const Scenario& s, const Checkpoint& c, const std::string& path)
-{
-    const int piles = int(s.piles.size());
-    const bool fits = c.preparation.stage != "done" ? c.results.empty() && c.drive.pile == -1
-                                                    : c.drive.pile >= 0 && c.drive.pile < piles &&
-                                                          int(c.results.size()) == c.drive.pile;
-    if (!fits)
-        throw InputError(Problem{path, 0, 0, "", "the checkpoint's piles do not fit the scenario (run without --resume)"});
-}
-
-} // namespace
-
-void run_scenario(const Scenario& s, const RunOptions& options)
-{
-    const std::uint64_t scenario_id = fingerprint(options.resolved_yaml);
-    auto notice = [&](const std::string& text) {
-        if (options.notice) options.notice(text);
-    };
-    const fs::path summary_path = fs::path(options.out_dir) / "summary.yaml";
-
-    // everything that can be bad input is looked at before the folder is touched
-    const bool resuming = options.resume && fs::exists(checkpoint_path(options.out_dir));
-    Checkpoint resumed;
-    bool from_bed = false;
-    Particles particles;
-    std::vector<ShearSpring> bed_springs;   // a soft bed's frictional stress
-    if (resuming) {
-        resumed = read_checkpoint(options.out_dir);
-        if (resumed.scenario_fingerprint != scenario_id)
-            throw InputError(Problem{checkpoint_path(options.out_dir), 0, 0, "",
-                                     "the checkpoint belongs to another scenario or other --set values (resume with "
-                                     "the same ones, or run without --resume)"});
-        check_fits(s, resumed, checkpoint_path(options.out_dir));
-    } else {
-        if (options.resume && fs::exists(summary_path))
-            throw InputError(Problem{options.out_dir, 0, 0, "",
-                                     "this run has finished (summary.yaml exists, no checkpoint): nothing to resume "
-                                     "(run without --resume to start again)"});
-        particles = initial_particles(s, from_bed, &bed_springs);
-        if (!from_bed && !s.preparation.save_bed.empty() &&
-            !writable_folder(fs::path(scenario_relative(s, s.preparation.save_bed)).parent_path(), false))
-            throw InputError(Problem{s.file, 0, 0, "preparation.save_bed",
-                                     "cannot write '" + scenario_relative(s, s.preparation.save_bed) +
-                                         "' (a path in a writable folder)"});
-    }
-    // time_step: auto follows the smallest disc present, so a resumed run takes the step it had
-    const TimeStepChoice time_step = choose_time_step(s, resuming ? resumed.particles : particles);
-    if (options.resume && !resuming)
-        notice("nothing to resume in " + options.out_dir + " (no checkpoint): the run starts from the beginning");
-    if (!options.resume && fs::exists(summary_path))
-        notice(options.out_dir + " holds a finished run: it is replaced");
-    open_out_dir(options.out_dir);
-
-    RunContext ctx(s);
+    const Scenario& s = ctx.scenario;
     ctx.out_dir = options.out_dir;
-    ctx.particles = std::move(particles);
     ctx.progress.enable(options.progress && !options.quiet);
     ctx.health.container_width = s.container.width;
     ctx.health.container_height = s.container.height;
@@ -291,101 +145,101 @@ void run_scenario(const Scenario& s, const RunOptions& options)
     ctx.health.critical_time_step = time_step.critical_s;
     ctx.breakage = breakage_model(s);
     for (const PileSpec& p : s.piles) ctx.outlines.push_back(make_outline(p));
+}
 
-    // the output files: new, or cut back to the checkpoint and continued
-    const std::string series_path = ctx.out_dir + "/series.csv", crush_path = ctx.out_dir + "/crush_events.csv";
-    const std::string preparation_path = ctx.out_dir + "/preparation.csv";
-    if (resuming) {
-        fs::resize_file(series_path, resumed.series_bytes);
-        fs::resize_file(crush_path, resumed.crush_bytes);
-        fs::resize_file(preparation_path, resumed.preparation_bytes);
-        fs::remove(summary_path);   // of a run stopped unhealthy
-        remove_frames_from(ctx.out_dir, resumed.frames_written);
-    } else {
-        clear_earlier_run(ctx.out_dir);
-        write_file_atomically(ctx.out_dir + "/run.yaml", "# crushbox " + options.version + "\n# command: " +
-                                                             options.command_line + "\n# " + time_step.explain() +
-                                                             "\n" + options.resolved_yaml);
-    }
-    CsvWriter preparation(preparation_path, csv_columns("preparation.csv"), resuming);
-    CsvWriter series(series_path, csv_columns("series.csv"), resuming);
-    ctx.crush_log = CsvWriter(crush_path, csv_columns("crush_events.csv"), resuming);
+// a fresh engine: the container and the discs (and a soft bed's springs)
+void build_engine(RunContext& ctx, const RunStart& start, const TimeStepChoice& time_step)
+{
+    const Scenario& s = ctx.scenario;
+    ctx.engine = make_engine(engine_settings(s, time_step.seconds));
+    add_container(*ctx.engine, s.container);
+    for (std::size_t i = 0; i < ctx.particles.size(); ++i) ctx.engine->add_disc(ctx.particles.get(i), disc_material(s));
+    if (s.solver.method == "soft") ctx.engine->set_shear_springs(start.bed_springs);
+}
 
-    // the engine: container and discs, or the state of the checkpoint
-    PreparationState prep;
-    prep.stage = from_bed ? "done" : "start";
-    DriveState drive;
-    std::unique_ptr<Checkpoint> last;   // the state at the last checkpoint step
-    if (resuming) {
-        restore_run_state(ctx, resumed);
-        prep = resumed.preparation;
-        drive = resumed.drive;
-        notice("resumed " + ctx.out_dir + " at " + resume_point(s, resumed));
-        last = std::make_unique<Checkpoint>(std::move(resumed));
-    } else {
-        ctx.engine = make_engine(engine_settings(s, time_step.seconds));
-        add_container(*ctx.engine, s.container);
-        for (std::size_t i = 0; i < ctx.particles.size(); ++i) ctx.engine->add_disc(ctx.particles.get(i), disc_material(s));
-        if (s.solver.method == "soft") ctx.engine->set_shear_springs(bed_springs);
-    }
+// the prepared sample, written as a bed when preparation.save_bed asks
+void save_bed(const RunContext& ctx)
+{
+    const Scenario& s = ctx.scenario;
+    if (s.preparation.save_bed.empty()) return;
+    const std::string path = scenario_relative(s, s.preparation.save_bed);
+    if (fs::path(path).has_parent_path()) fs::create_directories(fs::path(path).parent_path());
+    write_bed(path, Bed{s.container.width, s.container.height, ctx.particles, ctx.engine->shear_springs()});
+}
 
-    // after every step: a signal stops the run with the last checkpoint; at every checkpoint step
-    // (output.checkpoint_steps) the state is captured, written when output.checkpoint_every has
-    // passed, and the engine rebuilt from it
-    double last_written_s = ctx.wall_s();
-    const long long grid = s.output.checkpoint_steps;
-    auto after_step = [&]() {
-        if (const int signal = stop_signal()) {
-            if (!last)
-                throw Stopped(signal, "stopped at step " + std::to_string(ctx.step) +
-                                          (grid == 0 ? " (output.checkpoint_steps 0: no checkpoints)"
-                                                     : ", before the first checkpoint step") + ": nothing to resume");
-            write_checkpoint(ctx.out_dir, *last);
-            throw Stopped(signal, "stopped at step " + std::to_string(ctx.step) + "; --resume goes on from " +
-                                      resume_point(s, *last));
-        }
-        if (grid == 0 || ctx.step % grid != 0) return;
-        auto c = std::make_unique<Checkpoint>(capture_run_state(ctx, prep, drive, scenario_id));
-        if (ctx.wall_s() - last_written_s >= s.output.checkpoint_every) {
-            write_checkpoint(ctx.out_dir, *c);
-            last_written_s = ctx.wall_s();
-        }
-        rebuild_engine(ctx, *c);
-        last = std::move(c);
-    };
+// what the user needs to look at an unhealthy run: the summary so far, a last frame, the checkpoint
+void write_failure(RunContext& ctx, const DriveState& drive, const std::string& reason, const Checkpoint* last)
+{
+    std::vector<PileResult> results = ctx.results;
+    if (ctx.active_pile >= 0 && drive.pile == ctx.active_pile) results.push_back(pile_result(ctx, drive));
+    save_frame(ctx);
+    write_summary(ctx, results, reason);
+    if (last) write_checkpoint(ctx.out_dir, *last);
+}
 
-    try {
-        // prepare (unless the sample is a prepared bed), then the piles one after another
-        if (prep.stage != "done") {
-            prepare_sample(ctx, preparation, prep, after_step);
-            if (!s.preparation.save_bed.empty()) {
-                const std::string path = scenario_relative(s, s.preparation.save_bed);
-                if (fs::path(path).has_parent_path()) fs::create_directories(fs::path(path).parent_path());
-                write_bed(path, Bed{s.container.width, s.container.height, ctx.particles, ctx.engine->shear_springs()});
-            }
-        }
-        ctx.breakage_on = s.breakage.enabled;
-        for (int k = int(ctx.results.size()); k < int(s.piles.size()); ++k) {
-            if (drive.pile != k) drive = start_drive(ctx, k);
-            continue_drive(ctx, drive, series, [&](const DriveState&) { after_step(); });
-        }
-    } catch (const HealthError& e) {
-        // what the user needs to look at the failure: the summary so far, a last frame, the checkpoint
-        std::vector<PileResult> results = ctx.results;
-        if (ctx.active_pile >= 0 && drive.pile == ctx.active_pile) results.push_back(pile_result(ctx, drive));
-        save_frame(ctx);
-        write_summary(ctx, results, e.what());
-        if (last) write_checkpoint(ctx.out_dir, *last);
-        throw;
-    }
-
+// a finished run: the final particles, the last frame, the charts, the summary; no checkpoint left
+void write_finish(RunContext& ctx)
+{
     write_particles_final(ctx);
     if (!frame_saved_at_end(ctx)) save_frame(ctx);   // the end, unless the last frames_at frame is it
-    if (s.output.images) draw_charts(series_path, ctx.out_dir);
+    if (ctx.scenario.output.images) draw_charts(ctx.out_dir + "/series.csv", ctx.out_dir);
     write_summary(ctx, ctx.results);
     std::error_code ec;
     fs::remove(checkpoint_path(ctx.out_dir), ec);
     fs::remove(fs::path(ctx.out_dir) / "state", ec);   // only when empty
+}
+
+} // namespace
+
+void run_scenario(const Scenario& s, const RunOptions& options)
+{
+    // everything that can be bad input is looked at before the folder is touched
+    const std::uint64_t scenario_id = fingerprint(options.resolved_yaml);
+    RunStart start = read_run_start(s, options, scenario_id);
+    // time_step: auto follows the smallest disc present, so a resumed run takes the step it had
+    const TimeStepChoice time_step = choose_time_step(s, start.resuming ? start.resumed.particles : start.particles);
+    open_run_folder(s, options, start, time_step);
+
+    RunContext ctx(s);
+    set_up(ctx, options, time_step);
+    CsvWriter preparation(ctx.out_dir + "/preparation.csv", csv_columns("preparation.csv"), start.resuming);
+    CsvWriter series(ctx.out_dir + "/series.csv", csv_columns("series.csv"), start.resuming);
+    ctx.crush_log = CsvWriter(ctx.out_dir + "/crush_events.csv", csv_columns("crush_events.csv"), start.resuming);
+
+    // the engine and the stages' state: new, or the checkpoint's
+    PreparationState prep;
+    prep.stage = start.from_bed ? "done" : "start";
+    DriveState drive;
+    std::unique_ptr<Checkpoint> last;
+    if (start.resuming) {
+        restore_run_state(ctx, start.resumed);
+        prep = start.resumed.preparation;
+        drive = start.resumed.drive;
+        if (options.notice) options.notice("resumed " + ctx.out_dir + " at " + resume_point(s, start.resumed));
+        last = std::make_unique<Checkpoint>(std::move(start.resumed));
+    } else {
+        ctx.particles = std::move(start.particles);
+        build_engine(ctx, start, time_step);
+    }
+    CheckpointHook after_step(ctx, prep, drive, scenario_id, std::move(last));
+    const std::function<void()> hook = [&] { after_step(); };
+
+    // prepare (unless the sample is a prepared bed), then the piles one after another
+    try {
+        if (prep.stage != "done") {
+            prepare_sample(ctx, preparation, prep, hook);
+            save_bed(ctx);
+        }
+        ctx.breakage_on = s.breakage.enabled;
+        for (int k = int(ctx.results.size()); k < int(s.piles.size()); ++k) {
+            if (drive.pile != k) drive = start_drive(ctx, k);
+            continue_drive(ctx, drive, series, hook);
+        }
+    } catch (const HealthError& e) {
+        write_failure(ctx, drive, e.what(), after_step.last());
+        throw;
+    }
+    write_finish(ctx);
 }
 
 } // namespace crushbox

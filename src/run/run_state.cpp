@@ -5,6 +5,8 @@
 
 #include "atomic_file.hpp"
 #include "run.hpp"
+#include "run_start.hpp"
+#include "stop_signal.hpp"
 
 namespace crushbox {
 namespace {
@@ -81,6 +83,35 @@ void restore_run_state(RunContext& ctx, const Checkpoint& c)
     ctx.contacts.max_contact_N = c.preparation.max_contact_N;
     ctx.contacts.wall_N[int(Wall::top)] = c.preparation.top_wall_N;
     rebuild_engine(ctx, c);
+}
+
+CheckpointHook::CheckpointHook(RunContext& ctx, const PreparationState& preparation, const DriveState& drive,
+                               std::uint64_t scenario_fingerprint, std::unique_ptr<Checkpoint> last)
+    : ctx_(ctx), preparation_(preparation), drive_(drive), scenario_fingerprint_(scenario_fingerprint),
+      last_(std::move(last)), last_written_s_(ctx.wall_s())
+{
+}
+
+void CheckpointHook::operator()()
+{
+    const long long grid = ctx_.scenario.output.checkpoint_steps;
+    if (const int signal = stop_signal()) {
+        if (!last_)
+            throw Stopped(signal, "stopped at step " + std::to_string(ctx_.step) +
+                                      (grid == 0 ? " (output.checkpoint_steps 0: no checkpoints)"
+                                                 : ", before the first checkpoint step") + ": nothing to resume");
+        write_checkpoint(ctx_.out_dir, *last_);
+        throw Stopped(signal, "stopped at step " + std::to_string(ctx_.step) + "; --resume goes on from " +
+                                  resume_point(ctx_.scenario, *last_));
+    }
+    if (grid == 0 || ctx_.step % grid != 0) return;
+    auto c = std::make_unique<Checkpoint>(capture_run_state(ctx_, preparation_, drive_, scenario_fingerprint_));
+    if (ctx_.wall_s() - last_written_s_ >= ctx_.scenario.output.checkpoint_every) {
+        write_checkpoint(ctx_.out_dir, *c);
+        last_written_s_ = ctx_.wall_s();
+    }
+    rebuild_engine(ctx_, *c);
+    last_ = std::move(c);
 }
 
 } // namespace crushbox

@@ -9,6 +9,7 @@
 // From then on both go through the same operations, so a run resumed from any written checkpoint
 // repeats the uninterrupted run bit for bit. The cost is measured in the README (Exact resume).
 #include <cstdint>
+#include <memory>
 
 #include "checkpoint.hpp"
 #include "run_context.hpp"
@@ -30,5 +31,26 @@ void rebuild_engine(RunContext& ctx, const Checkpoint& checkpoint);
 
 // Everything of ctx from a checkpoint read back (a resumed run), the engine rebuilt.
 void restore_run_state(RunContext& ctx, const Checkpoint& checkpoint);
+
+// The run's hook after each step (stage_loop.hpp): a stop signal ends the run by writing the last
+// checkpoint and throwing Stopped; at each checkpoint step (output.checkpoint_steps) the state is
+// captured, written once output.checkpoint_every of wall time has passed, and the engine rebuilt
+// from it. `last`: the checkpoint a resumed run started from, or none.
+class CheckpointHook {
+public:
+    CheckpointHook(RunContext& ctx, const PreparationState& preparation, const DriveState& drive,
+                   std::uint64_t scenario_fingerprint, std::unique_ptr<Checkpoint> last);
+    void operator()();
+    // the state at the last checkpoint step, or nullptr before the first
+    const Checkpoint* last() const { return last_.get(); }
+
+private:
+    RunContext& ctx_;
+    const PreparationState& preparation_;
+    const DriveState& drive_;
+    std::uint64_t scenario_fingerprint_;
+    std::unique_ptr<Checkpoint> last_;
+    double last_written_s_;
+};
 
 } // namespace crushbox

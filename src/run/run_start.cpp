@@ -1,0 +1,174 @@
+#include "run_start.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "atomic_file.hpp"
+#include "bed_file.hpp"
+#include "input_error.hpp"
+#include "number_format.hpp"
+#include "sample_generation.hpp"
+
+namespace crushbox {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// the discs a run starts from; a bed file is read and checked here, before any output exists
+Particles initial_particles(const Scenario& s, bool& from_bed, std::vector<ShearSpring>* springs = nullptr)
+{
+    from_bed = s.sample.source == "bed";
+    if (s.sample.source == "generate") {
+        GenerateSpec g{s.sample.generate.count, s.sample.generate.radius, s.sample.generate.radius_spread,
+                       s.sample.generate.pattern == "random"};
+        try {
+            return generate_sample(g, s.container.width, s.container.height, std::uint64_t(s.seed)).discs;
+        } catch (const std::invalid_argument& e) {
+            throw InputError(Problem{s.file, 0, 0, "sample.generate", std::string(e.what()) + " (fewer or smaller discs, or a wider container)"});
+        }
+    }
+    if (s.sample.source == "discs") {
+        Particles p;
+        for (const auto& [x, y, r] : s.sample.discs) p.add(Disc{-1, x, y, r, 0, 0, 0, 0});
+        return p;
+    }
+    const std::string path = scenario_relative(s, s.sample.bed);
+    Bed bed = read_bed(path);
+    if (std::abs(bed.width - s.container.width) > 1e-9 * s.container.width)
+        throw InputError(Problem{path, 0, 0, "sample.bed",
+                                 "the bed's container is " + format_number(bed.width) + " m wide, the scenario's " +
+                                     format_number(s.container.width) + " m (they must match)"});
+    if (springs) *springs = bed.springs;
+    return bed.discs;
+}
+
+// a folder must be creatable and writable; `create` = false removes what the probe made
+bool writable_folder(const fs::path& dir, bool create)
+{
+    std::error_code ec;
+    const bool existed = fs::exists(dir);
+    fs::create_directories(dir, ec);
+    const std::string probe = (dir / ".crushbox-write-test").string();
+    std::FILE* f = ec ? nullptr : std::fopen(probe.c_str(), "w");
+    if (f) {
+        std::fclose(f);
+        fs::remove(probe);
+    }
+    if (!create && !existed) fs::remove_all(dir, ec);
+    return f != nullptr;
+}
+
+void open_out_dir(const std::string& dir)
+{
+    if (!writable_folder(dir, true))
+        throw InputError(Problem{dir, 0, 0, "output.directory",
+                                 "cannot create or write the output folder (a writable folder is needed)"});
+}
+
+// what a fresh run replaces: the files of an earlier run in the same folder
+void clear_earlier_run(const std::string& dir)
+{
+    for (const char* name : {"frames", "charts", "state", "summary.yaml", "particles_final.csv"})
+        fs::remove_all(fs::path(dir) / name);
+}
+
+// frames/NNNN* written after the checkpoint: a resumed run writes them again
+void remove_frames_from(const std::string& out_dir, int first_index)
+{
+    std::error_code ec;
+    const fs::path dir = fs::path(out_dir) / "frames";
+    if (!fs::is_directory(dir, ec)) return;
+    std::vector<fs::path> stale;
+    for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+        const std::string stem = e.path().stem().string();
+        if (stem.size() < 4) continue;
+        const std::string digits = stem.substr(stem.size() - 4);
+        if (digits.find_first_not_of("0123456789") == std::string::npos && std::stoi(digits) >= first_index)
+            stale.push_back(e.path());
+    }
+    for (const fs::path& p : stale) fs::remove(p, ec);
+}
+
+// a checkpoint that this scenario cannot continue from (it was checked to be this scenario's)
+void check_fits(const Scenario& s, const Checkpoint& c, const std::string& path)
+{
+    const int piles = int(s.piles.size());
+    const bool fits = c.preparation.stage != "done" ? c.results.empty() && c.drive.pile == -1
+                                                    : c.drive.pile >= 0 && c.drive.pile < piles &&
+                                                          int(c.results.size()) == c.drive.pile;
+    if (!fits)
+        throw InputError(Problem{path, 0, 0, "", "the checkpoint's piles do not fit the scenario (run without --resume)"});
+}
+
+} // namespace
+
+std::string scenario_relative(const Scenario& s, const std::string& path)
+{
+    return (fs::path(s.folder) / path).lexically_normal().string();
+}
+
+std::string resume_point(const Scenario& s, const Checkpoint& c)
+{
+    std::string where = "step " + std::to_string(c.step) + ", ";
+    if (c.preparation.stage != "done")
+        return where + "preparation (" + c.preparation.stage + ", t = " + format_number(c.time_s) + " s)";
+    return where + "pile " + s.piles[c.drive.pile].name + " at depth " + format_number(c.drive.depth()) + " m";
+}
+
+RunStart read_run_start(const Scenario& s, const RunOptions& options, std::uint64_t scenario_id)
+{
+    RunStart start;
+    start.resuming = options.resume && fs::exists(checkpoint_path(options.out_dir));
+    if (start.resuming) {
+        start.resumed = read_checkpoint(options.out_dir);
+        if (start.resumed.scenario_fingerprint != scenario_id)
+            throw InputError(Problem{checkpoint_path(options.out_dir), 0, 0, "",
+                                     "the checkpoint belongs to another scenario or other --set values (resume with "
+                                     "the same ones, or run without --resume)"});
+        check_fits(s, start.resumed, checkpoint_path(options.out_dir));
+        return start;
+    }
+    if (options.resume && fs::exists(fs::path(options.out_dir) / "summary.yaml"))
+        throw InputError(Problem{options.out_dir, 0, 0, "",
+                                 "this run has finished (summary.yaml exists, no checkpoint): nothing to resume "
+                                 "(run without --resume to start again)"});
+    start.particles = initial_particles(s, start.from_bed, &start.bed_springs);
+    if (!start.from_bed && !s.preparation.save_bed.empty() &&
+        !writable_folder(fs::path(scenario_relative(s, s.preparation.save_bed)).parent_path(), false))
+        throw InputError(Problem{s.file, 0, 0, "preparation.save_bed",
+                                 "cannot write '" + scenario_relative(s, s.preparation.save_bed) +
+                                     "' (a path in a writable folder)"});
+    return start;
+}
+
+void open_run_folder(const Scenario&, const RunOptions& options, const RunStart& start, const TimeStepChoice& time_step)
+{
+    auto notice = [&](const std::string& text) {
+        if (options.notice) options.notice(text);
+    };
+    const fs::path summary_path = fs::path(options.out_dir) / "summary.yaml";
+    if (options.resume && !start.resuming)
+        notice("nothing to resume in " + options.out_dir + " (no checkpoint): the run starts from the beginning");
+    if (!options.resume && fs::exists(summary_path))
+        notice(options.out_dir + " holds a finished run: it is replaced");
+    open_out_dir(options.out_dir);
+
+    // the output files: new, or cut back to the checkpoint and continued
+    const std::string dir = options.out_dir;
+    if (start.resuming) {
+        const Checkpoint& c = start.resumed;
+        fs::resize_file(dir + "/series.csv", c.series_bytes);
+        fs::resize_file(dir + "/crush_events.csv", c.crush_bytes);
+        fs::resize_file(dir + "/preparation.csv", c.preparation_bytes);
+        fs::remove(summary_path);   // of a run stopped unhealthy
+        remove_frames_from(dir, c.frames_written);
+    } else {
+        clear_earlier_run(dir);
+        write_file_atomically(dir + "/run.yaml", "# crushbox " + options.version + "\n# command: " + options.command_line +
+                                                     "\n# " + time_step.explain() + "\n" + options.resolved_yaml);
+    }
+}
+
+} // namespace crushbox

@@ -1,0 +1,39 @@
+#pragma once
+// What a run starts from, read and checked before its output folder is touched (a run that fails
+// on bad input writes nothing there): the scenario's discs (generated, listed or a bed file), or
+// the checkpoint of the run to resume. Then the folder: made, an earlier run's files cleared and
+// run.yaml written, or the CSV files cut back to the checkpoint.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "checkpoint.hpp"
+#include "run.hpp"
+#include "time_step_choice.hpp"
+
+namespace crushbox {
+
+struct RunStart {
+    bool resuming = false;
+    Checkpoint resumed;                     // resuming: the checkpoint read back
+    bool from_bed = false;                  // the sample is a prepared bed (no preparation)
+    Particles particles;                    // not resuming: the discs to start from
+    std::vector<ShearSpring> bed_springs;   // a soft bed's frictional stress
+};
+
+// Throws InputError: another scenario's checkpoint, a finished run to --resume, a bad bed file, an
+// unwritable save_bed.
+RunStart read_run_start(const Scenario& scenario, const RunOptions& options, std::uint64_t scenario_fingerprint);
+
+// The notices (nothing to resume, a finished run replaced), the folder, and its files as the run
+// goes on from `start`. Throws InputError when the folder cannot be written.
+void open_run_folder(const Scenario& scenario, const RunOptions& options, const RunStart& start,
+                     const TimeStepChoice& time_step);
+
+// A path of the scenario (sample.bed, preparation.save_bed) from the current folder.
+std::string scenario_relative(const Scenario& scenario, const std::string& path);
+
+// Where a resumed run goes on from, for the user: "step N, pile P at depth D m" or the stage.
+std::string resume_point(const Scenario& scenario, const Checkpoint& checkpoint);
+
+} // namespace crushbox
