@@ -7,7 +7,7 @@ JOBS ?= 2
 FUZZ_PACKAGES := clang libclang-rt-dev libomp-dev
 FUZZ_RUNS ?= 50000 400000 400000
 
-.PHONY: demo test test-slurm test-sanitize fuzz build deps fuzz-deps reproduce docs clean
+.PHONY: demo test test-slurm test-sanitize fuzz build bench deps fuzz-deps reproduce docs clean
 
 deps:
 	@missing=""; for p in $(PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
@@ -47,6 +47,11 @@ demo: deps
 	cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 	cmake --build build -j $(JOBS) --target crushbox
 	./build/crushbox run scenarios/quick.yaml --out runs/quick
+
+# the benchmarks of bench/ (build/speed_accuracy, build/box2d_overhead, build/broad_phase_order)
+bench: deps
+	cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DCRUSHBOX_BENCHMARKS=ON >/dev/null
+	cmake --build build -j $(JOBS)
 
 test: build
 	cd build && ctest --output-on-failure -j $(JOBS)
