@@ -30,33 +30,29 @@ find_package(PkgConfig REQUIRED)
 find_package(OpenMP REQUIRED)   # the soft method's threads (gcc's libgomp)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
-# the model (src/) and the adapters to Box2D and yaml-cpp, one library
-# src/ is grouped by concept (model, physics, run, files, input), third_party_adapters/ by library;
-# every folder is on the include path, so a header is named by its file name alone
-set(SOURCE_FOLDERS src/model src/physics src/run src/files src/input src/sweep
-    third_party_adapters/box2d third_party_adapters/yaml third_party_adapters/cairo)
-set(MODEL_SOURCES)
-foreach(folder ${SOURCE_FOLDERS})
-  file(GLOB folder_sources CONFIGURE_DEPENDS ${folder}/*.cpp)
-  list(APPEND MODEL_SOURCES ${folder_sources})
-endforeach()
-# headers are found by file name alone, so two folders must never hold the same name
-set(seen_names)
-foreach(folder ${SOURCE_FOLDERS})
-  file(GLOB folder_files CONFIGURE_DEPENDS ${folder}/*.hpp ${folder}/*.cpp)
-  foreach(f ${folder_files})
-    get_filename_component(name ${f} NAME)
-    if(name IN_LIST seen_names)
-      message(FATAL_ERROR "${name} exists in two source folders (${f}): give one of them another name")
-    endif()
-    list(APPEND seen_names ${name})
-  endforeach()
-endforeach()
-add_library(crushbox_model STATIC ${MODEL_SOURCES})
-target_include_directories(crushbox_model PUBLIC ${SOURCE_FOLDERS})
-target_link_libraries(crushbox_model PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE box2d::box2d yaml-cpp PkgConfig::CAIRO)
-target_compile_options(crushbox_model PRIVATE -Wall -Wextra)
+# One static library per layer (docs/code-layout.md), each linking only the layers below it, so a
+# call upward does not link; tests/check_layers.cmake checks every #include against the same order.
+# Headers are named by path from src/ or third_party_adapters/ ("physics/engine.hpp", "box2d/...").
+# Box2D, yaml-cpp and cairo are private to their adapters: no other target sees their headers.
+#   model  <-  files, physics  <-  input, box2d adapter (physics), cairo adapter (files)
+#          <-  yaml adapter (input)  <-  run  <-  sweep  <-  the program
+function(crushbox_layer name folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${folder}/*.cpp)
+  add_library(${name} STATIC ${sources})
+  target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/third_party_adapters)
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  target_link_libraries(${name} ${ARGN})
+endfunction()
+crushbox_layer(crushbox_model src/model PUBLIC Eigen3::Eigen)
 target_compile_definitions(crushbox_model PUBLIC CRUSHBOX_VERSION="${PROJECT_VERSION}")
+crushbox_layer(crushbox_files src/files PUBLIC crushbox_model)
+crushbox_layer(crushbox_physics src/physics PUBLIC crushbox_model OpenMP::OpenMP_CXX)
+crushbox_layer(crushbox_input src/input PUBLIC crushbox_files)
+crushbox_layer(crushbox_box2d third_party_adapters/box2d PUBLIC crushbox_physics PRIVATE box2d::box2d)
+crushbox_layer(crushbox_cairo third_party_adapters/cairo PUBLIC crushbox_files PRIVATE PkgConfig::CAIRO)
+crushbox_layer(crushbox_yaml third_party_adapters/yaml PUBLIC crushbox_input PRIVATE yaml-cpp)
+crushbox_layer(crushbox_run src/run PUBLIC crushbox_input crushbox_box2d crushbox_cairo)
+crushbox_layer(crushbox_sweep src/sweep PUBLIC crushbox_run crushbox_yaml)
 
 if(CRUSHBOX_FUZZ)
   # one executable per tests/fuzz/fuzz_*.cpp; nothing else is built
@@ -64,14 +60,14 @@ if(CRUSHBOX_FUZZ)
   foreach(target ${FUZZ_TARGETS})
     get_filename_component(name ${target} NAME_WE)
     add_executable(${name} ${target})
-    target_link_libraries(${name} PRIVATE crushbox_model)
+    target_link_libraries(${name} PRIVATE crushbox_sweep)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   endforeach()
   return()
 endif()
 
 add_executable(crushbox src/main.cpp)
-target_link_libraries(crushbox PRIVATE crushbox_model)
+target_link_libraries(crushbox PRIVATE crushbox_sweep)
 target_compile_options(crushbox PRIVATE -Wall -Wextra)
 
 # tests: doctest unit tests (one file per source file), and scenario tests through the real binary
@@ -79,7 +75,7 @@ enable_testing()
 include(doctest)
 file(GLOB UNIT_TESTS CONFIGURE_DEPENDS tests/unit/*.cpp)
 add_executable(crushbox_tests ${UNIT_TESTS})
-target_link_libraries(crushbox_tests PRIVATE crushbox_model doctest::doctest box2d::box2d)
+target_link_libraries(crushbox_tests PRIVATE crushbox_sweep doctest::doctest box2d::box2d)
 target_compile_options(crushbox_tests PRIVATE -Wall -Wextra)
 # every ctest entry must run exactly one doctest case: a name that CMake splits (a ';') or that
 # doctest's filter reads otherwise would run none and pass; doctest's summary line tells. A test that
@@ -93,12 +89,20 @@ doctest_discover_tests(crushbox_tests PROPERTIES ${ONE_CASE_PROPERTIES})
 
 file(GLOB SCENARIO_TESTS CONFIGURE_DEPENDS tests/scenario/*.cpp)
 add_executable(crushbox_scenario_tests ${SCENARIO_TESTS})
-target_link_libraries(crushbox_scenario_tests PRIVATE crushbox_model doctest::doctest)
+target_link_libraries(crushbox_scenario_tests PRIVATE crushbox_sweep doctest::doctest)
 target_compile_definitions(crushbox_scenario_tests PRIVATE
   CRUSHBOX_BIN="$<TARGET_FILE:crushbox>"
   CRUSHBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(crushbox_scenario_tests crushbox)
 doctest_discover_tests(crushbox_scenario_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} PROPERTIES ${ONE_CASE_PROPERTIES})
+# the layers' order on every #include (tests/check_layers.cmake); a test name with spaces
+if(POLICY CMP0110)
+  cmake_policy(SET CMP0110 NEW)
+endif()
+add_test(NAME "layers: each include names its own layer or a lower one and third-party headers stay in their adapters"
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/tests/check_layers.cmake)
+set_tests_properties("layers: each include names its own layer or a lower one and third-party headers stay in their adapters"
+                     PROPERTIES LABELS unit)
 # labels: ctest -L unit, -L scenario, -L slow (tests/test_labels.cmake, read by ctest after the
 # discovered tests)
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_SOURCE_DIR}/tests/test_labels.cmake)
@@ -109,6 +113,6 @@ if(CRUSHBOX_BENCHMARKS)
   foreach(bench ${BENCHES})
     get_filename_component(name ${bench} NAME_WE)
     add_executable(${name} ${bench})
-    target_link_libraries(${name} PRIVATE crushbox_model box2d::box2d)
+    target_link_libraries(${name} PRIVATE crushbox_sweep box2d::box2d)
   endforeach()
 endif()

@@ -19,10 +19,11 @@
 #include <memory>
 #include <vector>
 
-#include "preparation.hpp"
-#include "run.hpp"
-#include "run_context.hpp"
-#include "sample_generation.hpp"
+#include "box2d/engines.hpp"
+#include "model/sample_generation.hpp"
+#include "run/preparation.hpp"
+#include "run/run.hpp"
+#include "run/run_context.hpp"
 
 namespace {
 

@@ -19,9 +19,9 @@
 #include <string>
 #include <vector>
 
-#include "bed_file.hpp"
-#include "input_error.hpp"
-#include "z_order.hpp"
+#include "files/bed_file.hpp"
+#include "model/input_error.hpp"
+#include "model/z_order.hpp"
 
 namespace {
 

@@ -30,8 +30,8 @@
 #include <vector>
 
 #include "bench_runs.hpp"
-#include "cairo_scatter.hpp"
-#include "csv_writer.hpp"
+#include "cairo/cairo_scatter.hpp"
+#include "files/csv_writer.hpp"
 #include "speed_accuracy_grid.hpp"
 
 namespace fs = std::filesystem;

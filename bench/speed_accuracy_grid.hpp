@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "constants.hpp"
-#include "critical_time_step.hpp"
-#include "scenario.hpp"
+#include "model/constants.hpp"
+#include "model/scenario.hpp"
+#include "physics/critical_time_step.hpp"
 
 namespace speed_accuracy {
 

@@ -40,6 +40,7 @@ strength-2pc-low|src/physics/breakage_rule.cpp|return model.strength_at_1mm * st
 sweep-restarts-killed-run|src/sweep/sweep_local.cpp|    if (resume) args.push_back("--resume");\n||^sweep
 frames-late|src/run/pile_drive.cpp|d.depth() + 1e-12 >= frames_at[d.next_frame]|d.depth() + 1e-12 >= frames_at[d.next_frame] + 5e-5|^frames|^pictures
 tmpfs-unavailable|tests/scenario/test_stops.cpp|mount("tmpfs", mount_point.c_str(), "tmpfs"|mount("tmpfs", mount_point.c_str(), "no-such-fs"|^stops
+layer-upward-include|src/physics/health.cpp|#include "physics/health.hpp"\n|#include "physics/health.hpp"\n#include "run/run.hpp"\n|^layers
 walls-take-weight|src/physics/soft_contact_forces.cpp|    c.mu = std::min(A.mu, mu_b);|    c.mu = std::max(A.mu, mu_b);|^soft
 EOF
 )

@@ -32,12 +32,11 @@ run_scenes() {
     echo "same_outputs: the tiny sweep (2 beds, 4 drives)"
     "$bin" sweep "$root/tests/scenario/files/tiny_sweep.yaml" --jobs 2 --quiet --out "$dir/sweep"
     if [ -n "$paper" ]; then
-        for method in box2d soft; do
-            echo "same_outputs: 5 cm of the paper's flat pile ($method)"
-            local extra=()
-            [ "$method" = soft ] && extra=(--set solver.time_step=auto)
-            "$bin" run "$root/scenarios/flat_tip.yaml" --quiet --out "$dir/paper_$method" --set sample.bed="$(realpath "$paper")" \
-                --set solver.method=$method --set piles.0.depth=0.05 --set output.frames_at=[0.05] "${extra[@]}"
+        # the paper's flat pile with each method (scenarios/flat_tip.yaml, scenarios/soft/flat_tip.yaml)
+        for scenario in flat_tip.yaml soft/flat_tip.yaml; do
+            echo "same_outputs: 5 cm of the paper's flat pile ($scenario)"
+            "$bin" run "$root/scenarios/$scenario" --quiet --out "$dir/paper_${scenario%%/*}" --set sample.bed="$(realpath "$paper")" \
+                --set piles.0.depth=0.05 --set output.frames_at=[0.05]
         done
     fi
 }

@@ -1,5 +1,5 @@
-#include "bed_file.hpp"
-#include "atomic_file.hpp"
+#include "files/bed_file.hpp"
+#include "files/atomic_file.hpp"
 
 #include <algorithm>
 #include <cassert>
@@ -16,7 +16,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "input_error.hpp"
+#include "model/input_error.hpp"
 
 namespace crushbox {
 

@@ -38,8 +38,8 @@
 // Any change to the format gets a new version number; a reader refuses versions it does not know.
 #include <string>
 
-#include "engine.hpp"
-#include "particles.hpp"
+#include "model/bodies.hpp"
+#include "model/particles.hpp"
 
 namespace crushbox {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "atomic_file.hpp"
-#include "number_format.hpp"
+#include "files/atomic_file.hpp"
+#include "model/number_format.hpp"
 
 namespace crushbox {
 

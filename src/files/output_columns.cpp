@@ -1,4 +1,4 @@
-#include "output_columns.hpp"
+#include "files/output_columns.hpp"
 
 #include <cctype>
 #include <stdexcept>

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "vtp_writer.hpp"
+#include "files/vtp_writer.hpp"
 
 namespace crushbox {
 

@@ -1,5 +1,5 @@
-#include "vtp_writer.hpp"
-#include "atomic_file.hpp"
+#include "files/vtp_writer.hpp"
+#include "files/atomic_file.hpp"
 
 #include <charconv>
 #include <cstdlib>

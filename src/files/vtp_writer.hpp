@@ -19,7 +19,7 @@
 // Strings are VTK's ASCII form of a String array: the character codes, each string ended by 0.
 #include <string>
 
-#include "frame.hpp"
+#include "model/frame.hpp"
 
 namespace crushbox {
 

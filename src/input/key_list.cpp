@@ -1,6 +1,6 @@
-#include "key_list.hpp"
+#include "input/key_list.hpp"
 
-#include "number_format.hpp"
+#include "model/number_format.hpp"
 
 namespace crushbox {
 namespace {

@@ -1,9 +1,9 @@
-#include "key_reference.hpp"
+#include "input/key_reference.hpp"
 
 #include <algorithm>
 #include <cctype>
 
-#include "key_list.hpp"
+#include "input/key_list.hpp"
 
 namespace crushbox {
 namespace {

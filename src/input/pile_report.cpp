@@ -1,8 +1,8 @@
-#include "pile_report.hpp"
+#include "input/pile_report.hpp"
 
-#include "number_format.hpp"
-#include "pile_geometry.hpp"
-#include "scenario_check.hpp"
+#include "input/scenario_check.hpp"
+#include "model/number_format.hpp"
+#include "model/pile_geometry.hpp"
 
 namespace crushbox {
 namespace {

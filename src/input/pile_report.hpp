@@ -3,7 +3,7 @@
 // outline, edge by edge, with the face each edge is summed into (tip, outer_shaft, inner_shaft).
 #include <string>
 
-#include "scenario.hpp"
+#include "model/scenario.hpp"
 
 namespace crushbox {
 

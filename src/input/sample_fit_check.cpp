@@ -1,15 +1,15 @@
-#include "sample_fit_check.hpp"
+#include "input/sample_fit_check.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
-#include "bed_file.hpp"
-#include "ground_surface.hpp"
-#include "number_format.hpp"
-#include "sample_generation.hpp"
-#include "scenario_check.hpp"
+#include "files/bed_file.hpp"
+#include "input/scenario_check.hpp"
+#include "model/ground_surface.hpp"
+#include "model/number_format.hpp"
+#include "model/sample_generation.hpp"
 
 namespace crushbox {
 namespace {

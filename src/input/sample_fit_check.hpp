@@ -4,9 +4,9 @@
 // For a valid scenario only (after check_scenario); generates the sample or reads the bed to know.
 #include <vector>
 
-#include "input_error.hpp"
-#include "scenario.hpp"
-#include "source_map.hpp"
+#include "input/source_map.hpp"
+#include "model/input_error.hpp"
+#include "model/scenario.hpp"
 
 namespace crushbox {
 

@@ -1,4 +1,4 @@
-#include "scenario_check.hpp"
+#include "input/scenario_check.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <set>
 
-#include "constants.hpp"
-#include "key_list.hpp"
-#include "number_format.hpp"
-#include "pile_geometry.hpp"
+#include "input/key_list.hpp"
+#include "model/constants.hpp"
+#include "model/number_format.hpp"
+#include "model/pile_geometry.hpp"
 
 namespace crushbox {
 namespace {
@@ -234,24 +234,6 @@ void check_output(const OutputSpec& o, Checker& c)
 }
 
 } // namespace
-
-std::vector<Eigen::Vector2d> pile_vertices(const PileSpec& p)
-{
-    std::vector<Eigen::Vector2d> points;
-    for (const auto& v : p.vertices) points.emplace_back(v[0], v[1]);
-    return points;
-}
-
-double pile_half_width(const PileSpec& p)
-{
-    if (p.shape == "open") return p.width / 2 + p.wall_thickness;
-    if (p.shape == "polygon") {
-        double half = 0;
-        for (const auto& v : p.vertices) half = std::max(half, std::abs(v[0]));
-        return half;
-    }
-    return p.width / 2;
-}
 
 std::vector<Problem> check_scenario(const Scenario& s, const SourceMap& where)
 {

@@ -1,9 +1,9 @@
-#include "scenario_warnings.hpp"
+#include "input/scenario_warnings.hpp"
 
 #include <algorithm>
 
-#include "key_list.hpp"
-#include "number_format.hpp"
+#include "input/key_list.hpp"
+#include "model/number_format.hpp"
 
 namespace crushbox {
 namespace {

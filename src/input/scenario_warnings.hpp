@@ -3,9 +3,9 @@
 // and scenes that are legal but probably not meant. Located like errors; they never stop a run.
 #include <vector>
 
-#include "input_error.hpp"
-#include "scenario.hpp"
-#include "source_map.hpp"
+#include "input/source_map.hpp"
+#include "model/input_error.hpp"
+#include "model/scenario.hpp"
 
 namespace crushbox {
 

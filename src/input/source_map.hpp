@@ -3,7 +3,7 @@
 #include <map>
 #include <string>
 
-#include "input_error.hpp"
+#include "model/input_error.hpp"
 
 namespace crushbox {
 

@@ -7,8 +7,8 @@
 #include <numeric>
 #include <vector>
 
-#include "pile_geometry.hpp"
-#include "polygon_math.hpp"
+#include "model/pile_geometry.hpp"
+#include "model/polygon_math.hpp"
 
 namespace crushbox {
 

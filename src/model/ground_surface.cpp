@@ -1,4 +1,4 @@
-#include "ground_surface.hpp"
+#include "model/ground_surface.hpp"
 
 #include <algorithm>
 #include <cmath>

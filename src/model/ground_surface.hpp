@@ -1,6 +1,6 @@
 #pragma once
 // The local ground surface: where a pile starts, how far it has penetrated, how much the ground heaved.
-#include "particles.hpp"
+#include "model/particles.hpp"
 
 namespace crushbox {
 

@@ -1,7 +1,7 @@
 // Pile outlines, their faces and the polygon checks (see pile_geometry.hpp); convex pieces: convex_pieces.cpp.
-#include "pile_geometry.hpp"
-#include "polygon_math.hpp"
-#include "constants.hpp"
+#include "model/pile_geometry.hpp"
+#include "model/constants.hpp"
+#include "model/polygon_math.hpp"
 
 #include <algorithm>
 #include <cassert>

@@ -1,5 +1,5 @@
-#include "sample_generation.hpp"
-#include "constants.hpp"
+#include "model/sample_generation.hpp"
+#include "model/constants.hpp"
 
 #include <algorithm>
 #include <cmath>

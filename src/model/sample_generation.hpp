@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "particles.hpp"
+#include "model/particles.hpp"
 
 namespace crushbox {
 

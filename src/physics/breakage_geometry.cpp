@@ -1,6 +1,6 @@
 // The eight-fragment Apollonian packing of a broken disc (SPEC section 4, paper Fig. 1c).
-#include "breakage_geometry.hpp"
-#include "constants.hpp"
+#include "physics/breakage_geometry.hpp"
+#include "model/constants.hpp"
 
 #include <array>
 #include <cassert>

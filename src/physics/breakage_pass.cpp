@@ -1,4 +1,4 @@
-#include "breakage_pass.hpp"
+#include "physics/breakage_pass.hpp"
 
 #include <cmath>
 

@@ -3,11 +3,11 @@
 // Brazilian-test rule on the last step's contacts is replaced by its fragments.
 #include <vector>
 
-#include "breakage_geometry.hpp"
-#include "breakage_rule.hpp"
-#include "contact_summary.hpp"
-#include "engine.hpp"
-#include "particles.hpp"
+#include "model/particles.hpp"
+#include "physics/breakage_geometry.hpp"
+#include "physics/breakage_rule.hpp"
+#include "physics/contact_summary.hpp"
+#include "physics/engine.hpp"
 
 namespace crushbox {
 

@@ -1,6 +1,6 @@
 // The Brazilian-test breakage criterion (SPEC section 4, paper section 3 and Fig. 1b).
-#include "breakage_rule.hpp"
-#include "constants.hpp"
+#include "physics/breakage_rule.hpp"
+#include "model/constants.hpp"
 
 #include <cassert>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "contact_summary.hpp"
+#include "physics/contact_summary.hpp"
 
 namespace crushbox {
 

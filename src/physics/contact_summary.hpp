@@ -6,8 +6,8 @@
 #include <cmath>
 #include <vector>
 
-#include "breakage_rule.hpp"
-#include "engine.hpp"
+#include "physics/breakage_rule.hpp"
+#include "physics/engine.hpp"
 
 namespace crushbox {
 

@@ -1,9 +1,9 @@
-#include "critical_time_step.hpp"
+#include "physics/critical_time_step.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "linear_contact.hpp"
+#include "physics/linear_contact.hpp"
 
 namespace crushbox {
 

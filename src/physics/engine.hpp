@@ -9,22 +9,13 @@
 #include <string>
 #include <vector>
 
-#include "particles.hpp"
-#include "pile_geometry.hpp"
+#include "model/bodies.hpp"
+#include "model/particles.hpp"
+#include "model/pile_geometry.hpp"
 
 namespace crushbox {
 
 struct ContactSummary;   // contact_summary.hpp
-
-enum class BodyKind : std::uint8_t { disc, wall, pile };
-enum class Wall : std::uint8_t { bottom, left, right, top };
-
-// one side of a contact
-struct BodyRef {
-    BodyKind kind = BodyKind::disc;
-    std::int64_t index = 0;   // disc: particle id; wall: Wall; pile: pile index
-    Face face = Face::tip;    // pile only: the face fixture touched
-};
 
 // the force on b of a contact: normal force along the unit normal (a to b) and the signed
 // tangential force along (normal.y, -normal.x)
@@ -51,13 +42,6 @@ struct ContactMaterial {
     ContactMaterial() = default;
     ContactMaterial(double mu) : friction(mu) {}   // a friction alone (box2d needs no more)
     ContactMaterial(double mu, double kn, double ks) : friction(mu), normal_stiffness(kn), shear_stiffness(ks) {}
-};
-
-// a soft contact's shear spring, carried between steps (checkpoints keep it: SPEC section 5)
-struct ShearSpring {
-    BodyRef a, b;                         // a is a disc; b a disc of higher id, a wall or a pile
-    int feature = 0;                      // pile: the edge (over all its loops); else 0
-    double shear_N = 0;                   // N, signed along the tangent (normal.y, -normal.x) of a to b
 };
 
 // the soft method's energy bookkeeping, for the health check of SPEC section 6: with damping and
@@ -134,9 +118,6 @@ public:
     virtual bool last_step_threaded() const { return false; }
 };
 
-std::unique_ptr<Engine> make_box2d_engine(const EngineSettings& settings);
-std::unique_ptr<Engine> make_soft_engine(const EngineSettings& settings);
-// the engine of settings.method
-std::unique_ptr<Engine> make_engine(const EngineSettings& settings);
+// the engines are made in third_party_adapters/box2d/engines.hpp (both use Box2D)
 
 } // namespace crushbox

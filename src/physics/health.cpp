@@ -1,8 +1,8 @@
-#include "health.hpp"
+#include "physics/health.hpp"
 
 #include <cmath>
 
-#include "number_format.hpp"
+#include "model/number_format.hpp"
 
 namespace crushbox {
 namespace {

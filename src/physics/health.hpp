@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "contact_summary.hpp"
-#include "particles.hpp"
-#include "pile_geometry.hpp"
+#include "model/particles.hpp"
+#include "model/pile_geometry.hpp"
+#include "physics/contact_summary.hpp"
 
 namespace crushbox {
 

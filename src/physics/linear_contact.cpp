@@ -1,4 +1,4 @@
-#include "linear_contact.hpp"
+#include "physics/linear_contact.hpp"
 
 #include <cmath>
 

@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 
-#include "engine.hpp"
+#include "physics/engine.hpp"
 
 namespace crushbox {
 

@@ -9,8 +9,8 @@
 #include <cmath>
 #include <omp.h>
 
-#include "linear_contact.hpp"
-#include "soft_solver.hpp"
+#include "physics/linear_contact.hpp"
+#include "physics/soft_solver.hpp"
 
 namespace crushbox {
 

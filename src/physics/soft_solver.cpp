@@ -1,12 +1,12 @@
-#include "soft_solver.hpp"
+#include "physics/soft_solver.hpp"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 
-#include "constants.hpp"
-#include "linear_contact.hpp"
-#include "soft_contact.hpp"
+#include "model/constants.hpp"
+#include "physics/linear_contact.hpp"
+#include "physics/soft_contact.hpp"
 
 namespace crushbox {
 

@@ -14,9 +14,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "contact_summary.hpp"
-#include "engine.hpp"
-#include "soft_contact.hpp"
+#include "physics/contact_summary.hpp"
+#include "physics/engine.hpp"
+#include "physics/soft_contact.hpp"
 
 namespace crushbox {
 

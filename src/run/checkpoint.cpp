@@ -1,13 +1,13 @@
-#include "checkpoint.hpp"
-#include "atomic_file.hpp"
+#include "run/checkpoint.hpp"
+#include "files/atomic_file.hpp"
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include "input_error.hpp"
-#include "number_format.hpp"
+#include "model/input_error.hpp"
+#include "model/number_format.hpp"
 
 namespace crushbox {
 namespace {

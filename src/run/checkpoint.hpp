@@ -26,10 +26,10 @@
 #include <string>
 #include <vector>
 
-#include "particles.hpp"
-#include "engine.hpp"
-#include "pile_drive.hpp"
-#include "preparation.hpp"
+#include "model/particles.hpp"
+#include "physics/engine.hpp"
+#include "run/pile_drive.hpp"
+#include "run/preparation.hpp"
 
 namespace crushbox {
 

@@ -1,10 +1,10 @@
-#include "frame_capture.hpp"
+#include "run/frame_capture.hpp"
 
 #include <cstdio>
 #include <filesystem>
 
-#include "cairo_pictures.hpp"
-#include "vtp_writer.hpp"
+#include "cairo/cairo_pictures.hpp"
+#include "files/vtp_writer.hpp"
 
 namespace crushbox {
 

@@ -1,8 +1,8 @@
 #pragma once
-// Taking a Frame (src/run/frame.hpp) of the run as it stands, and saving it as frames/NNNN.vtp and
+// Taking a Frame (src/model/frame.hpp) of the run as it stands, and saving it as frames/NNNN.vtp and
 // pictures at each output.frames_at depth and at the end (SPEC section 3).
-#include "frame.hpp"
-#include "run_context.hpp"
+#include "model/frame.hpp"
+#include "run/run_context.hpp"
 
 namespace crushbox {
 

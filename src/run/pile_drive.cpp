@@ -1,14 +1,14 @@
-#include "pile_drive.hpp"
+#include "run/pile_drive.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "frame_capture.hpp"
-#include "ground_surface.hpp"
-#include "input_error.hpp"
-#include "number_format.hpp"
-#include "scenario_check.hpp"
-#include "stage_loop.hpp"
+#include "model/ground_surface.hpp"
+#include "model/input_error.hpp"
+#include "model/number_format.hpp"
+#include "model/pile_spec.hpp"
+#include "run/frame_capture.hpp"
+#include "run/stage_loop.hpp"
 
 namespace crushbox {
 namespace {

@@ -5,7 +5,7 @@
 #include <deque>
 #include <functional>
 
-#include "run_context.hpp"
+#include "run/run_context.hpp"
 
 namespace crushbox {
 

@@ -1,11 +1,11 @@
-#include "preparation.hpp"
-#include "constants.hpp"
+#include "run/preparation.hpp"
+#include "model/constants.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "ground_surface.hpp"
-#include "stage_loop.hpp"
+#include "model/ground_surface.hpp"
+#include "run/stage_loop.hpp"
 
 namespace crushbox {
 namespace {

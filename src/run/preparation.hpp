@@ -4,7 +4,7 @@
 #include <functional>
 #include <string>
 
-#include "run_context.hpp"
+#include "run/run_context.hpp"
 
 namespace crushbox {
 

@@ -1,22 +1,23 @@
-#include "run.hpp"
+#include "run/run.hpp"
 
 #include <filesystem>
 #include <memory>
 #include <thread>
 
-#include "atomic_file.hpp"
-#include "bed_file.hpp"
-#include "cairo_pictures.hpp"
-#include "checkpoint.hpp"
-#include "frame_capture.hpp"
-#include "number_format.hpp"
-#include "output_columns.hpp"
-#include "pile_drive.hpp"
-#include "preparation.hpp"
-#include "run_context.hpp"
-#include "run_start.hpp"
-#include "run_state.hpp"
-#include "time_step_choice.hpp"
+#include "box2d/engines.hpp"
+#include "cairo/cairo_pictures.hpp"
+#include "files/atomic_file.hpp"
+#include "files/bed_file.hpp"
+#include "files/output_columns.hpp"
+#include "model/number_format.hpp"
+#include "run/checkpoint.hpp"
+#include "run/frame_capture.hpp"
+#include "run/pile_drive.hpp"
+#include "run/preparation.hpp"
+#include "run/run_context.hpp"
+#include "run/run_start.hpp"
+#include "run/run_state.hpp"
+#include "run/time_step_choice.hpp"
 
 namespace crushbox {
 

@@ -3,9 +3,9 @@
 #include <functional>
 #include <string>
 
-#include "breakage_pass.hpp"
-#include "engine.hpp"
-#include "scenario.hpp"
+#include "model/scenario.hpp"
+#include "physics/breakage_pass.hpp"
+#include "physics/engine.hpp"
 
 namespace crushbox {
 

@@ -6,15 +6,15 @@
 #include <string>
 #include <vector>
 
-#include "breakage_pass.hpp"
-#include "contact_summary.hpp"
-#include "csv_writer.hpp"
-#include "engine.hpp"
-#include "health.hpp"
-#include "particles.hpp"
-#include "pile_geometry.hpp"
-#include "progress.hpp"
-#include "scenario.hpp"
+#include "files/csv_writer.hpp"
+#include "model/particles.hpp"
+#include "model/pile_geometry.hpp"
+#include "model/scenario.hpp"
+#include "physics/breakage_pass.hpp"
+#include "physics/contact_summary.hpp"
+#include "physics/engine.hpp"
+#include "physics/health.hpp"
+#include "run/progress.hpp"
 
 namespace crushbox {
 

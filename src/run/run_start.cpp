@@ -1,14 +1,14 @@
-#include "run_start.hpp"
+#include "run/run_start.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
-#include "atomic_file.hpp"
-#include "bed_file.hpp"
-#include "input_error.hpp"
-#include "number_format.hpp"
-#include "sample_generation.hpp"
+#include "files/atomic_file.hpp"
+#include "files/bed_file.hpp"
+#include "model/input_error.hpp"
+#include "model/number_format.hpp"
+#include "model/sample_generation.hpp"
 
 namespace crushbox {
 

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "checkpoint.hpp"
-#include "run.hpp"
-#include "time_step_choice.hpp"
+#include "run/checkpoint.hpp"
+#include "run/run.hpp"
+#include "run/time_step_choice.hpp"
 
 namespace crushbox {
 

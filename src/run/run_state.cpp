@@ -1,12 +1,13 @@
-#include "run_state.hpp"
-#include "time_step_choice.hpp"
+#include "run/run_state.hpp"
+#include "run/time_step_choice.hpp"
 
 #include <filesystem>
 
-#include "atomic_file.hpp"
-#include "run.hpp"
-#include "run_start.hpp"
-#include "stop_signal.hpp"
+#include "box2d/engines.hpp"
+#include "files/atomic_file.hpp"
+#include "run/run.hpp"
+#include "run/run_start.hpp"
+#include "run/stop_signal.hpp"
 
 namespace crushbox {
 namespace {

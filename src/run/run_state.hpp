@@ -11,8 +11,8 @@
 #include <cstdint>
 #include <memory>
 
-#include "checkpoint.hpp"
-#include "run_context.hpp"
+#include "run/checkpoint.hpp"
+#include "run/run_context.hpp"
 
 namespace crushbox {
 

@@ -1,4 +1,4 @@
-#include "stage_loop.hpp"
+#include "run/stage_loop.hpp"
 
 namespace crushbox {
 

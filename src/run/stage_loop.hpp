@@ -14,7 +14,7 @@
 // stage's last one, and after every step of a drive (its `finished` is always false).
 #include <functional>
 
-#include "run_context.hpp"
+#include "run/run_context.hpp"
 
 namespace crushbox {
 

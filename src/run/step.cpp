@@ -4,10 +4,10 @@
 #include <chrono>
 #include <cmath>
 
-#include "number_format.hpp"
-#include "constants.hpp"
-#include "run_context.hpp"
-#include "time_step_choice.hpp"
+#include "model/constants.hpp"
+#include "model/number_format.hpp"
+#include "run/run_context.hpp"
+#include "run/time_step_choice.hpp"
 
 namespace crushbox {
 namespace {

@@ -1,4 +1,4 @@
-#include "stop_signal.hpp"
+#include "run/stop_signal.hpp"
 
 #include <csignal>
 

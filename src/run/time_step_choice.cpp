@@ -1,13 +1,13 @@
-#include "time_step_choice.hpp"
+#include "run/time_step_choice.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "breakage_rule.hpp"
-#include "constants.hpp"
-#include "critical_time_step.hpp"
-#include "number_format.hpp"
+#include "model/constants.hpp"
+#include "model/number_format.hpp"
+#include "physics/breakage_rule.hpp"
+#include "physics/critical_time_step.hpp"
 
 namespace crushbox {
 namespace {

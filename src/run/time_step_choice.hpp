@@ -13,8 +13,8 @@
 //        contact force then grows by under 1 % of P per step for a 1 mm disc (README).
 #include <string>
 
-#include "particles.hpp"
-#include "scenario.hpp"
+#include "model/particles.hpp"
+#include "model/scenario.hpp"
 
 namespace crushbox {
 

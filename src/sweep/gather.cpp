@@ -1,4 +1,4 @@
-#include "gather.hpp"
+#include "sweep/gather.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,16 +6,16 @@
 #include <filesystem>
 #include <map>
 
-#include "atomic_file.hpp"
-#include "cairo_group_chart.hpp"
-#include "input_error.hpp"
-#include "number_format.hpp"
-#include "sweep_run_state.hpp"
-#include "statistics.hpp"
-#include "sweep_grid.hpp"
-#include "sweep_table.hpp"
-#include "yaml_summary.hpp"
-#include "yaml_sweep.hpp"
+#include "cairo/cairo_group_chart.hpp"
+#include "files/atomic_file.hpp"
+#include "model/input_error.hpp"
+#include "model/number_format.hpp"
+#include "sweep/statistics.hpp"
+#include "sweep/sweep_grid.hpp"
+#include "sweep/sweep_run_state.hpp"
+#include "sweep/sweep_table.hpp"
+#include "yaml/yaml_summary.hpp"
+#include "yaml/yaml_sweep.hpp"
 
 namespace crushbox {
 

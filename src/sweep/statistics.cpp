@@ -1,4 +1,4 @@
-#include "statistics.hpp"
+#include "sweep/statistics.hpp"
 
 #include <cmath>
 #include <limits>

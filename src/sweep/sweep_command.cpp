@@ -1,19 +1,19 @@
-#include "sweep_command.hpp"
+#include "sweep/sweep_command.hpp"
 
 #include <cstdio>
 #include <filesystem>
 #include <thread>
 
-#include "atomic_file.hpp"
-#include "gather.hpp"
-#include "input_error.hpp"
-#include "sweep_grid.hpp"
-#include "sweep_jobs.hpp"
-#include "sweep_local.hpp"
-#include "sweep_slurm.hpp"
-#include "sweep_table.hpp"
-#include "yaml_scenario.hpp"
-#include "yaml_sweep.hpp"
+#include "files/atomic_file.hpp"
+#include "model/input_error.hpp"
+#include "sweep/gather.hpp"
+#include "sweep/sweep_grid.hpp"
+#include "sweep/sweep_jobs.hpp"
+#include "sweep/sweep_local.hpp"
+#include "sweep/sweep_slurm.hpp"
+#include "sweep/sweep_table.hpp"
+#include "yaml/yaml_scenario.hpp"
+#include "yaml/yaml_sweep.hpp"
 
 namespace crushbox {
 

@@ -1,4 +1,4 @@
-#include "sweep_grid.hpp"
+#include "sweep/sweep_grid.hpp"
 
 #include <algorithm>
 #include <cstdio>

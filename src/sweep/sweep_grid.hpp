@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "sweep_spec.hpp"
+#include "model/sweep_spec.hpp"
 
 namespace crushbox {
 

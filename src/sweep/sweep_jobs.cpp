@@ -1,4 +1,4 @@
-#include "sweep_jobs.hpp"
+#include "sweep/sweep_jobs.hpp"
 
 #include <filesystem>
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "sweep_table.hpp"
+#include "sweep/sweep_table.hpp"
 
 namespace crushbox {
 

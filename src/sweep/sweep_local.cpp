@@ -1,4 +1,4 @@
-#include "sweep_local.hpp"
+#include "sweep/sweep_local.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -14,7 +14,7 @@
 #include <fstream>
 #include <thread>
 
-#include "sweep_run_state.hpp"
+#include "sweep/sweep_run_state.hpp"
 
 namespace crushbox {
 

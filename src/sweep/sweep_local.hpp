@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "sweep_jobs.hpp"
+#include "sweep/sweep_jobs.hpp"
 
 namespace crushbox {
 

@@ -1,10 +1,10 @@
-#include "sweep_run_state.hpp"
+#include "sweep/sweep_run_state.hpp"
 
 #include <filesystem>
 #include <fstream>
 
-#include "atomic_file.hpp"
-#include "checkpoint.hpp"
+#include "files/atomic_file.hpp"
+#include "run/checkpoint.hpp"
 
 namespace crushbox {
 

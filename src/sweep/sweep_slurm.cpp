@@ -1,4 +1,4 @@
-#include "sweep_slurm.hpp"
+#include "sweep/sweep_slurm.hpp"
 
 #include <sys/wait.h>
 
@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "atomic_file.hpp"
-#include "sweep_run_state.hpp"
+#include "files/atomic_file.hpp"
+#include "sweep/sweep_run_state.hpp"
 
 namespace crushbox {
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "sweep_grid.hpp"
+#include "sweep/sweep_grid.hpp"
 
 namespace crushbox {
 

@@ -2,8 +2,8 @@
 #include <cstdint>
 #include <string>
 
-#include "bed_file.hpp"
-#include "input_error.hpp"
+#include "files/bed_file.hpp"
+#include "model/input_error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {

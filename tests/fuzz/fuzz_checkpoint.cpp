@@ -3,8 +3,8 @@
 #include <sstream>
 #include <string>
 
-#include "checkpoint.hpp"
-#include "input_error.hpp"
+#include "model/input_error.hpp"
+#include "run/checkpoint.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {

@@ -6,9 +6,9 @@
 #include <string>
 #include <unistd.h>
 
-#include "input_error.hpp"
-#include "scenario_check.hpp"
-#include "yaml_scenario.hpp"
+#include "input/scenario_check.hpp"
+#include "model/input_error.hpp"
+#include "yaml/yaml_scenario.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {

@@ -2,7 +2,7 @@
 // docs/output-files.md is `crushbox keys output` (rewrite both with `make docs` after changing a key or column).
 #include <doctest/doctest.h>
 
-#include "output_columns.hpp"
+#include "files/output_columns.hpp"
 #include "run_binary.hpp"
 
 using namespace scenario_test;

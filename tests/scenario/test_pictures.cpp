@@ -2,9 +2,9 @@
 // end, each PNG decodes, has its size and is not blank; `crushbox render DIR` redraws them.
 #include <doctest/doctest.h>
 
-#include "cairo_pictures.hpp"
+#include "cairo/cairo_pictures.hpp"
+#include "files/vtp_writer.hpp"
 #include "run_binary.hpp"
-#include "vtp_writer.hpp"
 
 using namespace scenario_test;
 namespace fs = std::filesystem;

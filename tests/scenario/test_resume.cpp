@@ -18,9 +18,9 @@
 #include <cmath>
 #include <thread>
 
-#include "checkpoint.hpp"
+#include "run/checkpoint.hpp"
+#include "run/run_state.hpp"
 #include "run_binary.hpp"
-#include "run_state.hpp"
 
 using namespace scenario_test;
 namespace fs = std::filesystem;

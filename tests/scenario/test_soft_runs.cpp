@@ -5,7 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "bed_file.hpp"
+#include "files/bed_file.hpp"
 #include "run_binary.hpp"
 
 using namespace scenario_test;

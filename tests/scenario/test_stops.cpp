@@ -9,7 +9,7 @@
 #include <chrono>
 #include <thread>
 
-#include "checkpoint.hpp"
+#include "run/checkpoint.hpp"
 #include "run_binary.hpp"
 
 using namespace scenario_test;

@@ -9,8 +9,8 @@
 #include <cmath>
 #include <thread>
 
-#include "cairo_pictures.hpp"
-#include "checkpoint.hpp"
+#include "cairo/cairo_pictures.hpp"
+#include "run/checkpoint.hpp"
 #include "run_binary.hpp"
 
 using namespace scenario_test;

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <vector>
 
-#include "engine.hpp"
-#include "particles.hpp"
+#include "model/particles.hpp"
+#include "physics/engine.hpp"
 
 namespace crushbox::soft_test {
 

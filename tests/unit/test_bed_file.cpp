@@ -6,10 +6,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "bed_file.hpp"
+#include "files/bed_file.hpp"
+#include "model/input_error.hpp"
+#include "model/sample_generation.hpp"
 #include "test_support.hpp"
-#include "input_error.hpp"
-#include "sample_generation.hpp"
 
 using namespace crushbox;
 namespace fs = std::filesystem;

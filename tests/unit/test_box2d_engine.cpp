@@ -1,10 +1,11 @@
 // The Box2D engine adapter (third_party_adapters/box2d/box2d_engine.cpp) against closed-form
 // mechanics: free fall, a disc and a column of discs resting on the floor, a settled bed,
 // unit scaling, friction, removal and kinematic piles.
-#include "engine.hpp"
+#include "box2d/engines.hpp"
+#include "model/particles.hpp"
+#include "model/pile_geometry.hpp"
+#include "physics/engine.hpp"
 #include "test_support.hpp"
-#include "particles.hpp"
-#include "pile_geometry.hpp"
 
 #include <doctest/doctest.h>
 

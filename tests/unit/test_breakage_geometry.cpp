@@ -1,5 +1,5 @@
 // Tests of the eight-fragment Apollonian packing (SPEC section 4, paper Fig. 1c) against its closed form.
-#include "breakage_geometry.hpp"
+#include "physics/breakage_geometry.hpp"
 
 #include <doctest/doctest.h>
 

@@ -1,5 +1,5 @@
 // Tests of the Brazilian-test breakage rule (SPEC section 4, paper section 3 and Fig. 1b) against closed forms.
-#include "breakage_rule.hpp"
+#include "physics/breakage_rule.hpp"
 
 #include <doctest/doctest.h>
 

@@ -5,9 +5,9 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "cairo_pictures.hpp"
+#include "cairo/cairo_pictures.hpp"
+#include "files/vtp_writer.hpp"
 #include "test_support.hpp"
-#include "vtp_writer.hpp"
 
 using namespace crushbox;
 namespace fs = std::filesystem;

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "checkpoint.hpp"
-#include "input_error.hpp"
+#include "model/input_error.hpp"
+#include "run/checkpoint.hpp"
 #include "test_support.hpp"
 
 using namespace crushbox;

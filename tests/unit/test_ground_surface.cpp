@@ -1,7 +1,7 @@
 // ground_surface and mean_surface (src/model/ground_surface.cpp) against hand computations.
 #include <doctest/doctest.h>
 
-#include "ground_surface.hpp"
+#include "model/ground_surface.hpp"
 #include "test_support.hpp"
 
 using namespace crushbox;

@@ -2,8 +2,8 @@
 
 #include <set>
 
-#include "key_list.hpp"
-#include "key_reference.hpp"
+#include "input/key_list.hpp"
+#include "input/key_reference.hpp"
 
 using namespace crushbox;
 

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "critical_time_step.hpp"
-#include "linear_contact.hpp"
+#include "physics/critical_time_step.hpp"
+#include "physics/linear_contact.hpp"
 
 using namespace crushbox;
 

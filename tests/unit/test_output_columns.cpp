@@ -3,7 +3,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "output_columns.hpp"
+#include "files/output_columns.hpp"
 
 using namespace crushbox;
 

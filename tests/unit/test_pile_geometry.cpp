@@ -1,5 +1,5 @@
 // Pile outlines, faces, polygon checks and convex pieces, against closed forms.
-#include "pile_geometry.hpp"
+#include "model/pile_geometry.hpp"
 
 #include <doctest/doctest.h>
 

@@ -1,6 +1,6 @@
 #include <doctest/doctest.h>
 
-#include "progress.hpp"
+#include "run/progress.hpp"
 
 using namespace crushbox;
 

@@ -3,8 +3,8 @@
 // deepest overlap of summarize_contacts (src/physics/contact_summary.cpp).
 #include <doctest/doctest.h>
 
-#include "contact_summary.hpp"
-#include "pile_drive.hpp"
+#include "physics/contact_summary.hpp"
+#include "run/pile_drive.hpp"
 #include "test_support.hpp"
 
 using namespace crushbox;

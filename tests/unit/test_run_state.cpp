@@ -7,12 +7,13 @@
 
 #include <fstream>
 
-#include "checkpoint.hpp"
-#include "pile_drive.hpp"
-#include "preparation.hpp"
-#include "run.hpp"
-#include "run_context.hpp"
-#include "run_state.hpp"
+#include "box2d/engines.hpp"
+#include "run/checkpoint.hpp"
+#include "run/pile_drive.hpp"
+#include "run/preparation.hpp"
+#include "run/run.hpp"
+#include "run/run_context.hpp"
+#include "run/run_state.hpp"
 #include "test_support.hpp"
 
 using namespace crushbox;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "sample_generation.hpp"
+#include "model/sample_generation.hpp"
 
 using namespace crushbox;
 

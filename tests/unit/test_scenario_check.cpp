@@ -1,7 +1,7 @@
 // check_scenario (src/input/scenario_check.cpp): the checks that depend on more than one key.
 #include <doctest/doctest.h>
 
-#include "scenario_check.hpp"
+#include "input/scenario_check.hpp"
 
 using namespace crushbox;
 

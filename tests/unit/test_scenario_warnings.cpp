@@ -1,7 +1,7 @@
 #include <doctest/doctest.h>
 
-#include "input_error.hpp"
-#include "scenario_warnings.hpp"
+#include "input/scenario_warnings.hpp"
+#include "model/input_error.hpp"
 
 using namespace crushbox;
 

@@ -5,11 +5,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "contact_summary.hpp"
-#include "engine.hpp"
-#include "health.hpp"
-#include "particles.hpp"
-#include "pile_geometry.hpp"
+#include "box2d/engines.hpp"
+#include "model/particles.hpp"
+#include "model/pile_geometry.hpp"
+#include "physics/contact_summary.hpp"
+#include "physics/engine.hpp"
+#include "physics/health.hpp"
 #include "soft_engine_support.hpp"
 #include "test_support.hpp"
 

@@ -7,8 +7,9 @@
 #include <cmath>
 #include <memory>
 
-#include "breakage_geometry.hpp"
-#include "contact_summary.hpp"
+#include "box2d/engines.hpp"
+#include "physics/breakage_geometry.hpp"
+#include "physics/contact_summary.hpp"
 #include "soft_engine_support.hpp"
 #include "test_support.hpp"
 

@@ -3,12 +3,13 @@
 // SPEC section 6 (src/physics/health.cpp). Every expected number is a closed form or a measured value,
 // stated in the comment above the check (measured on this adapter, Box2D 2.4.1, Release).
 // Test names carry no ';': doctest_discover_tests would split them (a CMake list) and ctest would run nothing.
-#include "contact_summary.hpp"
+#include "box2d/engines.hpp"
+#include "model/particles.hpp"
+#include "model/pile_geometry.hpp"
+#include "physics/contact_summary.hpp"
+#include "physics/engine.hpp"
+#include "physics/health.hpp"
 #include "test_support.hpp"
-#include "engine.hpp"
-#include "health.hpp"
-#include "particles.hpp"
-#include "pile_geometry.hpp"
 
 #include <doctest/doctest.h>
 

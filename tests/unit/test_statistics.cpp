@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "statistics.hpp"
+#include "sweep/statistics.hpp"
 
 using namespace crushbox;
 

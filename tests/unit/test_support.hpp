@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "particles.hpp"
+#include "model/particles.hpp"
 
 namespace test_support {
 

@@ -2,7 +2,7 @@
 // percent-encoded where a byte could not be in a file name; one bed per distinct value of `per`.
 #include <doctest/doctest.h>
 
-#include "sweep_grid.hpp"
+#include "sweep/sweep_grid.hpp"
 
 using namespace crushbox;
 

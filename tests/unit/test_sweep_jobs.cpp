@@ -1,7 +1,7 @@
 // The crushbox command of each run of a sweep.
 #include <doctest/doctest.h>
 
-#include "sweep_jobs.hpp"
+#include "sweep/sweep_jobs.hpp"
 
 using namespace crushbox;
 

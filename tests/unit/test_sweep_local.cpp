@@ -1,7 +1,7 @@
 // The local workers' progress line.
 #include <doctest/doctest.h>
 
-#include "sweep_local.hpp"
+#include "sweep/sweep_local.hpp"
 
 using namespace crushbox;
 

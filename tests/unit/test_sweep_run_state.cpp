@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "sweep_run_state.hpp"
+#include "sweep/sweep_run_state.hpp"
 #include "test_support.hpp"
 
 using namespace crushbox;

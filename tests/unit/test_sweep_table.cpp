@@ -3,7 +3,7 @@
 
 #include <fstream>
 
-#include "sweep_table.hpp"
+#include "sweep/sweep_table.hpp"
 #include "test_support.hpp"
 
 using namespace crushbox;

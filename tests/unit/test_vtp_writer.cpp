@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "vtp_writer.hpp"
+#include "files/vtp_writer.hpp"
 #include "test_support.hpp"
 
 using namespace crushbox;

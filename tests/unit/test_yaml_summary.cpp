@@ -5,7 +5,7 @@
 #include <map>
 
 #include "test_support.hpp"
-#include "yaml_summary.hpp"
+#include "yaml/yaml_summary.hpp"
 
 using namespace crushbox;
 

@@ -3,9 +3,9 @@
 
 #include <fstream>
 
-#include "input_error.hpp"
+#include "model/input_error.hpp"
 #include "test_support.hpp"
-#include "yaml_sweep.hpp"
+#include "yaml/yaml_sweep.hpp"
 
 using namespace crushbox;
 

@@ -1,5 +1,5 @@
 // Tests of the Z-order curve (src/model/z_order.hpp) that orders the soft engine's new proxies.
-#include "z_order.hpp"
+#include "model/z_order.hpp"
 
 #include <doctest/doctest.h>
 

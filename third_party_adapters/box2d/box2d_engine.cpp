@@ -13,8 +13,9 @@
 #include <map>
 #include <stdexcept>
 
-#include "contact_summary.hpp"
-#include "engine.hpp"
+#include "box2d/engines.hpp"
+#include "physics/contact_summary.hpp"
+#include "physics/engine.hpp"
 
 namespace crushbox {
 namespace {

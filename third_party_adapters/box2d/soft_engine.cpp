@@ -13,9 +13,10 @@
 #include <cassert>
 #include <cmath>
 
-#include "contact_summary.hpp"
-#include "soft_solver.hpp"
-#include "z_order.hpp"
+#include "box2d/engines.hpp"
+#include "model/z_order.hpp"
+#include "physics/contact_summary.hpp"
+#include "physics/soft_solver.hpp"
 
 namespace crushbox {
 namespace {

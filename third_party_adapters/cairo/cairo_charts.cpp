@@ -7,8 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "cairo_pictures.hpp"
-#include "cairo_plot.hpp"
+#include "cairo/cairo_pictures.hpp"
+#include "cairo/cairo_plot.hpp"
 
 namespace crushbox {
 

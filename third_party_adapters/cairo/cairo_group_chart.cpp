@@ -1,11 +1,11 @@
-#include "cairo_group_chart.hpp"
+#include "cairo/cairo_group_chart.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "cairo_plot.hpp"
-#include "constants.hpp"
+#include "cairo/cairo_plot.hpp"
+#include "model/constants.hpp"
 
 namespace crushbox {
 

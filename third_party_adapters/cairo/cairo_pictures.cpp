@@ -1,5 +1,5 @@
-#include "cairo_pictures.hpp"
-#include "constants.hpp"
+#include "cairo/cairo_pictures.hpp"
+#include "model/constants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "cairo_plot.hpp"
-#include "cairo_snapshot_window.hpp"
+#include "cairo/cairo_plot.hpp"
+#include "cairo/cairo_snapshot_window.hpp"
 
 namespace crushbox {
 

@@ -12,7 +12,7 @@
 // All functions throw std::runtime_error when a file cannot be read or written.
 #include <string>
 
-#include "frame.hpp"
+#include "model/frame.hpp"
 
 namespace crushbox {
 

@@ -1,5 +1,5 @@
-#include "cairo_plot.hpp"
-#include "constants.hpp"
+#include "cairo/cairo_plot.hpp"
+#include "model/constants.hpp"
 
 #include <algorithm>
 #include <cmath>

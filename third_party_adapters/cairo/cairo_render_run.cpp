@@ -10,8 +10,8 @@
 
 #include <cairo.h>
 
-#include "cairo_pictures.hpp"
-#include "vtp_writer.hpp"
+#include "cairo/cairo_pictures.hpp"
+#include "files/vtp_writer.hpp"
 
 namespace crushbox {
 

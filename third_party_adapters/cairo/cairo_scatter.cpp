@@ -1,13 +1,13 @@
 // draw_scatter_png (cairo_scatter.hpp): axes, grid, marks, the joining line, markers and labels,
 // with the colours, text and PNG helpers of cairo_plot.hpp.
-#include "cairo_scatter.hpp"
-#include "constants.hpp"
+#include "cairo/cairo_scatter.hpp"
+#include "model/constants.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "cairo_plot.hpp"
+#include "cairo/cairo_plot.hpp"
 
 namespace crushbox {
 

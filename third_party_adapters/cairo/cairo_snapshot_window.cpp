@@ -1,4 +1,4 @@
-#include "cairo_snapshot_window.hpp"
+#include "cairo/cairo_snapshot_window.hpp"
 
 #include <algorithm>
 #include <map>

@@ -1,7 +1,7 @@
 #pragma once
 // Which part of the world a snapshot shows (cairo_pictures.hpp, the header comment: a window around
 // the pile axes, or the whole container), and the mapping from metres to the picture's pixels.
-#include "frame.hpp"
+#include "model/frame.hpp"
 
 namespace crushbox {
 

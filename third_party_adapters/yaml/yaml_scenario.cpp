@@ -1,4 +1,4 @@
-#include "yaml_scenario.hpp"
+#include "yaml/yaml_scenario.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -11,7 +11,7 @@
 #include <set>
 #include <sstream>
 
-#include "did_you_mean.hpp"
+#include "input/did_you_mean.hpp"
 
 
 namespace crushbox {

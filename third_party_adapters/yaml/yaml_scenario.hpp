@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "scenario.hpp"
-#include "source_map.hpp"
+#include "input/source_map.hpp"
+#include "model/scenario.hpp"
 
 namespace crushbox {
 

@@ -2,8 +2,8 @@
 // except a pile's keys of other shapes (no width for a polygon, no vertices for a flat pile).
 #include <yaml-cpp/yaml.h>
 
-#include "number_format.hpp"
-#include "yaml_scenario.hpp"
+#include "model/number_format.hpp"
+#include "yaml/yaml_scenario.hpp"
 
 namespace crushbox {
 namespace {

@@ -1,11 +1,11 @@
-#include "yaml_summary.hpp"
+#include "yaml/yaml_summary.hpp"
 
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <stdexcept>
 
-#include "summary_figures.hpp"
+#include "model/summary_figures.hpp"
 
 namespace crushbox {
 

@@ -1,6 +1,6 @@
 #pragma once
 // Reading a run's summary.yaml (SPEC section 3) back as named numbers, for gather. Names follow
-// src/sweep/summary_figures.hpp; text values (pile names, a stop reason) are left out.
+// src/model/summary_figures.hpp; text values (pile names, a stop reason) are left out.
 #include <string>
 #include <utility>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "yaml_sweep.hpp"
+#include "yaml/yaml_sweep.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "did_you_mean.hpp"
-#include "summary_figures.hpp"
+#include "input/did_you_mean.hpp"
+#include "model/summary_figures.hpp"
 
 namespace crushbox {
 

@@ -1,10 +1,10 @@
 #pragma once
-// Reading a sweep file (SPEC section 7) into the plain structs of src/sweep/sweep_spec.hpp, and
+// Reading a sweep file (SPEC section 7) into the plain structs of src/model/sweep_spec.hpp, and
 // writing one back (the copy gather reads in the sweep folder). The only place yaml-cpp reads sweeps.
 #include <string>
 
-#include "source_map.hpp"
-#include "sweep_spec.hpp"
+#include "input/source_map.hpp"
+#include "model/sweep_spec.hpp"
 
 namespace crushbox {
 

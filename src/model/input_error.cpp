@@ -1,4 +1,4 @@
-#include "input_error.hpp"
+#include "model/input_error.hpp"
 
 namespace crushbox {
 

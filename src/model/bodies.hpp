@@ -1,0 +1,27 @@
+#pragma once
+// The bodies a contact joins (discs, the container's walls, piles) and the soft method's shear
+// spring of a contact: what the engines, the bed files and the checkpoints all name.
+#include <cstdint>
+
+#include "model/pile_geometry.hpp"
+
+namespace crushbox {
+
+enum class BodyKind : std::uint8_t { disc, wall, pile };
+enum class Wall : std::uint8_t { bottom, left, right, top };
+
+// one side of a contact
+struct BodyRef {
+    BodyKind kind = BodyKind::disc;
+    std::int64_t index = 0;   // disc: particle id; wall: Wall; pile: pile index
+    Face face = Face::tip;    // pile only: the face fixture touched
+};
+
+// a soft contact's shear spring, carried between steps (checkpoints keep it: SPEC section 5)
+struct ShearSpring {
+    BodyRef a, b;                         // a is a disc; b a disc of higher id, a wall or a pile
+    int feature = 0;                      // pile: the edge (over all its loops); else 0
+    double shear_N = 0;                   // N, signed along the tangent (normal.y, -normal.x) of a to b
+};
+
+} // namespace crushbox

@@ -1,0 +1,26 @@
+#include "model/pile_spec.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace crushbox {
+
+std::vector<Eigen::Vector2d> pile_vertices(const PileSpec& p)
+{
+    std::vector<Eigen::Vector2d> points;
+    for (const auto& v : p.vertices) points.emplace_back(v[0], v[1]);
+    return points;
+}
+
+double pile_half_width(const PileSpec& p)
+{
+    if (p.shape == "open") return p.width / 2 + p.wall_thickness;
+    if (p.shape == "polygon") {
+        double half = 0;
+        for (const auto& v : p.vertices) half = std::max(half, std::abs(v[0]));
+        return half;
+    }
+    return p.width / 2;
+}
+
+} // namespace crushbox
