@@ -6,7 +6,7 @@
 // the pile moves at the same speed (m/s) whatever the numerics; only the speed settings change it.
 // box2d: the time step is the setting's. soft: safety x the critical step sqrt(m / k) of the lightest
 // inertia the run can meet: a disc of min_inertial_radius, or with it 0 the smallest fragment the bed's
-// discs can make (SPEC section 4: R/2, R/3, R/6 down to min_fragment_radius). That is the step
+// discs can make (docs/breakage.md: R/2, R/3, R/6 down to min_fragment_radius). That is the step
 // `time_step: auto` reaches once such a fragment exists, fixed from the first step (auto would start
 // at the step of the 3 mm disc and lower it as fragments form, changing the pile's speed).
 #include <algorithm>

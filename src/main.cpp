@@ -1,4 +1,4 @@
-// The command line of SPEC section 1: run, check, render, sweep, gather, --help, --version; exit statuses 0/1/2/3.
+// The command line of docs/command-line.md: run, check, render, sweep, gather, --help, --version; exit statuses 0/1/2/3.
 #include <cstdio>
 #ifdef __GLIBC__
 #include <malloc.h>

@@ -14,7 +14,7 @@ import subprocess
 import sys
 import time
 
-# crushbox's defaults (SPEC section 2), which the drive scenario does not change
+# crushbox's defaults (docs/scenario-keys.md), which the drive scenario does not change
 DENSITY = 2500.0          # kg/m^3; discs 1 m thick, so mass = DENSITY pi r^2
 DISC_K = 1.0e8            # N/m, material.normal_stiffness = shear_stiffness
 WALL_K = 1.0e9            # N/m, container and pile normal_stiffness = shear_stiffness

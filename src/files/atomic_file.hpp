@@ -6,7 +6,7 @@
 
 namespace crushbox {
 
-// an output file that cannot be written (full disk, removed folder): exit status 2, SPEC section 1
+// an output file that cannot be written (full disk, removed folder): exit status 2, docs/command-line.md
 class WriteError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;

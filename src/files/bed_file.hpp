@@ -1,5 +1,5 @@
 #pragma once
-// Bed files: a prepared sample saved by `preparation.save_bed` and read by `sample.bed` (SPEC section 5).
+// Bed files: a prepared sample saved by `preparation.save_bed` and read by `sample.bed` (docs/beds-and-resume.md).
 //
 // Format `crushbox-bed`, version 1, or 2 for a bed with shear springs (the soft method). ASCII text, one record per line, fields separated by one space
 // and lines ended by "\n" (reading also takes runs of spaces or tabs, and "\r\n"). SI units. Every real

@@ -1,6 +1,6 @@
 #pragma once
 // One CSV writer for every table of the output folder: a header, then rows flushed as written
-// (a killed run keeps what it had, SPEC section 3).
+// (a killed run keeps what it had, docs/output-files.md).
 #include <cerrno>
 #include <cstdio>
 #include <cstring>

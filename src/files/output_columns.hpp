@@ -1,5 +1,5 @@
 #pragma once
-// The output files of SPEC section 3 and their columns (CSV) or fields (summary.yaml), each with
+// The output files of docs/output-files.md and their columns (CSV) or fields (summary.yaml), each with
 // its unit: the one table that the CSV writers take their headers from and that
 // `crushbox keys output` prints (docs/output-files.md).
 #include <string>

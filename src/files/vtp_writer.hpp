@@ -1,5 +1,5 @@
 #pragma once
-// frames/NNNN.vtp (SPEC section 3): one Frame as VTK XML PolyData, ASCII, that ParaView opens and
+// frames/NNNN.vtp (docs/output-files.md): one Frame as VTK XML PolyData, ASCII, that ParaView opens and
 // that `crushbox render DIR` reads back (read_vtp reads this layout only, not VTK files in general).
 //
 // Layout: one <Piece>, numbers in the shortest form that reads back to the same double.

@@ -1,5 +1,5 @@
 #pragma once
-// Refusals that need the discs a run starts from (SPEC section 1: bad input, before any simulation):
+// Refusals that need the discs a run starts from (docs/command-line.md: bad input, before any simulation):
 // a generated sample taller than the container, a pile deeper than the sample under it.
 // For a valid scenario only (after check_scenario); generates the sample or reads the bed to know.
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// Warnings (SPEC section 1): keys written in the file or by --set that the chosen method ignores,
+// Warnings (docs/command-line.md): keys written in the file or by --set that the chosen method ignores,
 // and scenes that are legal but probably not meant. Located like errors; they never stop a run.
 #include <vector>
 

@@ -17,7 +17,7 @@ struct BodyRef {
     Face face = Face::tip;    // pile only: the face fixture touched
 };
 
-// a soft contact's shear spring, carried between steps (checkpoints keep it: SPEC section 5)
+// a soft contact's shear spring, carried between steps (checkpoints keep it: docs/beds-and-resume.md)
 struct ShearSpring {
     BodyRef a, b;                         // a is a disc; b a disc of higher id, a wall or a pile
     int feature = 0;                      // pile: the edge (over all its loops); else 0

@@ -1,5 +1,5 @@
 #pragma once
-// A snapshot of the whole domain, for frames/NNNN.vtp and the pictures (SPEC section 3).
+// A snapshot of the whole domain, for frames/NNNN.vtp and the pictures (docs/output-files.md).
 // Plain data, SI units; made by the run at each output.frames_at depth and at the end.
 #include <Eigen/Core>
 #include <string>

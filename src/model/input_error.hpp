@@ -1,6 +1,6 @@
 #pragma once
 // Bad user input: a list of problems, each located in a file, reported all at once.
-// Turned into exit status 2 at the top of the program (SPEC section 1).
+// Turned into exit status 2 at the top of the program (docs/command-line.md).
 #include <stdexcept>
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// Pile outlines in the pile frame (SPEC section 2, `piles`): origin at the tip centre
+// Pile outlines in the pile frame (docs/scenario-keys.md, `piles`): origin at the tip centre
 // (lowest point of the axis), y up, m. Each edge is tagged with the face it belongs to,
 // so that contact forces can be summed per face. Also the user-input checks on polygon
 // outlines and the convex pieces that Box2D needs for concave ones.

@@ -1,5 +1,5 @@
 #pragma once
-// Initial placement of the discs of `sample.generate` (SPEC section 2), and a validity check
+// Initial placement of the discs of `sample.generate` (docs/scenario-keys.md), and a validity check
 // for any disc set (generated, explicit or read from a bed).
 #include <cstdint>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// The scenario of SPEC section 2 as plain structs with in-class defaults (SI units, angles in degrees).
+// The scenario of docs/scenario-keys.md as plain structs with in-class defaults (SI units, angles in degrees).
 // Read once from YAML (third_party_adapters/yaml/yaml_scenario), validated once (scenario_check), then constant.
 //
 // Each struct has a `describe(visitor)` that names its keys once, in file order, each with its

@@ -1,5 +1,5 @@
 #pragma once
-// The names gather gives the figures of a run's summary.yaml (SPEC section 3), which the sweep file's
+// The names gather gives the figures of a run's summary.yaml (docs/output-files.md), which the sweep file's
 // `figures` may name: pile 0's per-pile figures under their own names, a further pile's as
 // "<pile name>.<figure>", list items as "<figure>.<index>", mappings as "<figure>.<key>", the run
 // totals under their own names except `steps`, which is "run.steps" (pile 0 has a `steps` too).

@@ -1,5 +1,5 @@
 #pragma once
-// A sweep file (SPEC section 7) as plain structs: a base scenario, an optional bed scenario made once
+// A sweep file (docs/sweeps.md) as plain structs: a base scenario, an optional bed scenario made once
 // per value of its `per` keys, a grid of --set values, and what gather groups and charts.
 // Read by third_party_adapters/yaml/yaml_sweep, expanded by sweep_grid, constant afterwards.
 #include <string>

@@ -1,4 +1,4 @@
-// The eight-fragment Apollonian packing of a broken disc (SPEC section 4, paper Fig. 1c).
+// The eight-fragment Apollonian packing of a broken disc (docs/breakage.md, paper Fig. 1c).
 #include "physics/breakage_geometry.hpp"
 #include "model/constants.hpp"
 
@@ -23,7 +23,7 @@ constexpr double k_third = 1.0 / 3.0;         // R/3 fragments
 constexpr double k_sixth = 1.0 / 6.0;         // R/6 fragments
 constexpr double k_third_offset = 2.0 / 3.0;  // offset of the R/3 fragments (and of the R/6 along b)
 
-// SPEC section 4 table, in the fixed order documented in the header
+// docs/breakage.md table, in the fixed order documented in the header
 constexpr std::array<UnitFragment, 8> k_packing{{
     {+k_half, 0.0, k_half},
     {-k_half, 0.0, k_half},

@@ -1,6 +1,6 @@
 #pragma once
 // Where the fragments of a broken disc go: the eight-disc Apollonian packing of
-// SPEC section 4 (paper section 3, Fig. 1c), and the velocity each fragment inherits.
+// docs/breakage.md (paper section 3, Fig. 1c), and the velocity each fragment inherits.
 #include <Eigen/Core>
 #include <vector>
 
@@ -23,7 +23,7 @@ struct FragmentSet {
     double fines_area = 0;
 };
 
-// The eight Apollonian fragments of SPEC section 4 for a parent disc of `radius` (m) at `centre` (m).
+// The eight Apollonian fragments of docs/breakage.md for a parent disc of `radius` (m) at `centre` (m).
 // `load_direction` is the direction of P1 (any nonzero vector, normalised inside). Frame: w axis along
 // load_direction, u axis perpendicular (u = w rotated by -90 degrees, i.e. (w.y, -w.x)).
 //   split: 2 x R/2 at (+-R/2, 0), 2 x R/3 at (0, +-2R/3), 4 x R/6 at (+-R/2, +-2R/3) in (u, w);

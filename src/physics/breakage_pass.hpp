@@ -1,5 +1,5 @@
 #pragma once
-// The breakage pass between engine steps (SPEC section 4): every disc that fails the
+// The breakage pass between engine steps (docs/breakage.md): every disc that fails the
 // Brazilian-test rule on the last step's contacts is replaced by its fragments.
 #include <vector>
 

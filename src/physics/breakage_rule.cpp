@@ -1,4 +1,4 @@
-// The Brazilian-test breakage criterion (SPEC section 4, paper section 3 and Fig. 1b).
+// The Brazilian-test breakage criterion (docs/breakage.md, paper section 3 and Fig. 1b).
 #include "physics/breakage_rule.hpp"
 #include "model/constants.hpp"
 
@@ -22,7 +22,7 @@ double tensile_stress(double P1, double radius, double thickness)
 
 double strength(double radius, const StrengthModel& model)
 {
-    // SPEC section 2: sigma_max(r) = strength_at_1mm (r / 1 mm)^size_exponent
+    // docs/scenario-keys.md: sigma_max(r) = strength_at_1mm (r / 1 mm)^size_exponent
     return model.strength_at_1mm * std::pow(radius / k_reference_radius, model.size_exponent);
 }
 

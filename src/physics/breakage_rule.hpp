@@ -1,10 +1,10 @@
 #pragma once
-// When a disc breaks: the Brazilian-test criterion of SPEC section 4 (paper section 3, Fig. 1b).
+// When a disc breaks: the Brazilian-test criterion of docs/breakage.md (paper section 3, Fig. 1b).
 #include <Eigen/Core>
 
 namespace crushbox {
 
-// SPEC section 2 "breakage" keys (and material.thickness).
+// docs/scenario-keys.md "breakage" keys (and material.thickness).
 struct StrengthModel {
     int max_coordination = 3;         // only discs with at most this many loaded contacts can break
     double strength_at_1mm = 3.0e6;   // Pa, sigma_max of a disc of radius 1 mm

@@ -44,7 +44,7 @@ struct ContactMaterial {
     ContactMaterial(double mu, double kn, double ks) : friction(mu), normal_stiffness(kn), shear_stiffness(ks) {}
 };
 
-// the soft method's energy bookkeeping, for the health check of SPEC section 6: with damping and
+// the soft method's energy bookkeeping, for the health check of docs/health.md: with damping and
 // friction the discs' energy can only fall short of what gravity and moving bodies put in
 struct EnergyBalance {
     double kinetic_J = 0;       // J, 1/2 m v^2 + 1/2 I w^2 (inertial masses, mid-step velocities)

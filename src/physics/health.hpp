@@ -1,5 +1,5 @@
 #pragma once
-// The cheap per-step health checks of SPEC section 6; a failure stops the run with exit status 3.
+// The cheap per-step health checks of docs/health.md; a failure stops the run with exit status 3.
 #include <stdexcept>
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// Checkpoints for `crushbox run --resume` (SPEC sections 3 and 5): the state of a pile drive,
+// Checkpoints for `crushbox run --resume` (docs/output-files.md, docs/beds-and-resume.md): the state of a pile drive,
 // written to DIR/state/checkpoint.txt atomically (temporary file, then rename).
 //
 // Format `crushbox-checkpoint 4`, text, one record per line, numbers in their shortest exact form
@@ -19,7 +19,7 @@
 //   springs <n>, then n lines: kind_a index_a face_a kind_b index_b face_b feature shear_N   (soft engine)
 //   discs <n> <next_id>, then n lines: id x y radius generation vx vy omega   (in slot order)
 //   end
-// Exact resume (SPEC section 5): the run rebuilds its engine from this state at every checkpoint
+// Exact resume (docs/beds-and-resume.md): the run rebuilds its engine from this state at every checkpoint
 // step (run_state.hpp), written or not, so a resumed run repeats the uninterrupted one.
 #include <cstdint>
 #include <iosfwd>

@@ -1,6 +1,6 @@
 #pragma once
 // Taking a Frame (src/model/frame.hpp) of the run as it stands, and saving it as frames/NNNN.vtp and
-// pictures at each output.frames_at depth and at the end (SPEC section 3).
+// pictures at each output.frames_at depth and at the end (docs/output-files.md).
 #include "model/frame.hpp"
 #include "run/run_context.hpp"
 

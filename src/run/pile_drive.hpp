@@ -1,5 +1,5 @@
 #pragma once
-// Driving one pile (SPEC section 2 `piles`, paper sections 4-6): it starts start_gap above the
+// Driving one pile (docs/scenario-keys.md `piles`, paper sections 4-6): it starts start_gap above the
 // local ground surface and moves advance_per_step each step until `depth` below that surface or
 // until its tip reaches the tip of the pile named by `to_tip_of`. It then stays where it stopped.
 #include <deque>

@@ -10,7 +10,7 @@
 namespace crushbox {
 namespace {
 
-constexpr double row_interval_s = 1e-2;        // s of preparation between rows (SPEC section 3)
+constexpr double row_interval_s = 1e-2;        // s of preparation between rows (docs/output-files.md)
 constexpr double wall_thickness_m = 0.02;      // m, thickness of the container's wall boxes
 
 void write_row(RunContext& ctx, CsvWriter& csv, bool top_wall)

@@ -1,5 +1,5 @@
 #pragma once
-// Sample preparation (SPEC section 2 `preparation`, paper section 4): settle under gravity,
+// Sample preparation (docs/scenario-keys.md `preparation`, paper section 4): settle under gravity,
 // compact with the top wall (friction off) until contact forces near crushing, unload, remove it.
 #include <functional>
 #include <string>

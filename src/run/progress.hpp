@@ -1,5 +1,5 @@
 #pragma once
-// The progress line of SPEC section 1, on stderr: on a terminal one line redrawn in place (at most
+// The progress line of docs/command-line.md, on stderr: on a terminal one line redrawn in place (at most
 // twice a second); otherwise (a log file, a cluster job) one plain line at each stage's start and
 // each time the stage passes another 10 % of its target, or 60 s after the last line.
 #include <string>

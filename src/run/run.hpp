@@ -1,5 +1,5 @@
 #pragma once
-// A whole run: sample, preparation, the piles one after another, and the output folder of SPEC section 3.
+// A whole run: sample, preparation, the piles one after another, and the output folder of docs/output-files.md.
 #include <functional>
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Exact resume (SPEC section 5): the state a run carries from one step to the next, captured as a
+// Exact resume (docs/beds-and-resume.md): the state a run carries from one step to the next, captured as a
 // Checkpoint at every checkpoint step, and the engine rebuilt from it.
 //
 // Box2D keeps state that cannot be exported (body and contact order, the broad-phase tree, the

@@ -1,5 +1,5 @@
 #pragma once
-// SIGINT and SIGTERM stop a run cleanly (SPEC section 1: exit status 130 / 143): the handler only
+// SIGINT and SIGTERM stop a run cleanly (docs/command-line.md: exit status 130 / 143): the handler only
 // records the signal; the run looks at it after every step, writes its last checkpoint and throws Stopped.
 #include <stdexcept>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// crushbox gather DIR (SPEC section 7): the tables and charts of a sweep folder's runs.
+// crushbox gather DIR (docs/sweeps.md): the tables and charts of a sweep folder's runs.
 //   sweep.csv   one row per run of runs.csv: index, folder, the swept values, exit_status (as recorded
 //               in the run's exit_status file, "" when it never ran), every summary.yaml figure of a
 //               finished run (names of summary_figures.hpp; empty for runs that did not finish)

@@ -1,5 +1,5 @@
 #pragma once
-// crushbox sweep FILE.yaml [--jobs N] [--out DIR] [--slurm [--slurm-option=OPT]...] (SPEC sections 1, 7):
+// crushbox sweep FILE.yaml [--jobs N] [--out DIR] [--slurm [--slurm-option=OPT]...] (docs/command-line.md, docs/sweeps.md):
 // reads and checks the sweep file (and that its grid keys are keys of the scenarios), writes the sweep
 // folder's runs.csv, beds.csv and sweep.yaml, then runs everything on local workers and gathers, or
 // submits Slurm job arrays.

@@ -1,4 +1,4 @@
-// Beds through the binary (SPEC section 5): a prepared sample saved once and driven into twice gives
+// Beds through the binary (docs/beds-and-resume.md): a prepared sample saved once and driven into twice gives
 // the same series; a bad bed stops the run with exit status 2 and the reason, writing nothing.
 #include <doctest/doctest.h>
 

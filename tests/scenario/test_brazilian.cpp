@@ -1,4 +1,4 @@
-// The Brazilian test through the real binary (paper section 3, SPEC section 4): one disc on the
+// The Brazilian test through the real binary (paper section 3, docs/breakage.md): one disc on the
 // floor, no gravity, squeezed by a flat pile moving 1e-6 m per step.
 #include <doctest/doctest.h>
 
@@ -12,7 +12,7 @@ using namespace scenario_test;
 namespace {
 
 constexpr double pi = 3.14159265358979323846;
-// P = pi L sigma_1mm (1 mm): the crushing force of every disc size with the defaults (SPEC section 4)
+// P = pi L sigma_1mm (1 mm): the crushing force of every disc size with the defaults (docs/breakage.md)
 constexpr double crushing_force_N = pi * 1.0 * 3.0e6 * 1.0e-3;   // 9424.78 N
 constexpr double areal_density = 2500 * 1.0;                                          // kg/m^2
 
@@ -91,7 +91,7 @@ TEST_CASE("brazilian: a 3 mm disc breaks at 9425 N (soft defaults, within 0.5 %)
 
 TEST_CASE("brazilian: a 1 mm disc breaks at the same force, and its R/6 fragments fall under min_fragment_radius (box2d)")
 {
-    // R/6 = 0.167 mm < min_fragment_radius 0.2 mm (SPEC section 2 default): four fragments only
+    // R/6 = 0.167 mm < min_fragment_radius 0.2 mm (docs/scenario-keys.md default): four fragments only
     const double R = 0.001;
     check_squeeze("brazilian_1mm", R, {R / 3, R / 3, R / 2, R / 2}, "box2d", "", 0.01);
 }

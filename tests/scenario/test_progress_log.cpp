@@ -1,5 +1,5 @@
 // The progress of a run when stderr is not a terminal (a log file, a cluster job; here a pipe):
-// one plain line at each stage's start, then at each further 10 % of the stage (SPEC section 1).
+// one plain line at each stage's start, then at each further 10 % of the stage (docs/command-line.md).
 #include <doctest/doctest.h>
 
 #include <regex>

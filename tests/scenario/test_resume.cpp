@@ -1,4 +1,4 @@
-// Exact resume (SPEC section 5): a run killed at a checkpoint step - while settling, while compacting,
+// Exact resume (docs/beds-and-resume.md): a run killed at a checkpoint step - while settling, while compacting,
 // early and late in a drive, just after a crush - and resumed writes the same files, byte for byte
 // (the wall_s column and the timings of summary.yaml aside), as the run that was never killed.
 //

@@ -1,4 +1,4 @@
-// Whole runs through the real binary: the output files of SPEC section 3, determinism, and the
+// Whole runs through the real binary: the output files of docs/output-files.md, determinism, and the
 // pile-force checks that need no closed form beyond "nothing pushes back".
 #include <doctest/doctest.h>
 
@@ -20,7 +20,7 @@ std::vector<std::string> columns_of(const std::string& path) { return read_csv(p
 
 } // namespace
 
-TEST_CASE("run: every output file of SPEC section 3, with its columns")
+TEST_CASE("run: every output file of docs/output-files.md, with its columns")
 {
     const std::string out = fresh_dir("tiny_a");
     const Result r = run_file("tiny_drive", out);

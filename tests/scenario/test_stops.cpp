@@ -1,4 +1,4 @@
-// Runs that stop before their end (SPEC sections 1 and 3): an unhealthy run (exit 3) leaves
+// Runs that stop before their end (docs/command-line.md, docs/output-files.md): an unhealthy run (exit 3) leaves
 // summary.yaml with `stopped`, a last frame and a checkpoint; a full disk or a removed output folder
 // ends the run with exit 2 and a message, the checkpoint left readable.
 #include <doctest/doctest.h>

@@ -1,4 +1,4 @@
-// summary.yaml for value (SPEC section 3), recomputed by hand from the files the same run wrote:
+// summary.yaml for value (docs/output-files.md), recomputed by hand from the files the same run wrote:
 // the means over final_average from series.csv, crushed and fines from crush_events.csv, the
 // generations from particles_final.csv, ground_heave_m from the bed and particles_final.csv.
 #include <doctest/doctest.h>

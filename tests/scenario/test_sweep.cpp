@@ -1,4 +1,4 @@
-// crushbox sweep and gather through the real binary (SPEC section 7): the grid's runs and beds, the
+// crushbox sweep and gather through the real binary (docs/sweeps.md): the grid's runs and beds, the
 // tables against the runs' own summary.yaml, a second invocation skipping finished runs, a failing
 // run reported while the others complete, a killed run resumed, and bad sweep files located.
 #include <doctest/doctest.h>

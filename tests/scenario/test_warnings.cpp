@@ -1,4 +1,4 @@
-// Warnings (SPEC section 1): keys the chosen method or shape ignores, scenes that are legal but
+// Warnings (docs/command-line.md): keys the chosen method or shape ignores, scenes that are legal but
 // probably not meant; on stderr, from check and run alike, never an exit status of their own.
 #include <doctest/doctest.h>
 

@@ -1,4 +1,4 @@
-// Tests of the eight-fragment Apollonian packing (SPEC section 4, paper Fig. 1c) against its closed form.
+// Tests of the eight-fragment Apollonian packing (docs/breakage.md, paper Fig. 1c) against its closed form.
 #include "physics/breakage_geometry.hpp"
 
 #include <doctest/doctest.h>
@@ -19,7 +19,7 @@ namespace {
 constexpr double k_pi = 3.14159265358979323846; // pi, to double precision
 constexpr double k_tol = 1e-12;                  // relative tolerance, in parent radii or parent areas
 constexpr double k_keep_all = 0.0;               // m, min_fragment_radius that keeps every fragment
-constexpr std::size_t k_fragment_count = 8;      // SPEC section 4 table
+constexpr std::size_t k_fragment_count = 8;      // docs/breakage.md table
 
 // parent radii (m) and centres (m) covering the paper's 3 mm discs, fragments, and a unit disc
 const std::vector<double> k_radii{3e-3, 1e-3, 1.0, 7.5e-4};
@@ -60,7 +60,7 @@ TEST_CASE("breakage_geometry: all eight fragments fit, do not overlap, and touch
                     const std::vector<Fragment>& f = set.kept;
                     REQUIRE(f.size() == k_fragment_count);
 
-                    // radii in the documented order (SPEC section 4 table)
+                    // radii in the documented order (docs/breakage.md table)
                     const std::array<double, 8> radius{R / 2, R / 2, R / 3, R / 3, R / 6, R / 6, R / 6, R / 6};
                     for (std::size_t i = 0; i < f.size(); ++i) CHECK(f[i].radius == doctest::Approx(radius[i]).epsilon(k_tol));
 
@@ -82,7 +82,7 @@ TEST_CASE("breakage_geometry: all eight fragments fit, do not overlap, and touch
                         CHECK(std::abs(gap) < k_tol * R);
                     }
 
-                    // kept area 5/6 of the parent (1/2 + 2/9 + 1/9), fines the other 1/6 (SPEC section 4)
+                    // kept area 5/6 of the parent (1/2 + 2/9 + 1/9), fines the other 1/6 (docs/breakage.md)
                     double kept = 0;                // m^2
                     Eigen::Vector2d moment(0, 0);   // m^3, area-weighted centre sum
                     for (const Fragment& g : f) {
@@ -95,7 +95,7 @@ TEST_CASE("breakage_geometry: all eight fragments fit, do not overlap, and touch
                     // symmetric packing: the area centroid is the parent centre
                     CHECK((moment / kept - c).norm() < k_tol * R);
 
-                    // split: the R/3 pair on the P1 axis; along: the R/2 pair on it (SPEC section 4)
+                    // split: the R/3 pair on the P1 axis; along: the R/2 pair on it (docs/breakage.md)
                     const Eigen::Vector2d w = d.normalized();
                     const std::size_t on_axis = o == Orientation::split ? 2 : 0;
                     const Eigen::Vector2d diff = f[on_axis].centre - f[on_axis + 1].centre; // m
@@ -106,9 +106,9 @@ TEST_CASE("breakage_geometry: all eight fragments fit, do not overlap, and touch
                 }
 }
 
-TEST_CASE("breakage_geometry: split with P1 vertical gives the SPEC table in x, y")
+TEST_CASE("breakage_geometry: split with P1 vertical gives the fragment table in x, y")
 {
-    // w = (0, 1), u = (w.y, -w.x) = (1, 0): (u, w) is (x, y) (SPEC section 4 table)
+    // w = (0, 1), u = (w.y, -w.x) = (1, 0): (u, w) is (x, y) (docs/breakage.md table)
     const double R = 3e-3;                  // m
     const Eigen::Vector2d c(0.1, 0.2);      // m
     const FragmentSet set = brazilian_fragments(c, R, {0.0, 1.0}, Orientation::split, k_keep_all);
@@ -149,7 +149,7 @@ TEST_CASE("breakage_geometry: load direction is normalised inside")
 
 TEST_CASE("breakage_geometry: fragments below min_fragment_radius join the fines")
 {
-    // R = 1 mm: R/6 = 1.667e-4 m < 2e-4 m is dropped, R/2 and R/3 (3.333e-4 m) kept (SPEC section 2 default)
+    // R = 1 mm: R/6 = 1.667e-4 m < 2e-4 m is dropped, R/2 and R/3 (3.333e-4 m) kept (docs/scenario-keys.md default)
     const double R = 1e-3;                  // m
     const double min_radius = 2e-4;         // m, breakage.min_fragment_radius default
     const Eigen::Vector2d c(0.2, 0.1);      // m
@@ -173,7 +173,7 @@ TEST_CASE("breakage_geometry: fragments below min_fragment_radius join the fines
 
 TEST_CASE("breakage_geometry: fragment velocity is the parent's rigid motion v + omega x r")
 {
-    // omega x r in 2D = omega * (-r.y, r.x) (SPEC section 4)
+    // omega x r in 2D = omega * (-r.y, r.x) (docs/breakage.md)
     const Eigen::Vector2d v(0.3, -1.2);     // m/s
     const double omega = 40.0;              // rad/s
     const Eigen::Vector2d r(2e-3, -1e-3);   // m

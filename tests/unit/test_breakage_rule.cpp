@@ -1,4 +1,4 @@
-// Tests of the Brazilian-test breakage rule (SPEC section 4, paper section 3 and Fig. 1b) against closed forms.
+// Tests of the Brazilian-test breakage rule (docs/breakage.md, paper section 3 and Fig. 1b) against closed forms.
 #include "physics/breakage_rule.hpp"
 
 #include <doctest/doctest.h>
@@ -18,7 +18,7 @@ namespace {
 constexpr double k_pi = 3.14159265358979323846; // pi, to double precision
 constexpr double k_tol = 1e-12;                  // relative tolerance
 constexpr double k_just = 1e-9;                  // relative step across the crushing force
-constexpr double k_default_crushing_N = k_pi * 1.0 * 3.0e6 * 1.0e-3; // N, SPEC section 4: pi L 3e6 Pa 1e-3 m
+constexpr double k_default_crushing_N = k_pi * 1.0 * 3.0e6 * 1.0e-3; // N, docs/breakage.md: pi L 3e6 Pa 1e-3 m
 
 // a load state with `count` contacts of `force` N along +y
 LoadState loaded(int count, double force)
@@ -40,7 +40,7 @@ TEST_CASE("breakage_rule: tensile stress is 2 P1 / (pi D L)")
 
 TEST_CASE("breakage_rule: default crushing force is 9424.78 N for every size")
 {
-    // SPEC section 4: with size_exponent -1, P = pi L strength_at_1mm 1 mm
+    // docs/breakage.md: with size_exponent -1, P = pi L strength_at_1mm 1 mm
     const StrengthModel model;
     CHECK(k_default_crushing_N == doctest::Approx(9424.777960769379).epsilon(k_tol));
     CHECK(crushing_force(1e-3, model) == doctest::Approx(k_default_crushing_N).epsilon(k_tol));
@@ -55,7 +55,7 @@ TEST_CASE("breakage_rule: default crushing force is 9424.78 N for every size")
 
 TEST_CASE("breakage_rule: strength scales with size_exponent")
 {
-    // sigma_max(r) = strength_at_1mm (r / 1 mm)^size_exponent (SPEC section 2)
+    // sigma_max(r) = strength_at_1mm (r / 1 mm)^size_exponent (docs/scenario-keys.md)
     StrengthModel model;
     CHECK(strength(1e-3, model) == doctest::Approx(3.0e6).epsilon(k_tol));
     CHECK(strength(3e-3, model) == doctest::Approx(1.0e6).epsilon(k_tol));   // 3e6 / 3

@@ -58,7 +58,7 @@ Frame synthetic_frame()
     return f;
 }
 
-// two piles of series.csv (SPEC section 3 columns), the open one with inner shaft forces
+// two piles of series.csv (docs/output-files.md columns), the open one with inner shaft forces
 void write_series(const std::string& path)
 {
     std::ofstream out(path);

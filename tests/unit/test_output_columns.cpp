@@ -7,7 +7,7 @@
 
 using namespace crushbox;
 
-TEST_CASE("output columns: SPEC section 3's headers, every force N/m, no column twice")
+TEST_CASE("output columns: docs/output-files.md's headers, every force N/m, no column twice")
 {
     CHECK(csv_columns("series.csv") ==
           std::vector<std::string>{"pile", "step", "time_s", "depth_m", "tip_elevation_m", "tip_N", "outer_shaft_N",

@@ -117,7 +117,7 @@ void check_tiling(const Loop& loop)
 
 TEST_CASE("flat pile: one tip edge at the bottom, area w L")
 {
-    const double w = 0.03, length = 0.6; // m, SPEC section 2 defaults
+    const double w = 0.03, length = 0.6; // m, docs/scenario-keys.md defaults
     const auto out = crushbox::flat_pile(w, length);
     REQUIRE(out.loops.size() == 1);
     REQUIRE(out.faces[0].size() == 4);
@@ -138,7 +138,7 @@ TEST_CASE("flat pile: one tip edge at the bottom, area w L")
 
 TEST_CASE("open pile: two walls, each with one tip, one inner and two outer edges, area 2 t L")
 {
-    const double wi = 0.03, t = 0.001, length = 0.6; // m, SPEC section 2 defaults
+    const double wi = 0.03, t = 0.001, length = 0.6; // m, docs/scenario-keys.md defaults
     const auto out = crushbox::open_pile(wi, t, length);
     REQUIRE(out.loops.size() == 2);
     CHECK(count_faces(out, Face::tip) == 2);
@@ -170,7 +170,7 @@ TEST_CASE("open pile: two walls, each with one tip, one inner and two outer edge
 
 TEST_CASE("triangular pile: two tip faces from the apex, area w L - (w/2) h")
 {
-    const double w = 0.03, angle = 45, length = 0.6; // m, deg, m: SPEC section 2 defaults
+    const double w = 0.03, angle = 45, length = 0.6; // m, deg, m: docs/scenario-keys.md defaults
     const double h = (w / 2) / std::tan(angle * kPi / 180); // m, apex to shoulders
     const auto out = crushbox::triangular_pile(w, angle, length);
     REQUIRE(out.loops.size() == 1);

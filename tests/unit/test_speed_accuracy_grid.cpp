@@ -7,7 +7,7 @@
 
 using namespace speed_accuracy;
 
-TEST_CASE("the smallest fragment follows SPEC section 4's R/2, R/3, R/6 down to min_fragment_radius")
+TEST_CASE("the smallest fragment follows docs/breakage.md's R/2, R/3, R/6 down to min_fragment_radius")
 {
     // 3 mm -> 1.5, 1, 0.5 mm; 1.5 -> 0.75, 0.5, 0.25; 1 -> 0.5, 0.333, 0.167; 0.75 -> 0.375, 0.25, 0.125
     CHECK(smallest_fragment(3e-3, 5e-4) == doctest::Approx(5e-4));

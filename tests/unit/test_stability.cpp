@@ -1,6 +1,6 @@
 // Where Box2D's method fails, and what catches it: one test per failure, through the Engine
 // interface (third_party_adapters/box2d/box2d_engine.cpp), the contact summary and the health check of
-// SPEC section 6 (src/physics/health.cpp). Every expected number is a closed form or a measured value,
+// docs/health.md (src/physics/health.cpp). Every expected number is a closed form or a measured value,
 // stated in the comment above the check (measured on this adapter, Box2D 2.4.1, Release).
 // Test names carry no ';': doctest_discover_tests would split them (a CMake list) and ctest would run nothing.
 #include "box2d/engines.hpp"

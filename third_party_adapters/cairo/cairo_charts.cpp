@@ -17,7 +17,7 @@ using namespace plot;
 
 namespace {
 
-// the columns of series.csv the charts use (SPEC section 3)
+// the columns of series.csv the charts use (docs/output-files.md)
 struct PileSeries {
     std::string pile;
     std::vector<double> depth_m, tip_N, outer_shaft_N, inner_shaft_N, total_N, particles;

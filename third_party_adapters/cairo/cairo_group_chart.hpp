@@ -1,5 +1,5 @@
 #pragma once
-// The chart of one figure over the groups of a sweep (charts/<figure>.png of SPEC section 7): a point
+// The chart of one figure over the groups of a sweep (charts/<figure>.png of docs/sweeps.md): a point
 // at each group's mean and a bar of +- 2 standard errors, groups side by side in groups.csv order.
 #include <string>
 #include <vector>

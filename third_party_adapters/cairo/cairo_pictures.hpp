@@ -1,5 +1,5 @@
 #pragma once
-// The pictures of the output folder (SPEC section 3), drawn with cairo: the snapshots of a
+// The pictures of the output folder (docs/output-files.md), drawn with cairo: the snapshots of a
 // frame (frames/*.png, like paper Figs. 2, 3, 9, 10, 11) and the charts of series.csv
 // (charts/*.png, like Figs. 5, 7, 8, 12). Also what `crushbox render DIR` runs.
 //
@@ -24,7 +24,7 @@ constexpr int chart_width_px = 1000, chart_height_px = 650;
 // dir/frames/velocity_NNNN.png (velocity arrows); NNNN = index zero-padded to 4; makes dir/frames
 void draw_snapshots(const Frame& frame, const std::string& dir, int index);
 
-// from series.csv (SPEC section 3 columns): dir/charts/forces.png (tip, outer shaft, inner
+// from series.csv (docs/output-files.md columns): dir/charts/forces.png (tip, outer shaft, inner
 // shaft when any is nonzero, total, N/m against depth; one colour per quantity, one line style
 // per pile; the total drawn first and the tip last, so that a tip carrying all of it shows) and dir/charts/particles.png (number of particles against depth, one line per pile)
 void draw_charts(const std::string& series_csv, const std::string& dir);

@@ -1,5 +1,5 @@
 #pragma once
-// Reading a run's summary.yaml (SPEC section 3) back as named numbers, for gather. Names follow
+// Reading a run's summary.yaml (docs/output-files.md) back as named numbers, for gather. Names follow
 // src/model/summary_figures.hpp; text values (pile names, a stop reason) are left out.
 #include <string>
 #include <utility>

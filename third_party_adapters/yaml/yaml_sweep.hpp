@@ -1,5 +1,5 @@
 #pragma once
-// Reading a sweep file (SPEC section 7) into the plain structs of src/model/sweep_spec.hpp, and
+// Reading a sweep file (docs/sweeps.md) into the plain structs of src/model/sweep_spec.hpp, and
 // writing one back (the copy gather reads in the sweep folder). The only place yaml-cpp reads sweeps.
 #include <string>
 

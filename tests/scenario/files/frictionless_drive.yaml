@@ -1,4 +1,4 @@
-# Friction 0 everywhere: only tip faces can resist a vertical push (SPEC: issue 5 check).
+# Friction 0 everywhere: only tip faces can resist a vertical push (the frictionless-shaft check).
 name: frictionless_drive
 solver: {time_step: 5.0e-5}
 breakage: {enabled: false}
