@@ -297,8 +297,8 @@ struct OutputSpec {
         v("vtk", vtk, doc("", "write ParaView frames (.vtp)"));
         v("checkpoint_every", checkpoint_every, doc("s", "wall time between checkpoints (for --resume)"));
         v("checkpoint_steps", checkpoint_steps,
-          doc("", "steps between checkpoint steps, where the state is captured and the engine rebuilt from it "
-                  "(README, Exact resume); 0: none, and a killed run cannot resume"));
+          doc("", "steps between checkpoint steps, where the state is captured (and a box2d engine rebuilt "
+                  "from it, docs/beds-and-resume.md); 0: none, and a killed run cannot resume"));
     }
 };
 

@@ -111,6 +111,10 @@ public:
     // box2d, none (its warm-start impulses are not exported)
     virtual std::vector<ShearSpring> shear_springs() const { return {}; }
     virtual void set_shear_springs(const std::vector<ShearSpring>&) {}
+    // whether the discs (read_discs) and shear_springs() are the engine's whole state between steps,
+    // so that a new engine given them goes on bit for bit (soft); box2d's warm-start impulses, body
+    // and contact order cannot be exported, so a run rebuilds it at every checkpoint step
+    virtual bool state_exported() const { return false; }
     // soft: the energy balance of the last step; box2d: nullptr (rigid contacts hold no energy)
     virtual const EnergyBalance* energy() const { return nullptr; }
     // whether the last step summed its contact forces on solver.threads threads (soft, from

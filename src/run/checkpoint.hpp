@@ -19,8 +19,9 @@
 //   springs <n>, then n lines: kind_a index_a face_a kind_b index_b face_b feature shear_N   (soft engine)
 //   discs <n> <next_id>, then n lines: id x y radius generation vx vy omega   (in slot order)
 //   end
-// Exact resume (docs/beds-and-resume.md): the run rebuilds its engine from this state at every checkpoint
-// step (run_state.hpp), written or not, so a resumed run repeats the uninterrupted one.
+// Exact resume (docs/beds-and-resume.md): this is the whole state of a soft run, and a box2d run
+// rebuilds its engine from it at every checkpoint step (run_state.hpp), written or not, so a
+// resumed run repeats the uninterrupted one.
 #include <cstdint>
 #include <iosfwd>
 #include <string>

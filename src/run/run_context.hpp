@@ -23,7 +23,7 @@ struct StageProfile {
     double solve_s = 0;      // engine step
     double gather_s = 0;     // read discs, summarize contacts, health
     double break_s = 0;      // breakage pass
-    double rebuild_s = 0;    // engine rebuilt at checkpoint steps (run_state.hpp)
+    double rebuild_s = 0;    // engine rebuilt (box2d at checkpoint steps, any at a resume; run_state.hpp)
     long long threaded_steps = 0;   // steps whose contact forces were summed on several threads (soft)
 };
 

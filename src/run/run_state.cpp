@@ -111,7 +111,8 @@ void CheckpointHook::operator()()
         write_checkpoint(ctx_.out_dir, *c);
         last_written_s_ = ctx_.wall_s();
     }
-    rebuild_engine(ctx_, *c);
+    // box2d: thrown away and built anew, as a resumed run builds it; soft: its state is the capture's
+    if (!ctx_.engine->state_exported()) rebuild_engine(ctx_, *c);
     last_ = std::move(c);
 }
 

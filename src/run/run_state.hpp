@@ -1,13 +1,14 @@
 #pragma once
 // Exact resume (docs/beds-and-resume.md): the state a run carries from one step to the next, captured as a
-// Checkpoint at every checkpoint step, and the engine rebuilt from it.
+// Checkpoint at every checkpoint step (a multiple of output.checkpoint_steps, never chosen by wall
+// time), written or not.
 //
-// Box2D keeps state that cannot be exported (body and contact order, the broad-phase tree, the
-// warm-start impulses). So the run does not try to save it: at every checkpoint step (a multiple of
-// output.checkpoint_steps, never chosen by wall time) both an uninterrupted run and a resumed one throw
-// their engine away and build a new one from the Checkpoint, whether or not it is written to disk.
-// From then on both go through the same operations, so a run resumed from any written checkpoint
-// repeats the uninterrupted run bit for bit. The cost is measured in the README (Exact resume).
+// The soft engine's state is what the capture holds (discs and shear springs, Engine::state_exported),
+// so a resumed run's new engine goes on as the old one would. Box2D keeps state that cannot be
+// exported (body and contact order, the broad-phase tree, the warm-start impulses), so with box2d
+// both an uninterrupted run and a resumed one throw their engine away at every checkpoint step and
+// build a new one from the Checkpoint. Either way a run resumed from any written checkpoint repeats
+// the uninterrupted run bit for bit.
 #include <cstdint>
 #include <memory>
 
@@ -16,9 +17,8 @@
 
 namespace crushbox {
 
-// The steps between checkpoint steps are output.checkpoint_steps (0: none, the engine is never
-// rebuilt). box2d's trajectory depends on them (each rebuild starts Box2D's solver cold); soft's
-// does not (positions, velocities, spins and shear springs are its whole state).
+// The steps between checkpoint steps are output.checkpoint_steps (0: none). box2d's trajectory
+// depends on them (each rebuild starts Box2D's solver cold); soft's does not.
 
 // The run's state now: ctx plus the preparation's and the drive's (sizes of the output files included).
 // Throws WriteError when the output folder has gone.
@@ -34,7 +34,7 @@ void restore_run_state(RunContext& ctx, const Checkpoint& checkpoint);
 
 // The run's hook after each step (stage_loop.hpp): a stop signal ends the run by writing the last
 // checkpoint and throwing Stopped; at each checkpoint step (output.checkpoint_steps) the state is
-// captured, written once output.checkpoint_every of wall time has passed, and the engine rebuilt
+// captured, written once output.checkpoint_every of wall time has passed, and a box2d engine rebuilt
 // from it. `last`: the checkpoint a resumed run started from, or none.
 class CheckpointHook {
 public:

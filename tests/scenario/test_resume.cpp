@@ -220,12 +220,12 @@ TEST_CASE("resume: the soft method, killed while settling and just after a crush
     kill_and_resume(after_crush, "done", true, soft_scenario);
 }
 
-TEST_CASE("resume: the soft method's rebuilds at checkpoint steps change no bit against a run that never rebuilds")
+TEST_CASE("resume: the soft method's checkpoint steps change no bit, and its engine is never rebuilt at them")
 {
-    // soft_resume settles, is driven into and crushes, with its engine rebuilt from the captured
-    // state every 1000 steps (the default) or every 300; with output.checkpoint_steps 0 it is never
-    // rebuilt. A capture that forgot a field (the shear springs, a disc's spin) would show here,
-    // where a resume test cannot see it (the uninterrupted run rebuilds from the same capture).
+    // soft_resume settles, is driven into and crushes, its state captured every 1000 steps (the
+    // default), every 300, or never (output.checkpoint_steps 0). The soft engine's state is the
+    // capture's, so it goes on without a rebuild (profile_s.rebuild 0); a capture that forgot a
+    // field shows in the soft resume test, whose resumed run starts from the capture alone.
     auto run = [](const std::string& steps) {
         const std::string out = fresh_dir("resume_rebuilds_" + steps);
         const Result r = run_crushbox("run " + soft_scenario + " --quiet --out " + out + " --set output.checkpoint_steps=" + steps);
@@ -244,7 +244,7 @@ TEST_CASE("resume: the soft method's rebuilds at checkpoint steps change no bit 
         }
         CHECK(without_column(never + "/series.csv", "wall_s") == without_column(other + "/series.csv", "wall_s"));
     }
-    // the rebuilds happened, and the run without them has none
+    // no rebuild in any of them
     auto rebuild_s = [](const std::string& dir) {
         const std::string text = read_text(dir + "/summary.yaml");
         const std::size_t at = text.find("rebuild: ");
@@ -252,7 +252,8 @@ TEST_CASE("resume: the soft method's rebuilds at checkpoint steps change no bit 
         return std::atof(text.c_str() + at + 9);
     };
     CHECK(rebuild_s(never) == 0);
-    CHECK(rebuild_s(often) > 0);
+    CHECK(rebuild_s(often) == 0);
+    CHECK(rebuild_s(standard) == 0);
 }
 
 TEST_CASE("resume: without checkpoint steps a signal stops the run with nothing to resume, said so")

@@ -185,6 +185,7 @@ public:
     void set_shear_springs(const std::vector<ShearSpring>& springs) override { solver_.set_shear_springs(springs); }
     const EnergyBalance* energy() const override { return &solver_.energy(); }
     bool last_step_threaded() const override { return solver_.last_step_threaded(); }
+    bool state_exported() const override { return true; }
 
     // b2BroadPhase::UpdatePairs reports each new pair of overlapping fat boxes here
     void AddPair(void* user_a, void* user_b)
