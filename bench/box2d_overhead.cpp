@@ -22,6 +22,7 @@
 #include "box2d/engines.hpp"
 #include "model/sample_generation.hpp"
 #include "run/preparation.hpp"
+#include "run/physics_parameters.hpp"
 #include "run/run.hpp"
 #include "run/run_context.hpp"
 

@@ -8,6 +8,7 @@
 #include "model/number_format.hpp"
 #include "model/pile_spec.hpp"
 #include "run/frame_capture.hpp"
+#include "run/physics_parameters.hpp"
 #include "run/stage_loop.hpp"
 
 namespace crushbox {
@@ -68,7 +69,7 @@ void place_pile(RunContext& ctx, int k, double tip)
 {
     const PileSpec& spec = ctx.scenario.piles[k];
     const Eigen::Vector2d origin = pile_origin(ctx, k, tip);
-    ctx.engine->add_pile(k, ctx.outlines[k], origin, ContactMaterial(spec.friction, spec.normal_stiffness, spec.shear_stiffness));
+    ctx.engine->add_pile(k, ctx.outlines[k], origin, pile_material(spec));
     ctx.placed.push_back(PlacedPile{spec.name, &ctx.outlines[k], origin, bounds(ctx.outlines[k]), convex_pieces_of(ctx.outlines[k])});
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "model/ground_surface.hpp"
+#include "run/physics_parameters.hpp"
 #include "run/stage_loop.hpp"
 
 namespace crushbox {
@@ -188,12 +189,6 @@ void add_top_wall(RunContext& ctx, double face_m)
     ctx.engine->add_wall(Wall::top, Eigen::Vector2d(-wall_thickness_m, face_m),
                          Eigen::Vector2d(width + wall_thickness_m, face_m + wall_thickness_m),
                          container_material(ctx.scenario.container), true);
-}
-
-// the container: floor and two side walls, boxes outside [0, width] x [0, height]
-ContactMaterial container_material(const ContainerSpec& c)
-{
-    return ContactMaterial(c.friction, c.normal_stiffness, c.shear_stiffness);
 }
 
 void add_container(Engine& engine, const ContainerSpec& c)

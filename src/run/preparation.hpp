@@ -31,7 +31,6 @@ void prepare_sample(RunContext& ctx, CsvWriter& preparation_csv, PreparationStat
 void add_top_wall(RunContext& ctx, double face_m);
 
 // The container: floor and two side walls, boxes outside [0, width] x [0, height].
-ContactMaterial container_material(const ContainerSpec& container);
 void add_container(Engine& engine, const ContainerSpec& container);
 
 // Kinetic energy (J per thickness) and the fastest disc's speed (m/s).

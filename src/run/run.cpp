@@ -2,7 +2,6 @@
 
 #include <filesystem>
 #include <memory>
-#include <thread>
 
 #include "box2d/engines.hpp"
 #include "cairo/cairo_pictures.hpp"
@@ -12,6 +11,7 @@
 #include "model/number_format.hpp"
 #include "run/checkpoint.hpp"
 #include "run/frame_capture.hpp"
+#include "run/physics_parameters.hpp"
 #include "run/pile_drive.hpp"
 #include "run/preparation.hpp"
 #include "run/run_context.hpp"
@@ -88,43 +88,6 @@ void write_summary(const RunContext& ctx, const std::vector<PileResult>& results
 
 } // namespace
 
-ContactMaterial disc_material(const Scenario& s)
-{
-    return ContactMaterial(s.material.friction, s.material.normal_stiffness, s.material.shear_stiffness);
-}
-
-EngineSettings engine_settings(const Scenario& s, double time_step)
-{
-    EngineSettings es;
-    es.method = s.solver.method;
-    es.time_step = time_step;
-    es.velocity_iterations = s.solver.velocity_iterations;
-    es.position_iterations = s.solver.position_iterations;
-    es.continuous = s.solver.continuous;
-    es.length_unit = s.solver.length_unit;
-    es.gravity = Eigen::Vector2d(s.gravity[0], s.gravity[1]);
-    es.areal_density = s.material.density * s.material.thickness;
-    es.damping = s.solver.damping;
-    es.viscous_damping = s.solver.viscous_damping;
-    es.min_inertial_radius = s.solver.min_inertial_radius;
-    // 0: all cores (results do not depend on it)
-    es.threads_from = std::size_t(s.solver.threads_from);
-    es.threads = s.solver.threads > 0 ? s.solver.threads : int(std::max(1u, std::thread::hardware_concurrency()));
-    return es;
-}
-
-BreakageModel breakage_model(const Scenario& s)
-{
-    BreakageModel b;
-    b.strength = StrengthModel{s.breakage.max_coordination, s.breakage.strength_at_1mm, s.breakage.size_exponent,
-                               s.material.thickness};
-    b.orientation = s.breakage.orientation == "along" ? Orientation::along : Orientation::split;
-    b.min_fragment_radius = s.breakage.min_fragment_radius;
-    b.areal_density = s.material.density * s.material.thickness;
-    b.material = disc_material(s);
-    return b;
-}
-
 std::string default_out_dir(const Scenario& s)
 {
     return s.output.directory.empty() ? "runs/" + s.name : s.output.directory;
@@ -138,12 +101,7 @@ void set_up(RunContext& ctx, const RunOptions& options, const TimeStepChoice& ti
     const Scenario& s = ctx.scenario;
     ctx.out_dir = options.out_dir;
     ctx.progress.enable(options.progress && !options.quiet);
-    ctx.health.container_width = s.container.width;
-    ctx.health.container_height = s.container.height;
-    ctx.health.max_overlap_fraction = s.solver.max_overlap;
-    ctx.health.ceiling = 10 * s.container.height;
-    ctx.health.time_step = time_step.seconds;
-    ctx.health.critical_time_step = time_step.critical_s;
+    ctx.health = health_limits(s, time_step);
     ctx.breakage = breakage_model(s);
     for (const PileSpec& p : s.piles) ctx.outlines.push_back(make_outline(p));
 }

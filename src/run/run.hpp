@@ -21,11 +21,6 @@ struct RunOptions {
     std::function<void(const std::string&)> notice;
 };
 
-// The engine's and the breakage pass's settings from a scenario (also used by the benchmarks).
-EngineSettings engine_settings(const Scenario& scenario, double time_step);
-ContactMaterial disc_material(const Scenario& scenario);
-BreakageModel breakage_model(const Scenario& scenario);
-
 // The output folder a scenario writes to when --out is not given.
 std::string default_out_dir(const Scenario& scenario);
 

@@ -5,6 +5,7 @@
 
 #include "box2d/engines.hpp"
 #include "files/atomic_file.hpp"
+#include "run/physics_parameters.hpp"
 #include "run/run.hpp"
 #include "run/run_start.hpp"
 #include "run/stop_signal.hpp"

@@ -6,6 +6,7 @@
 
 #include "model/constants.hpp"
 #include "model/number_format.hpp"
+#include "run/physics_parameters.hpp"
 #include "run/run_context.hpp"
 #include "run/time_step_choice.hpp"
 
@@ -106,8 +107,7 @@ void advance_step(RunContext& ctx)
         if (ctx.scenario.solver.time_step.automatic) {
             const TimeStepChoice c = choose_time_step(ctx.scenario, ctx.particles);
             if (c.seconds != ctx.engine->settings().time_step) ctx.engine->set_time_step(c.seconds);
-            ctx.health.time_step = c.seconds;
-            ctx.health.critical_time_step = c.critical_s;
+            use_time_step(ctx.health, c);
         }
     }
     ctx.profile.break_s += seconds_since(t);

@@ -8,6 +8,7 @@
 #include "model/number_format.hpp"
 #include "physics/breakage_rule.hpp"
 #include "physics/critical_time_step.hpp"
+#include "run/physics_parameters.hpp"
 
 namespace crushbox {
 namespace {
@@ -41,8 +42,7 @@ TimeStepChoice box2d_choice(const Scenario& s, const Particles& present)
     const double r = smallest_radius(present);
     c.seconds = box2d_largest_auto_step;
     if (std::isfinite(r)) {
-        const StrengthModel strength{s.breakage.max_coordination, s.breakage.strength_at_1mm, s.breakage.size_exponent,
-                                     s.material.thickness};
+        const StrengthModel strength = strength_model(s);
         const double mass = s.material.density * s.material.thickness * disc_area(r);
         const double force = crushing_force(r, strength);
         // P dt^2 / (iterations m) = fraction r

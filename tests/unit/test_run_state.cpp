@@ -11,6 +11,7 @@
 #include "run/checkpoint.hpp"
 #include "run/pile_drive.hpp"
 #include "run/preparation.hpp"
+#include "run/physics_parameters.hpp"
 #include "run/run.hpp"
 #include "run/run_context.hpp"
 #include "run/run_state.hpp"
