@@ -2,7 +2,7 @@
 // Pile outlines in the pile frame (docs/scenario-keys.md, `piles`): origin at the tip centre
 // (lowest point of the axis), y up, m. Each edge is tagged with the face it belongs to,
 // so that contact forces can be summed per face. Also the user-input checks on polygon
-// outlines and the convex pieces that Box2D needs for concave ones.
+// outlines, and the inside test of the health check (point_in_loop).
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -48,12 +48,6 @@ std::string check_polygon(const std::vector<Eigen::Vector2d>& vertices,
 
 // shoelace area, m^2; > 0 for a counter-clockwise loop
 double signed_area(const std::vector<Eigen::Vector2d>& loop);
-
-// convex counter-clockwise pieces of at most max_vertices vertices (Box2D: 8) that tile
-// a simple counter-clockwise loop exactly (ear clipping, then Hertel-Mehlhorn merging);
-// straight (collinear) vertices are dropped from the pieces
-std::vector<std::vector<Eigen::Vector2d>> convex_pieces(const std::vector<Eigen::Vector2d>& loop,
-                                                        int max_vertices = 8);
 
 // true when p is strictly inside the loop (a point on the boundary is not inside)
 bool point_in_loop(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& loop);

@@ -12,27 +12,7 @@ namespace {
     throw HealthError("step " + std::to_string(step) + ": disc " + std::to_string(id) + " " + what + "; " + change);
 }
 
-// strictly inside a counter-clockwise convex polygon: left of every edge
-bool inside_convex(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& piece)
-{
-    for (std::size_t i = 0; i < piece.size(); ++i) {
-        const Eigen::Vector2d& a = piece[i];
-        const Eigen::Vector2d& b = piece[(i + 1) % piece.size()];
-        const double cross = (b.x() - a.x()) * (p.y() - a.y()) - (b.y() - a.y()) * (p.x() - a.x());
-        if (cross <= 0) return false;
-    }
-    return true;
-}
-
 } // namespace
-
-std::vector<std::vector<Eigen::Vector2d>> convex_pieces_of(const PileOutline& outline)
-{
-    std::vector<std::vector<Eigen::Vector2d>> pieces;
-    for (const auto& loop : outline.loops)
-        for (auto& piece : convex_pieces(loop)) pieces.push_back(std::move(piece));
-    return pieces;
-}
 
 void check_health(long long step, const Particles& p, const ContactSummary& contacts,
                   const std::vector<PlacedPile>& piles, const HealthLimits& limits)
@@ -58,8 +38,8 @@ void check_health(long long step, const Particles& p, const ContactSummary& cont
             if (local.x() <= pile.bounds.min_x || local.x() >= pile.bounds.max_x || local.y() <= pile.bounds.min_y ||
                 local.y() >= pile.bounds.max_y)
                 continue;
-            for (const auto& piece : pile.pieces)
-                if (inside_convex(local, piece))
+            for (const auto& loop : pile.outline->loops)
+                if (point_in_loop(local, loop))
                     fail(step, p.id[i], "is inside pile '" + pile.name + "' (it tunnelled through a face)",
                          "turn on solver.continuous, or lower the pile's advance_per_step or solver.time_step");
         }

@@ -21,11 +21,7 @@ struct PlacedPile {
     const PileOutline* outline = nullptr;
     Eigen::Vector2d position{0, 0};   // m, the pile frame's origin (tip centre)
     Bounds bounds{};                  // m, pile frame
-    std::vector<std::vector<Eigen::Vector2d>> pieces;   // convex pieces of its loops, pile frame
 };
-
-// the convex pieces of every loop of an outline (the inside test of the health check)
-std::vector<std::vector<Eigen::Vector2d>> convex_pieces_of(const PileOutline& outline);
 
 struct HealthLimits {
     double container_width = 0.4;          // m

@@ -70,7 +70,7 @@ void place_pile(RunContext& ctx, int k, double tip)
     const PileSpec& spec = ctx.scenario.piles[k];
     const Eigen::Vector2d origin = pile_origin(ctx, k, tip);
     ctx.engine->add_pile(k, ctx.outlines[k], origin, pile_material(spec));
-    ctx.placed.push_back(PlacedPile{spec.name, &ctx.outlines[k], origin, bounds(ctx.outlines[k]), convex_pieces_of(ctx.outlines[k])});
+    ctx.placed.push_back(PlacedPile{spec.name, &ctx.outlines[k], origin, bounds(ctx.outlines[k])});
 }
 
 DriveState start_drive(RunContext& ctx, int k)

@@ -1,4 +1,4 @@
-// Pile outlines, faces, polygon checks and convex pieces, against closed forms.
+// Pile outlines, faces and polygon checks, against closed forms.
 #include "model/pile_geometry.hpp"
 
 #include <doctest/doctest.h>
@@ -14,9 +14,6 @@ using Loop = std::vector<Vec>;
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kAreaTolerance = 1e-12; // relative, for sums of piece areas
-constexpr int kBox2dMaxVertices = 8;     // b2_maxPolygonVertices
-constexpr int kSamplesPerSide = 80;      // grid of points for the overlap test
 
 int count_faces(const crushbox::PileOutline& out, Face face)
 {
@@ -59,59 +56,6 @@ Loop star(double outer, double inner)
     return v;
 }
 
-Loop regular_polygon(int n, double radius)
-{
-    Loop v;
-    for (int k = 0; k < n; ++k) {
-        const double angle = 2 * kPi * k / n; // rad
-        v.push_back({radius * std::cos(angle), radius * std::sin(angle)});
-    }
-    return v;
-}
-
-// every piece convex, CCW, simple and small enough; areas add up; each point inside the
-// loop lies in exactly one piece, each point outside in none
-void check_tiling(const Loop& loop)
-{
-    const auto pieces = crushbox::convex_pieces(loop, kBox2dMaxVertices);
-    REQUIRE(!pieces.empty());
-    double area_sum = 0.0; // m^2
-    for (const Loop& piece : pieces) {
-        REQUIRE(piece.size() >= 3);
-        CHECK(piece.size() <= static_cast<std::size_t>(kBox2dMaxVertices));
-        CHECK(crushbox::signed_area(piece) > 0);
-        // convex: every turn to the left, and the turns add up to one full turn (no self-overlap)
-        double turning = 0.0; // rad
-        const std::size_t m = piece.size();
-        for (std::size_t i = 0; i < m; ++i) {
-            const Vec e1 = piece[i] - piece[(i + m - 1) % m];
-            const Vec e2 = piece[(i + 1) % m] - piece[i];
-            const double c = e1.x() * e2.y() - e1.y() * e2.x();
-            CHECK(c > 0);
-            turning += std::atan2(c, e1.dot(e2));
-        }
-        CHECK(turning == doctest::Approx(2 * kPi).epsilon(1e-12));
-        area_sum += crushbox::signed_area(piece);
-    }
-    CHECK(area_sum == doctest::Approx(crushbox::signed_area(loop)).epsilon(kAreaTolerance));
-
-    // a grid with irrational offsets, so that no sample falls on an edge or a diagonal
-    crushbox::PileOutline out;
-    out.loops.push_back(loop);
-    const crushbox::Bounds b = crushbox::bounds(out);
-    const double margin = 0.1 * (b.max_x - b.min_x); // m
-    for (int i = 0; i < kSamplesPerSide; ++i) {
-        for (int j = 0; j < kSamplesPerSide; ++j) {
-            const Vec p{b.min_x - margin + (b.max_x - b.min_x + 2 * margin) * (i + 0.5 * std::sqrt(2.0) - 0.2) /
-                                              kSamplesPerSide,
-                        b.min_y - margin + (b.max_y - b.min_y + 2 * margin) * (j + 0.1 * std::sqrt(3.0)) /
-                                              kSamplesPerSide};
-            int holders = 0;
-            for (const Loop& piece : pieces) holders += crushbox::point_in_loop(p, piece) ? 1 : 0;
-            CHECK(holders == (crushbox::point_in_loop(p, loop) ? 1 : 0));
-        }
-    }
-}
 
 } // namespace
 
@@ -229,52 +173,6 @@ TEST_CASE("polygon pile: explicit faces override the automatic ones")
     const auto inner_only = crushbox::polygon_pile(l_shape(), {}, {1});
     CHECK(count_faces(inner_only, Face::tip) == 0);
     CHECK(count_faces(inner_only, Face::inner_shaft) == 1);
-}
-
-TEST_CASE("convex pieces tile concave and convex loops")
-{
-    SUBCASE("L shape") { check_tiling(l_shape()); }
-    SUBCASE("comb") { check_tiling(comb()); }
-    SUBCASE("star")
-    {
-        const Loop s = star(0.02, 0.008);
-        // ten triangles centre-outer-inner with a 36 degree angle: 10 * (1/2) R r sin 36
-        CHECK(crushbox::signed_area(s) == doctest::Approx(5 * 0.02 * 0.008 * std::sin(kPi / 5)).epsilon(1e-12));
-        check_tiling(s);
-    }
-    SUBCASE("triangular pile") { check_tiling(crushbox::triangular_pile(0.03, 30, 0.6).loops[0]); }
-    SUBCASE("regular octagon is one piece")
-    {
-        const Loop oct = regular_polygon(8, 0.01);
-        check_tiling(oct);
-        CHECK(crushbox::convex_pieces(oct).size() == 1);
-    }
-    SUBCASE("regular decagon needs two pieces")
-    {
-        const Loop dec = regular_polygon(10, 0.01);
-        // (1/2) n R^2 sin(2 pi / n)
-        CHECK(crushbox::signed_area(dec) == doctest::Approx(0.5 * 10 * 1e-4 * std::sin(kPi / 5)).epsilon(1e-12));
-        check_tiling(dec);
-        CHECK(crushbox::convex_pieces(dec).size() == 2);
-    }
-    SUBCASE("points on a straight edge are dropped")
-    {
-        // rectangle with midpoints on its bottom and top: one piece of 4 corners
-        const Loop r{{-0.01, 0.0}, {0.0, 0.0}, {0.01, 0.0}, {0.01, 0.1}, {0.0, 0.1}, {-0.01, 0.1}};
-        check_tiling(r);
-        const auto pieces = crushbox::convex_pieces(r);
-        REQUIRE(pieces.size() == 1);
-        CHECK(pieces[0].size() == 4);
-    }
-}
-
-TEST_CASE("a convex quad stays one piece, as given")
-{
-    const Loop quad{{0.0, 0.0}, {0.02, 0.001}, {0.018, 0.03}, {-0.003, 0.02}};
-    const auto pieces = crushbox::convex_pieces(quad);
-    REQUIRE(pieces.size() == 1);
-    REQUIRE(pieces[0].size() == 4);
-    CHECK(crushbox::signed_area(pieces[0]) == doctest::Approx(crushbox::signed_area(quad)).epsilon(1e-14));
 }
 
 TEST_CASE("check_polygon rejects bad outlines and accepts good ones")

@@ -118,7 +118,7 @@ Shot fire(bool continuous, double x0, double per_step, int steps)
     const PileOutline outline = crushbox::open_pile(kPileInner, kPileWall, 0.1);
     scene.add_pile(outline, kPileAt);
     scene.add_disc(disc_at(0, x0, kPileAt.y() + 0.05, kFragment, per_step / s.time_step, 0));
-    const std::vector<PlacedPile> placed{PlacedPile{"open", &outline, kPileAt, crushbox::bounds(outline), crushbox::convex_pieces_of(outline)}};
+    const std::vector<PlacedPile> placed{PlacedPile{"open", &outline, kPileAt, crushbox::bounds(outline)}};
     Shot shot;
     for (int k = 1; k <= steps; ++k) {
         scene.step();
