@@ -38,7 +38,7 @@ restore-drops-profile|src/run/run_state.cpp|    ctx.profile = c.profile;\n||^res
 slurm-drops-grid-sets|src/sweep/sweep_slurm.cpp|    sets+=(--set "${keys[k]}=${values[k]}")\n||SLURM
 strength-2pc-low|src/physics/breakage_rule.cpp|return model.strength_at_1mm * std::pow(|return 0.98 * model.strength_at_1mm * std::pow(|^brazilian
 sweep-restarts-killed-run|src/sweep/sweep_local.cpp|    if (resume) args.push_back("--resume");\n||^sweep
-frames-late|src/run/pile_drive.cpp|d.depth() + 1e-12 >= frames_at[d.next_frame]|d.depth() + 1e-12 >= frames_at[d.next_frame] + 5e-5|^frames|^pictures
+frames-late|src/run/pile_drive.cpp|d_.depth() + 1e-12 >= frames_at[d_.next_frame]|d_.depth() + 1e-12 >= frames_at[d_.next_frame] + 5e-5|^frames|^pictures
 tmpfs-unavailable|tests/scenario/test_stops.cpp|mount("tmpfs", mount_point.c_str(), "tmpfs"|mount("tmpfs", mount_point.c_str(), "no-such-fs"|^stops
 layer-upward-include|src/physics/health.cpp|#include "physics/health.hpp"\n|#include "physics/health.hpp"\n#include "run/run.hpp"\n|^layers
 walls-take-weight|src/physics/soft_contact_forces.cpp|    c.mu = std::min(A.mu, mu_b);|    c.mu = std::max(A.mu, mu_b);|^soft
@@ -112,7 +112,7 @@ PY
         caught=$(run_tests "$filter" | sed 's/$/;/' | tr '\n' ' ' | sed 's/; $//')
     fi
     if [ -z "$caught" ]; then caught="**nothing**"; missed=$((missed + 1)); fi
-    printf '| %s | %s |\n' "$name" "$caught" >> "$report"
+    printf '| %s | %s |\n' "$name" "$caught" | tee -a "$report"
     mv "$work/$file.orig" "$work/$file"
     touch "$work/$file"
 done <<< "$mutations"
