@@ -93,6 +93,7 @@ long long kill_and_resume(long long step, const std::string& stage, bool driving
     // the kill landed where it should, and the rows before the checkpoint are the reference's
     const crushbox::Checkpoint c = crushbox::read_checkpoint(out);
     CHECK(c.step == at);
+    if (scenario == soft_scenario) CHECK(c.springs.size() > 5);   // the frictional state a capture must keep
     CHECK(c.preparation.stage == stage);
     CHECK((c.drive.pile >= 0) == driving);
     CHECK(head(out + "/preparation.csv", c.preparation_bytes) == head(reference(scenario) + "/preparation.csv", c.preparation_bytes));
@@ -214,9 +215,9 @@ TEST_CASE("resume: nothing to resume is said, a replaced finished run is said, n
 
 TEST_CASE("resume: the soft method, killed while settling and just after a crush, resumes exactly (springs kept)")
 {
-    kill_and_resume(2000, "settle", false, soft_scenario);
+    kill_and_resume(9000, "settle", false, soft_scenario);
     const long long after_crush = first_checkpoint_after_crush(soft_scenario);
-    CHECK(after_crush > 2000);
+    CHECK(after_crush > 9000);
     kill_and_resume(after_crush, "done", true, soft_scenario);
 }
 
