@@ -157,7 +157,7 @@ void run_scenario(const Scenario& s, const RunOptions& options)
     RunStart start = read_run_start(s, options, scenario_id);
     // time_step: auto follows the smallest disc present, so a resumed run takes the step it had
     const TimeStepChoice time_step = choose_time_step(s, start.resuming ? start.resumed.particles : start.particles);
-    open_run_folder(s, options, start, time_step);
+    open_run_folder(options, start, time_step);
 
     RunContext ctx(s);
     set_up(ctx, options, time_step);

@@ -143,7 +143,7 @@ RunStart read_run_start(const Scenario& s, const RunOptions& options, std::uint6
     return start;
 }
 
-void open_run_folder(const Scenario&, const RunOptions& options, const RunStart& start, const TimeStepChoice& time_step)
+void open_run_folder(const RunOptions& options, const RunStart& start, const TimeStepChoice& time_step)
 {
     auto notice = [&](const std::string& text) {
         if (options.notice) options.notice(text);

@@ -27,8 +27,7 @@ RunStart read_run_start(const Scenario& scenario, const RunOptions& options, std
 
 // The notices (nothing to resume, a finished run replaced), the folder, and its files as the run
 // goes on from `start`. Throws InputError when the folder cannot be written.
-void open_run_folder(const Scenario& scenario, const RunOptions& options, const RunStart& start,
-                     const TimeStepChoice& time_step);
+void open_run_folder(const RunOptions& options, const RunStart& start, const TimeStepChoice& time_step);
 
 // A path of the scenario (sample.bed, preparation.save_bed) from the current folder.
 std::string scenario_relative(const Scenario& scenario, const std::string& path);

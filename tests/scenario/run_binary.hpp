@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <stdexcept>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -117,6 +118,15 @@ inline pid_t spawn(const std::vector<std::string>& args, const std::string& log)
         _exit(127);
     }
     return pid;
+}
+
+// the number after the first `marker` in `text`: summary.yaml's " final_total_N: " (pile 0's),
+// "\nsteps: " (a run total) or "rebuild: " (inside profile_s); throws when the marker is missing
+inline double number_after(const std::string& text, const std::string& marker)
+{
+    const std::size_t at = text.find(marker);
+    if (at == std::string::npos) throw std::runtime_error("no '" + marker + "' in the text read");
+    return std::atof(text.c_str() + at + marker.size());
 }
 
 // the step of the checkpoint written in run folder `out` (its "run <step> ..." line), -1 when none

@@ -246,12 +246,7 @@ TEST_CASE("resume: the soft method's checkpoint steps change no bit, and its eng
         CHECK(without_column(never + "/series.csv", "wall_s") == without_column(other + "/series.csv", "wall_s"));
     }
     // no rebuild in any of them
-    auto rebuild_s = [](const std::string& dir) {
-        const std::string text = read_text(dir + "/summary.yaml");
-        const std::size_t at = text.find("rebuild: ");
-        REQUIRE(at != std::string::npos);
-        return std::atof(text.c_str() + at + 9);
-    };
+    auto rebuild_s = [](const std::string& dir) { return number_after(read_text(dir + "/summary.yaml"), "rebuild: "); };
     CHECK(rebuild_s(never) == 0);
     CHECK(rebuild_s(often) == 0);
     CHECK(rebuild_s(standard) == 0);

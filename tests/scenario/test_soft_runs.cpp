@@ -59,9 +59,7 @@ TEST_CASE("soft: a settled bed on frictionless walls rests on the floor with its
     const double expected = 0.2 * std::sqrt(m / (2 * 1e8 * 1e9 / 1.1e9));   // 2.63e-6 s
     CHECK(run_yaml.find("time_step auto = ") != std::string::npos);
     const std::string summary = read_text(out + "/summary.yaml");
-    const std::size_t at = summary.find("time_step_s: ");
-    REQUIRE(at != std::string::npos);
-    CHECK(std::stod(summary.substr(at + 13)) == doctest::Approx(expected).epsilon(1e-12));
+    CHECK(number_after(summary, "time_step_s: ") == doctest::Approx(expected).epsilon(1e-12));
 }
 
 TEST_CASE("soft: a pile drive through a small bed runs healthy and meets resistance")
@@ -79,13 +77,10 @@ TEST_CASE("soft: a pile drive through a small bed runs healthy and meets resista
 
 namespace {
 
-// the summary.yaml figure `key` (a whole number)
-long long summary_count(const std::string& dir, const std::string& key)
+// the run total `key` of DIR's summary.yaml (a whole number)
+double summary_count(const std::string& dir, const std::string& key)
 {
-    const std::string text = read_text(dir + "/summary.yaml");
-    const std::size_t at = text.find("\n" + key + ": ");
-    REQUIRE_MESSAGE(at != std::string::npos, dir << "/summary.yaml has no " << key);
-    return std::atoll(text.c_str() + at + key.size() + 3);
+    return number_after(read_text(dir + "/summary.yaml"), "\n" + key + ": ");
 }
 
 // discs of particles_final.csv with at least three loaded contacts
@@ -130,7 +125,7 @@ TEST_CASE("soft: one thread or two give the same files, byte for byte, on a pack
         return out;
     };
     const std::string one = run(1), two = run(2);
-    const long long steps = summary_count(two, "steps");
+    const double steps = summary_count(two, "steps");
     CHECK(summary_count(one, "threaded_steps") == 0);
     CHECK(summary_count(two, "threaded_steps") == steps);   // the threaded path, every step
     CHECK(read_csv(one + "/crush_events.csv").size() >= 10);

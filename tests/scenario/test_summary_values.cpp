@@ -16,10 +16,8 @@ namespace {
 // a number of summary.yaml (the first `key: value` line with that key)
 double figure(const std::string& summary, const std::string& key)
 {
-    std::size_t at = summary.find(" " + key + ": ");
-    if (at == std::string::npos) at = summary.find("\n" + key + ": ");
-    REQUIRE(at != std::string::npos);
-    return std::atof(summary.c_str() + at + key.size() + 3);
+    const std::string pile = " " + key + ": ";
+    return number_after(summary, summary.find(pile) != std::string::npos ? pile : "\n" + key + ": ");
 }
 
 struct Disc {

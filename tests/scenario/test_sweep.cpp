@@ -21,10 +21,8 @@ namespace {
 // the first "  KEY: number" of a summary.yaml (pile 0's for per-pile figures)
 double summary_figure(const std::string& summary, const std::string& key)
 {
-    const std::string text = read_text(summary);
-    const std::size_t at = text.find(" " + key + ": ");
-    REQUIRE_MESSAGE(at != std::string::npos, summary << " has no " << key);
-    return std::atof(text.c_str() + at + key.size() + 3);
+    INFO(summary);
+    return number_after(read_text(summary), " " + key + ": ");
 }
 
 std::size_t row_of(const Table& t, const std::string& column, const std::string& value)
