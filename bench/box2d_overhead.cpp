@@ -208,7 +208,7 @@ int main(int argc, char** argv)
     bare.read(bare_end);
     double max_diff = 0;   // m
     for (std::size_t i = 0; i < bare_end.size(); ++i) {
-        const std::int64_t slot = ctx->particles.slot_of_id[bare_end.id[i]];
+        const std::int64_t slot = ctx->particles.slot_of(bare_end.id_of(i));
         if (slot < 0) continue;
         max_diff = std::max(max_diff, std::hypot(bare_end.x[i] - ctx->particles.x[slot], bare_end.y[i] - ctx->particles.y[slot]));
     }

@@ -29,7 +29,7 @@ using namespace crushbox;
 using Clock = std::chrono::steady_clock;
 
 constexpr double unit_m = 1e-3;          // solver.length_unit
-constexpr double skin_fraction = 0.3;    // third_party_adapters/box2d/soft_engine.cpp
+constexpr double skin_fraction = 0.3;    // third_party_adapters/box2d/box2d_broad_phase.cpp
 constexpr double wall_thickness_m = 0.02; // src/run/preparation.cpp
 
 struct PairCounter {

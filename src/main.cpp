@@ -227,10 +227,11 @@ int dispatch(const Arguments& a, int argc, char** argv)
     return exit_done;
 }
 
-// glibc returns large freed blocks to the system and takes fresh pages for the next ones. A run
-// throws its engine away at every checkpoint step (exact resume) and builds one of the same size,
-// so each rebuild faulted its arrays in again: 32,000 page faults in the 10 cm drive of the
-// LAMMPS bench scene, 6,500 with freed memory kept (README, Speed and accuracy). Kept, it is reused.
+// glibc returns large freed blocks to the system and takes fresh pages for the next ones. A box2d
+// run throws its Box2D world away at every checkpoint step (exact resume, docs/beds-and-resume.md)
+// and builds one of the same size, so each rebuild would fault its arrays in again (the soft engine
+// is not rebuilt: it exports its state). Kept in the process, freed memory is reused: on the quick
+// scenario 1,050 page faults instead of 8,120 (/usr/bin/time), the same files either way.
 void keep_freed_memory()
 {
 #ifdef __GLIBC__

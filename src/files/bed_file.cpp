@@ -63,7 +63,7 @@ std::string format_bed(const Bed& bed)
     out += "\ndiscs " + std::to_string(p.size()) + "\n";
     out += std::string(kColumns) + "\n";
     for (std::size_t i = 0; i < p.size(); ++i) {
-        append_number(out, p.id[i]);
+        append_number(out, p.id_of(i));
         for (double v : {p.x[i], p.y[i], p.radius[i]}) {
             out += ' ';
             append_number(out, v);

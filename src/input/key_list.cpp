@@ -14,6 +14,7 @@ std::string text(long long v) { return std::to_string(v); }
 std::string text(bool v) { return v ? "true" : "false"; }
 std::string text(const std::string& v) { return v.empty() ? "\"\"" : v; }
 std::string text(const TimeStep& v) { return v.automatic ? "auto" : text(v.seconds); }
+template <class E, class = std::enable_if_t<is_choice_v<E>>> std::string text(E v) { return word_of(v); }
 template <class T> std::string text(const std::vector<T>& v);
 template <std::size_t N> std::string text(const std::array<double, N>& v)
 {

@@ -25,7 +25,7 @@ std::string polygon_face_report(const Scenario& s)
     std::string report;
     for (std::size_t i = 0; i < s.piles.size(); ++i) {
         const PileSpec& p = s.piles[i];
-        if (p.shape != "polygon") continue;
+        if (p.shape != PileShape::polygon) continue;
         const std::vector<Eigen::Vector2d> vertices = pile_vertices(p);
         const PileOutline outline = polygon_pile(vertices, p.faces.tip, p.faces.inner_shaft);
         const Bounds b = bounds(outline);

@@ -20,7 +20,7 @@ std::string millimetres_down(double v) { return format_number(std::floor(v * 100
 
 GenerateSpec generate_spec(const GenerateSettings& g)
 {
-    return GenerateSpec{g.count, g.radius, g.radius_spread, g.pattern == "random"};
+    return GenerateSpec{g.count, g.radius, g.radius_spread, g.pattern == SamplePattern::random};
 }
 
 } // namespace
@@ -36,7 +36,7 @@ std::vector<Problem> check_sample_fit(const Scenario& s, const SourceMap& where)
     Particles discs;
     double ceiling = 0;   // m; < 0: look at the discs under each pile
     bool exact = false;
-    if (s.sample.source == "generate") {
+    if (s.sample.source == SampleSource::generate) {
         const GenerateSpec spec = generate_spec(s.sample.generate);
         GenerateResult g;
         try {
@@ -55,7 +55,7 @@ std::vector<Problem> check_sample_fit(const Scenario& s, const SourceMap& where)
             return problems;
         }
         ceiling = g.region_top;
-    } else if (s.sample.source == "discs") {
+    } else if (s.sample.source == SampleSource::discs) {
         for (const auto& [x, y, r] : s.sample.discs) ceiling = std::max(ceiling, y + r);
     } else {
         const std::string path = (std::filesystem::path(s.folder) / s.sample.bed).lexically_normal().string();

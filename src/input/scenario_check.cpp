@@ -81,11 +81,11 @@ void check_sample(const Scenario& s, Checker& c)
     if (sources > 1) c.fail("sample", "more than one of generate / discs / bed is given (exactly one is allowed)");
 
     const SampleSpec& sample = s.sample;
-    if (sample.source == "generate") {
+    if (sample.source == SampleSource::generate) {
         c.at_least("sample.generate.count", sample.generate.count, 1);
         c.positive("sample.generate.radius", sample.generate.radius);
         c.in_range("sample.generate.radius_spread", sample.generate.radius_spread, 0.0, 0.9, "a number in [0, 0.9]");
-    } else if (sample.source == "discs") {
+    } else if (sample.source == SampleSource::discs) {
         if (sample.discs.empty()) c.fail("sample.discs", "the list is empty (at least one [x, y, r])");
         const double w = s.container.width;
         for (std::size_t i = 0; i < sample.discs.size(); ++i) {
@@ -149,7 +149,7 @@ void check_pile(const Scenario& s, std::size_t index, std::set<std::string>& ear
         c.fail(at + "name", "'" + p.name + "' is not allowed (letters, digits, '_', '-' and '.': it names CSV rows)");
     else if (earlier.count(p.name)) c.fail(at + "name", "'" + p.name + "' is used by an earlier pile (names must be unique)");
 
-    if (p.shape == "polygon") {
+    if (p.shape == PileShape::polygon) {
         // the outline first, then the face lists against it
         const std::vector<Eigen::Vector2d> points = pile_vertices(p);
         if (const std::string why = check_polygon(points); !why.empty()) c.fail(at + "vertices", why);
@@ -158,8 +158,8 @@ void check_pile(const Scenario& s, std::size_t index, std::set<std::string>& ear
     } else {
         c.positive(at + "width", p.width);
     }
-    if (p.shape == "open") c.positive(at + "wall_thickness", p.wall_thickness);
-    if (p.shape == "triangular") {
+    if (p.shape == PileShape::open) c.positive(at + "wall_thickness", p.wall_thickness);
+    if (p.shape == PileShape::triangular) {
         c.in_range(at + "tip_angle", p.tip_angle, 1.0, 89.0, "degrees in [1, 89]");
         const double tip_height = (p.width / 2) / std::tan(p.tip_angle * degree);
         if (tip_height >= p.length)
@@ -187,7 +187,7 @@ void check_pile(const Scenario& s, std::size_t index, std::set<std::string>& ear
     // the pile must fit in the container (a polygon's extent comes from its vertices)
     const double half = pile_half_width(p);
     const double w = s.container.width;
-    const std::string extent_key = p.shape == "polygon" ? "vertices" : "width";
+    const std::string extent_key = p.shape == PileShape::polygon ? "vertices" : "width";
     if (2 * half > w)
         c.fail(at + extent_key, "the pile is " + format_number(2 * half) + " m wide, wider than the container (" +
                                     format_number(w) + " m)");
@@ -209,12 +209,12 @@ void check_shape_keys(const Scenario& s, Checker& c)
     for (const KeyEntry& k : changed_keys(s)) {
         if (!k.doc.shapes || !c.where.has(k.path) || k.path.rfind(prefix, 0) != 0) continue;
         const std::size_t index = std::stoul(k.path.substr(prefix.size()));
-        const std::string& shape = s.piles.at(index).shape;
+        const PileShape shape = s.piles.at(index).shape;
         if (used_by_shape(k.doc, shape)) continue;
         std::string shapes = k.doc.shapes;
         const bool several = shapes.find('|') != std::string::npos;
         for (std::size_t bar; (bar = shapes.find('|')) != std::string::npos;) shapes.replace(bar, 1, ", ");
-        c.fail(k.path, "shape " + shape + " does not use this key (it is for shape" + (several ? "s " : " ") + shapes +
+        c.fail(k.path, std::string("shape ") + word_of(shape) + " does not use this key (it is for shape" + (several ? "s " : " ") + shapes +
                            "): remove it, or choose " + (several ? "one of those shapes" : "that shape"));
     }
 }

@@ -11,7 +11,7 @@ namespace {
 // keys of the other method: written (away from their default), but read by nothing
 void ignored_by_method(const Scenario& s, const SourceMap& where, std::vector<Problem>& out)
 {
-    const Method chosen = s.solver.method == "soft" ? Method::soft : Method::box2d;
+    const Method chosen = s.solver.method;
     for (const KeyEntry& k : changed_keys(s)) {
         if (k.doc.method == Method::both || k.doc.method == chosen || !where.has(k.path)) continue;
         out.push_back(where.at(k.path, std::string("solver.method is ") + method_name(chosen) +
@@ -50,7 +50,7 @@ void unlikely_scenes(const Scenario& s, const SourceMap& where, std::vector<Prob
     const std::vector<double> depth = final_depths(s);
     for (std::size_t i = 0; i < s.piles.size(); ++i) {
         const PileSpec& p = s.piles[i];
-        const bool polygon = p.shape == "polygon";
+        const bool polygon = p.shape == PileShape::polygon;
         const double length = polygon ? polygon_height(p) : p.length;
         if (depth[i] < 0 || length >= depth[i] + p.start_gap) continue;
         const std::string at = "piles." + std::to_string(i) + ".";

@@ -14,8 +14,8 @@ std::vector<Eigen::Vector2d> pile_vertices(const PileSpec& p)
 
 double pile_half_width(const PileSpec& p)
 {
-    if (p.shape == "open") return p.width / 2 + p.wall_thickness;
-    if (p.shape == "polygon") {
+    if (p.shape == PileShape::open) return p.width / 2 + p.wall_thickness;
+    if (p.shape == PileShape::polygon) {
         double half = 0;
         for (const auto& v : p.vertices) half = std::max(half, std::abs(v[0]));
         return half;

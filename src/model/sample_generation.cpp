@@ -227,7 +227,7 @@ std::string check_discs(const Particles& p, double width, double /*height: the b
     // each disc alone: finite, positive radius, between the walls and above the floor
     double max_radius = 0, top = 0;  // m
     for (std::size_t i = 0; i < n; ++i) {
-        const std::string name = "disc " + std::to_string(p.id[i]);
+        const std::string name = "disc " + std::to_string(p.id_of(i));
         const double x = p.x[i], y = p.y[i], r = p.radius[i];
         if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(r))
             return name + " has a non-finite position or radius (x " + num(x, 6) + ", y " + num(y, 6) + ", r " + num(r, 6) + ")";
@@ -280,7 +280,7 @@ std::string check_discs(const Particles& p, double width, double /*height: the b
         }
     }
     if (pairs == 0) return "";
-    return "discs " + std::to_string(p.id[worst_i]) + " and " + std::to_string(p.id[worst_j]) + " overlap by " + num(worst, 2) +
+    return "discs " + std::to_string(p.id_of(worst_i)) + " and " + std::to_string(p.id_of(worst_j)) + " overlap by " + num(worst, 2) +
            " m (" + std::to_string(pairs) + (pairs == 1 ? " overlapping pair)" : " overlapping pairs)");
 }
 

@@ -10,10 +10,9 @@
 #include <string>
 #include <vector>
 
-namespace crushbox {
+#include "model/scenario_choices.hpp"
 
-// the contact method that reads a key (solver.method)
-enum class Method { both, box2d, soft };
+namespace crushbox {
 
 // What the key reference says about one key. `choices` ("a|b") are the only words allowed;
 // `shapes` ("open|triangular") names the pile shapes that use a pile key (nullptr: every shape).
@@ -52,9 +51,9 @@ private:
 constexpr KeyDoc doc(const char* unit, const char* meaning) { return KeyDoc{unit, meaning}; }
 
 // whether a pile of `shape` uses the key (every key that names no shapes)
-inline bool used_by_shape(const KeyDoc& doc, const std::string& shape)
+inline bool used_by_shape(const KeyDoc& doc, PileShape shape)
 {
-    return !doc.shapes || (std::string("|") + doc.shapes + "|").find("|" + shape + "|") != std::string::npos;
+    return !doc.shapes || (std::string("|") + doc.shapes + "|").find(std::string("|") + word_of(shape) + "|") != std::string::npos;
 }
 
 // solver.time_step: seconds, or "auto" (src/run/time_step_choice.hpp)
@@ -64,7 +63,7 @@ struct TimeStep {
 };
 
 struct SolverSettings {
-    std::string method = "box2d";     // box2d | soft
+    Method method = Method::box2d;    // box2d | soft
     TimeStep time_step;
     double safety = 0.2;              // fraction of the critical step, soft with time_step: auto
     int velocity_iterations = 8;      // box2d
@@ -80,7 +79,7 @@ struct SolverSettings {
 
     template <class V> void describe(V& v)
     {
-        v("method", method, doc("", "contact engine: box2d (rigid contacts solved by Box2D) or soft (linear springs and Coulomb friction, PFC-style)").choice("box2d|soft"));
+        v("method", method, doc("", "contact engine: box2d (rigid contacts solved by Box2D) or soft (linear springs and Coulomb friction, PFC-style)").choice(choice_list<Method>()));
         v("time_step", time_step, doc("s", "time step, or auto: chosen from the discs present, again whenever fragments appear (soft: safety x the critical step of the lightest disc; box2d: the largest step at which a contact sinks at most 0.2 of the smallest radius before it carries the crushing force, at most 1e-4 s)"));
         v("safety", safety, doc("", "fraction of the critical time step used with time_step: auto").soft());
         v("velocity_iterations", velocity_iterations, doc("", "Box2D velocity iterations per step").box2d());
@@ -121,7 +120,7 @@ struct BreakageSettings {
     double strength_at_1mm = 3.0e6;        // Pa
     double size_exponent = -1.0;
     double min_fragment_radius = 2.0e-4;   // m
-    std::string orientation = "split";     // split | along
+    Orientation orientation = Orientation::split;
     int every = 1;                         // steps between breakage passes
 
     template <class V> void describe(V& v)
@@ -131,7 +130,7 @@ struct BreakageSettings {
         v("strength_at_1mm", strength_at_1mm, doc("Pa", "tensile strength sigma_max of a disc of radius 1 mm"));
         v("size_exponent", size_exponent, doc("", "sigma_max(r) = strength_at_1mm * (r / 1 mm)^size_exponent"));
         v("min_fragment_radius", min_fragment_radius, doc("m", "smaller fragments are not created (their mass joins the fines)"));
-        v("orientation", orientation, doc("", "split: crack plane along the load, the two large halves either side; along: rotated 90 degrees").choice("split|along"));
+        v("orientation", orientation, doc("", "split: crack plane along the load, the two large halves either side; along: rotated 90 degrees").choice(choice_list<Orientation>()));
         v("every", every, doc("", "steps between breakage passes"));
     }
 };
@@ -157,20 +156,20 @@ struct GenerateSettings {
     int count = 6500;
     double radius = 0.003;         // m
     double radius_spread = 0.0;    // radii uniform in radius * [1 - spread, 1 + spread]
-    std::string pattern = "lattice";   // lattice (jittered hexagonal) | random (random sequential)
+    SamplePattern pattern = SamplePattern::lattice;   // jittered hexagonal | random sequential
 
     template <class V> void describe(V& v)
     {
         v("count", count, doc("", "number of discs"));
         v("radius", radius, doc("m", "mean disc radius"));
         v("radius_spread", radius_spread, doc("", "radii uniform in radius * [1 - spread, 1 + spread]"));
-        v("pattern", pattern, doc("", "lattice: a jittered hexagonal lattice, any density; random: random sequential placement in a column as tall as the count needs").choice("lattice|random"));
+        v("pattern", pattern, doc("", "lattice: a jittered hexagonal lattice, any density; random: random sequential placement in a column as tall as the count needs").choice(choice_list<SamplePattern>()));
     }
 };
 
 // exactly one of generate / discs / bed; `source` records which one the file chose
 struct SampleSpec {
-    std::string source = "generate";           // generate | discs | bed
+    SampleSource source = SampleSource::generate;
     GenerateSettings generate;
     std::vector<std::array<double, 3>> discs;  // [x, y, r] in m
     std::string bed;                           // path relative to the scenario file
@@ -178,10 +177,10 @@ struct SampleSpec {
     template <class V> void describe(V& v)
     {
         // the reader takes all three (to report more than one), the writer only the chosen one
-        if (v.include("generate", source == "generate"))
+        if (v.include("generate", source == SampleSource::generate))
             v.section("generate", generate, "discs placed without overlap, then settled (one of generate / discs / bed)");
-        if (v.include("discs", source == "discs")) v("discs", discs, doc("m", "explicit discs [[x, y, r], ...]"));
-        if (v.include("bed", source == "bed"))
+        if (v.include("discs", source == SampleSource::discs)) v("discs", discs, doc("m", "explicit discs [[x, y, r], ...]"));
+        if (v.include("bed", source == SampleSource::bed))
             v("bed", bed, doc("", "a saved prepared sample (path relative to the scenario; preparation is skipped)"));
     }
 };
@@ -202,7 +201,7 @@ struct CompactSettings {
     double force_fraction = 0.9;   // of the crushing force of the largest disc
     double wall_speed = 0.05;      // m/s
     bool frictionless = true;
-    std::string restore_friction = "after_unload";   // after_unload | before_unload
+    FrictionRestore restore_friction = FrictionRestore::after_unload;
 
     template <class V> void describe(V& v)
     {
@@ -210,7 +209,7 @@ struct CompactSettings {
         v("force_fraction", force_fraction, doc("", "push the top wall down until the largest contact force reaches this fraction of the crushing force of the largest disc"));
         v("wall_speed", wall_speed, doc("m/s", "speed of the top wall, down and back up"));
         v("frictionless", frictionless, doc("", "discs and walls are frictionless while compacting"));
-        v("restore_friction", restore_friction, doc("", "when friction comes back: after_unload, or before_unload (the unloaded bed keeps what friction locks in)").choice("after_unload|before_unload"));
+        v("restore_friction", restore_friction, doc("", "when friction comes back: after_unload, or before_unload (the unloaded bed keeps what friction locks in)").choice(choice_list<FrictionRestore>()));
     }
 };
 
@@ -240,7 +239,7 @@ struct PileFaces {
 
 struct PileSpec {
     std::string name = "pile";
-    std::string shape = "flat";                      // flat | open | triangular | polygon
+    PileShape shape = PileShape::flat;
     double width = 0.03;                             // m: outer (flat, triangular), inner (open)
     double wall_thickness = 0.001;                   // m, open
     double tip_angle = 45;                           // degrees from the vertical, triangular
@@ -259,7 +258,7 @@ struct PileSpec {
     template <class V> void describe(V& v)
     {
         v("name", name, doc("", "unique name (series.csv rows, to_tip_of)"));
-        v("shape", shape, doc("", "pile cross-section").choice("flat|open|triangular|polygon"));
+        v("shape", shape, doc("", "pile cross-section").choice(choice_list<PileShape>()));
         v("width", width, doc("m", "outer width (flat, triangular), inner width (open)").only("flat|open|triangular"));
         v("wall_thickness", wall_thickness, doc("m", "thickness of each wall of an open pile").only("open"));
         v("tip_angle", tip_angle, doc("degrees", "angle between each tip face and the vertical").only("triangular"));

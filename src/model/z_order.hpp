@@ -1,6 +1,6 @@
 #pragma once
 // The Z-order (Morton) curve: points sorted by it stay close in the plane, so a tree built by
-// inserting them one at a time in that order (Box2D's broad phase, soft_engine.cpp) gets compact
+// inserting them one at a time in that order (Box2D's broad phase, box2d_broad_phase.cpp) gets compact
 // nodes. Measured by bench/broad_phase_order.
 #include <algorithm>
 #include <cstdint>

@@ -4,11 +4,12 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "model/scenario_choices.hpp"
+
 namespace crushbox {
 
 // split: the crack plane contains P1, the two R/2 halves sit either side of it
 // (the R/3 pair lies on the P1 axis); along: u and w swapped (the R/2 pair lies on the P1 axis).
-enum class Orientation { split, along };
 
 struct Fragment {
     Eigen::Vector2d centre; // m

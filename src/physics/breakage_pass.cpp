@@ -30,7 +30,7 @@ std::vector<CrushEvent> break_particles(Particles& particles, Engine& engine, co
     // remove the parents (by id: removal moves slots)
     for (const Disc& p : parents) {
         engine.remove_disc(p.id);
-        particles.remove_slot(std::size_t(particles.slot_of_id[p.id]));
+        particles.remove(p.id);
     }
 
     // insert the fragments, in the parents' order

@@ -29,6 +29,34 @@ struct StepForces {
     double max_contact_N = 0;                 // N, the largest normal force of any contact
     double max_overlap_fraction = 0;          // deepest disc-disc overlap / smaller radius
     std::int64_t overlap_ids[2] = {-1, -1};   // the pair with that overlap
+
+    // The one rule of a step's extremes, on every path that sums contacts (the soft solver's serial
+    // and threaded walks, add_to_summary_at): the largest normal force of a loaded contact, and the
+    // deepest two-disc overlap, of equal ones the first met in the walk's order.
+    void add_force(double normal_N) { max_contact_N = std::max(max_contact_N, normal_N); }
+    void add_overlap(double fraction, std::int64_t a, std::int64_t b)
+    {
+        if (!(fraction > max_overlap_fraction)) return;
+        max_overlap_fraction = fraction;
+        overlap_ids[0] = a;
+        overlap_ids[1] = b;
+    }
+};
+
+// add_overlap's rule where threads each walk a part of the contacts: a part's deepest, with its
+// place in the whole walk's order (`at`), so that parts merged in any order keep the deepest and,
+// of equal ones, the first in that order, as one walk with add_overlap would
+struct DeepestOverlap {
+    double fraction = 0;                      // where it started (nothing shallower counts)
+    std::int64_t at = -1;                     // -1: none deeper than that yet
+    void offer(double f, std::int64_t place)
+    {
+        if (f > fraction || (f == fraction && at >= 0 && place < at)) fraction = f, at = place;
+    }
+    void merge(const DeepestOverlap& o)
+    {
+        if (o.at >= 0 && (o.fraction > fraction || (o.fraction == fraction && (at < 0 || o.at < at)))) *this = o;
+    }
 };
 
 // a step's forces and the per-disc loads the breakage rule reads (re-summarized after a breakage pass)
@@ -65,7 +93,7 @@ template <class SlotOf>
 inline void add_to_summary_at(ContactSummary& s, SlotOf slot_of, const BodyRef& a, const BodyRef& b, double normal_N,
                               double tangent_N, const Eigen::Vector2d& normal, double overlap_fraction)
 {
-    s.max_contact_N = std::max(s.max_contact_N, normal_N);
+    s.add_force(normal_N);
     const Eigen::Vector2d on_b = contact_force_on_b(normal_N, tangent_N, normal);
     // each side: a disc gets a loaded contact; a wall or pile gets the force the other side puts on it
     bool both_present = true;
@@ -80,11 +108,7 @@ inline void add_to_summary_at(ContactSummary& s, SlotOf slot_of, const BodyRef& 
         else both_present = false;
     }
     // the deepest overlap of two discs, relative to the smaller one
-    if (a.kind == BodyKind::disc && b.kind == BodyKind::disc && both_present && overlap_fraction > s.max_overlap_fraction) {
-        s.max_overlap_fraction = overlap_fraction;
-        s.overlap_ids[0] = a.index;
-        s.overlap_ids[1] = b.index;
-    }
+    if (a.kind == BodyKind::disc && b.kind == BodyKind::disc && both_present) s.add_overlap(overlap_fraction, a.index, b.index);
 }
 
 // the same for `particles` (load by particle slot); an unknown overlap (NaN) is taken from the positions
@@ -92,7 +116,7 @@ inline void add_to_summary(ContactSummary& s, const Particles& particles, const 
                            double normal_N, double tangent_N, const Eigen::Vector2d& normal,
                            double overlap_fraction = std::nan(""))
 {
-    auto slot_of = [&](std::int64_t id) { return particles.slot_of_id[id]; };
+    auto slot_of = [&](std::int64_t id) { return particles.slot_of(id); };
     if (std::isnan(overlap_fraction) && a.kind == BodyKind::disc && b.kind == BodyKind::disc) {
         const std::int64_t i = slot_of(a.index), j = slot_of(b.index);
         if (i >= 0 && j >= 0) {

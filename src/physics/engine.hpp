@@ -1,8 +1,8 @@
 #pragma once
 // The contact engine as crushbox's model sees it: SI units, Eigen types, no Box2D types.
 // Two implement it: third_party_adapters/box2d/box2d_engine.cpp (solver.method box2d: Box2D's rigid
-// contacts) and third_party_adapters/box2d/soft_engine.cpp (solver.method soft: PFC's linear
-// contacts of src/physics/linear_contact.hpp, with Box2D's broad phase and collide functions).
+// contacts) and src/physics/soft_engine.cpp (solver.method soft: PFC's linear
+// contacts of src/physics/linear_contact.hpp; Box2D only finds its candidate pairs).
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "model/bodies.hpp"
+#include "model/scenario_choices.hpp"
 #include "model/particles.hpp"
 #include "model/pile_geometry.hpp"
 
@@ -56,7 +57,7 @@ struct EnergyBalance {
 };
 
 struct EngineSettings {
-    std::string method = "box2d";         // box2d | soft
+    Method method = Method::box2d;
     double time_step = 1e-4;              // s
     int velocity_iterations = 8;
     int position_iterations = 3;

@@ -21,15 +21,15 @@ void check_health(long long step, const Particles& p, const ContactSummary& cont
         // non-finite state
         if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(p.vx[i]) || !std::isfinite(p.vy[i]) ||
             !std::isfinite(p.omega[i]))
-            fail(step, p.id[i], "has a NaN or infinite position or velocity",
+            fail(step, p.id_of(i), "has a NaN or infinite position or velocity",
                  "lower solver.time_step or raise solver.velocity_iterations");
         // outside the container: over the top of a side wall, or its centre crossed a wall
         if ((p.x[i] < 0 || p.x[i] > limits.container_width) && p.y[i] > limits.container_height)
-            fail(step, p.id[i],
+            fail(step, p.id_of(i),
                  "went over the top of a side wall (centre at " + format_number(p.x[i]) + ", " + format_number(p.y[i]) + " m)",
                  "make container.height larger than the heaved ground");
         if (p.x[i] < 0 || p.x[i] > limits.container_width || p.y[i] < 0 || p.y[i] > limits.ceiling)
-            fail(step, p.id[i],
+            fail(step, p.id_of(i),
                  "left the container (centre at " + format_number(p.x[i]) + ", " + format_number(p.y[i]) + " m)",
                  "lower solver.time_step or turn on solver.continuous");
         // inside a pile: tunnelled through one of its faces
@@ -40,7 +40,7 @@ void check_health(long long step, const Particles& p, const ContactSummary& cont
                 continue;
             for (const auto& loop : pile.outline->loops)
                 if (point_in_loop(local, loop))
-                    fail(step, p.id[i], "is inside pile '" + pile.name + "' (it tunnelled through a face)",
+                    fail(step, p.id_of(i), "is inside pile '" + pile.name + "' (it tunnelled through a face)",
                          "turn on solver.continuous, or lower the pile's advance_per_step or solver.time_step");
         }
     }

@@ -27,7 +27,6 @@ struct PairKey {
 // a candidate contact: kept while the broad phase says the two may touch
 struct SoftContact {
     PairKey key;
-    std::int32_t proxy_a = -1, proxy_b = -1;   // the broad phase's, for the overlap test
     std::int32_t slot_a = -1, slot_b = -1;     // the discs' slots (b: -1 unless a disc), kept current by the solver
     double shear_N = 0;                        // N, the shear spring (0 while apart)
     // the law's constants of the two bodies (SoftSolver::cache_law): series stiffnesses, friction,

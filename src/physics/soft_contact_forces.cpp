@@ -9,6 +9,7 @@
 #include <cmath>
 #include <omp.h>
 
+#include "physics/contact_geometry.hpp"
 #include "physics/linear_contact.hpp"
 #include "physics/soft_solver.hpp"
 
@@ -54,53 +55,36 @@ void SoftSolver::cache_law(SoftContact& c) const
     const DiscState& A = discs_[c.slot_a];
     const double ra = A.r;
 
-    // the normal n (a to b), the overlap, and b's velocity at the contact point
-    double nx = 0, ny = 1, overlap = 0, vbx = 0, vby = 0, wb = 0, rb_lever = 0;   // rb_lever: b's centre to the point (discs)
+    // the normal n (a to b), the overlap (contact_geometry.hpp), and b's velocity at the contact point
+    ContactGeometry g;
+    double vbx = 0, vby = 0, wb = 0, rb_lever = 0;   // rb_lever: b's centre to the point (discs)
     switch (c.key.kind) {
     case BodyKind::disc: {
         const DiscState& B = discs_[c.slot_b];
-        const double dx = B.x - A.x, dy = B.y - A.y, reach = ra + B.r;
-        const double d2 = dx * dx + dy * dy;
-        if (!(d2 < reach * reach) || d2 <= 0) { c.shear_N = 0; return false; }   // apart: no square root
-        const double dist = std::sqrt(d2), inv = 1 / dist;
-        nx = dx * inv, ny = dy * inv;
-        overlap = reach - dist;
+        if (!disc_disc_contact(A.x, A.y, ra, B.x, B.y, B.r, g)) { c.shear_N = 0; return false; }
         vbx = B.vx, vby = B.vy, wb = B.w;
-        rb_lever = B.r - 0.5 * overlap;
-        c.overlap_fraction = overlap * c.inv_min_radius;
+        rb_lever = B.r - 0.5 * g.overlap;
+        c.overlap_fraction = g.overlap * c.inv_min_radius;
         break;
     }
     case BodyKind::wall: {
         const Box& w = walls_[c.key.b];
-        const double gx = std::min(std::max(A.x, w.lo.x()), w.hi.x()) - A.x;   // to the wall's nearest point
-        const double gy = std::min(std::max(A.y, w.lo.y()), w.hi.y()) - A.y;
-        const double g2 = gx * gx + gy * gy;
-        if (!(g2 < ra * ra) || g2 <= 0) { c.shear_N = 0; return false; }   // g2 = 0: centre inside the wall, the health check's case
-        const double gap = std::sqrt(g2), inv = 1 / gap;
-        nx = gx * inv, ny = gy * inv;
-        overlap = ra - gap;
+        if (!disc_box_contact(A.x, A.y, ra, w.lo.x(), w.lo.y(), w.hi.x(), w.hi.y(), g)) { c.shear_N = 0; return false; }
         vbx = w.velocity.x(), vby = w.velocity.y();
         break;
     }
     case BodyKind::pile: {
         const Pile& p = piles_[c.key.b];
         const Edge& e = p.edges[c.key.feature];
-        const Eigen::Vector2d xa(A.x, A.y);
         const Eigen::Vector2d p0 = p.position + e.p0, seg = e.p1 - e.p0;
-        const double t = (xa - p0).dot(seg) / seg.squaredNorm();
-        // a vertex belongs to the edge that starts there, so a disc on a corner has one contact
-        if (t >= 1) { c.shear_N = 0; return false; }
-        const Eigen::Vector2d to_b = p0 + std::max(t, 0.0) * seg - xa;
-        const double g2 = to_b.squaredNorm();
-        if (!(g2 < ra * ra) || g2 <= 0) { c.shear_N = 0; return false; }
-        const double gap = std::sqrt(g2), inv = 1 / gap;
-        nx = to_b.x() * inv, ny = to_b.y() * inv;
-        overlap = ra - gap;
+        double t = 0;
+        if (!disc_edge_contact(A.x, A.y, ra, p0.x(), p0.y(), seg.x(), seg.y(), g, t)) { c.shear_N = 0; return false; }
         c.face = t <= 0 && e.start_is_tip_corner ? Face::tip : e.face;
         vbx = p.velocity.x(), vby = p.velocity.y();
         break;
     }
     }
+    const double nx = g.nx, ny = g.ny, overlap = g.overlap;
     const double tx = ny, ty = -nx;                 // the tangent
     const double ra_lever = ra - 0.5 * overlap;     // a's centre to the point, midway through the overlap
 
@@ -157,7 +141,7 @@ inline void SoftSolver::apply(const SoftContact& c, const ContactLoad& o, double
     sa.elastic_J += o.energy_J;
     const bool loaded = c.normal_N > 0;
     if (loaded) {
-        summary_.max_contact_N = std::max(summary_.max_contact_N, c.normal_N);
+        summary_.add_force(c.normal_N);
         add_contact(summary_.load[a], c.normal_N, c.normal);
     }
     if (c.slot_b < 0) {
@@ -171,11 +155,7 @@ inline void SoftSolver::apply(const SoftContact& c, const ContactLoad& o, double
     sb.torque += o.torque_b;
     if (!loaded) return;
     add_contact(summary_.load[b], c.normal_N, c.normal);
-    if (c.overlap_fraction > summary_.max_overlap_fraction) {
-        summary_.max_overlap_fraction = c.overlap_fraction;
-        summary_.overlap_ids[0] = c.key.a;
-        summary_.overlap_ids[1] = c.key.b;
-    }
+    summary_.add_overlap(c.overlap_fraction, c.key.a, c.key.b);
 }
 
 void SoftSolver::contact_forces_serial()
@@ -215,9 +195,8 @@ void SoftSolver::contact_forces_threaded()
     if (incidence_stale_) build_incidence();
     loads_.resize(contacts_.size());
     const std::int64_t m = std::int64_t(contacts_.size()), n = std::int64_t(discs_.size());
-    // the deepest two-disc overlap: the largest, ties to the first contact in key order (as one thread finds it)
-    double deepest = summary_.max_overlap_fraction;
-    std::int64_t deepest_k = -1;
+    // the largest force and the deepest two-disc overlap, by part (StepForces' rule, DeepestOverlap)
+    DeepestOverlap deepest{summary_.max_overlap_fraction, -1};
     double max_N = summary_.max_contact_N;
 #pragma omp parallel num_threads(settings_.threads)
     {
@@ -232,8 +211,8 @@ void SoftSolver::contact_forces_threaded()
             o.ny = c.normal.y();
             o.overlap_fraction = c.overlap_fraction;
         }
-        double my_deepest = deepest, my_max_N = max_N;
-        std::int64_t my_k = -1;
+        DeepestOverlap my_deepest = deepest;
+        double my_max_N = max_N;
 #pragma omp for schedule(static)
         for (std::int64_t i = 0; i < n; ++i) {
             double fx = 0, fy = 0, torque = 0, elastic = 0;
@@ -253,11 +232,7 @@ void SoftSolver::contact_forces_threaded()
                     elastic += o.energy_J;
                     if (o.normal_N > 0) {
                         my_max_N = std::max(my_max_N, o.normal_N);
-                        if (o.two_discs && (o.overlap_fraction > my_deepest ||
-                                            (o.overlap_fraction == my_deepest && my_k >= 0 && std::int64_t(k) < my_k))) {
-                            my_deepest = o.overlap_fraction;
-                            my_k = k;
-                        }
+                        if (o.two_discs) my_deepest.offer(o.overlap_fraction, k);
                     }
                 }
                 if (o.normal_N > 0) add_contact(load, o.normal_N, Eigen::Vector2d(o.nx, o.ny));
@@ -267,18 +242,11 @@ void SoftSolver::contact_forces_threaded()
 #pragma omp critical
         {
             max_N = std::max(max_N, my_max_N);
-            if (my_k >= 0 && (my_deepest > deepest || (my_deepest == deepest && (deepest_k < 0 || my_k < deepest_k)))) {
-                deepest = my_deepest;
-                deepest_k = my_k;
-            }
+            deepest.merge(my_deepest);
         }
     }
-    summary_.max_contact_N = max_N;
-    if (deepest_k >= 0) {
-        summary_.max_overlap_fraction = deepest;
-        summary_.overlap_ids[0] = contacts_[deepest_k].key.a;
-        summary_.overlap_ids[1] = contacts_[deepest_k].key.b;
-    }
+    summary_.add_force(max_N);
+    if (deepest.at >= 0) summary_.add_overlap(deepest.fraction, contacts_[deepest.at].key.a, contacts_[deepest.at].key.b);
     double work = 0;
     for (std::uint32_t k : body_contacts_)
         if (contacts_[k].touching) add_body_side(contacts_[k], loads_[k], work);

@@ -12,7 +12,7 @@ namespace crushbox {
 
 SoftSolver::SoftSolver(const EngineSettings& s) : settings_(s), gravity_(s.gravity) {}
 
-void SoftSolver::add_disc(const Disc& d, const ContactMaterial& m, std::int32_t proxy)
+void SoftSolver::add_disc(const Disc& d, const ContactMaterial& m)
 {
     // gravity and breakage see the true mass; motion sees that of a disc at least min_inertial_radius
     const double inertial_r = std::max(d.radius, settings_.min_inertial_radius);
@@ -32,30 +32,22 @@ void SoftSolver::add_disc(const Disc& d, const ContactMaterial& m, std::int32_t 
     b.kn = m.normal_stiffness;
     b.ks = m.shear_stiffness;
     b.mu = m.friction;
-    b.id = d.id;
-    b.proxy = proxy;
+    slots_.add(d.id);
     discs_.push_back(b);
     sums_.push_back(DiscSum{});
-    id_of_slot_.push_back(d.id);
-    if (std::size_t(d.id) >= slot_of_id_.size()) slot_of_id_.resize(d.id + 1, -1);
-    assert(slot_of_id_[d.id] < 0);
-    slot_of_id_[d.id] = std::int64_t(discs_.size() - 1);
     summary_current_ = false;
     reset_energy_ = true;
 }
 
-void SoftSolver::remove_disc(std::int64_t id)
+std::size_t SoftSolver::remove_disc(std::int64_t id)
 {
-    const std::int64_t slot = slot_of(id);
-    assert(slot >= 0);
-    const std::size_t last = discs_.size() - 1;
-    slot_of_id_[id] = -1;
-    if (std::size_t(slot) != last) slot_of_id_[discs_[last].id] = slot;
-    auto move = [&](auto& v) { v[slot] = v[last]; v.pop_back(); };
-    move(discs_); move(sums_); move(id_of_slot_);
+    const std::size_t hole = slots_.remove(id);
+    SlotMap::fill_hole(discs_, hole);
+    SlotMap::fill_hole(sums_, hole);
     contacts_stale_ = true;
     summary_current_ = false;
     reset_energy_ = true;
+    return hole;
 }
 
 void SoftSolver::set_wall(Wall wall, Eigen::Vector2d lo, Eigen::Vector2d hi, const ContactMaterial& m)

@@ -2,7 +2,7 @@
 // The soft method's solver (solver.method soft): discs on PFC's linear contacts (linear_contact.hpp),
 // explicit central-difference (leapfrog) integration with PFC's local damping, static or kinematic
 // walls, kinematic piles. Plain code in double precision: the candidate pairs come from outside
-// (third_party_adapters/box2d/soft_engine.cpp feeds them from Box2D's broad phase).
+// (soft_engine.cpp takes them from a broad phase, broad_phase.hpp: Box2D's in the program).
 //
 // One step (PFC's cycle):   forces at x(t) with v(t - dt/2)  ->  v(t + dt/2) = v + dt F_damped / m
 //                           ->  x(t + dt) = x + dt v(t + dt/2)  ->  walls and piles to their targets
@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "model/slot_map.hpp"
 #include "physics/contact_summary.hpp"
 #include "physics/engine.hpp"
 #include "physics/soft_contact.hpp"
@@ -24,9 +25,10 @@ class SoftSolver {
 public:
     explicit SoftSolver(const EngineSettings& settings);
 
-    // bodies; a disc's slot is stable until a removal moves the last disc into the hole
-    void add_disc(const Disc& disc, const ContactMaterial& material, std::int32_t proxy);
-    void remove_disc(std::int64_t id);
+    // bodies; a disc's slot is stable until a removal moves the last disc into the hole (slots())
+    void add_disc(const Disc& disc, const ContactMaterial& material);
+    // returns the hole the last disc moved into (SlotMap::remove)
+    std::size_t remove_disc(std::int64_t id);
     void set_wall(Wall wall, Eigen::Vector2d lo, Eigen::Vector2d hi, const ContactMaterial& material);
     void remove_wall(Wall wall);
     // pile edges in the pile frame (a loop's edge i joins vertex i and i + 1), with their faces
@@ -35,11 +37,8 @@ public:
     void move_pile_to(int pile, Eigen::Vector2d position);
     void set_frictionless(bool frictionless) { frictionless_ = frictionless; }
     void set_time_step(double seconds) { settings_.time_step = seconds; }
-    // the broad phase's proxy of the disc in `slot` (-1: none yet)
-    void set_proxy(std::size_t slot, std::int32_t proxy) { discs_[slot].proxy = proxy; }
-
     // candidates: new pairs from the broad phase (duplicates and known pairs are fine), then those
-    // whose proxies no longer overlap are dropped by `still_close(proxy_a, proxy_b)`
+    // whose bodies' boxes no longer overlap are dropped by `still_close(contact)`
     void add_candidates(std::vector<SoftContact>& fresh);
     // (`bodies_removed`: a body was removed since the last call, so its pairs go too)
     template <class StillClose> void drop_candidates(StillClose still_close, bool bodies_removed);
@@ -51,17 +50,16 @@ public:
     bool last_step_threaded() const { return last_step_threaded_; }
 
     // read-out
+    const EngineSettings& settings() const { return settings_; }
     std::size_t disc_count() const { return discs_.size(); }
-    std::int64_t slot_of(std::int64_t id) const { return id < std::int64_t(slot_of_id_.size()) ? slot_of_id_[id] : -1; }
-    // whether slot i holds the disc ids[i] for every i: the caller added and removed discs in the
-    // solver's own way (append, last into the hole), so its order is the solver's
-    bool slots_are(const std::vector<std::int64_t>& ids) const { return ids == id_of_slot_; }
-    std::int64_t id_of(std::size_t slot) const { return id_of_slot_[slot]; }
+    const SlotMap& slots() const { return slots_; }
+    std::int64_t slot_of(std::int64_t id) const { return slots_.slot_of(id); }
+    std::int64_t id_of(std::size_t slot) const { return slots_.id_of(slot); }
     Eigen::Vector2d position(std::size_t slot) const { return {discs_[slot].x, discs_[slot].y}; }
     Eigen::Vector2d velocity(std::size_t slot) const { return {discs_[slot].vx, discs_[slot].vy}; }
     double spin(std::size_t slot) const { return discs_[slot].w; }
     double radius(std::size_t slot) const { return discs_[slot].r; }
-    std::int32_t proxy(std::size_t slot) const { return discs_[slot].proxy; }
+    bool has_wall(Wall wall) const { return walls_[int(wall)].present; }
     Eigen::Vector2d wall_centre(Wall wall) const { return 0.5 * (walls_[int(wall)].lo + walls_[int(wall)].hi); }
     Eigen::Vector2d wall_lo(Wall wall) const { return walls_[int(wall)].lo; }
     Eigen::Vector2d wall_hi(Wall wall) const { return walls_[int(wall)].hi; }
@@ -115,12 +113,10 @@ private:
         double vx = 0, vy = 0, w = 0;  // m/s, rad/s (mid-step)
         double r = 0;                  // m
         double inv_mass = 0;           // 1/kg, inertial
-        std::int32_t proxy = -1;
         double inv_inertia = 0;        // 1/(kg m^2), inertial
         double mass = 0;               // kg, true (gravity)
         double inertial_mass = 0, inertia = 0;   // kg, kg m^2
         double kn = 0, ks = 0, mu = 0; // N/m, N/m, friction
-        std::int64_t id = -1;
     };
     void refresh_contacts();
 
@@ -129,6 +125,7 @@ private:
     bool frictionless_ = false;
     bool reset_energy_ = true;
     bool contacts_stale_ = false;                   // a removal moved a disc, or a wall or pile was made: contacts' slots and laws to refresh
+    SlotMap slots_;                                 // disc id <-> slot of every per-disc array here
     std::vector<DiscState> discs_;                  // by slot
     // what the contacts of this step put on a disc (one line per disc: a contact adds to two)
     struct DiscSum {
@@ -137,8 +134,6 @@ private:
         double elastic_J = 0;           // J, the springs of the contacts where the disc is a
     };
     std::vector<DiscSum> sums_;                     // by slot
-    std::vector<std::int64_t> slot_of_id_;
-    std::vector<std::int64_t> id_of_slot_;          // DiscState::id by slot, packed (slots_are)
     std::array<Box, 4> walls_{};
     std::vector<Pile> piles_;
     std::vector<SoftContact> contacts_;             // sorted by key
@@ -162,7 +157,7 @@ template <class StillClose> void SoftSolver::drop_candidates(StillClose still_cl
         const SoftContact& c = contacts_[i];
         const bool alive = !bodies_removed || (slot_of(c.key.a) >= 0 && (c.key.kind != BodyKind::disc || slot_of(c.key.b) >= 0) &&
                                                (c.key.kind != BodyKind::wall || walls_[c.key.b].present));
-        if (!alive || !still_close(c.proxy_a, c.proxy_b)) continue;
+        if (!alive || !still_close(c)) continue;
         if (keep != i) contacts_[keep] = c;   // most contacts stay where they are
         ++keep;
     }

@@ -17,8 +17,6 @@ namespace {
 constexpr int format_version = 4;
 constexpr long long max_next_id = 100000000;   // ids a checkpoint may hold (memory for the id tables)
 
-const char* stage_names[] = {"settle", "compact", "unload", "done"};
-
 // The file's records, in order: the one list that the writer and the reader both walk. `io.line`
 // is one line of fields after its tag; `io.list` a count line and then one line per item; an item's
 // line may end with a variable-length tail (`io.tail`). Each Io reads or writes every field type
@@ -81,13 +79,14 @@ public:
     {
         line("discs", p.size(), (long long)p.next_id);
         for (std::size_t i = 0; i < p.size(); ++i)
-            line("d", (long long)p.id[i], p.x[i], p.y[i], p.radius[i], p.generation[i], p.vx[i], p.vy[i], p.omega[i]);
+            line("d", (long long)p.id_of(i), p.x[i], p.y[i], p.radius[i], p.generation[i], p.vx[i], p.vy[i], p.omega[i]);
     }
     std::string text() const { return s_; }
 
 private:
     void put(double v) { s_ += " " + format_number(v); }
     void put(const std::string& v) { s_ += " " + v; }
+    void put(PrepStage v) { put(std::string(word_of(v))); }
     void put(bool v) { s_ += v ? " 1" : " 0"; }
     template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0> void put(E v) { put((long long)v); }
     template <class I, std::enable_if_t<std::is_integral_v<I>, int> = 0> void put(I v) { s_ += " " + std::to_string(v); }
@@ -138,7 +137,7 @@ public:
             long long id = -1;
             line("d", id, d.x, d.y, d.radius, d.generation, d.vx, d.vy, d.omega);
             if (id < 0 || id >= next_id) fail("a disc id outside [0, next_id)");
-            if (id < std::int64_t(p.slot_of_id.size()) && p.slot_of_id[id] >= 0) fail("a disc id twice");
+            if (p.slots.contains(id)) fail("a disc id twice");
             if (!(d.radius > 0) || d.generation < 0) fail("a disc radius <= 0 or generation < 0");
             d.id = id;
             p.add(d);
@@ -194,6 +193,13 @@ private:
         fields_ >> n;
         if (!fields_.fail() && n != 0 && n != 1) fail("a flag is 0 or 1");
         v = n == 1;
+    }
+    void get(PrepStage& v)
+    {
+        std::string word;
+        fields_ >> word;
+        // a checkpoint is written after a step: preparation has started
+        if (!fields_.fail() && (!parse_word(word, v) || v == PrepStage::start)) fail("unknown preparation stage '" + word + "'");
     }
     template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0> void get(E& v)
     {
@@ -255,8 +261,6 @@ Checkpoint parse_checkpoint(std::istream& in, const std::string& path)
     records(r, c);
     r.expect("end");
     // what the values may be
-    if (std::find(std::begin(stage_names), std::end(stage_names), c.preparation.stage) == std::end(stage_names))
-        r.fail("unknown preparation stage '" + c.preparation.stage + "'");
     for (const PileResult& p : c.results)
         if (p.max_generation < 0 || p.max_generation > 1000) r.fail("max_generation out of range");
     if (c.drive.pile < -1) r.fail("a pile index below -1");

@@ -28,12 +28,12 @@ Frame capture_frame(const RunContext& ctx, int index)
     // discs, with the largest normal force of their last step
     const bool loads_current = ctx.contacts.load.size() == p.size();
     for (std::size_t i = 0; i < p.size(); ++i)
-        f.discs.push_back(FrameDisc{p.id[i], p.x[i], p.y[i], p.radius[i], p.generation[i], p.vx[i], p.vy[i],
+        f.discs.push_back(FrameDisc{p.id_of(i), p.x[i], p.y[i], p.radius[i], p.generation[i], p.vx[i], p.vy[i],
                                     loads_current ? ctx.contacts.load[i].p1 : 0.0});
 
     // force chains: centre to centre between discs, centre to contact point against a wall or pile
     auto centre = [&](std::int64_t id, Eigen::Vector2d& c) {
-        const std::int64_t slot = id < std::int64_t(p.slot_of_id.size()) ? p.slot_of_id[id] : -1;
+        const std::int64_t slot = p.slot_of(id);
         if (slot < 0) return false;
         c = Eigen::Vector2d(p.x[slot], p.y[slot]);
         return true;

@@ -33,7 +33,7 @@ BreakageModel breakage_model(const Scenario& s)
 {
     BreakageModel b;
     b.strength = strength_model(s);
-    b.orientation = s.breakage.orientation == "along" ? Orientation::along : Orientation::split;
+    b.orientation = s.breakage.orientation;
     b.min_fragment_radius = s.breakage.min_fragment_radius;
     b.areal_density = s.material.density * s.material.thickness;
     b.material = disc_material(s);

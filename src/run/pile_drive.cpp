@@ -51,9 +51,9 @@ PileForces ForceSum::mean() const
 
 PileOutline make_outline(const PileSpec& p)
 {
-    if (p.shape == "open") return open_pile(p.width, p.wall_thickness, p.length);
-    if (p.shape == "triangular") return triangular_pile(p.width, p.tip_angle, p.length);
-    if (p.shape == "polygon") {
+    if (p.shape == PileShape::open) return open_pile(p.width, p.wall_thickness, p.length);
+    if (p.shape == PileShape::triangular) return triangular_pile(p.width, p.tip_angle, p.length);
+    if (p.shape == PileShape::polygon) {
         return polygon_pile(pile_vertices(p), p.faces.tip, p.faces.inner_shaft);
     }
     return flat_pile(p.width, p.length);

@@ -48,7 +48,7 @@ void start_settle(RunContext& ctx, PreparationState& st)
     const double drop_s = g > 0 ? std::sqrt(2 * ground_surface(ctx.particles, 0, ctx.scenario.container.width) / g) : 0;
     st.settle_end_s = ctx.time_s + ctx.scenario.preparation.settle.max_time;
     st.judge_from_s = ctx.time_s + drop_s;
-    st.stage = "settle";
+    st.stage = PrepStage::settle;
 }
 
 // what the preparation's stages share: the run, its preparation.csv and the state a checkpoint keeps
@@ -129,7 +129,7 @@ void start_compact(RunContext& ctx, PreparationState& st)
     st.top_wall_face_m = ground_surface(ctx.particles, 0, ctx.scenario.container.width) + largest_radius;
     add_top_wall(ctx, st.top_wall_face_m);
     if (c.frictionless) ctx.engine->set_frictionless(true), st.frictionless = true;
-    st.stage = "compact";
+    st.stage = PrepStage::compact;
 }
 
 
@@ -157,21 +157,21 @@ double max_speed(const Particles& p)
 void prepare_sample(RunContext& ctx, CsvWriter& csv, PreparationState& st, const std::function<void()>& after_step)
 {
     const CompactSettings& c = ctx.scenario.preparation.compact;
-    if (st.stage == "start") start_settle(ctx, st);
-    if (st.stage == "settle") {
+    if (st.stage == PrepStage::start) start_settle(ctx, st);
+    if (st.stage == PrepStage::settle) {
         Settle settle(ctx, csv, st);
         run_stage(ctx, settle, after_step);
         if (c.enabled) start_compact(ctx, st);
-        else st.stage = "done";
+        else st.stage = PrepStage::done;
     }
-    if (st.stage == "compact") {
+    if (st.stage == PrepStage::compact) {
         Compact compact(ctx, csv, st);
         run_stage(ctx, compact, after_step);
         // friction comes back before the wall rises (what it locks in stays in the bed) or after it is gone
-        if (c.frictionless && c.restore_friction == "before_unload") ctx.engine->set_frictionless(false), st.frictionless = false;
-        st.stage = "unload";
+        if (c.frictionless && c.restore_friction == FrictionRestore::before_unload) ctx.engine->set_frictionless(false), st.frictionless = false;
+        st.stage = PrepStage::unload;
     }
-    if (st.stage == "unload") {
+    if (st.stage == PrepStage::unload) {
         Unload unload(ctx, csv, st);
         run_stage(ctx, unload, after_step);
         // the last row: the forces the unloaded sample leaves on the walls, as the wall goes
@@ -179,7 +179,7 @@ void prepare_sample(RunContext& ctx, CsvWriter& csv, PreparationState& st, const
         ctx.engine->remove_wall(Wall::top);
         if (st.frictionless) ctx.engine->set_frictionless(false), st.frictionless = false;
     }
-    st.stage = "done";
+    st.stage = PrepStage::done;
     ctx.progress.finish();
 }
 

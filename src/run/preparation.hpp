@@ -4,13 +4,14 @@
 #include <functional>
 #include <string>
 
+#include "model/scenario_choices.hpp"
 #include "run/run_context.hpp"
 
 namespace crushbox {
 
 // everything the preparation carries from step to step (and what a checkpoint saves)
 struct PreparationState {
-    std::string stage = "start";     // start | settle | compact | unload | done
+    PrepStage stage = PrepStage::start;
     double next_row_s = 0;           // s, time of the next preparation.csv row
     double settle_end_s = 0;         // s, settle.max_time after settling began
     double judge_from_s = 0;         // s, speeds are judged from this time (the highest disc could land)

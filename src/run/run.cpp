@@ -32,7 +32,7 @@ void write_particles_final(RunContext& ctx)
     CsvWriter csv(ctx.out_dir + "/particles_final.csv", csv_columns("particles_final.csv"));
     const Particles& p = ctx.particles;
     for (std::size_t i = 0; i < p.size(); ++i)
-        csv.row({p.id[i], p.x[i], p.y[i], p.radius[i], p.generation[i], p.vx[i], p.vy[i], p.omega[i],
+        csv.row({p.id_of(i), p.x[i], p.y[i], p.radius[i], p.generation[i], p.vx[i], p.vy[i], p.omega[i],
                  ctx.contacts.load[i].coordination, ctx.contacts.load[i].p1});
 }
 
@@ -113,7 +113,7 @@ void build_engine(RunContext& ctx, const RunStart& start, const TimeStepChoice& 
     ctx.engine = make_engine(engine_settings(s, time_step.seconds));
     add_container(*ctx.engine, s.container);
     for (std::size_t i = 0; i < ctx.particles.size(); ++i) ctx.engine->add_disc(ctx.particles.get(i), disc_material(s));
-    if (s.solver.method == "soft") ctx.engine->set_shear_springs(start.bed_springs);
+    if (s.solver.method == Method::soft) ctx.engine->set_shear_springs(start.bed_springs);
 }
 
 // the prepared sample, written as a bed when preparation.save_bed asks
@@ -167,7 +167,7 @@ void run_scenario(const Scenario& s, const RunOptions& options)
 
     // the engine and the stages' state: new, or the checkpoint's
     PreparationState prep;
-    prep.stage = start.from_bed ? "done" : "start";
+    prep.stage = start.from_bed ? PrepStage::done : PrepStage::start;
     DriveState drive;
     std::unique_ptr<Checkpoint> last;
     if (start.resuming) {
@@ -185,7 +185,7 @@ void run_scenario(const Scenario& s, const RunOptions& options)
 
     // prepare (unless the sample is a prepared bed), then the piles one after another
     try {
-        if (prep.stage != "done") {
+        if (prep.stage != PrepStage::done) {
             prepare_sample(ctx, preparation, prep, hook);
             save_bed(ctx);
         }

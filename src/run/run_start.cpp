@@ -19,17 +19,17 @@ namespace {
 // the discs a run starts from; a bed file is read and checked here, before any output exists
 Particles initial_particles(const Scenario& s, bool& from_bed, std::vector<ShearSpring>* springs = nullptr)
 {
-    from_bed = s.sample.source == "bed";
-    if (s.sample.source == "generate") {
+    from_bed = s.sample.source == SampleSource::bed;
+    if (s.sample.source == SampleSource::generate) {
         GenerateSpec g{s.sample.generate.count, s.sample.generate.radius, s.sample.generate.radius_spread,
-                       s.sample.generate.pattern == "random"};
+                       s.sample.generate.pattern == SamplePattern::random};
         try {
             return generate_sample(g, s.container.width, s.container.height, std::uint64_t(s.seed)).discs;
         } catch (const std::invalid_argument& e) {
             throw InputError(Problem{s.file, 0, 0, "sample.generate", std::string(e.what()) + " (fewer or smaller discs, or a wider container)"});
         }
     }
-    if (s.sample.source == "discs") {
+    if (s.sample.source == SampleSource::discs) {
         Particles p;
         for (const auto& [x, y, r] : s.sample.discs) p.add(Disc{-1, x, y, r, 0, 0, 0, 0});
         return p;
@@ -95,7 +95,7 @@ void remove_frames_from(const std::string& out_dir, int first_index)
 void check_fits(const Scenario& s, const Checkpoint& c, const std::string& path)
 {
     const int piles = int(s.piles.size());
-    const bool fits = c.preparation.stage != "done" ? c.results.empty() && c.drive.pile == -1
+    const bool fits = c.preparation.stage != PrepStage::done ? c.results.empty() && c.drive.pile == -1
                                                     : c.drive.pile >= 0 && c.drive.pile < piles &&
                                                           int(c.results.size()) == c.drive.pile;
     if (!fits)
@@ -112,8 +112,8 @@ std::string scenario_relative(const Scenario& s, const std::string& path)
 std::string resume_point(const Scenario& s, const Checkpoint& c)
 {
     std::string where = "step " + std::to_string(c.step) + ", ";
-    if (c.preparation.stage != "done")
-        return where + "preparation (" + c.preparation.stage + ", t = " + format_number(c.time_s) + " s)";
+    if (c.preparation.stage != PrepStage::done)
+        return where + "preparation (" + word_of(c.preparation.stage) + ", t = " + format_number(c.time_s) + " s)";
     return where + "pile " + s.piles[c.drive.pile].name + " at depth " + format_number(c.drive.depth()) + " m";
 }
 

@@ -58,14 +58,14 @@ void rebuild_engine(RunContext& ctx, const Checkpoint& c)
     // time_step: auto is a function of the discs present, so the rebuilt engine takes the step in force
     ctx.engine = make_engine(engine_settings(s, choose_time_step(s, c.particles).seconds));
     add_container(*ctx.engine, s.container);
-    const std::string& stage = c.preparation.stage;
-    if (stage == "compact" || stage == "unload") add_top_wall(ctx, c.preparation.top_wall_face_m);
+    const PrepStage stage = c.preparation.stage;
+    if (stage == PrepStage::compact || stage == PrepStage::unload) add_top_wall(ctx, c.preparation.top_wall_face_m);
     if (c.preparation.frictionless) ctx.engine->set_frictionless(true);
     const ContactMaterial material = disc_material(s);
     for (std::size_t i = 0; i < ctx.particles.size(); ++i) ctx.engine->add_disc(ctx.particles.get(i), material);
     ctx.placed.clear();
     for (int k = 0; k < int(ctx.results.size()); ++k) place_pile(ctx, k, ctx.results[k].tip_elevation_m);
-    if (stage == "done" && c.drive.pile >= 0) place_pile(ctx, c.drive.pile, c.drive.tip);
+    if (stage == PrepStage::done && c.drive.pile >= 0) place_pile(ctx, c.drive.pile, c.drive.tip);
     ctx.engine->set_shear_springs(c.springs);
     ctx.profile.rebuild_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 }

@@ -68,10 +68,10 @@ std::string TimeStepChoice::explain() const
 TimeStepChoice choose_time_step(const Scenario& s, const Particles& present)
 {
     TimeStepChoice c;
-    if (s.solver.time_step.automatic) c = s.solver.method == "soft" ? soft_choice(s, present) : box2d_choice(s, present);
+    if (s.solver.time_step.automatic) c = s.solver.method == Method::soft ? soft_choice(s, present) : box2d_choice(s, present);
     else c.seconds = s.solver.time_step.seconds;
     c.automatic = s.solver.time_step.automatic;
-    if (!c.automatic && s.solver.method == "soft") {
+    if (!c.automatic && s.solver.method == Method::soft) {
         // the critical step is worth knowing (health message) even when the step is given
         c.critical_s = soft_choice(s, present).critical_s;
     }

@@ -97,7 +97,7 @@ int sweep_command(const SweepOptions& options)
             for (const std::string& k : spec.bed_per)
                 if (a.key == k) per.push_back(a);
         if (bed_ok) check_grid_keys(paths.bed_scenario, per, where, problems);
-        if (base_ok && base.sample.source != "bed")
+        if (base_ok && base.sample.source != SampleSource::bed)
             problems.push_back(where.at("bed", "the base scenario " + paths.scenario +
                                                    " must read its sample from a bed (sample: {bed: ...}); the sweep "
                                                    "sets sample.bed to each bed it makes"));

@@ -94,7 +94,7 @@ long long kill_and_resume(long long step, const std::string& stage, bool driving
     const crushbox::Checkpoint c = crushbox::read_checkpoint(out);
     CHECK(c.step == at);
     if (scenario == soft_scenario) CHECK(c.springs.size() > 5);   // the frictional state a capture must keep
-    CHECK(c.preparation.stage == stage);
+    CHECK(std::string(crushbox::word_of(c.preparation.stage)) == stage);
     CHECK((c.drive.pile >= 0) == driving);
     CHECK(head(out + "/preparation.csv", c.preparation_bytes) == head(reference(scenario) + "/preparation.csv", c.preparation_bytes));
     CHECK(head(out + "/crush_events.csv", c.crush_bytes) == head(reference(scenario) + "/crush_events.csv", c.crush_bytes));

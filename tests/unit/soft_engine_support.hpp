@@ -22,7 +22,7 @@ inline constexpr double kDiscWall = kDiscK * kWallK / (kDiscK + kWallK);   // se
 inline EngineSettings soft(double dt, double damping, double gravity = -9.81)
 {
     EngineSettings s;
-    s.method = "soft";
+    s.method = Method::soft;
     s.time_step = dt;
     s.damping = damping;
     s.gravity = Vec(0, gravity);

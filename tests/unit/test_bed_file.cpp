@@ -85,7 +85,7 @@ TEST_CASE("bed file: write -> read -> write is byte-identical, and the values re
     CHECK(back.width == bed.width);
     CHECK(back.height == bed.height);
     CHECK(back.discs.next_id == bed.discs.next_id);
-    CHECK(back.discs.id == bed.discs.id);
+    CHECK(back.discs.ids() == bed.discs.ids());
     CHECK(back.discs.x == bed.discs.x);
     CHECK(back.discs.y == bed.discs.y);
     CHECK(back.discs.radius == bed.discs.radius);
@@ -193,7 +193,7 @@ TEST_CASE("bed file: a soft bed's shear springs round-trip in version 2, and a b
     write_bed(dir.file("plain.bed"), bed);
     CHECK(slurp(dir.file("plain.bed")).rfind("crushbox-bed 1\n", 0) == 0);
 
-    const std::int64_t a = bed.discs.id[0], b = bed.discs.id[1];
+    const std::int64_t a = bed.discs.id_of(0), b = bed.discs.id_of(1);
     ShearSpring to_disc{BodyRef{BodyKind::disc, a, Face::tip}, BodyRef{BodyKind::disc, b, Face::tip}, 0, -12.5};
     ShearSpring to_floor{BodyRef{BodyKind::disc, b, Face::tip}, BodyRef{BodyKind::wall, 0, Face::tip}, 0, 1.0 / 3};
     ShearSpring to_pile{BodyRef{BodyKind::disc, a, Face::tip}, BodyRef{BodyKind::pile, 1, Face::tip}, 7, 2e-300};

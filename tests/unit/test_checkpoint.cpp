@@ -26,7 +26,7 @@ Checkpoint awkward_state()
     c.series_bytes = 1234;
     c.crush_bytes = 56;
     c.preparation_bytes = 789;
-    c.preparation.stage = "compact";
+    c.preparation.stage = PrepStage::compact;
     c.preparation.next_row_s = 0.36000000000000004;
     c.preparation.top_wall_face_m = double(float(0.0385088768)) * 1e-3 * 1e3;
     c.preparation.frictionless = true;
@@ -64,7 +64,7 @@ TEST_CASE("checkpoint: written and read back, every number is the same double an
     CHECK(b.time_s == a.time_s);
     CHECK(b.fines_kg == a.fines_kg);
     CHECK(b.preparation_bytes == a.preparation_bytes);
-    CHECK(b.preparation.stage == "compact");
+    CHECK(b.preparation.stage == PrepStage::compact);
     CHECK(b.preparation.next_row_s == a.preparation.next_row_s);
     CHECK(b.preparation.top_wall_face_m == a.preparation.top_wall_face_m);
     CHECK(b.preparation.frictionless);
@@ -79,7 +79,7 @@ TEST_CASE("checkpoint: written and read back, every number is the same double an
     CHECK(b.particles.next_id == 42);
     for (std::size_t i = 0; i < 3; ++i) {
         CAPTURE(i);
-        CHECK(b.particles.id[i] == a.particles.id[i]);   // slot order kept: 10, 9, 8
+        CHECK(b.particles.id_of(i) == a.particles.id_of(i));   // slot order kept: 10, 9, 8
         CHECK(b.particles.x[i] == a.particles.x[i]);
         CHECK(b.particles.y[i] == a.particles.y[i]);
         CHECK(b.particles.radius[i] == a.particles.radius[i]);

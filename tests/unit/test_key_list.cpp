@@ -38,8 +38,8 @@ TEST_CASE("key list: values as YAML text, and the keys changed from their defaul
     CHECK(changed[0].doc.method == Method::soft);
     CHECK(changed[1].path == "piles.1.vertices");
     CHECK(changed[1].value == "[[0, 0], [1, 0], [0, 1]]");
-    CHECK(used_by_shape(changed[1].doc, "polygon"));
-    CHECK_FALSE(used_by_shape(changed[1].doc, "flat"));
+    CHECK(used_by_shape(changed[1].doc, PileShape::polygon));
+    CHECK_FALSE(used_by_shape(changed[1].doc, PileShape::flat));
 }
 
 TEST_CASE("key reference: one table per mapping, a shapes column for piles only")

@@ -73,7 +73,7 @@ void fill(RunContext& ctx, const std::string& dir)
 PreparationState preparation_state()
 {
     PreparationState p;
-    p.stage = "done";
+    p.stage = PrepStage::done;
     p.next_row_s = 0.51;
     p.settle_end_s = 3.25;
     p.judge_from_s = 0.125;
@@ -115,7 +115,7 @@ void check_same(const PileForces& a, const PileForces& b)
 TEST_CASE("run state: every field a run carries comes back after capture, checkpoint file and restore")
 {
     Scenario s;
-    s.solver.method = "soft";
+    s.solver.method = Method::soft;
     s.piles = {PileSpec{}, PileSpec{}};
     s.piles[0].name = "first";
     s.piles[1].name = "second";

@@ -24,7 +24,7 @@ double disc_area(const Particles& p)
 
 bool same_discs(const Particles& a, const Particles& b)
 {
-    return a.id == b.id && a.x == b.x && a.y == b.y && a.radius == b.radius && a.vx == b.vx && a.vy == b.vy && a.omega == b.omega &&
+    return a.ids() == b.ids() && a.x == b.x && a.y == b.y && a.radius == b.radius && a.vx == b.vx && a.vy == b.vy && a.omega == b.omega &&
            a.generation == b.generation && a.next_id == b.next_id;
 }
 
@@ -46,7 +46,7 @@ TEST_CASE("generate_sample: the paper's 6,500 discs of 3 mm fit the 0.4 x 0.8 m 
     CHECK(check_discs(p, kWidth, kHeight) == "");
     CHECK(p.next_id == 6500);
     for (std::size_t i = 0; i < p.size(); ++i) {
-        CHECK(p.id[i] == static_cast<std::int64_t>(i));
+        CHECK(p.id_of(i) == static_cast<std::int64_t>(i));
         CHECK(p.radius[i] == 0.003);
         CHECK(p.generation[i] == 0);
         CHECK(p.vx[i] == 0);

@@ -21,7 +21,7 @@ SourceMap written(std::initializer_list<const char*> paths)
 TEST_CASE("warnings: box2d keys under soft, written and away from their default")
 {
     Scenario s;
-    s.solver.method = "soft";
+    s.solver.method = Method::soft;
     s.solver.velocity_iterations = 20;
     s.solver.position_iterations = 3;   // written, but its default: a resolved file reads back quietly
     s.piles[0].length = 1.0;

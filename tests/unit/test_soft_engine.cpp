@@ -1,4 +1,4 @@
-// The soft engine (third_party_adapters/box2d/soft_engine.cpp on src/physics/soft_solver.*)
+// The soft engine (src/physics/soft_engine.cpp on soft_solver.*, with Box2D's broad phase)
 // against the closed forms of a linear spring contact, through the Engine interface alone.
 #include <doctest/doctest.h>
 
@@ -227,7 +227,7 @@ TEST_CASE("soft: a disc on a pile corner has one contact, on the tip face")
 
 TEST_CASE("soft: the order the discs come in, and a disc removed before the first step, change no bit")
 {
-    // proxies are made at the next step, in Z-order (soft_engine.cpp place_discs): 600 discs in rows
+    // proxies are made at the next step, in Z-order (box2d_broad_phase.cpp place_discs): 600 discs in rows
     // on a floor, added in id order, or in reverse with one more disc (id 600, overlapping disc 0)
     // that is removed again before any step, so it never gets a proxy
     std::vector<Disc> discs;
@@ -282,7 +282,7 @@ TEST_CASE("soft: every overlapping pair is a contact, while fast discs keep leav
         for (std::size_t i = 0; i < p.size(); ++i)
             for (std::size_t j = i + 1; j < p.size(); ++j) {
                 const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], reach = p.radius[i] + p.radius[j];
-                if (dx * dx + dy * dy < reach * reach) overlapping.emplace_back(p.id[i], p.id[j]);
+                if (dx * dx + dy * dy < reach * reach) overlapping.emplace_back(p.id_of(i), p.id_of(j));
             }
         e->step();
         std::vector<std::pair<std::int64_t, std::int64_t>> found;
@@ -342,7 +342,7 @@ TEST_CASE("soft: the summary the solver takes as it sums the forces equals one t
         // moved the last disc into the hole, the same positions and loads as by id
         Particles q = read(*e, discs);
         e->remove_disc(7);
-        q.remove_slot(std::size_t(q.slot_of_id[7]));
+        q.remove(7);
         e->step();
         e->read_discs(q);
         const Particles by_id = read(*e, [&] {
@@ -354,10 +354,10 @@ TEST_CASE("soft: the summary the solver takes as it sums the forces equals one t
         e->summarize(q, 1, in_order);
         e->summarize(by_id, 1, looked_up);
         REQUIRE(q.size() == 499);
-        CHECK(q.id[7] == 499);   // the last disc took the removed one's slot
+        CHECK(q.id_of(7) == 499);   // the last disc took the removed one's slot
         bool same_in_order = true;
         for (std::size_t i = 0; i < q.size(); ++i) {
-            const std::size_t j = std::size_t(by_id.slot_of_id[q.id[i]]);
+            const std::size_t j = std::size_t(by_id.slot_of(q.id_of(i)));
             same_in_order = same_in_order && q.x[i] == by_id.x[j] && q.vy[i] == by_id.vy[j] && q.omega[i] == by_id.omega[j] &&
                             in_order.load[i].coordination == looked_up.load[j].coordination &&
                             in_order.load[i].p1 == looked_up.load[j].p1;

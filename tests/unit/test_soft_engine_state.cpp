@@ -1,4 +1,4 @@
-// The soft engine's state across threads and rebuilds (third_party_adapters/box2d/soft_engine.cpp
+// The soft engine's state across threads and rebuilds (src/physics/soft_engine.cpp
 // on src/physics/soft_solver.*): on a packed bed that crushes, where the order of a disc's sum
 // shows in its last bits, two threads change no bit, and an engine rebuilt from a step's discs and
 // shear springs goes on as the one that kept going.
@@ -84,7 +84,7 @@ void crush_every(Engine& e, std::vector<Disc>& discs, std::int64_t& next_id, std
             kept.push_back(p.get(i));
             continue;
         }
-        e.remove_disc(p.id[i]);
+        e.remove_disc(p.id_of(i));
         const Vec centre(p.x[i], p.y[i]);
         for (const Fragment& f : brazilian_fragments(centre, p.radius[i], Vec(0, 1), Orientation::split, 0).kept) {
             const Vec v = fragment_velocity(Vec(p.vx[i], p.vy[i]), p.omega[i], f.centre - centre);

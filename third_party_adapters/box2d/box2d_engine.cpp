@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "box2d/engines.hpp"
+#include "model/slot_map.hpp"
 #include "physics/contact_summary.hpp"
 #include "physics/engine.hpp"
 
@@ -75,18 +76,17 @@ public:
         b2CircleShape circle;
         circle.m_radius = float(d.radius / unit_);
         add_fixture(body, circle, BodyRef{BodyKind::disc, d.id, Face::tip}, material.friction, disc_density());
-        if (std::size_t(d.id) >= disc_of_id_.size()) disc_of_id_.resize(d.id + 1, nullptr);
-        assert(!disc_of_id_[d.id]);
-        disc_of_id_[d.id] = body;
+        slots_.add(d.id);
+        disc_body_.push_back(body);
     }
 
     void remove_disc(std::int64_t id) override
     {
-        b2Body* body = disc_of_id_.at(id);
-        assert(body);
+        assert(slots_.contains(id));
+        b2Body* body = disc_body_[std::size_t(slots_.slot_of(id))];
         forget_fixtures(body);
         world_.DestroyBody(body);
-        disc_of_id_[id] = nullptr;
+        SlotMap::fill_hole(disc_body_, slots_.remove(id));
     }
 
     void add_wall(Wall wall, Eigen::Vector2d lo, Eigen::Vector2d hi, const ContactMaterial& material, bool moving) override
@@ -197,8 +197,9 @@ public:
 
     void read_discs(Particles& p) const override
     {
+        const bool in_slot_order = slots_ == p.slots;   // the run's order (the same calls): no look-up
         for (std::size_t i = 0; i < p.size(); ++i) {
-            const b2Body* body = disc_of_id_[p.id[i]];
+            const b2Body* body = disc_body_[in_slot_order ? i : std::size_t(slots_.slot_of(p.id_of(i)))];
             const b2Vec2 x = body->GetPosition(), v = body->GetLinearVelocity();
             p.x[i] = double(x.x) * unit_;
             p.y[i] = double(x.y) * unit_;
@@ -331,7 +332,8 @@ private:
     EngineSettings settings_;
     double unit_;                                   // m per Box2D length unit
     b2World world_;
-    std::vector<b2Body*> disc_of_id_;               // indexed by particle id; nullptr once removed
+    SlotMap slots_;                                 // disc id <-> slot of disc_body_
+    std::vector<b2Body*> disc_body_;                // by slot
     std::array<b2Body*, 4> walls_{};                // indexed by Wall
     std::vector<b2Body*> piles_;                    // indexed by pile
     std::map<b2Fixture*, float> nominal_friction_;  // only looked up, never iterated to decide an order
@@ -351,7 +353,7 @@ std::unique_ptr<Engine> make_box2d_engine(const EngineSettings& settings)
 
 std::unique_ptr<Engine> make_engine(const EngineSettings& settings)
 {
-    return settings.method == "soft" ? make_soft_engine(settings) : make_box2d_engine(settings);
+    return settings.method == Method::soft ? make_soft_engine(settings) : make_box2d_engine(settings);
 }
 
 } // namespace crushbox

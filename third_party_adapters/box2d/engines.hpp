@@ -1,7 +1,7 @@
 #pragma once
 // The two engines of src/physics/engine.hpp, both built on Box2D 2.4.1: box2d (Box2D's rigid contacts
 // and solver, box2d_engine.cpp) and soft (crushbox's soft solver on Box2D's broad phase,
-// soft_engine.cpp). No Box2D header is seen from here.
+// src/physics/soft_engine.cpp on box2d_broad_phase.cpp). No Box2D header is seen from here.
 #include <memory>
 
 #include "physics/engine.hpp"

@@ -110,9 +110,13 @@ public:
         const std::string path = join_path(path_, key);
         YAML::Node child;
         if (!find(key, path, child)) return;
-        read_value(child, value, path);
-        if (doc.choices && !is_allowed(value, doc.choices))
-            ctx_.fail(path, "'" + to_string(value) + "' is not allowed (one of: " + spaced(doc.choices) + ")");
+        if constexpr (is_choice_v<T>) {
+            read_choice(child, value, path);
+        } else {
+            read_value(child, value, path);
+            if (doc.choices && !is_allowed(value, doc.choices))
+                ctx_.fail(path, "'" + to_string(value) + "' is not allowed (one of: " + spaced(doc.choices) + ")");
+        }
     }
 
     template <class S> void section(const char* key, S& s, const char* /*meaning*/)
@@ -203,6 +207,14 @@ private:
         T parsed{};
         if (read_scalar(n, parsed)) value = parsed;
         else ctx_.fail(path, "expected " + std::string(type_name(value)) + ", found " + describe_node(n));
+    }
+
+    // one of the enum's words (model/choice.hpp)
+    template <class E> void read_choice(const YAML::Node& n, E& value, const std::string& path)
+    {
+        std::string word;
+        if (!read_scalar(n, word)) return ctx_.fail(path, "expected a string, found " + describe_node(n));
+        if (!parse_word(word, value)) ctx_.fail(path, "'" + word + "' is not allowed (one of: " + spaced(choice_list<E>()) + ")");
     }
 
     void read_value(const YAML::Node& n, TimeStep& value, const std::string& path)
@@ -356,8 +368,9 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
     reader.finish();
 
     // which sample source the file chose (scenario_check reports more than one)
-    for (const char* source : {"generate", "discs", "bed"})
-        if (where.has(std::string("sample.") + source)) scenario.sample.source = source;
+    for (const auto& [source, key] : {std::pair{SampleSource::generate, "generate"}, std::pair{SampleSource::discs, "discs"},
+                                      std::pair{SampleSource::bed, "bed"}})
+        if (where.has(std::string("sample.") + key)) scenario.sample.source = source;
 
     scenario.file = path;
     scenario.folder = std::filesystem::path(path).parent_path().string();

@@ -2,6 +2,8 @@
 // except a pile's keys of other shapes (no width for a polygon, no vertices for a flat pile).
 #include <yaml-cpp/yaml.h>
 
+#include <optional>
+
 #include "model/number_format.hpp"
 #include "yaml/yaml_scenario.hpp"
 
@@ -37,7 +39,7 @@ public:
             out_ << YAML::BeginMap;
             item.describe(*this);
             out_ << YAML::EndMap;
-            shape_.clear();
+            shape_.reset();
         }
         out_ << YAML::EndSeq;
     }
@@ -46,22 +48,19 @@ public:
 private:
     // pile keys of another shape are not written: they would not apply (`shape` comes first)
     struct Counter {
-        std::string shape;
+        std::optional<PileShape> shape;
         int keys = 0;
         template <class T> void operator()(const char*, const T&, const KeyDoc& doc) { keys += applies_to(doc, shape); }
         template <class S> void section(const char*, S& s, const char*) { s.describe(*this); }
         template <class S> void list(const char*, std::vector<S>&, const char*) { ++keys; }
         bool include(const char*, bool chosen) { return chosen; }
     };
-    static bool applies_to(const KeyDoc& doc, const std::string& shape)
+    static bool applies_to(const KeyDoc& doc, const std::optional<PileShape>& shape)
     {
-        return shape.empty() || used_by_shape(doc, shape);
+        return !shape || used_by_shape(doc, *shape);
     }
     bool applies(const KeyDoc& doc) const { return applies_to(doc, shape_); }
-    void remember_shape(const char* key, const std::string& value)
-    {
-        if (std::string(key) == "shape") shape_ = value;
-    }
+    void remember_shape(const char*, PileShape value) { shape_ = value; }
     template <class T> void remember_shape(const char*, const T&) {}
 
     void write(double v) { out_ << format_yaml_number(v); }
@@ -69,6 +68,7 @@ private:
     void write(long long v) { out_ << v; }
     void write(bool v) { out_ << (v ? "true" : "false"); }
     void write(const std::string& v) { out_ << YAML::DoubleQuoted << v; }
+    template <class E, class = std::enable_if_t<is_choice_v<E>>> void write(E v) { write(std::string(word_of(v))); }
     void write(const TimeStep& v)
     {
         if (v.automatic) out_ << "auto";
@@ -88,7 +88,7 @@ private:
     }
 
     YAML::Emitter& out_;
-    std::string shape_;   // of the pile being written; "" outside piles
+    std::optional<PileShape> shape_;   // of the pile being written; none outside piles
 };
 
 } // namespace

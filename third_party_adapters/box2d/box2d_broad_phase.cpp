@@ -1,21 +1,19 @@
-// The soft engine (solver.method soft): crushbox's Engine on src/physics/soft_solver, with Box2D
-// 2.4.1's broad phase (b2BroadPhase over a b2DynamicTree) finding the candidate pairs.
-//
-// Box2D keeps the part it does well: a proxy per disc, per wall box and per pile edge, fattened
-// AABBs re-inserted only when a body leaves its fat box, and new pairs reported for moved proxies.
-// The contact geometry and forces are computed by the solver in double precision, not by Box2D's
-// float collide functions: a disc resting under its own weight overlaps by m g / kn = 1.4e-8 m
-// (3 mm disc, paper stiffness), while floats 0.4 m from the origin are 3e-8 m apart, so float
-// geometry would lose the very overlaps that carry a soft bed's weight (README, How it works).
-// Broad-phase boxes are in solver.length_unit units (1 mm), where Box2D's 0.1 unit margin suits.
+// The soft engine's broad phase (src/physics/broad_phase.hpp) on Box2D 2.4.1's b2BroadPhase over a
+// b2DynamicTree: a proxy per disc, per wall box and per pile edge, fattened AABBs re-inserted only
+// when a body leaves its fat box, and new pairs reported for moved proxies. Only which pairs are
+// candidates comes from here: the solver (src/physics/soft_solver.hpp) computes the contacts in
+// double precision, since floats 0.4 m from the origin are 3e-8 m apart while a disc resting under
+// its own weight overlaps by m g / kn = 1.4e-8 m (docs/soft-method.md). Broad-phase boxes are in
+// solver.length_unit units (1 mm), where Box2D's 0.1 unit margin suits.
 #include <box2d/b2_broad_phase.h>
 
 #include <cassert>
 #include <cmath>
 
 #include "box2d/engines.hpp"
+#include "model/slot_map.hpp"
 #include "model/z_order.hpp"
-#include "physics/contact_summary.hpp"
+#include "physics/soft_engine.hpp"
 #include "physics/soft_solver.hpp"
 
 namespace crushbox {
@@ -53,49 +51,43 @@ Owner unpack(void* p)
     return Owner{BodyKind((b >> kind_shift) & 0xF), std::int64_t(b & index_mask), std::int32_t((b >> feature_shift) & feature_mask)};
 }
 
-class SoftEngine final : public Engine {
+class Box2dBroadPhase final : public BroadPhase {
 public:
-    explicit SoftEngine(const EngineSettings& s) : settings_(s), per_unit_(1 / s.length_unit), solver_(s) {}
+    explicit Box2dBroadPhase(SoftSolver& solver) : solver_(solver), per_unit_(1 / solver.settings().length_unit) {}
 
-    // the disc's proxy is made at the next step, with the others added since (place_discs)
-    void add_disc(const Disc& d, const ContactMaterial& material) override
+    // the disc's proxy is made at the next update, with the others added since (place_discs)
+    void disc_added(std::int64_t id) override
     {
-        solver_.add_disc(d, material, -1);
+        proxy_.push_back(-1);
         centre_box_.emplace_back();
-        unplaced_.push_back(d.id);
+        unplaced_.push_back(id);
     }
 
-    void remove_disc(std::int64_t id) override
+    void disc_removed(std::size_t hole) override
     {
-        const std::size_t slot = std::size_t(solver_.slot_of(id));
-        const std::int32_t proxy = solver_.proxy(slot);
-        if (proxy >= 0) broad_phase_.DestroyProxy(proxy);
-        solver_.remove_disc(id);   // the last disc moves into the hole: its centre box with it
-        centre_box_[slot] = centre_box_.back();
-        centre_box_.pop_back();
+        if (proxy_[hole] >= 0) broad_phase_.DestroyProxy(proxy_[hole]);
+        SlotMap::fill_hole(proxy_, hole);   // the solver's last disc moved into the hole: its data with it
+        SlotMap::fill_hole(centre_box_, hole);
         removed_ = true;
     }
 
-    void add_wall(Wall wall, Eigen::Vector2d lo, Eigen::Vector2d hi, const ContactMaterial& material, bool) override
+    void wall_set(Wall wall) override
     {
-        remove_wall(wall);
-        solver_.set_wall(wall, lo, hi, material);
-        wall_proxy_[int(wall)] = broad_phase_.CreateProxy(box(lo, hi), pack(Owner{BodyKind::wall, std::int64_t(wall), 0}));
+        wall_proxy_[int(wall)] = broad_phase_.CreateProxy(box(solver_.wall_lo(wall), solver_.wall_hi(wall)),
+                                                          pack(Owner{BodyKind::wall, std::int64_t(wall), 0}));
     }
 
-    void remove_wall(Wall wall) override
+    void wall_removed(Wall wall) override
     {
         std::int32_t& proxy = wall_proxy_[int(wall)];
         if (proxy < 0) return;
         broad_phase_.DestroyProxy(proxy);
         proxy = -1;
-        solver_.remove_wall(wall);
         removed_ = true;
     }
 
-    void add_pile(int pile, const PileOutline& outline, Eigen::Vector2d position, const ContactMaterial& material) override
+    void pile_added(int pile) override
     {
-        solver_.add_pile(pile, outline, position, material);
         if (std::size_t(pile) >= pile_proxies_.size()) pile_proxies_.resize(pile + 1);
         for (int e = 0; e < solver_.pile_edge_count(pile); ++e) {
             const auto ends = solver_.pile_edge(pile, e);
@@ -103,89 +95,6 @@ public:
                                                                    pack(Owner{BodyKind::pile, pile, e})));
         }
     }
-
-    void move_wall_to(Wall wall, Eigen::Vector2d position) override { solver_.move_wall_to(wall, position); }
-    void move_pile_to(int pile, Eigen::Vector2d position) override { solver_.move_pile_to(pile, position); }
-    Eigen::Vector2d wall_position(Wall wall) const override { return solver_.wall_centre(wall); }
-    Eigen::Vector2d pile_position(int pile) const override { return solver_.pile_position(pile); }
-
-    void set_frictionless(bool frictionless) override
-    {
-        solver_.set_frictionless(frictionless);
-        solver_.reset_energy_reference();
-    }
-
-    void step() override
-    {
-        update_broad_phase();
-        solver_.step();
-        contacts_current_ = false;
-    }
-
-    // built on demand (pictures, frames): a step's summary walks the solver's candidates instead
-    const std::vector<ContactForce>& contacts() const override
-    {
-        if (!contacts_current_) report_contacts();
-        return contacts_;
-    }
-
-    void summarize(const Particles& particles, int pile_count, ContactSummary& summary) const override
-    {
-        // the solver's own, taken as it summed the forces: loads from its slots to the particles'
-        if (const ContactSummary* own = solver_.step_summary(); own && own->load.size() == particles.size()) {
-            // everything but the loads as it is; the loads moved from slots to particles
-            static_cast<StepForces&>(summary) = *own;
-            summary.piles.resize(std::size_t(pile_count));
-            // the particles in the solver's slot order (the run adds and removes both alike): one copy
-            if (solver_.slots_are(particles.id)) {
-                summary.load = own->load;
-                return;
-            }
-            summary.load.resize(particles.size());
-            bool same_discs = true;
-            for (std::size_t i = 0; i < particles.size() && same_discs; ++i) {
-                const std::int64_t slot = solver_.slot_of(particles.id[i]);
-                if (slot >= 0) summary.load[i] = own->load[std::size_t(slot)];
-                else same_discs = false;   // not the solver's discs: the walk below
-            }
-            if (same_discs) return;
-        }
-        // after a breakage pass: a walk over the candidates (the same sums, in the same order)
-        begin_summary(particles.size(), pile_count, summary);
-        for (const SoftContact& c : solver_.candidates()) {
-            if (!c.touching || !(c.normal_N > 0)) continue;
-            add_to_summary(summary, particles, BodyRef{BodyKind::disc, c.key.a, Face::tip}, BodyRef{c.key.kind, c.key.b, c.face},
-                           c.normal_N, c.shear_N, c.normal, c.key.kind == BodyKind::disc ? c.overlap_fraction : std::nan(""));
-        }
-    }
-
-    void read_discs(Particles& p) const override
-    {
-        const std::int64_t n = std::int64_t(p.size());
-        const bool in_slot_order = solver_.slots_are(p.id);   // then slot i is particle i: no look-up
-#pragma omp parallel for schedule(static) num_threads(settings_.threads) if (solver_.threaded())
-        for (std::int64_t i = 0; i < n; ++i) {
-            const std::size_t slot = in_slot_order ? std::size_t(i) : std::size_t(solver_.slot_of(p.id[i]));
-            const Eigen::Vector2d x = solver_.position(slot), v = solver_.velocity(slot);
-            p.x[i] = x.x();
-            p.y[i] = x.y();
-            p.vx[i] = v.x();
-            p.vy[i] = v.y();
-            p.omega[i] = solver_.spin(slot);
-        }
-    }
-
-    const EngineSettings& settings() const override { return settings_; }
-    void set_time_step(double seconds) override
-    {
-        settings_.time_step = seconds;
-        solver_.set_time_step(seconds);
-    }
-    std::vector<ShearSpring> shear_springs() const override { return solver_.shear_springs(); }
-    void set_shear_springs(const std::vector<ShearSpring>& springs) override { solver_.set_shear_springs(springs); }
-    const EnergyBalance* energy() const override { return &solver_.energy(); }
-    bool last_step_threaded() const override { return solver_.last_step_threaded(); }
-    bool state_exported() const override { return true; }
 
     // b2BroadPhase::UpdatePairs reports each new pair of overlapping fat boxes here
     void AddPair(void* user_a, void* user_b)
@@ -196,8 +105,6 @@ public:
         if (b.kind == BodyKind::disc && b.index < a.index) std::swap(a, b);
         SoftContact c;
         c.key = PairKey{a.index, b.kind, b.index, b.feature};
-        c.proxy_a = proxy_of(a);
-        c.proxy_b = proxy_of(b);
         fresh_.push_back(c);
     }
 
@@ -221,8 +128,8 @@ private:
     // by a guard far above the rounding of that conversion, so that the test errs towards re-inserting
     void keep_centre_box(std::size_t slot)
     {
-        const b2AABB& fat = broad_phase_.GetFatAABB(solver_.proxy(slot));
-        const double unit = settings_.length_unit, r = solver_.radius(slot);
+        const b2AABB& fat = broad_phase_.GetFatAABB(proxy_[slot]);
+        const double unit = solver_.settings().length_unit, r = solver_.radius(slot);
         auto inward = [&](float edge, double by) {
             const double m = double(edge) * unit;
             return m + by + (by > 0 ? 1 : -1) * centre_guard * std::abs(m);
@@ -231,12 +138,14 @@ private:
                                       inward(fat.upperBound.y, -r)};
     }
 
-    std::int32_t proxy_of(const Owner& o) const
+    // the proxies of a contact's two bodies (present ones)
+    std::int32_t proxy_a(const SoftContact& c) const { return proxy_[std::size_t(solver_.slot_of(c.key.a))]; }
+    std::int32_t proxy_b(const SoftContact& c) const
     {
-        switch (o.kind) {
-        case BodyKind::disc: return solver_.proxy(std::size_t(solver_.slot_of(o.index)));
-        case BodyKind::wall: return wall_proxy_[o.index];
-        case BodyKind::pile: return pile_proxies_[o.index][o.feature];
+        switch (c.key.kind) {
+        case BodyKind::disc: return proxy_[std::size_t(solver_.slot_of(c.key.b))];
+        case BodyKind::wall: return wall_proxy_[c.key.b];
+        case BodyKind::pile: return pile_proxies_[c.key.b][c.key.feature];
         }
         return -1;
     }
@@ -260,15 +169,14 @@ private:
         unplaced_.clear();
         for (std::size_t k : z_order(points)) {
             const std::size_t slot = slots[k];
-            const std::int32_t proxy = broad_phase_.CreateProxy(skin_box(slot), pack(Owner{BodyKind::disc, solver_.id_of(slot), 0}));
-            solver_.set_proxy(slot, proxy);
+            proxy_[slot] = broad_phase_.CreateProxy(skin_box(slot), pack(Owner{BodyKind::disc, solver_.id_of(slot), 0}));
             keep_centre_box(slot);
         }
     }
 
     // proxies follow their bodies (Box2D re-inserts only those that left their fat boxes); new
     // pairs join the solver's candidates, pairs whose fat boxes parted leave them
-    void update_broad_phase()
+    void update() override
     {
         place_discs();
         bool any_moved = false;
@@ -291,14 +199,14 @@ private:
             return !((x.x() >= b.lo_x) & (x.x() <= b.hi_x) & (x.y() >= b.lo_y) & (x.y() <= b.hi_y));   // NaN: left
         };
         auto follow_disc = [&](std::size_t slot) {
-            const Eigen::Vector2d v = solver_.velocity(slot) * (settings_.time_step * per_unit_);
-            move(solver_.proxy(slot), skin_box(slot), b2Vec2(float(v.x()), float(v.y())));
+            const Eigen::Vector2d v = solver_.velocity(slot) * (solver_.settings().time_step * per_unit_);
+            move(proxy_[slot], skin_box(slot), b2Vec2(float(v.x()), float(v.y())));
             keep_centre_box(slot);
         };
         const std::int64_t n = std::int64_t(solver_.disc_count());
         if (solver_.threaded()) {
             left_.resize(std::size_t(n));
-#pragma omp parallel for schedule(static) num_threads(settings_.threads)
+#pragma omp parallel for schedule(static) num_threads(solver_.settings().threads)
             for (std::int64_t slot = 0; slot < n; ++slot) left_[std::size_t(slot)] = left_fat_box(std::size_t(slot));
             for (std::int64_t slot = 0; slot < n; ++slot)
                 if (left_[std::size_t(slot)]) follow_disc(std::size_t(slot));
@@ -321,7 +229,8 @@ private:
         // then they cost a squared distance each and add nothing (the same forces, bit for bit).
         moves_pending_ = moves_pending_ || any_moved;
         if (removed_ || (moves_pending_ && ++steps_since_drop_ >= drop_every)) {
-            solver_.drop_candidates([this](std::int32_t a, std::int32_t b) {
+            solver_.drop_candidates([this](const SoftContact& c) {
+                const std::int32_t a = proxy_a(c), b = proxy_b(c);
                 const bool moved = (std::size_t(a) < moved_.size() && moved_[a]) || (std::size_t(b) < moved_.size() && moved_[b]);
                 return !moved || broad_phase_.TestOverlap(a, b);
             }, removed_);
@@ -332,30 +241,8 @@ private:
         removed_ = false;
     }
 
-    // the loaded contacts, in the solver's key order
-    void report_contacts() const
-    {
-        contacts_.clear();
-        for (const SoftContact& c : solver_.candidates()) {
-            const std::int64_t slot_a = solver_.slot_of(c.key.a);   // current, also after a breakage pass
-            if (!c.touching || !(c.normal_N > 0) || slot_a < 0) continue;
-            ContactForce f;
-            f.a = BodyRef{BodyKind::disc, c.key.a, Face::tip};
-            f.b = BodyRef{c.key.kind, c.key.b, c.face};
-            f.normal_N = c.normal_N;
-            f.tangent_N = c.shear_N;
-            // midway through the overlap, from a's centre at the end of the step (the force was taken
-            // at its start: dt |v| apart, below a picture's or frame's resolution)
-            f.point = solver_.position(std::size_t(slot_a)) + c.lever_a * c.normal;
-            f.normal = c.normal;
-            contacts_.push_back(f);
-        }
-        contacts_current_ = true;
-    }
-
-    EngineSettings settings_;
+    SoftSolver& solver_;
     double per_unit_;                                 // broad-phase length units (solver.length_unit) per m
-    SoftSolver solver_;
     b2BroadPhase broad_phase_;
     std::array<std::int32_t, 4> wall_proxy_{-1, -1, -1, -1};
     std::vector<std::vector<std::int32_t>> pile_proxies_;   // per pile, per edge
@@ -369,18 +256,17 @@ private:
         double lo_x = 0, lo_y = 0, hi_x = -1, hi_y = -1;   // m (empty until the disc has a proxy)
     };
     static constexpr double centre_guard = 1e-6;      // relative to the coordinate (the conversion rounds at 1e-16)
+    std::vector<std::int32_t> proxy_;                 // by the solver's slot (-1: none yet)
     std::vector<CentreBox> centre_box_;               // by slot (keep_centre_box; walls and piles ask Box2D)
     bool removed_ = false;                            // a body was removed since the last step
     std::vector<std::int64_t> unplaced_;              // ids of discs added since the last step (no proxy yet)
-    mutable std::vector<ContactForce> contacts_;      // contacts(), built on demand
-    mutable bool contacts_current_ = false;
 };
 
 } // namespace
 
 std::unique_ptr<Engine> make_soft_engine(const EngineSettings& settings)
 {
-    return std::make_unique<SoftEngine>(settings);
+    return make_soft_engine_on(settings, [](SoftSolver& solver) { return std::make_unique<Box2dBroadPhase>(solver); });
 }
 
 } // namespace crushbox
