@@ -4,5 +4,6 @@ name: open_pile
 # light fragments under this pile overlap past solver.max_overlap before 45 cm (README, limitations).
 solver: {time_step: 1.25e-5}
 sample: {bed: beds/paper.bed}
+# the pile: 1e-5 m per step at 1.25e-5 s, 0.8 m/s, a dynamic drive (docs/pile-speed.md)
 piles:
-  - {name: open, shape: open, width: 0.03, wall_thickness: 0.001, x: 0.20, depth: 0.45}
+  - {name: open, shape: open, width: 0.03, wall_thickness: 0.001, x: 0.20, depth: 0.45, advance_per_step: 1.0e-5}

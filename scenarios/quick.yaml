@@ -16,6 +16,6 @@ piles:
     width: 0.02
     x: 0.06
     depth: 0.04
-    advance_per_step: 1.0e-5
+    speed: 0.2                        # m/s (0.2 x 5e-5 s: 1e-5 m a step)
 output:
   frames_at: [0.02, 0.04]

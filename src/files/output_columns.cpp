@@ -37,7 +37,8 @@ const std::vector<OutputFile>& output_files()
           {"particles", "", "number of discs"},
           {"crushed", "", "discs broken since this pile started"},
           {"max_generation", "", "highest crushing generation present"},
-          {"wall_s", "s", "wall-clock time since the start of the run"}}},
+          {"wall_s", "s", "wall-clock time since the start of the run"},
+          {"speed_m_s", "m/s", "the pile's speed over the row: its move / the simulated time since the previous row"}}},
         {"crush_events.csv",
          "one row per breakage; position, radius, coordination and forces are the parent's, generation that of the "
          "fragments made",
@@ -82,6 +83,10 @@ const std::vector<OutputFile>& output_files()
           {"max_generation", "", "highest generation at the end of the drive"},
           {"generation_counts", "", "discs per generation (list, index = generation)"},
           {"ground_heave_m", "m", "rise of the ground 1 to 3 pile widths either side of the axis"},
+          {"speed_m_s", "m/s", "the pile's speed (piles[].speed, or advance_per_step / solver.time_step)"},
+          {"inertial_number", "", "(speed / B) d / sqrt(p / rho) over the final average: B the pile's outer width, d the "
+                                  "mean disc diameter at the end, p the tip force / B, rho the density; quasi-static "
+                                  "below about 1e-3 (docs/pile-speed.md); .inf when the tip carries nothing"},
           {"time_step_s", "s", "the time step in force at the end (time_step: auto chooses it again when fragments appear)"},
           {"wall_s", "s", "wall-clock time of the run"},
           {"steps_per_s", "1/s", "steps per second of wall-clock time"},

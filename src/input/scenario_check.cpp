@@ -10,6 +10,7 @@
 #include "model/constants.hpp"
 #include "model/number_format.hpp"
 #include "model/pile_geometry.hpp"
+#include "model/pile_spec.hpp"
 
 namespace crushbox {
 namespace {
@@ -166,11 +167,24 @@ void check_pile(const Scenario& s, std::size_t index, std::set<std::string>& ear
             c.fail(at + "tip_angle", "a tip " + format_number(tip_height) + " m tall is longer than the pile (length " +
                                          format_number(p.length) + " m): a larger angle or a longer pile");
     }
+    // the pile moves at its speed, or by advance_per_step a step (the paper's form) where the step is
+    // fixed: a per-step move under time_step: auto would change the pile's speed with the step
+    c.positive(at + "speed", p.speed);
+    c.non_negative(at + "advance_per_step", p.advance_per_step);
+    if (p.advance_per_step > 0 && s.solver.time_step.automatic)
+        c.fail(at + "advance_per_step",
+               "moves the pile a distance per step, and with solver.time_step: auto the step changes during the run "
+               "(fragments make it smaller), so the pile's speed would change with it: give speed (m/s) instead, or "
+               "a fixed solver.time_step");
+    else if (p.advance_per_step > 0 && c.where.has(at + "speed"))
+        c.fail(at + "speed", "give speed or advance_per_step, not both (advance_per_step moves the pile per step)");
     // Box2D moves no body more than 2 length units in a step
-    if (p.advance_per_step > max_move_units * s.solver.length_unit)
-        c.fail(at + "advance_per_step", format_number(p.advance_per_step) + " is not allowed (at most " +
-                                            format_number(max_move_units * s.solver.length_unit) +
-                                            " m: 2 x solver.length_unit, Box2D's largest move per step)");
+    const double move = s.solver.time_step.automatic ? 0.0 : pile_move_per_step(p, s.solver.time_step.seconds);
+    const std::string move_key = at + (p.advance_per_step > 0 ? "advance_per_step" : "speed");
+    if (move > max_move_units * s.solver.length_unit)
+        c.fail(move_key, "moves the pile " + format_number(move) + " m a step, which is not allowed (at most " +
+                             format_number(max_move_units * s.solver.length_unit) +
+                             " m: 2 x solver.length_unit, Box2D's largest move per step)");
     // a pile with to_tip_of ignores its depth: it goes as deep as the tip it follows
     const double depth = followed_depth(s, index);
     if (depth >= s.container.height)
@@ -179,7 +193,6 @@ void check_pile(const Scenario& s, std::size_t index, std::set<std::string>& ear
                    " m)" + (p.to_tip_of.empty() ? "" : " (the depth of the pile it follows)"));
     c.positive(at + "length", p.length);
     c.non_negative(at + "start_gap", p.start_gap);
-    c.positive(at + "advance_per_step", p.advance_per_step);
     c.non_negative(at + "friction", p.friction);
     c.positive(at + "normal_stiffness", p.normal_stiffness);
     c.positive(at + "shear_stiffness", p.shear_stiffness);

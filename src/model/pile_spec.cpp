@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace crushbox {
 
@@ -21,6 +22,13 @@ double pile_half_width(const PileSpec& p)
         return half;
     }
     return p.width / 2;
+}
+
+double inertial_number(double speed, double width, double mean_diameter, double tip_N, double density)
+{
+    const double pressure = tip_N / width;   // Pa
+    if (!(pressure > 0)) return std::numeric_limits<double>::infinity();
+    return (speed / width) * mean_diameter / std::sqrt(pressure / density);
 }
 
 } // namespace crushbox

@@ -248,7 +248,8 @@ struct PileSpec {
     double length = 0.60;                            // m
     double x = 0.20;                                 // m, axis
     double start_gap = 0.002;                        // m above the local ground surface
-    double advance_per_step = 1.0e-5;                // m per step
+    double speed = 0.1;                              // m/s
+    double advance_per_step = 0;                     // m per step, instead of speed; 0 = speed
     double depth = 0.45;                             // m below the local ground surface at the start
     std::string to_tip_of;                           // name of an earlier pile, instead of depth
     double friction = 0.7;
@@ -267,7 +268,10 @@ struct PileSpec {
         v("length", length, doc("m", "length of the pile (a polygon's comes from its vertices)").only("flat|open|triangular"));
         v("x", x, doc("m", "horizontal position of the axis"));
         v("start_gap", start_gap, doc("m", "gap between the tip and the local ground surface at the start"));
-        v("advance_per_step", advance_per_step, doc("m", "distance the pile moves down each step (the paper: 1e-6)"));
+        v("speed", speed, doc("m/s", "pile speed, the same whatever the time step does (docs/pile-speed.md)"));
+        v("advance_per_step", advance_per_step,
+          doc("m", "instead of speed, the paper's form: distance the pile moves down each step (the paper: 1e-6); "
+                   "only with a fixed solver.time_step; 0: the pile moves at speed"));
         v("depth", depth, doc("m", "penetration below the local ground surface at the start"));
         v("to_tip_of", to_tip_of, doc("", "instead of depth: drive until the tip reaches that of the named earlier pile"));
         v("friction", friction, doc("", "friction coefficient of the pile"));

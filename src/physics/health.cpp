@@ -12,6 +12,12 @@ namespace {
     throw HealthError("step " + std::to_string(step) + ": disc " + std::to_string(id) + " " + what + "; " + change);
 }
 
+// what to change, in the keys of the run's method (docs/health.md)
+const char* hint(const HealthLimits& limits, const char* box2d, const char* soft)
+{
+    return limits.method == Method::soft ? soft : box2d;
+}
+
 } // namespace
 
 void check_health(long long step, const Particles& p, const ContactSummary& contacts,
@@ -22,7 +28,8 @@ void check_health(long long step, const Particles& p, const ContactSummary& cont
         if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(p.vx[i]) || !std::isfinite(p.vy[i]) ||
             !std::isfinite(p.omega[i]))
             fail(step, p.id_of(i), "has a NaN or infinite position or velocity",
-                 "lower solver.time_step or raise solver.velocity_iterations");
+                 hint(limits, "lower solver.time_step or raise solver.velocity_iterations",
+                      "lower solver.time_step (with time_step: auto, solver.safety)"));
         // outside the container: over the top of a side wall, or its centre crossed a wall
         if ((p.x[i] < 0 || p.x[i] > limits.container_width) && p.y[i] > limits.container_height)
             fail(step, p.id_of(i),
@@ -31,7 +38,8 @@ void check_health(long long step, const Particles& p, const ContactSummary& cont
         if (p.x[i] < 0 || p.x[i] > limits.container_width || p.y[i] < 0 || p.y[i] > limits.ceiling)
             fail(step, p.id_of(i),
                  "left the container (centre at " + format_number(p.x[i]) + ", " + format_number(p.y[i]) + " m)",
-                 "lower solver.time_step or turn on solver.continuous");
+                 hint(limits, "lower solver.time_step or turn on solver.continuous",
+                      "lower solver.time_step (with time_step: auto, solver.safety) or raise container.normal_stiffness"));
         // inside a pile: tunnelled through one of its faces
         for (const PlacedPile& pile : piles) {
             const Eigen::Vector2d local = Eigen::Vector2d(p.x[i], p.y[i]) - pile.position;
@@ -41,7 +49,9 @@ void check_health(long long step, const Particles& p, const ContactSummary& cont
             for (const auto& loop : pile.outline->loops)
                 if (point_in_loop(local, loop))
                     fail(step, p.id_of(i), "is inside pile '" + pile.name + "' (it tunnelled through a face)",
-                         "turn on solver.continuous, or lower the pile's advance_per_step or solver.time_step");
+                         hint(limits, "turn on solver.continuous, or lower the pile's speed or solver.time_step",
+                              "lower the pile's speed or solver.time_step (with time_step: auto, solver.safety), or "
+                              "raise the pile's normal_stiffness"));
         }
     }
     // overlap deeper than the rigid solver should allow
@@ -50,8 +60,11 @@ void check_health(long long step, const Particles& p, const ContactSummary& cont
              "overlaps disc " + std::to_string(contacts.overlap_ids[1]) + " by " +
                  format_number(100 * contacts.max_overlap_fraction) + " % of the smaller radius (limit " +
                  format_number(100 * limits.max_overlap_fraction) + " %)",
-             "lower solver.time_step (the rigid contacts stiffen as 1 / dt^2), raise solver.velocity_iterations, "
-             "or raise breakage.min_fragment_radius (large mass ratios); solver.max_overlap sets the limit");
+             hint(limits,
+                  "lower solver.time_step (the rigid contacts stiffen as 1 / dt^2), raise solver.velocity_iterations, "
+                  "or raise breakage.min_fragment_radius (large mass ratios); solver.max_overlap sets the limit",
+                  "raise material.normal_stiffness, lower the pile's speed, or raise breakage.min_fragment_radius "
+                  "(small fragments under large loads); solver.max_overlap sets the limit"));
 }
 
 void check_energy(long long step, const EnergyBalance& e, const HealthLimits& limits)

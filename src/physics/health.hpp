@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "model/particles.hpp"
+#include "model/scenario_choices.hpp"
 #include "model/pile_geometry.hpp"
 #include "physics/contact_summary.hpp"
 
@@ -30,6 +31,7 @@ struct HealthLimits {
     double max_overlap_fraction = 1.0;     // of the smaller radius (box2d method; solver.max_overlap)
     double time_step = 0;                  // s, in use (for the energy check's message)
     double critical_time_step = 0;         // s, soft: sqrt(m / k) of the lightest disc; 0 = unknown
+    Method method = Method::box2d;         // the run's: a message names only keys that method reads
 };
 
 // the soft method's energy may exceed what gravity and moving bodies put in by this factor of the

@@ -14,7 +14,7 @@
 namespace crushbox {
 namespace {
 
-constexpr int format_version = 4;
+constexpr int format_version = 5;
 constexpr long long max_next_id = 100000000;   // ids a checkpoint may hold (memory for the id tables)
 
 // The file's records, in order: the one list that the writer and the reader both walk. `io.line`
@@ -36,13 +36,13 @@ template <class Io, class C> void records(Io& io, C& c)
     io.list("results", "pile", c.results, [](Io& io, auto& r) {
         io.fields(r.name, r.final_forces.tip_N, r.final_forces.outer_shaft_N, r.final_forces.inner_shaft_N, r.depth_m,
                   r.tip_elevation_m, r.steps, r.particles_start, r.particles_end, r.crushed, r.max_generation,
-                  r.ground_heave_m);
+                  r.ground_heave_m, r.mean_diameter_m);
         io.tail(r.generation_counts);
     });
     auto& d = c.drive;
     io.line("drive", d.pile, d.surface, d.side_before, d.tip_start, d.tip_final, d.tip, d.next_row, d.next_frame,
-            d.row.sum.tip_N, d.row.sum.outer_shaft_N, d.row.sum.inner_shaft_N, d.row.steps, d.crushes_before,
-            d.steps_before, d.particles_start);
+            d.row.sum.tip_N, d.row.sum.outer_shaft_N, d.row.sum.inner_shaft_N, d.row.steps, d.row.moved_m, d.row.time_s,
+            d.crushes_before, d.steps_before, d.particles_start);
     io.list("recent", "f", d.recent, [](Io& io, auto& r) {
         io.fields(r.first, r.second.tip_N, r.second.outer_shaft_N, r.second.inner_shaft_N);
     });

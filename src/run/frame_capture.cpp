@@ -5,6 +5,7 @@
 
 #include "cairo/cairo_pictures.hpp"
 #include "files/vtp_writer.hpp"
+#include "model/pile_spec.hpp"
 
 namespace crushbox {
 
@@ -73,9 +74,9 @@ bool frame_saved_at_end(const RunContext& ctx)
 {
     if (ctx.results.empty()) return false;
     const PileResult& last = ctx.results.back();
-    double advance = 0;   // m, the last pile's advance per step
+    double advance = 0;   // m, the last pile's move in its last step
     for (const PileSpec& p : ctx.scenario.piles)
-        if (p.name == last.name) advance = p.advance_per_step;
+        if (p.name == last.name) advance = pile_move_per_step(p, ctx.engine->settings().time_step);
     // the drive saves the frame of depth f at the first step whose depth + 1e-12 >= f (pile_drive.cpp)
     for (double f : ctx.scenario.output.frames_at)
         if (f > last.depth_m - advance + 1e-12 && f <= last.depth_m + 1e-12) return true;

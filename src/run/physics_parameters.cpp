@@ -63,6 +63,7 @@ HealthLimits health_limits(const Scenario& s, const TimeStepChoice& time_step)
     h.container_height = s.container.height;
     h.max_overlap_fraction = s.solver.max_overlap;
     h.ceiling = 10 * s.container.height;   // a disc above this has flown away
+    h.method = s.solver.method;
     use_time_step(h, time_step);
     return h;
 }

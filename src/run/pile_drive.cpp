@@ -117,12 +117,15 @@ PileResult pile_result(const RunContext& ctx, const DriveState& d)
     r.generation_counts.assign(r.max_generation + 1, 0);
     for (int g : ctx.particles.generation) ++r.generation_counts[g];
     r.ground_heave_m = side_surface(ctx, spec.x, 2 * pile_half_width(spec)) - d.side_before;
+    double diameters = 0;
+    for (double radius : ctx.particles.radius) diameters += 2 * radius;
+    r.mean_diameter_m = ctx.particles.size() ? diameters / double(ctx.particles.size()) : 0;
     return r;
 }
 
 namespace {
 
-// a pile down by its advance each step, a series.csv row every series_every, frames at the
+// a pile down at its speed (pile_move_per_step), a series.csv row every series_every, frames at the
 // output.frames_at depths; it goes on from every step (the checkpoint step may be its last)
 class Drive final : public Stage {
 public:
@@ -137,7 +140,11 @@ public:
     bool more() const override { return d_.tip > d_.tip_final + 1e-12; }
     void before_step() override
     {
-        d_.tip = std::max(d_.tip - spec_.advance_per_step, d_.tip_final);
+        const double dt = ctx_.engine->settings().time_step;
+        const double from = d_.tip;
+        d_.tip = std::max(d_.tip - pile_move_per_step(spec_, dt), d_.tip_final);
+        d_.row.moved_m += from - d_.tip;
+        d_.row.time_s += dt;
         const Eigen::Vector2d origin = pile_origin(ctx_, d_.pile, d_.tip);
         ctx_.engine->move_pile_to(d_.pile, origin);
         ctx_.placed.back().position = origin;
@@ -171,7 +178,7 @@ public:
         const PileForces m = d_.row.mean();
         series_.row({spec_.name, ctx_.step, ctx_.time_s, d_.depth(), d_.tip, m.tip_N, m.outer_shaft_N, m.inner_shaft_N,
                      m.total_N(), ctx_.particles.size(), ctx_.crushes - d_.crushes_before, max_generation(ctx_.particles),
-                     ctx_.wall_s()});
+                     ctx_.wall_s(), d_.row.time_s > 0 ? d_.row.moved_m / d_.row.time_s : 0.0});
         d_.row = ForceSum{};
         ctx_.diagnostics.close_row();
     }
@@ -183,10 +190,11 @@ private:
         const long long steps = ctx_.step - steps_at_entry_;
         const double rate = steps / std::max(wall - wall_at_entry_, 1e-9);
         particle_steps_ += double(ctx_.particles.size());
+        const double dt = ctx_.engine->settings().time_step, move = pile_move_per_step(spec_, dt);
         const double left = time_left(wall - wall_at_entry_, particle_steps_, double(steps), particles_at_entry_,
-                                      double(ctx_.particles.size()), (d_.tip - d_.tip_final) / spec_.advance_per_step);
+                                      double(ctx_.particles.size()), (d_.tip - d_.tip_final) / move);
         ctx_.progress.show(ProgressInfo{ctx_.stage, "depth", "m", "%.3f", d_.depth(), d_.surface - d_.tip_final,
-                                        ctx_.particles.size(), ctx_.crushes, rate, wall, left},
+                                        ctx_.particles.size(), ctx_.crushes, rate, wall, left, move / dt},
                            wall);
     }
 

@@ -1,7 +1,8 @@
 #pragma once
 // Driving one pile (docs/scenario-keys.md `piles`, paper sections 4-6): it starts start_gap above the
-// local ground surface and moves advance_per_step each step until `depth` below that surface or
-// until its tip reaches the tip of the pile named by `to_tip_of`. It then stays where it stopped.
+// local ground surface and moves down at its `speed` (advance_per_step each step, where given) until
+// `depth` below that surface or until its tip reaches the tip of the pile named by `to_tip_of`. It
+// then stays where it stopped.
 #include <deque>
 #include <functional>
 
@@ -9,10 +10,12 @@
 
 namespace crushbox {
 
-// forces summed over steps, for the series rows and the final average
+// forces summed over steps, for the series rows and the final average; with the pile's move and
+// the time over those steps (a row's speed)
 struct ForceSum {
     PileForces sum;
     long long steps = 0;
+    double moved_m = 0, time_s = 0;
     void add(const PileForces& f);
     PileForces mean() const;
 };

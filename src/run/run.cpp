@@ -9,6 +9,7 @@
 #include "files/bed_file.hpp"
 #include "files/output_columns.hpp"
 #include "model/number_format.hpp"
+#include "model/pile_spec.hpp"
 #include "run/checkpoint.hpp"
 #include "run/frame_capture.hpp"
 #include "run/physics_parameters.hpp"
@@ -53,7 +54,8 @@ void write_summary(const RunContext& ctx, const std::vector<PileResult>& results
 {
     std::string s = "piles:\n";
     if (results.empty()) s = "piles: []\n";
-    for (const PileResult& r : results) {
+    for (std::size_t k = 0; k < results.size(); ++k) {
+        const PileResult& r = results[k];   // the piles in order, as they were driven
         s += "  - name: \"" + r.name + "\"\n";
         s += "    final_tip_N: " + format_number(r.final_forces.tip_N) + "\n";
         s += "    final_outer_shaft_N: " + format_number(r.final_forces.outer_shaft_N) + "\n";
@@ -69,6 +71,12 @@ void write_summary(const RunContext& ctx, const std::vector<PileResult>& results
         for (long long c : r.generation_counts) counts += (counts.empty() ? "" : ", ") + std::to_string(c);
         s += "    generation_counts: [" + counts + "]\n";
         s += "    ground_heave_m: " + format_number(r.ground_heave_m) + "\n";
+        const PileSpec& spec = ctx.scenario.piles[k];
+        const double speed = pile_speed(spec, ctx.scenario.solver);
+        const double inertial = inertial_number(speed, 2 * pile_half_width(spec), r.mean_diameter_m, r.final_forces.tip_N,
+                                                ctx.scenario.material.density);
+        s += "    speed_m_s: " + format_number(speed) + "\n";
+        s += "    inertial_number: " + (std::isfinite(inertial) ? format_number(inertial) : std::string(".inf")) + "\n";
     }
     const double wall = ctx.wall_s();
     s += "wall_s: " + format_number(wall) + "\n";

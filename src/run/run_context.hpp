@@ -55,6 +55,7 @@ struct PileResult {
     int max_generation = 0;
     std::vector<long long> generation_counts;
     double ground_heave_m = 0;
+    double mean_diameter_m = 0;       // of the discs at the drive's end (its inertial number)
 };
 
 struct RunContext {

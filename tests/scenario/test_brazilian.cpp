@@ -70,10 +70,10 @@ void check_squeeze(const std::string& name, double radius, const std::vector<dou
     CHECK(events.num(0, "fines_kg") == doctest::Approx((parent_area - kept_area) * areal_density).epsilon(1e-9));
 }
 
-// the soft method's platen: 1e-7 m per step (0.025 m/s at the 3 mm disc's auto step); at 1e-6 m per
-// step (0.25 m/s) the disc rings on its two springs and breaks 1.5-2.3 % late (README, Brazilian test).
-// The soft contacts give way P / (k / 2) = 0.21 mm before the break: the platen stops 0.03 mm later.
-const std::string soft_platen = "--set piles.0.advance_per_step=1e-7 --set piles.0.depth=0.00024";
+// the soft method's platen: 0.025 m/s (1e-7 m per step at the 3 mm disc's auto step); at 0.25 m/s the
+// disc rings on its two springs and breaks 1.5-2.3 % late (README, Brazilian test). The soft
+// contacts give way P / (k / 2) = 0.21 mm before the break: the platen stops 0.03 mm later.
+const std::string soft_platen = "--set piles.0.speed=0.025 --set piles.0.depth=0.00024";
 
 } // namespace
 
@@ -104,14 +104,14 @@ TEST_CASE("brazilian: a 1 mm disc breaks at 9425 N (soft defaults, within 0.5 %)
 
 TEST_CASE("brazilian: the series row of the step a disc breaks keeps the platen's force of that step (both methods)")
 {
-    // one step per row (series_every = the advance per step): the crush step's row is that step's
+    // one row per step (series_every below the move per step): the crush step's row is that step's
     // forces. The parent carried the platen's whole load during the step; its fragments have no
     // contacts yet, so a summary taken after the breakage pass alone would read 0 there.
     for (const std::string method : {"box2d", "soft"}) {
         CAPTURE(method);
         const std::string out = fresh_dir("brazilian_step_forces_" + method);
-        const std::string platen = method == "soft" ? soft_platen + " --set output.series_every=1e-7"
-                                                    : std::string("--set output.series_every=1e-6");
+        const std::string platen = method == "soft" ? soft_platen + " --set output.series_every=5e-8"
+                                                    : std::string("--set output.series_every=5e-7");
         const Result r = run_crushbox("run " + source("tests/scenario/files/brazilian_3mm.yaml") + " --quiet --out " + out +
                                       " --set solver.method=" + method + " " + platen);
         INFO(r.output);

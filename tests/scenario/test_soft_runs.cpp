@@ -67,7 +67,7 @@ TEST_CASE("soft: a pile drive through a small bed runs healthy and meets resista
     const std::string out = fresh_dir("soft_drive");
     const Result r = run_crushbox("run " + source("tests/scenario/files/tiny_drive.yaml") + " --quiet --out " + out +
                                   " --set solver.method=soft --set solver.time_step=auto --set piles.0.depth=0.006 "
-                                  "--set piles.0.advance_per_step=5e-7 --set preparation.settle.max_time=0.15");
+                                  "--set piles.0.advance_per_step=0 --set piles.0.speed=0.2 --set preparation.settle.max_time=0.15");
     INFO(r.output);
     REQUIRE(r.status == 0);
     const Table series = read_csv(out + "/series.csv");
@@ -115,7 +115,7 @@ TEST_CASE("soft: one thread or two give the same files, byte for byte, on a pack
         "breakage: {strength_at_1mm: 2.0e5, max_coordination: 6, min_fragment_radius: 9.0e-4}\n"
         "container: {width: 0.202, height: 0.3}\n"
         "sample: {bed: packed.bed}\n"
-        "piles:\n  - {name: p, shape: flat, width: 0.02, x: 0.1, start_gap: 0.0002, depth: 0.002, advance_per_step: 5.0e-7}\n"
+        "piles:\n  - {name: p, shape: flat, width: 0.02, x: 0.1, start_gap: 0.0002, depth: 0.002, speed: 0.2}\n"
         "output: {series_every: 0.0005, final_average: 0.001, images: false, vtk: false}\n");
     auto run = [&](int threads) {
         const std::string out = dir + "/threads_" + std::to_string(threads);
@@ -143,7 +143,7 @@ TEST_CASE("soft: one thread or two give the same pile drive, crushes included")
         const std::string out = fresh_dir("soft_threads_drive_" + std::to_string(threads));
         const Result r = run_crushbox("run " + source("tests/scenario/files/tiny_drive.yaml") + " --quiet --out " + out +
                                       " --set solver.method=soft --set solver.time_step=auto --set piles.0.depth=0.004"
-                                      " --set piles.0.advance_per_step=5e-7 --set preparation.settle.max_time=0.15"
+                                      " --set piles.0.advance_per_step=0 --set piles.0.speed=0.2 --set preparation.settle.max_time=0.15"
                                       " --set solver.threads_from=1 --set solver.threads=" + std::to_string(threads));
         INFO(r.output);
         REQUIRE(r.status == 0);

@@ -2,10 +2,13 @@
 // centre is strictly inside a pile's outline has tunnelled, also in the notches of a concave one.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include "model/particles.hpp"
 #include "physics/contact_summary.hpp"
+#include "input/key_list.hpp"
 #include "physics/health.hpp"
 #include "test_support.hpp"
 
@@ -53,4 +56,70 @@ TEST_CASE("health: a disc inside a concave pile has tunnelled, and one between i
         CHECK(message_for(x, y).empty());
     // on a face (the tip of the first tooth): touching, not inside
     CHECK(message_for(0.105, 0.2).empty());
+}
+
+namespace {
+
+// the keys (as "solver.continuous", and the last part alone for pile keys such as "speed") that only
+// `method` reads, from the key reference (docs/scenario-keys.md)
+std::vector<std::string> keys_only_of(Method method)
+{
+    std::vector<std::string> keys;
+    for (const KeyEntry& k : list_keys(Scenario{}).keys) {
+        if (k.doc.method != method) continue;
+        keys.push_back(k.path);
+        if (k.path.rfind("piles.", 0) == 0) keys.push_back(k.path.substr(k.path.rfind('.') + 1));
+    }
+    return keys;
+}
+
+// the messages of every check_health failure under `method`: a NaN, a disc out of the container, one
+// inside a pile, an overlap past the limit
+std::vector<std::string> every_failure(Method method)
+{
+    HealthLimits limits;
+    limits.method = method;
+    const std::vector<PlacedPile> piles{PlacedPile{"comb", &comb_outline, Eigen::Vector2d(0.1, 0.2), bounds(comb_outline)}};
+    auto message = [&](double x, double y, double vx, double overlap) {
+        Particles p;
+        p.add(test_support::disc_at(7, x, y, 0.0005));
+        p.vx[0] = vx;
+        ContactSummary summary;
+        summary.load.resize(1);
+        summary.max_overlap_fraction = overlap;
+        summary.overlap_ids[0] = 7, summary.overlap_ids[1] = 8;
+        try {
+            check_health(12, p, summary, piles, limits);
+        } catch (const HealthError& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    return {message(0.05, 0.05, std::nan(""), 0), message(-0.01, 0.05, 0, 0), message(0.105, 0.21, 0, 0),
+            message(0.05, 0.05, 0, 1.5)};
+}
+
+} // namespace
+
+TEST_CASE("health: every hint names only keys the run's method reads (docs/health.md)")
+{
+    for (Method method : {Method::box2d, Method::soft}) {
+        const Method other = method == Method::soft ? Method::box2d : Method::soft;
+        const std::vector<std::string> foreign = keys_only_of(other);
+        REQUIRE(foreign.size() >= 4);   // solver.continuous, velocity_iterations, ... / safety, damping, ...
+        for (const std::string& m : every_failure(method)) {
+            CAPTURE(m);
+            REQUIRE_FALSE(m.empty());
+            for (const std::string& key : foreign) {
+                // a pile key's last part ("normal_stiffness") may be a word of another key's name: whole keys only
+                const bool dotted = key.find('.') != std::string::npos;
+                const std::size_t at = m.find(dotted ? key : "pile's " + key);
+                CHECK_MESSAGE(at == std::string::npos, "names " << key << ", which " << word_of(method) << " does not read");
+            }
+        }
+    }
+    // and the soft hints send the user to soft's own keys
+    const std::vector<std::string> soft = every_failure(Method::soft);
+    CHECK(soft[2].find("solver.safety") != std::string::npos);
+    CHECK(every_failure(Method::box2d)[2].find("solver.continuous") != std::string::npos);
 }

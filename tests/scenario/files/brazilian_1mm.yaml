@@ -1,5 +1,5 @@
 # The Brazilian test through the binary: one disc of radius 1 mm on the floor, no gravity,
-# squeezed by a flat pile moving 1e-6 m per step. It must break at P = pi L sigma r = 9425 N.
+# squeezed by a flat pile moving at 0.01 m/s. It must break at P = pi L sigma r = 9425 N.
 name: brazilian_1mm
 gravity: [0, 0]
 container: {width: 0.03, height: 0.03}
@@ -14,7 +14,7 @@ piles:
     width: 0.004
     x: 0.015
     start_gap: 0.00002
-    advance_per_step: 1.0e-6
+    speed: 0.01                       # m/s: 3.7e-7 m per step at the 1 mm disc's box2d auto step (3.65e-5 s)
     depth: 0.0005
 output:
   series_every: 0.00001

@@ -9,5 +9,5 @@ preparation:
   settle: {max_time: 0}
   compact: {enabled: false}
 piles:
-  - {name: p, shape: triangular, width: 0.02, x: 0.15, start_gap: 0.05, depth: 0.0005, advance_per_step: 1.0e-4}
+  - {name: p, shape: triangular, width: 0.02, x: 0.15, start_gap: 0.05, depth: 0.0005, speed: 1.0}
 output: {series_every: 0.001, images: false, vtk: false}

@@ -14,7 +14,7 @@ preparation:
   settle: {max_time: 0.03}
   compact: {enabled: false}
 piles:
-  - {name: p, shape: flat, width: 0.01, x: 0.02, depth: 0.006, advance_per_step: 1.0e-6}
+  - {name: p, shape: flat, width: 0.01, x: 0.02, depth: 0.006, speed: 0.4}
 output:
   series_every: 0.0005
   final_average: 0.002
