@@ -10,7 +10,8 @@ const std::vector<OutputFile>& output_files()
     static const std::vector<OutputFile> files{
         {"run.yaml", "the resolved scenario (every default filled in), the crushbox version and the command line", {}},
         {"preparation.csv",
-         "one row per 0.01 s of preparation (settle, compact, unload) and a last row as the top wall goes; wall forces are "
+         "one row per 0.01 s of preparation (settle, compact, unload), a row as settling ends and a last row as the top "
+         "wall goes; wall forces are "
          "normal forces on the wall, >= 0",
          {{"stage", "", "settle, compact or unload"},
           {"time_s", "s", "simulated time"},
@@ -21,7 +22,10 @@ const std::vector<OutputFile>& output_files()
           {"right_N", "N/m", "normal force on the right wall"},
           {"max_contact_N", "N/m", "largest contact normal force"},
           {"kinetic_J", "J/m", "kinetic energy of the discs (translation and rotation)"},
-          {"particles", "", "number of discs"}}},
+          {"particles", "", "number of discs"},
+          {"balance", "", "the discs' downward force on the container's walls / their weight, mean over the last 2 ms "
+                          "block (empty before the first; docs/preparation.md)"},
+          {"max_speed_m_s", "m/s", "speed of the fastest disc"}}},
         {"series.csv",
          "one row per output.series_every of pile advance; forces are the vertical resistance on the pile (upward "
          "positive), averaged over the steps since the previous row",
@@ -97,6 +101,8 @@ const std::vector<OutputFile>& output_files()
            "(weight + piles' resistance), mean over the rows"},
           {"force_balance_error_max", "", "the largest row of the same"},
           {"profile_s", "s", "wall-clock time per stage of the step: solve, gather, break, rebuild (at checkpoint steps)"},
+          {"unsettled_stages", "", "preparation stages (settle, unload) that ended on their time limit before the bed "
+                                   "was at rest (docs/preparation.md); [] when none"},
           {"threaded_steps", "",
            "steps whose contact forces were summed on solver.threads threads (soft, from solver.threads_from candidate "
            "pairs; the files are the same either way)"},

@@ -188,11 +188,15 @@ struct SampleSpec {
 struct SettleSettings {
     double max_time = 3.0;             // s of simulated time
     double speed_tolerance = 1.0e-3;   // m/s: settled when the fastest disc is slower
+    double balance_tolerance = 0.005;  // and the walls carry the weight to within this fraction
 
     template <class V> void describe(V& v)
     {
         v("max_time", max_time, doc("s", "longest settling under gravity (simulated time)"));
-        v("speed_tolerance", speed_tolerance, doc("m/s", "settled when the fastest disc is slower than this"));
+        v("speed_tolerance", speed_tolerance, doc("m/s", "at rest when the fastest disc is slower than this"));
+        v("balance_tolerance", balance_tolerance,
+          doc("", "and the container carries the discs' weight to within this fraction (mean over 2 ms); "
+                  "settling and, after the top wall let go, unloading end at rest (docs/preparation.md)"));
     }
 };
 

@@ -32,7 +32,8 @@ template <class Io, class C> void records(Io& io, C& c)
             g.balance_error_max, g.balance_rows, t.solve_s, t.gather_s, t.break_s, t.rebuild_s, t.threaded_steps);
     auto& q = c.preparation;
     io.line("preparation", q.stage, q.next_row_s, q.settle_end_s, q.judge_from_s, q.target_N, q.top_wall_face_m,
-            q.frictionless, q.max_contact_N, q.top_wall_N);
+            q.frictionless, q.max_contact_N, q.top_wall_N, q.block_down_N, q.block_steps, q.block_end_s, q.balance, q.balance_before,
+            q.rest_from_s, q.settle_unsettled, q.unload_unsettled);
     io.list("results", "pile", c.results, [](Io& io, auto& r) {
         io.fields(r.name, r.final_forces.tip_N, r.final_forces.outer_shaft_N, r.final_forces.inner_shaft_N, r.depth_m,
                   r.tip_elevation_m, r.steps, r.particles_start, r.particles_end, r.crushed, r.max_generation,

@@ -10,7 +10,8 @@
 //   files <bytes of series.csv> <bytes of crush_events.csv> <bytes of preparation.csv>   cut back to these
 //   diagnostics <max overlap> <balance window walls, load> <balance sum, max, rows> <solve_s gather_s break_s rebuild_s threaded_steps>
 //   preparation <stage> <next_row_s> <settle_end_s> <judge_from_s> <target_N> <top_wall_face_m>
-//       <frictionless 0|1> <max_contact_N> <top_wall_N>          stage: settle compact unload done
+//       <frictionless 0|1> <max_contact_N> <top_wall_N> <block_down_N> <block_steps> <block_end_s>
+//       <balance> <balance_before> <rest_from_s> <settle_unsettled 0|1> <unload_unsettled 0|1>   stage: settle compact unload done
 //   results <n>, then n lines: name tip outer inner depth tip_elevation steps particles_start
 //       particles_end crushed max_generation heave mean_diameter count_0 ... count_max_generation
 //   drive <pile> <surface> <side_before> <tip_start> <tip_final> <tip> <next_row> <next_frame> <row tip outer inner steps moved_m time_s>

@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "model/ground_surface.hpp"
+#include "model/number_format.hpp"
 #include "run/physics_parameters.hpp"
 #include "run/stage_loop.hpp"
 
@@ -14,14 +16,73 @@ namespace {
 constexpr double row_interval_s = 1e-2;        // s of preparation between rows (docs/output-files.md)
 constexpr double wall_thickness_m = 0.02;      // m, thickness of the container's wall boxes
 
-void write_row(RunContext& ctx, CsvWriter& csv, bool top_wall)
+void write_row(RunContext& ctx, CsvWriter& csv, bool top_wall, double balance)
 {
     const auto& w = ctx.contacts.wall_N;
     CsvWriter::Cell top_y = top_wall ? CsvWriter::Cell(ctx.engine->wall_position(Wall::top).y() - wall_thickness_m / 2)
                                      : CsvWriter::Cell("");
     csv.row({ctx.stage, ctx.time_s, top_y, w[int(Wall::top)], w[int(Wall::bottom)], w[int(Wall::left)],
              w[int(Wall::right)], ctx.contacts.max_contact_N, kinetic_energy(ctx.particles, ctx.breakage.areal_density),
-             ctx.particles.size()});
+             ctx.particles.size(), balance < 0 ? CsvWriter::Cell("") : CsvWriter::Cell(balance),
+             max_speed(ctx.particles)});
+}
+
+// the discs' weight (N per thickness)
+double weight_N(const RunContext& ctx)
+{
+    const double g = std::hypot(ctx.scenario.gravity[0], ctx.scenario.gravity[1]);
+    double w = 0;
+    for (double r : ctx.particles.radius) w += ctx.breakage.areal_density * disc_area(r) * g;
+    return w;
+}
+
+// the container's vertical balance, a block of balance_block_s at a time: the mean downward force
+// of the discs on all walls (normal and friction, the top wall's upward push taken off) over the
+// discs' weight. Single steps are noisy (a rigid contact's impulse, a soft bed's vibration); a
+// block's mean is not.
+void add_to_balance(RunContext& ctx, PreparationState& st)
+{
+    st.block_down_N += ctx.contacts.container_down_N;
+    ++st.block_steps;
+    if (ctx.time_s + 1e-12 < st.block_end_s) return;
+    const double weight = weight_N(ctx);
+    st.balance_before = st.balance;
+    st.balance = weight > 0 ? st.block_down_N / double(st.block_steps) / weight : 1.0;
+    st.block_down_N = 0;
+    st.block_steps = 0;
+    st.block_end_s = ctx.time_s + balance_block_s;
+}
+
+// a new judgement of the balance from now (a stage that has just begun, the top wall just gone)
+void restart_balance(const RunContext& ctx, PreparationState& st)
+{
+    st.block_down_N = 0;
+    st.block_steps = 0;
+    st.block_end_s = ctx.time_s + balance_block_s;
+    st.balance = st.balance_before = -1;
+}
+
+// at rest: the fastest disc slow and the last two whole blocks' balance within the tolerance (one
+// block of a bed still creeping can pass by chance)
+bool at_rest(const RunContext& ctx, const PreparationState& st)
+{
+    const SettleSettings& s = ctx.scenario.preparation.settle;
+    auto within = [&](double balance) { return balance >= 0 && std::abs(balance - 1) <= s.balance_tolerance; };
+    return max_speed(ctx.particles) < s.speed_tolerance && within(st.balance) && within(st.balance_before);
+}
+
+// a stage that ran out of time before the bed was at rest: a warning with the balance and the speed
+void warn_unsettled(const RunContext& ctx, const PreparationState& st, const char* stage, const char* limit)
+{
+    if (ctx.quiet) return;
+    const SettleSettings& s = ctx.scenario.preparation.settle;
+    char balance[32] = "(not yet measured)";
+    if (st.balance >= 0) std::snprintf(balance, sizeof balance, "%.3g %%", 100 * st.balance);
+    std::fprintf(stderr,
+                 "crushbox: warning: %s ended on %s before the bed was at rest: the container carries %s of the discs' "
+                 "weight (preparation.settle.balance_tolerance %.3g %%), the fastest disc moves at %.3g m/s "
+                 "(speed_tolerance %.3g m/s); summary.yaml lists the stage under unsettled_stages\n",
+                 stage, limit, balance, 100 * s.balance_tolerance, max_speed(ctx.particles), s.speed_tolerance);
 }
 
 // one preparation.csv row every row_interval_s of simulated time
@@ -29,7 +90,7 @@ void maybe_write_row(RunContext& ctx, CsvWriter& csv, PreparationState& st, bool
 {
     if (ctx.time_s + 1e-12 < st.next_row_s) return;
     st.next_row_s += row_interval_s;
-    write_row(ctx, csv, top_wall);
+    write_row(ctx, csv, top_wall, st.balance);
 }
 
 // the progress line: the stage's quantity (name, unit, printf format) against its target
@@ -49,6 +110,7 @@ void start_settle(RunContext& ctx, PreparationState& st)
     st.settle_end_s = ctx.time_s + ctx.scenario.preparation.settle.max_time;
     st.judge_from_s = ctx.time_s + drop_s;
     st.stage = PrepStage::settle;
+    restart_balance(ctx, st);
 }
 
 // what the preparation's stages share: the run, its preparation.csv and the state a checkpoint keeps
@@ -76,23 +138,19 @@ protected:
     double dt_;   // s, the step in force (no breakage while preparing, so it stays)
 };
 
-// settle: until the fastest disc is slow (judged once the highest could have landed), or max_time
+// settle: until the bed is at rest (judged once the highest disc could have landed), or max_time
 class Settle final : public PreparationStage {
 public:
     Settle(RunContext& ctx, CsvWriter& csv, PreparationState& st) : PreparationStage(ctx, csv, st, StageKind::settle) {}
     bool more() const override { return ctx_.time_s < st_.settle_end_s; }
     void after_step() override
     {
+        add_to_balance(ctx_, st_);
         maybe_write_row(ctx_, csv_, st_, false);
         const double max_time = ctx_.scenario.preparation.settle.max_time;
         show_progress(ctx_, "t", "s", "%.2f", ctx_.time_s - (st_.settle_end_s - max_time), max_time);
     }
-    bool finished() const override
-    {
-        const bool slow = ctx_.time_s >= st_.judge_from_s &&
-                          max_speed(ctx_.particles) < ctx_.scenario.preparation.settle.speed_tolerance;
-        return slow || !more();
-    }
+    bool finished() const override { return (ctx_.time_s >= st_.judge_from_s && at_rest(ctx_, st_)) || !more(); }
 };
 
 // load: the top wall down until the largest contact force reaches the target
@@ -109,14 +167,27 @@ public:
     bool finished() const override { return !more(); }
 };
 
-// unload: the top wall up until it carries nothing
+// unload: the top wall up until it carries nothing, then on (the wall clear of the bed) until the bed
+// is at rest, for at most settle.max_time
 class Unload final : public PreparationStage {
 public:
     Unload(RunContext& ctx, CsvWriter& csv, PreparationState& st) : PreparationStage(ctx, csv, st, StageKind::unload) {}
-    bool more() const override { return true; }
+    bool more() const override
+    {
+        return st_.rest_from_s < 0 || ctx_.time_s < st_.rest_from_s + ctx_.scenario.preparation.settle.max_time;
+    }
     void before_step() override { move_top_wall(compact_.wall_speed * dt_); }
-    void after_step() override { maybe_write_row(ctx_, csv_, st_, true); }
-    bool finished() const override { return !(ctx_.contacts.wall_N[int(Wall::top)] > 0); }
+    void after_step() override
+    {
+        if (st_.rest_from_s < 0 && !(ctx_.contacts.wall_N[int(Wall::top)] > 0)) {
+            st_.rest_from_s = ctx_.time_s;   // let go: from here the bed comes to rest
+            restart_balance(ctx_, st_);
+        } else if (st_.rest_from_s >= 0) {
+            add_to_balance(ctx_, st_);
+        }
+        maybe_write_row(ctx_, csv_, st_, true);
+    }
+    bool finished() const override { return (st_.rest_from_s >= 0 && at_rest(ctx_, st_)) || !more(); }
 };
 
 // the top wall starts one radius above the highest disc; friction goes for the compaction
@@ -161,6 +232,11 @@ void prepare_sample(RunContext& ctx, CsvWriter& csv, PreparationState& st, const
     if (st.stage == PrepStage::settle) {
         Settle settle(ctx, csv, st);
         run_stage(ctx, settle, after_step);
+        if (ctx.scenario.preparation.settle.max_time > 0 && !at_rest(ctx, st)) {
+            st.settle_unsettled = true;
+            warn_unsettled(ctx, st, "settling", "preparation.settle.max_time");
+        }
+        write_row(ctx, csv, false, st.balance);   // the bed as settling leaves it
         if (c.enabled) start_compact(ctx, st);
         else st.stage = PrepStage::done;
     }
@@ -174,8 +250,12 @@ void prepare_sample(RunContext& ctx, CsvWriter& csv, PreparationState& st, const
     if (st.stage == PrepStage::unload) {
         Unload unload(ctx, csv, st);
         run_stage(ctx, unload, after_step);
+        if (!at_rest(ctx, st)) {
+            st.unload_unsettled = true;
+            warn_unsettled(ctx, st, "unloading", "preparation.settle.max_time after the top wall let go");
+        }
         // the last row: the forces the unloaded sample leaves on the walls, as the wall goes
-        write_row(ctx, csv, true);
+        write_row(ctx, csv, true, st.balance);
         ctx.engine->remove_wall(Wall::top);
         if (st.frictionless) ctx.engine->set_frictionless(false), st.frictionless = false;
     }

@@ -21,7 +21,20 @@ struct PreparationState {
     // what the loops test after a step (ContactSummary of the last step)
     double max_contact_N = 0;        // N
     double top_wall_N = 0;           // N
+    // at rest (docs/preparation.md): the container's downward force summed over the current block of
+    // balance_block_s, and the last whole block's mean over the discs' weight (< 0 before the first)
+    double block_down_N = 0;         // N, summed over the block's steps
+    long long block_steps = 0;
+    double block_end_s = 0;          // s
+    double balance = -1;
+    double balance_before = -1;      // the block before it
+    double rest_from_s = -1;         // s, unload: when the top wall let go (< 0: still carrying)
+    bool settle_unsettled = false;   // the stage ended on its time limit, not at rest
+    bool unload_unsettled = false;
 };
+
+// the length of the blocks the force balance is averaged over (s of simulated time)
+constexpr double balance_block_s = 2e-3;
 
 // Runs settle and compact on ctx.particles (already in the engine) from `state` on, writing
 // preparation.csv rows; `after_step` runs after every step that the stage goes on from.

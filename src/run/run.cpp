@@ -50,7 +50,8 @@ std::string quoted(const std::string& text)
 }
 
 // `results`: the piles driven (and, for a stopped run, the one it stopped in); `stopped`: why, or ""
-void write_summary(const RunContext& ctx, const std::vector<PileResult>& results, const std::string& stopped = "")
+void write_summary(const RunContext& ctx, const PreparationState& prep, const std::vector<PileResult>& results,
+                   const std::string& stopped = "")
 {
     std::string s = "piles:\n";
     if (results.empty()) s = "piles: []\n";
@@ -90,6 +91,10 @@ void write_summary(const RunContext& ctx, const std::vector<PileResult>& results
     s += "profile_s: {solve: " + format_number(ctx.profile.solve_s) + ", gather: " + format_number(ctx.profile.gather_s) +
          ", break: " + format_number(ctx.profile.break_s) + ", rebuild: " + format_number(ctx.profile.rebuild_s) + "}\n";
     s += "threaded_steps: " + std::to_string(ctx.profile.threaded_steps) + "\n";
+    std::string unsettled;
+    if (prep.settle_unsettled) unsettled += "settle";
+    if (prep.unload_unsettled) unsettled += std::string(unsettled.empty() ? "" : ", ") + "unload";
+    s += "unsettled_stages: [" + unsettled + "]\n";
     if (!stopped.empty()) s += "stopped: {step: " + std::to_string(ctx.step) + ", reason: " + quoted(stopped) + "}\n";
     write_file_atomically(ctx.out_dir + "/summary.yaml", s);
 }
@@ -109,6 +114,7 @@ void set_up(RunContext& ctx, const RunOptions& options, const TimeStepChoice& ti
     const Scenario& s = ctx.scenario;
     ctx.out_dir = options.out_dir;
     ctx.progress.enable(options.progress && !options.quiet);
+    ctx.quiet = options.quiet;
     ctx.health = health_limits(s, time_step);
     ctx.breakage = breakage_model(s);
     for (const PileSpec& p : s.piles) ctx.outlines.push_back(make_outline(p));
@@ -135,22 +141,23 @@ void save_bed(const RunContext& ctx)
 }
 
 // what the user needs to look at an unhealthy run: the summary so far, a last frame, the checkpoint
-void write_failure(RunContext& ctx, const DriveState& drive, const std::string& reason, const Checkpoint* last)
+void write_failure(RunContext& ctx, const PreparationState& prep, const DriveState& drive, const std::string& reason,
+                   const Checkpoint* last)
 {
     std::vector<PileResult> results = ctx.results;
     if (ctx.active_pile >= 0 && drive.pile == ctx.active_pile) results.push_back(pile_result(ctx, drive));
     save_frame(ctx);
-    write_summary(ctx, results, reason);
+    write_summary(ctx, prep, results, reason);
     if (last) write_checkpoint(ctx.out_dir, *last);
 }
 
 // a finished run: the final particles, the last frame, the charts, the summary; no checkpoint left
-void write_finish(RunContext& ctx)
+void write_finish(RunContext& ctx, const PreparationState& prep)
 {
     write_particles_final(ctx);
     if (!frame_saved_at_end(ctx)) save_frame(ctx);   // the end, unless the last frames_at frame is it
     if (ctx.scenario.output.images) draw_charts(ctx.out_dir + "/series.csv", ctx.out_dir);
-    write_summary(ctx, ctx.results);
+    write_summary(ctx, prep, ctx.results);
     std::error_code ec;
     fs::remove(checkpoint_path(ctx.out_dir), ec);
     fs::remove(fs::path(ctx.out_dir) / "state", ec);   // only when empty
@@ -203,10 +210,10 @@ void run_scenario(const Scenario& s, const RunOptions& options)
             continue_drive(ctx, drive, series, hook);
         }
     } catch (const HealthError& e) {
-        write_failure(ctx, drive, e.what(), after_step.last());
+        write_failure(ctx, prep, drive, e.what(), after_step.last());
         throw;
     }
-    write_finish(ctx);
+    write_finish(ctx, prep);
 }
 
 } // namespace crushbox

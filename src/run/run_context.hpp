@@ -67,6 +67,7 @@ struct RunContext {
     ContactSummary contacts;
     BreakageModel breakage;
     bool breakage_on = false;                 // off while preparing the sample
+    bool quiet = false;                       // no warnings on stderr (--quiet)
     HealthLimits health;
     std::vector<PileOutline> outlines;        // per pile, pile frame
     std::vector<PlacedPile> placed;           // piles in the world so far

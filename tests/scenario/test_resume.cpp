@@ -140,9 +140,10 @@ int signal_in_drive(const std::vector<std::string>& args, const std::string& out
 
 } // namespace
 
-// resume_drive (dt 5e-5 s, checkpoint steps every 1000): settles in about 5,800 steps, compacts
-// until about 7,800, unloads for about 70 steps and drives from about 7,900 to 23,900 (a kill
-// aimed at a step may land at the next checkpoint step, which is in the same stage)
+// resume_drive (dt 5e-5 s, checkpoint steps every 1000): settles for its 6,000 steps (0.3 s), compacts
+// until about 8,000, unloads (the wall lets go at once, the bed comes to rest) until about 9,970 and
+// drives from there to about 25,970 (a kill aimed at a step may land at the next checkpoint step,
+// which is in the same stage)
 TEST_CASE("resume: killed while settling, the resumed run is the uninterrupted one")
 {
     kill_and_resume(3000, "settle", false);
@@ -153,14 +154,19 @@ TEST_CASE("resume: killed while compacting")
     kill_and_resume(6000, "compact", false);
 }
 
+TEST_CASE("resume: killed while the unloaded bed comes to rest")
+{
+    kill_and_resume(8500, "unload", false);
+}
+
 TEST_CASE("resume: killed early in the drive")
 {
-    kill_and_resume(8000, "done", true);
+    kill_and_resume(11000, "done", true);
 }
 
 TEST_CASE("resume: killed late in the drive")
 {
-    kill_and_resume(22000, "done", true);
+    kill_and_resume(24000, "done", true);
 }
 
 TEST_CASE("resume: killed just after a crush")

@@ -32,7 +32,7 @@ TEST_CASE("run: every output file of docs/output-files.md, with its columns")
                                    "speed_m_s"});
     CHECK(columns_of(out + "/preparation.csv") ==
           std::vector<std::string>{"stage", "time_s", "top_wall_y_m", "top_N", "bottom_N", "left_N", "right_N",
-                                   "max_contact_N", "kinetic_J", "particles"});
+                                   "max_contact_N", "kinetic_J", "particles", "balance", "max_speed_m_s"});
     CHECK(columns_of(out + "/crush_events.csv") ==
           std::vector<std::string>{"step", "pile", "depth_m", "parent_id", "generation", "x_m", "y_m", "radius_m",
                                    "coordination", "max_force_N", "sigma_t_Pa", "strength_Pa", "fragments", "fines_kg"});

@@ -31,9 +31,9 @@ long long stopped_step(const std::string& summary)
 
 TEST_CASE("stops: an unhealthy run writes summary.yaml with stopped, a last frame and a checkpoint, and resumes to the same stop")
 {
-    // resume_drive's deepest overlap is 0.26 of the smaller radius (its summary): 0.2 stops it mid-run
+    // resume_drive's deepest overlap is 0.18 of the smaller radius (its summary): 0.12 stops it mid-drive (step 18,882)
     const std::string out = fresh_dir("stops_unhealthy");
-    const std::string args = "run " + scenario + " --quiet --set solver.max_overlap=0.2 --set output.vtk=true --out " + out;
+    const std::string args = "run " + scenario + " --quiet --set solver.max_overlap=0.12 --set output.vtk=true --out " + out;
     const Result r = run_crushbox(args);
     INFO(r.output);
     REQUIRE(r.status == 3);

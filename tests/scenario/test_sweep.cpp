@@ -159,12 +159,12 @@ TEST_CASE("sweep: a run killed mid-drive is resumed from its checkpoint")
     const std::string run_dir = dir + "/out/piles.0.depth=0.03";
 
     // the run as the sweep starts it (its --set values), killed from outside mid-drive, right after
-    // the checkpoint of step 12,000 (the drive runs from about step 7,900 to 23,900)
+    // the checkpoint of step 14,000 (the drive runs from about step 9,970 to 25,970)
     const std::vector<std::string> args{"run", scenario, "--quiet", "--set", "solver.threads=1", "--set", "piles.0.depth=0.03"};
     std::vector<std::string> killed_args = args;
     killed_args.insert(killed_args.end(), {"--out", run_dir});
-    const long long at = kill_after_checkpoint(killed_args, run_dir, 12000);
-    REQUIRE(at >= 12000);
+    const long long at = kill_after_checkpoint(killed_args, run_dir, 14000);
+    REQUIRE(at >= 14000);
     REQUIRE_FALSE(fs::exists(run_dir + "/summary.yaml"));
     // the rows before the checkpoint, with the wall_s of the killed run (a run started afresh writes its own)
     const std::uintmax_t kept_bytes = crushbox::read_checkpoint(run_dir).series_bytes;
