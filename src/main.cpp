@@ -18,6 +18,7 @@
 #include "model/input_error.hpp"
 #include "physics/health.hpp"
 #include "run/run.hpp"
+#include "run/run_start.hpp"
 #include "run/stop_signal.hpp"
 #include "sweep/gather.hpp"
 #include "sweep/sweep_command.hpp"
@@ -176,6 +177,7 @@ Scenario load_checked(const Arguments& a)
     if (!a.quiet)
         for (const Problem& w : scenario_warnings(scenario, where)) std::fprintf(stderr, "%s\n", format_warning(w).c_str());
     if (problems.empty()) problems = check_sample_fit(scenario, where);
+    if (problems.empty()) problems = check_start(scenario, where);
     if (!problems.empty()) throw InputError(problems);
     return scenario;
 }

@@ -25,6 +25,13 @@ GenerateSpec generate_spec(const GenerateSettings& g)
 
 } // namespace
 
+std::string bed_width_problem(double bed_width, const Scenario& s)
+{
+    if (std::abs(bed_width - s.container.width) <= 1e-9 * s.container.width) return "";
+    return "the bed's container is " + format_number(bed_width) + " m wide, the scenario's " +
+           format_number(s.container.width) + " m (they must match: container.width " + format_number(bed_width) + ")";
+}
+
 std::vector<Problem> check_sample_fit(const Scenario& s, const SourceMap& where)
 {
     std::vector<Problem> problems;
@@ -60,7 +67,12 @@ std::vector<Problem> check_sample_fit(const Scenario& s, const SourceMap& where)
     } else {
         const std::string path = (std::filesystem::path(s.folder) / s.sample.bed).lexically_normal().string();
         try {
-            discs = read_bed(path).discs;
+            const Bed bed = read_bed(path);
+            if (const std::string why = bed_width_problem(bed.width, s); !why.empty()) {
+                problems.push_back(where.at("sample.bed", why));
+                return problems;
+            }
+            discs = bed.discs;
         } catch (const std::exception&) {
             return problems;   // the run reports an unreadable bed, with its line
         }

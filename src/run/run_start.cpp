@@ -6,6 +6,7 @@
 
 #include "files/atomic_file.hpp"
 #include "files/bed_file.hpp"
+#include "input/sample_fit_check.hpp"
 #include "model/input_error.hpp"
 #include "model/number_format.hpp"
 #include "model/sample_generation.hpp"
@@ -36,17 +37,16 @@ Particles initial_particles(const Scenario& s, bool& from_bed, std::vector<Shear
     }
     const std::string path = scenario_relative(s, s.sample.bed);
     Bed bed = read_bed(path);
-    if (std::abs(bed.width - s.container.width) > 1e-9 * s.container.width)
-        throw InputError(Problem{path, 0, 0, "sample.bed",
-                                 "the bed's container is " + format_number(bed.width) + " m wide, the scenario's " +
-                                     format_number(s.container.width) + " m (they must match)"});
+    if (const std::string why = bed_width_problem(bed.width, s); !why.empty()) throw InputError(Problem{path, 0, 0, "sample.bed", why});
     if (springs) *springs = bed.springs;
     return bed.discs;
 }
 
-// a folder must be creatable and writable; `create` = false removes what the probe made
-bool writable_folder(const fs::path& dir, bool create)
+// a folder must be creatable and writable; `create` = false removes what the probe made ("": the
+// current folder)
+bool writable_folder(const fs::path& folder, bool create)
 {
+    const fs::path dir = folder.empty() ? fs::path(".") : folder;
     std::error_code ec;
     const bool existed = fs::exists(dir);
     fs::create_directories(dir, ec);
@@ -103,6 +103,30 @@ void check_fits(const Scenario& s, const Checkpoint& c, const std::string& path)
 }
 
 } // namespace
+
+std::vector<Problem> check_start(const Scenario& s, const SourceMap& where)
+{
+    std::vector<Problem> problems;
+    if (s.solver.method != Method::soft || s.solver.time_step.automatic) return problems;
+    Particles discs;
+    bool from_bed = false;
+    try {
+        discs = initial_particles(s, from_bed);
+    } catch (const InputError&) {
+        return problems;   // the run reports it, with its line
+    }
+    const TimeStepChoice c = choose_time_step(s, discs);
+    if (!(c.critical_s > 0 && c.seconds > c.critical_s)) return problems;
+    // the critical step to three digits, rounded down for the limit
+    const double unit = std::pow(10.0, std::floor(std::log10(c.critical_s)) - 2);
+    const std::string critical = format_number(std::floor(c.critical_s / unit) * unit);
+    problems.push_back(where.at("solver.time_step",
+                                format_number(c.seconds) + " s is above the critical step sqrt(m / k) = " + critical +
+                                    " s of the lightest disc (radius " + format_number(c.smallest_radius_m) +
+                                    " m) on its stiffest contact: the soft method's explicit integration would be "
+                                    "unstable; at most " + critical + " s, or time_step: auto (solver.safety x the critical step)"));
+    return problems;
+}
 
 std::string scenario_relative(const Scenario& s, const std::string& path)
 {

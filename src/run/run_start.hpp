@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "input/source_map.hpp"
 #include "run/checkpoint.hpp"
 #include "run/run.hpp"
 #include "run/time_step_choice.hpp"
@@ -28,6 +29,10 @@ RunStart read_run_start(const Scenario& scenario, const RunOptions& options, std
 // The notices (nothing to resume, a finished run replaced), the folder, and its files as the run
 // goes on from `start`. Throws InputError when the folder cannot be written.
 void open_run_folder(const RunOptions& options, const RunStart& start, const TimeStepChoice& time_step);
+
+// What `crushbox check` finds on the discs a run would start from (a run refuses it too, before its
+// folder is touched): a fixed soft time step above the critical step of the lightest disc.
+std::vector<Problem> check_start(const Scenario& scenario, const SourceMap& where);
 
 // A path of the scenario (sample.bed, preparation.save_bed) from the current folder.
 std::string scenario_relative(const Scenario& scenario, const std::string& path);

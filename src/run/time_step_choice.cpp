@@ -73,7 +73,9 @@ TimeStepChoice choose_time_step(const Scenario& s, const Particles& present)
     c.automatic = s.solver.time_step.automatic;
     if (!c.automatic && s.solver.method == Method::soft) {
         // the critical step is worth knowing (health message) even when the step is given
-        c.critical_s = soft_choice(s, present).critical_s;
+        const TimeStepChoice critical = soft_choice(s, present);
+        c.critical_s = critical.critical_s;
+        c.smallest_radius_m = critical.smallest_radius_m;
     }
     return c;
 }

@@ -25,8 +25,9 @@ TEST_CASE("soft: every scenario in scenarios/ is accepted with solver.method sof
         // sweep files are not scenarios
         if (entry.path().extension() != ".yaml" || entry.path().parent_path().filename() == "sweeps") continue;
         const bool from_bed = read_text(entry.path().string()).find("{bed: ") != std::string::npos;
-        // the small bed is a few millimetres deep: a pile driven 45 cm into it is refused before the run
-        const Result r = run_crushbox("check " + entry.path().string() + " --set solver.method=soft" +
+        // the small bed is a few millimetres deep: a pile driven 45 cm into it is refused before the run;
+        // a box2d scenario's fixed step is above soft's critical one (refused): soft's paper step instead
+        const Result r = run_crushbox("check " + entry.path().string() + " --set solver.method=soft --set solver.time_step=2e-6" +
                                       (from_bed ? " --set sample.bed=" + bed + " --set piles.0.depth=0.002" : std::string()));
         INFO(entry.path().string() << "\n" << r.output);
         CHECK(r.status == 0);

@@ -29,7 +29,8 @@ TEST_CASE("warnings: stiffness and damping under box2d change nothing, and say s
 
 TEST_CASE("warnings: Box2D's iterations and continuous collision under soft change nothing, and say so")
 {
-    const Result r = run_crushbox(quick + " --set solver.method=soft --set solver.velocity_iterations=20"
+    // quick.yaml's 5e-5 s step is box2d's: soft takes its own (a fixed one above the critical step is refused)
+    const Result r = run_crushbox(quick + " --set solver.method=soft --set solver.time_step=auto --set solver.velocity_iterations=20"
                                           " --set solver.continuous=true --set solver.damping=0.5");
     CHECK(r.status == 0);
     CAPTURE(r.output);
