@@ -42,6 +42,9 @@ frames-late|src/run/pile_drive.cpp|d_.depth() + 1e-12 >= frames_at[d_.next_frame
 tmpfs-unavailable|tests/scenario/test_stops.cpp|mount("tmpfs", mount_point.c_str(), "tmpfs"|mount("tmpfs", mount_point.c_str(), "no-such-fs"|^stops
 layer-upward-include|src/physics/health.cpp|#include "physics/health.hpp"\n|#include "physics/health.hpp"\n#include "run/run.hpp"\n|^layers
 walls-take-weight|src/physics/soft_contact_forces.cpp|    c.mu = std::min(A.mu, mu_b);|    c.mu = std::max(A.mu, mu_b);|^soft
+speed-follows-step|src/model/pile_spec.hpp|pile.advance_per_step : pile.speed * time_step;|pile.advance_per_step : pile.speed * 5e-5;|^pile speed
+rest-on-speed-alone|src/run/preparation.cpp|s.speed_tolerance && within(st.balance) && within(st.balance_before);|s.speed_tolerance;|^preparation
+soft-hint-box2d-keys|src/physics/health.cpp|return limits.method == Method::soft ? soft : box2d;|return box2d;|^health
 EOF
 )
 
