@@ -6,7 +6,6 @@
 #include <cstdio>
 
 #include "model/ground_surface.hpp"
-#include "model/number_format.hpp"
 #include "run/physics_parameters.hpp"
 #include "run/stage_loop.hpp"
 
@@ -250,7 +249,7 @@ void prepare_sample(RunContext& ctx, CsvWriter& csv, PreparationState& st, const
     if (st.stage == PrepStage::unload) {
         Unload unload(ctx, csv, st);
         run_stage(ctx, unload, after_step);
-        if (!at_rest(ctx, st)) {
+        if (ctx.scenario.preparation.settle.max_time > 0 && !at_rest(ctx, st)) {
             st.unload_unsettled = true;
             warn_unsettled(ctx, st, "unloading", "preparation.settle.max_time after the top wall let go");
         }
