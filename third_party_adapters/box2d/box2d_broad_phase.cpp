@@ -3,7 +3,7 @@
 // when a body leaves its fat box, and new pairs reported for moved proxies. Only which pairs are
 // candidates comes from here: the solver (src/physics/soft_solver.hpp) computes the contacts in
 // double precision, since floats 0.4 m from the origin are 3e-8 m apart while a disc resting under
-// its own weight overlaps by m g / kn = 1.4e-8 m (docs/soft-method.md). Broad-phase boxes are in
+// its own weight overlaps by m g / kn = 1.4e-8 m (README, How it works). Broad-phase boxes are in
 // solver.length_unit units (1 mm), where Box2D's 0.1 unit margin suits.
 #include <box2d/b2_broad_phase.h>
 
@@ -246,7 +246,7 @@ private:
     b2BroadPhase broad_phase_;
     std::array<std::int32_t, 4> wall_proxy_{-1, -1, -1, -1};
     std::vector<std::vector<std::int32_t>> pile_proxies_;   // per pile, per edge
-    std::vector<SoftContact> fresh_;                  // scratch of update_broad_phase
+    std::vector<SoftContact> fresh_;                  // scratch of update
     static constexpr int drop_every = 8;              // steps between passes that drop parted pairs
     std::vector<char> moved_;                         // by proxy: re-inserted since the last drop pass
     bool moves_pending_ = false;                      // a proxy was re-inserted since the last drop pass
