@@ -43,7 +43,7 @@ tmpfs-unavailable|tests/scenario/test_stops.cpp|mount("tmpfs", mount_point.c_str
 layer-upward-include|src/physics/health.cpp|#include "physics/health.hpp"\n|#include "physics/health.hpp"\n#include "run/run.hpp"\n|^layers
 walls-take-weight|src/physics/soft_contact_forces.cpp|    c.mu = std::min(A.mu, mu_b);|    c.mu = std::max(A.mu, mu_b);|^soft
 speed-follows-step|src/model/pile_spec.hpp|pile.advance_per_step : pile.speed * time_step;|pile.advance_per_step : pile.speed * 5e-5;|^pile speed
-rest-on-speed-alone|src/run/preparation.cpp|s.speed_tolerance && within(st.balance) && within(st.balance_before);|s.speed_tolerance;|^preparation
+rest-on-speed-alone|src/run/preparation.cpp|return within(st.balance) && within(st.balance_before) && max_speed|return max_speed|^preparation
 soft-hint-box2d-keys|src/physics/health.cpp|return limits.method == Method::soft ? soft : box2d;|return box2d;|^health
 EOF
 )

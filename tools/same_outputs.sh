@@ -22,7 +22,7 @@ run_scenes() {
     "$bin" run "$root/scenarios/quick.yaml" --quiet --out "$dir/quick_box2d"
     echo "same_outputs: quick (soft)"
     "$bin" run "$root/scenarios/quick.yaml" --quiet --out "$dir/quick_soft" --set solver.method=soft \
-        --set solver.time_step=auto --set piles.0.advance_per_step=1.0e-6
+        --set solver.time_step=auto
     echo "same_outputs: the LAMMPS bench scene"
     "$bin" run "$root/bench/lammps/small_bed.yaml" --quiet --out "$dir/lammps_bed" \
         --set preparation.save_bed="$dir/lammps_bed/small.bed"

@@ -18,11 +18,6 @@ namespace {
 std::string millimetres_up(double v) { return format_number(std::ceil(v * 1000 - 1e-9) / 1000); }
 std::string millimetres_down(double v) { return format_number(std::floor(v * 1000 + 1e-9) / 1000); }
 
-GenerateSpec generate_spec(const GenerateSettings& g)
-{
-    return GenerateSpec{g.count, g.radius, g.radius_spread, g.pattern == SamplePattern::random};
-}
-
 } // namespace
 
 std::string bed_width_problem(double bed_width, const Scenario& s)

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "model/particles.hpp"
+#include "model/scenario.hpp"
 
 namespace crushbox {
 
@@ -14,6 +15,12 @@ struct GenerateSpec {
     double radius_spread = 0.0;  ///< radii uniform in [radius (1 - spread), radius (1 + spread)], 0 <= spread < 1
     bool random = false;         ///< random sequential placement instead of the jittered lattice
 };
+
+// the spec of a scenario's sample.generate keys
+inline GenerateSpec generate_spec(const GenerateSettings& g)
+{
+    return GenerateSpec{g.count, g.radius, g.radius_spread, g.pattern == SamplePattern::random};
+}
 
 struct GenerateResult {
     Particles discs;                       ///< ids 0..count-1, at rest, generation 0

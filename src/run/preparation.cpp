@@ -67,7 +67,7 @@ bool at_rest(const RunContext& ctx, const PreparationState& st)
 {
     const SettleSettings& s = ctx.scenario.preparation.settle;
     auto within = [&](double balance) { return balance >= 0 && std::abs(balance - 1) <= s.balance_tolerance; };
-    return max_speed(ctx.particles) < s.speed_tolerance && within(st.balance) && within(st.balance_before);
+    return within(st.balance) && within(st.balance_before) && max_speed(ctx.particles) < s.speed_tolerance;
 }
 
 // a stage that ran out of time before the bed was at rest: a warning with the balance and the speed

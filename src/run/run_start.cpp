@@ -22,10 +22,8 @@ Particles initial_particles(const Scenario& s, bool& from_bed, std::vector<Shear
 {
     from_bed = s.sample.source == SampleSource::bed;
     if (s.sample.source == SampleSource::generate) {
-        GenerateSpec g{s.sample.generate.count, s.sample.generate.radius, s.sample.generate.radius_spread,
-                       s.sample.generate.pattern == SamplePattern::random};
         try {
-            return generate_sample(g, s.container.width, s.container.height, std::uint64_t(s.seed)).discs;
+            return generate_sample(generate_spec(s.sample.generate), s.container.width, s.container.height, std::uint64_t(s.seed)).discs;
         } catch (const std::invalid_argument& e) {
             throw InputError(Problem{s.file, 0, 0, "sample.generate", std::string(e.what()) + " (fewer or smaller discs, or a wider container)"});
         }

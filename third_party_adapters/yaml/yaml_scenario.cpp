@@ -105,18 +105,14 @@ class Reader {
 public:
     Reader(YAML::Node node, std::string path, ReadContext& ctx) : node_(std::move(node)), path_(std::move(path)), ctx_(ctx) {}
 
-    template <class T> void operator()(const char* key, T& value, const KeyDoc& doc)
+    template <class T> void operator()(const char* key, T& value, const KeyDoc& /*doc*/)
     {
         const std::string path = join_path(path_, key);
         YAML::Node child;
         if (!find(key, path, child)) return;
-        if constexpr (is_choice_v<T>) {
-            read_choice(child, value, path);
-        } else {
-            read_value(child, value, path);
-            if (doc.choices && !is_allowed(value, doc.choices))
-                ctx_.fail(path, "'" + to_string(value) + "' is not allowed (one of: " + spaced(doc.choices) + ")");
-        }
+        // a key with choices is an enum (model/choice.hpp): its words are checked as it is read
+        if constexpr (is_choice_v<T>) read_choice(child, value, path);
+        else read_value(child, value, path);
     }
 
     template <class S> void section(const char* key, S& s, const char* /*meaning*/)
@@ -249,16 +245,6 @@ private:
         else ctx_.fail(path, "expected a list of " + std::to_string(N) + " finite numbers, found " + describe_node(n));
     }
 
-    static bool is_allowed(const std::string& value, const char* allowed)
-    {
-        std::stringstream ss(allowed);
-        for (std::string option; std::getline(ss, option, '|');)
-            if (option == value) return true;
-        return false;
-    }
-    template <class T> static bool is_allowed(const T&, const char*) { return true; }
-    static std::string to_string(const std::string& s) { return s; }
-    template <class T> static std::string to_string(const T&) { return ""; }
     static std::string spaced(const char* allowed)
     {
         std::string s(allowed);
