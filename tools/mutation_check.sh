@@ -45,6 +45,10 @@ walls-take-weight|src/physics/soft_contact_forces.cpp|    c.mu = std::min(A.mu, 
 speed-follows-step|src/model/pile_spec.hpp|pile.advance_per_step : pile.speed * time_step;|pile.advance_per_step : pile.speed * 5e-5;|^pile speed
 rest-on-speed-alone|src/run/preparation.cpp|return within(st.balance) && within(st.balance_before) && max_speed|return max_speed|^preparation
 soft-hint-box2d-keys|src/physics/health.cpp|return limits.method == Method::soft ? soft : box2d;|return box2d;|^health
+edge-nearest-point|src/physics/contact_geometry.hpp|    if (cross < 0) {|    if (false) {|^soft: a small|^contact geometry
+soft-stops-on-overlap|src/physics/health.cpp|if (limits.method == Method::box2d && contacts.max_overlap_fraction|if (contacts.max_overlap_fraction|^health
+deep-not-counted|src/physics/soft_contact_forces.cpp|if (o.overlap_fraction > deep_overlap_fraction) ++my_deep;|;|^soft: deep
+crush-below-limit|src/physics/breakage_pass.cpp|if (r < model.min_crush_radius) continue;|;|^breakage pass
 EOF
 )
 

@@ -42,7 +42,9 @@ const std::vector<OutputFile>& output_files()
           {"crushed", "", "discs broken since this pile started"},
           {"max_generation", "", "highest crushing generation present"},
           {"wall_s", "s", "wall-clock time since the start of the run"},
-          {"speed_m_s", "m/s", "the pile's speed over the row: its move / the simulated time since the previous row"}}},
+          {"speed_m_s", "m/s", "the pile's speed over the row: its move / the simulated time since the previous row"},
+          {"deep_overlaps", "", "loaded disc-disc contacts at the row's step overlapping more than the smaller radius "
+                                "(docs/health.md)"}}},
         {"crush_events.csv",
          "one row per breakage; position, radius, coordination and forces are the parent's, generation that of the "
          "fragments made",
@@ -96,6 +98,7 @@ const std::vector<OutputFile>& output_files()
           {"steps_per_s", "1/s", "steps per second of wall-clock time"},
           {"fines_kg", "kg", "mass lost to fines"},
           {"max_overlap_fraction", "", "deepest disc-disc overlap seen, fraction of the smaller radius"},
+          {"deep_overlaps_max", "", "the most disc-disc contacts deeper than the smaller radius at any one step"},
           {"force_balance_error_mean", "",
            "vertical balance of the container over each series row, |walls' downward force - weight - piles' resistance| / "
            "(weight + piles' resistance), mean over the rows"},

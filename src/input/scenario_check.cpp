@@ -72,6 +72,7 @@ void check_breakage(const BreakageSettings& b, Checker& c)
     c.at_least("breakage.max_coordination", b.max_coordination, 0);
     c.positive("breakage.strength_at_1mm", b.strength_at_1mm);
     c.non_negative("breakage.min_fragment_radius", b.min_fragment_radius);
+    c.non_negative("breakage.min_crush_radius", b.min_crush_radius);
     c.at_least("breakage.every", b.every, 1);
 }
 

@@ -202,6 +202,18 @@ bool point_in_loop(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>&
     return inside;
 }
 
+double distance_to_loop(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& loop)
+{
+    double nearest = std::numeric_limits<double>::infinity();   // m
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+        const Vec& a = loop[i];
+        const Vec s = loop[next_index(i, loop.size())] - a;
+        const double t = std::clamp((p - a).dot(s) / s.squaredNorm(), 0.0, 1.0);
+        nearest = std::min(nearest, (a + t * s - p).norm());
+    }
+    return nearest;
+}
+
 Bounds bounds(const PileOutline& outline)
 {
     constexpr double inf = std::numeric_limits<double>::infinity();

@@ -52,6 +52,9 @@ double signed_area(const std::vector<Eigen::Vector2d>& loop);
 // true when p is strictly inside the loop (a point on the boundary is not inside)
 bool point_in_loop(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& loop);
 
+// m, the distance from p to the nearest point of the loop's boundary
+double distance_to_loop(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& loop);
+
 struct Bounds {
     double min_x, max_x, min_y, max_y; // m, pile frame
 };

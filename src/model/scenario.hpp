@@ -75,7 +75,7 @@ struct SolverSettings {
     double min_inertial_radius = 0.0; // m, soft: smaller discs move with this radius's inertia; 0 = off
     int threads = 0;                  // soft: worker threads, 0 = all cores
     int threads_from = 50000;         // soft: candidate pairs from which a step is shared between threads
-    double max_overlap = 1.0;         // health: deepest disc-disc overlap allowed, fraction of the smaller radius
+    double max_overlap = 1.0;         // box2d health: deepest disc-disc overlap allowed, fraction of the smaller radius
 
     template <class V> void describe(V& v)
     {
@@ -93,7 +93,9 @@ struct SolverSettings {
         v("threads", threads, doc("", "worker threads, 0 = all cores; results do not depend on it").soft());
         v("threads_from", threads_from,
           doc("contacts", "candidate contact pairs from which a step is shared between the threads (the paper drive's 6,500 discs, about 19,000 pairs, ran 1.2x faster on 2 idle cores but 3.3x slower with one core busy, so it stays on one thread)").soft());
-        v("max_overlap", max_overlap, doc("", "health check: deepest disc-disc overlap allowed, fraction of the smaller radius"));
+        v("max_overlap", max_overlap,
+          doc("", "health check: deepest disc-disc overlap allowed, fraction of the smaller radius (the soft method counts "
+                  "deep overlaps instead: docs/health.md)").box2d());
     }
 };
 
@@ -120,6 +122,7 @@ struct BreakageSettings {
     double strength_at_1mm = 3.0e6;        // Pa
     double size_exponent = -1.0;
     double min_fragment_radius = 2.0e-4;   // m
+    double min_crush_radius = 0.0;         // m, 0 = off
     Orientation orientation = Orientation::split;
     int every = 1;                         // steps between breakage passes
 
@@ -130,6 +133,9 @@ struct BreakageSettings {
         v("strength_at_1mm", strength_at_1mm, doc("Pa", "tensile strength sigma_max of a disc of radius 1 mm"));
         v("size_exponent", size_exponent, doc("", "sigma_max(r) = strength_at_1mm * (r / 1 mm)^size_exponent"));
         v("min_fragment_radius", min_fragment_radius, doc("m", "smaller fragments are not created (their mass joins the fines)"));
+        v("min_crush_radius", min_crush_radius,
+          doc("m", "comminution limit: smaller discs do not break, whatever their load (Ciantia et al. 2015; "
+                   "docs/breakage.md); 0 = off"));
         v("orientation", orientation, doc("", "split: crack plane along the load, the two large halves either side; along: rotated 90 degrees").choice(choice_list<Orientation>()));
         v("every", every, doc("", "steps between breakage passes"));
     }

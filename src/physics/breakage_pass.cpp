@@ -12,6 +12,7 @@ std::vector<CrushEvent> break_particles(Particles& particles, Engine& engine, co
     double last_radius = -1, last_strength = 0;   // discs come in few sizes: one pow per size change
     for (std::size_t i = 0; i < particles.size(); ++i) {
         const double r = particles.radius[i];
+        if (r < model.min_crush_radius) continue;
         auto strength_of = [&] {
             if (r != last_radius) last_radius = r, last_strength = strength(r, model.strength);
             return last_strength;

@@ -28,6 +28,7 @@ struct BreakageModel {
     StrengthModel strength;
     Orientation orientation = Orientation::split;
     double min_fragment_radius = 2e-4;   // m
+    double min_crush_radius = 0;         // m: smaller discs do not break (a comminution limit); 0 = off
     double areal_density = 2500;         // kg/m^2: density x thickness
     ContactMaterial material;            // of the fragments (the parent's material)
 };

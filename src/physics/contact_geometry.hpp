@@ -38,21 +38,48 @@ inline bool disc_point_contact(double gx, double gy, double ra, ContactGeometry&
 }
 
 // disc a and an axis-aligned box [lo_x, hi_x] x [lo_y, hi_y] (a wall): the normal towards the box's
-// nearest point
+// nearest point. A wall is solid: a centre pressed past its face (a small fragment under a load
+// that overlaps it more than its radius, docs/health.md) is pushed back out through the nearest
+// face, with the overlap its radius plus the depth.
 inline bool disc_box_contact(double ax, double ay, double ra, double lo_x, double lo_y, double hi_x, double hi_y,
                              ContactGeometry& g)
 {
-    return disc_point_contact(std::min(std::max(ax, lo_x), hi_x) - ax, std::min(std::max(ay, lo_y), hi_y) - ay, ra, g);
+    const bool inside = ax > lo_x && ax < hi_x && ay > lo_y && ay < hi_y;
+    if (!inside)
+        return disc_point_contact(std::min(std::max(ax, lo_x), hi_x) - ax, std::min(std::max(ay, lo_y), hi_y) - ay, ra, g);
+    // the nearest face (of equal ones: left, right, bottom, top); the normal points into the box
+    double depth = ax - lo_x;
+    g.nx = 1, g.ny = 0;
+    if (hi_x - ax < depth) depth = hi_x - ax, g.nx = -1, g.ny = 0;
+    if (ay - lo_y < depth) depth = ay - lo_y, g.nx = 0, g.ny = 1;
+    if (hi_y - ay < depth) depth = hi_y - ay, g.nx = 0, g.ny = -1;
+    g.overlap = ra + depth;
+    return true;
 }
 
 // disc a and the segment from (p0x, p0y) along (sx, sy) (a pile edge), its end excluded: a vertex
 // belongs to the edge that starts there, so a disc on a corner has one contact. `t` is where along
-// the segment the nearest point is (<= 0: at its start)
+// the segment the nearest point is (<= 0: at its start). The pile's loops run counter-clockwise
+// (pile_geometry.hpp), so the solid lies to the left of (sx, sy): a centre pressed past the face,
+// but by less than its radius, is pushed back out along the face's outward normal with the overlap
+// its radius plus the depth (docs/health.md); deeper, the disc is inside the pile and the health
+// check stops the run.
 inline bool disc_edge_contact(double ax, double ay, double ra, double p0x, double p0y, double sx, double sy,
                               ContactGeometry& g, double& t)
 {
-    t = ((ax - p0x) * sx + (ay - p0y) * sy) / (sx * sx + sy * sy);
+    const double len2 = sx * sx + sy * sy;
+    t = ((ax - p0x) * sx + (ay - p0y) * sy) / len2;
     if (t >= 1) return false;
+    // the signed distance from the face's line, > 0 on the soil side: (a - p0) . (sy, -sx) / |s|
+    const double cross = (ax - p0x) * sy - (ay - p0y) * sx;
+    if (cross < 0) {
+        if (t <= 0) return false;   // behind the start vertex: the neighbouring edge's region
+        const double len = std::sqrt(len2), depth = -cross / len;
+        if (!(depth < ra)) return false;
+        g.nx = -sy / len, g.ny = sx / len;   // into the solid
+        g.overlap = ra + depth;
+        return true;
+    }
     const double s = std::max(t, 0.0);
     return disc_point_contact(p0x + s * sx - ax, p0y + s * sy - ay, ra, g);
 }

@@ -11,6 +11,7 @@ void begin_summary(std::size_t disc_count, int pile_count, ContactSummary& s)
     s.max_contact_N = 0;
     s.max_overlap_fraction = 0;
     s.overlap_ids[0] = s.overlap_ids[1] = -1;
+    s.deep_overlaps = 0;
 }
 
 void summarize_contacts(const std::vector<ContactForce>& contacts, const Particles& particles, int pile_count,

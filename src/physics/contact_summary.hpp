@@ -11,6 +11,10 @@
 
 namespace crushbox {
 
+// a disc-disc overlap deeper than this fraction of the smaller radius is deep: the smaller disc's
+// centre is past the other's surface (series.csv deep_overlaps, docs/health.md)
+constexpr double deep_overlap_fraction = 1.0;
+
 // vertical resistance on a pile (N, upward positive), split by face
 struct PileForces {
     double tip_N = 0;
@@ -29,12 +33,19 @@ struct StepForces {
     double max_contact_N = 0;                 // N, the largest normal force of any contact
     double max_overlap_fraction = 0;          // deepest disc-disc overlap / smaller radius
     std::int64_t overlap_ids[2] = {-1, -1};   // the pair with that overlap
+    std::int64_t deep_overlaps = 0;           // loaded disc-disc contacts deeper than deep_overlap_fraction
 
     // The one rule of a step's extremes, on every path that sums contacts (the soft solver's serial
     // and threaded walks, add_to_summary_at): the largest normal force of a loaded contact, and the
-    // deepest two-disc overlap, of equal ones the first met in the walk's order.
+    // deepest two-disc overlap, of equal ones the first met in the walk's order; the deep ones counted.
     void add_force(double normal_N) { max_contact_N = std::max(max_contact_N, normal_N); }
     void add_overlap(double fraction, std::int64_t a, std::int64_t b)
+    {
+        if (fraction > deep_overlap_fraction) ++deep_overlaps;
+        note_deepest(fraction, a, b);
+    }
+    // the deepest alone (a threaded walk counts its deep overlaps by part)
+    void note_deepest(double fraction, std::int64_t a, std::int64_t b)
     {
         if (!(fraction > max_overlap_fraction)) return;
         max_overlap_fraction = fraction;

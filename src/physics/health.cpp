@@ -30,41 +30,43 @@ void check_health(long long step, const Particles& p, const ContactSummary& cont
             fail(step, p.id_of(i), "has a NaN or infinite position or velocity",
                  hint(limits, "lower solver.time_step or raise solver.velocity_iterations",
                       "lower solver.time_step (with time_step: auto, solver.safety)"));
-        // outside the container: over the top of a side wall, or its centre crossed a wall
+        // outside the container: over the top of a side wall, or wholly through a wall (its centre more
+        // than its radius past the wall's inner face: the walls push back a centre pressed in less deep)
+        const double r = p.radius[i];
         if ((p.x[i] < 0 || p.x[i] > limits.container_width) && p.y[i] > limits.container_height)
             fail(step, p.id_of(i),
                  "went over the top of a side wall (centre at " + format_number(p.x[i]) + ", " + format_number(p.y[i]) + " m)",
                  "make container.height larger than the heaved ground");
-        if (p.x[i] < 0 || p.x[i] > limits.container_width || p.y[i] < 0 || p.y[i] > limits.ceiling)
+        if (p.x[i] < -r || p.x[i] > limits.container_width + r || p.y[i] < -r || p.y[i] > limits.ceiling)
             fail(step, p.id_of(i),
                  "left the container (centre at " + format_number(p.x[i]) + ", " + format_number(p.y[i]) + " m)",
                  hint(limits, "lower solver.time_step or turn on solver.continuous",
                       "lower solver.time_step (with time_step: auto, solver.safety) or raise container.normal_stiffness"));
-        // inside a pile: tunnelled through one of its faces
+        // inside a pile: tunnelled through one of its faces, the whole disc in (its centre more than its
+        // radius from every face; a centre pressed in less deep is pushed back out, docs/health.md)
         for (const PlacedPile& pile : piles) {
             const Eigen::Vector2d local = Eigen::Vector2d(p.x[i], p.y[i]) - pile.position;
-            if (local.x() <= pile.bounds.min_x || local.x() >= pile.bounds.max_x || local.y() <= pile.bounds.min_y ||
-                local.y() >= pile.bounds.max_y)
+            if (local.x() <= pile.bounds.min_x + r || local.x() >= pile.bounds.max_x - r ||
+                local.y() <= pile.bounds.min_y + r || local.y() >= pile.bounds.max_y - r)
                 continue;
             for (const auto& loop : pile.outline->loops)
-                if (point_in_loop(local, loop))
+                if (point_in_loop(local, loop) && distance_to_loop(local, loop) > r)
                     fail(step, p.id_of(i), "is inside pile '" + pile.name + "' (it tunnelled through a face)",
                          hint(limits, "turn on solver.continuous, or lower the pile's speed or solver.time_step",
                               "lower the pile's speed or solver.time_step (with time_step: auto, solver.safety), or "
                               "raise the pile's normal_stiffness"));
         }
     }
-    // overlap deeper than the rigid solver should allow
-    if (contacts.max_overlap_fraction > limits.max_overlap_fraction)
+    // overlap deeper than the rigid solver should allow (box2d: a rigid contact overlaps only by the
+    // solver's slack, so a deep one is a failure; the soft method's deep overlaps are the contact law's
+    // answer to a small fragment under a large load, counted, not stopped: docs/health.md)
+    if (limits.method == Method::box2d && contacts.max_overlap_fraction > limits.max_overlap_fraction)
         fail(step, contacts.overlap_ids[0],
              "overlaps disc " + std::to_string(contacts.overlap_ids[1]) + " by " +
                  format_number(100 * contacts.max_overlap_fraction) + " % of the smaller radius (limit " +
                  format_number(100 * limits.max_overlap_fraction) + " %)",
-             hint(limits,
-                  "lower solver.time_step (the rigid contacts stiffen as 1 / dt^2), raise solver.velocity_iterations, "
-                  "or raise breakage.min_fragment_radius (large mass ratios); solver.max_overlap sets the limit",
-                  "raise material.normal_stiffness, lower the pile's speed, or raise breakage.min_fragment_radius "
-                  "(small fragments under large loads); solver.max_overlap sets the limit"));
+             "lower solver.time_step (the rigid contacts stiffen as 1 / dt^2), raise solver.velocity_iterations, "
+             "or raise breakage.min_fragment_radius (large mass ratios); solver.max_overlap sets the limit");
 }
 
 void check_energy(long long step, const EnergyBalance& e, const HealthLimits& limits)

@@ -198,6 +198,7 @@ void SoftSolver::contact_forces_threaded()
     // the largest force and the deepest two-disc overlap, by part (StepForces' rule, DeepestOverlap)
     DeepestOverlap deepest{summary_.max_overlap_fraction, -1};
     double max_N = summary_.max_contact_N;
+    std::int64_t deep = 0;
 #pragma omp parallel num_threads(settings_.threads)
     {
 #pragma omp for schedule(static)
@@ -213,6 +214,7 @@ void SoftSolver::contact_forces_threaded()
         }
         DeepestOverlap my_deepest = deepest;
         double my_max_N = max_N;
+        std::int64_t my_deep = 0;
 #pragma omp for schedule(static)
         for (std::int64_t i = 0; i < n; ++i) {
             double fx = 0, fy = 0, torque = 0, elastic = 0;
@@ -232,7 +234,10 @@ void SoftSolver::contact_forces_threaded()
                     elastic += o.energy_J;
                     if (o.normal_N > 0) {
                         my_max_N = std::max(my_max_N, o.normal_N);
-                        if (o.two_discs) my_deepest.offer(o.overlap_fraction, k);
+                        if (o.two_discs) {
+                            my_deepest.offer(o.overlap_fraction, k);
+                            if (o.overlap_fraction > deep_overlap_fraction) ++my_deep;
+                        }
                     }
                 }
                 if (o.normal_N > 0) add_contact(load, o.normal_N, Eigen::Vector2d(o.nx, o.ny));
@@ -243,10 +248,12 @@ void SoftSolver::contact_forces_threaded()
         {
             max_N = std::max(max_N, my_max_N);
             deepest.merge(my_deepest);
+            deep += my_deep;
         }
     }
     summary_.add_force(max_N);
-    if (deepest.at >= 0) summary_.add_overlap(deepest.fraction, contacts_[deepest.at].key.a, contacts_[deepest.at].key.b);
+    summary_.deep_overlaps += deep;
+    if (deepest.at >= 0) summary_.note_deepest(deepest.fraction, contacts_[deepest.at].key.a, contacts_[deepest.at].key.b);
     double work = 0;
     for (std::uint32_t k : body_contacts_)
         if (contacts_[k].touching) add_body_side(contacts_[k], loads_[k], work);

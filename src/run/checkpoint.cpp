@@ -14,7 +14,7 @@
 namespace crushbox {
 namespace {
 
-constexpr int format_version = 5;
+constexpr int format_version = 6;
 constexpr long long max_next_id = 100000000;   // ids a checkpoint may hold (memory for the id tables)
 
 // The file's records, in order: the one list that the writer and the reader both walk. `io.line`
@@ -28,7 +28,7 @@ template <class Io, class C> void records(Io& io, C& c)
     io.line("files", c.series_bytes, c.crush_bytes, c.preparation_bytes);
     auto& g = c.diagnostics;
     auto& t = c.profile;
-    io.line("diagnostics", g.max_overlap_fraction, g.window_walls_N, g.window_load_N, g.balance_error_sum,
+    io.line("diagnostics", g.max_overlap_fraction, g.max_deep_overlaps, g.window_walls_N, g.window_load_N, g.balance_error_sum,
             g.balance_error_max, g.balance_rows, t.solve_s, t.gather_s, t.break_s, t.rebuild_s, t.threaded_steps);
     auto& q = c.preparation;
     io.line("preparation", q.stage, q.next_row_s, q.settle_end_s, q.judge_from_s, q.target_N, q.top_wall_face_m,

@@ -2,13 +2,13 @@
 // Checkpoints for `crushbox run --resume` (docs/output-files.md, docs/beds-and-resume.md): the state of a pile drive,
 // written to DIR/state/checkpoint.txt atomically (temporary file, then rename).
 //
-// Format `crushbox-checkpoint 5`, text, one record per line, numbers in their shortest exact form
+// Format `crushbox-checkpoint 6`, text, one record per line, numbers in their shortest exact form
 // (doubles as format_number writes them: they read back to the same bits):
-//   crushbox-checkpoint 5
+//   crushbox-checkpoint 6
 //   scenario <fingerprint of the resolved scenario>     resuming another scenario is refused
 //   run <step> <time_s> <crushes> <fines_kg> <wall_s> <frames written>
 //   files <bytes of series.csv> <bytes of crush_events.csv> <bytes of preparation.csv>   cut back to these
-//   diagnostics <max overlap> <balance window walls, load> <balance sum, max, rows> <solve_s gather_s break_s rebuild_s threaded_steps>
+//   diagnostics <max overlap> <most deep overlaps in a step> <balance window walls, load> <balance sum, max, rows> <solve_s gather_s break_s rebuild_s threaded_steps>
 //   preparation <stage> <next_row_s> <settle_end_s> <judge_from_s> <target_N> <top_wall_face_m>
 //       <frictionless 0|1> <max_contact_N> <top_wall_N> <block_down_N> <block_steps> <block_end_s>
 //       <balance> <balance_before> <rest_from_s> <settle_unsettled 0|1> <unload_unsettled 0|1>   stage: settle compact unload done

@@ -35,6 +35,7 @@ BreakageModel breakage_model(const Scenario& s)
     b.strength = strength_model(s);
     b.orientation = s.breakage.orientation;
     b.min_fragment_radius = s.breakage.min_fragment_radius;
+    b.min_crush_radius = s.breakage.min_crush_radius;
     b.areal_density = s.material.density * s.material.thickness;
     b.material = disc_material(s);
     return b;

@@ -86,6 +86,7 @@ void write_summary(const RunContext& ctx, const PreparationState& prep, const st
     s += "steps: " + std::to_string(ctx.step) + "\n";
     s += "time_step_s: " + format_number(ctx.engine->settings().time_step) + "\n";
     s += "max_overlap_fraction: " + format_number(ctx.diagnostics.max_overlap_fraction) + "\n";
+    s += "deep_overlaps_max: " + std::to_string(ctx.diagnostics.max_deep_overlaps) + "\n";
     s += "force_balance_error_mean: " + format_number(ctx.diagnostics.balance_error_mean()) + "\n";
     s += "force_balance_error_max: " + format_number(ctx.diagnostics.balance_error_max) + "\n";
     s += "profile_s: {solve: " + format_number(ctx.profile.solve_s) + ", gather: " + format_number(ctx.profile.gather_s) +

@@ -30,6 +30,7 @@ struct StageProfile {
 // accuracy diagnostics over the drives, for summary.yaml and the speed/accuracy benchmark
 struct RunDiagnostics {
     double max_overlap_fraction = 0;     // deepest disc-disc overlap / smaller radius seen
+    long long max_deep_overlaps = 0;     // most deep disc-disc overlaps in one step (contact_summary.hpp)
     // the container's vertical balance, on forces averaged over each series row:
     // |walls' downward force - weight - piles' resistance| / (weight + piles' resistance)
     double window_walls_N = 0, window_load_N = 0;   // sums over the steps of the current row

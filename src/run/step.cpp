@@ -36,6 +36,7 @@ void record_diagnostics(RunContext& ctx)
 {
     RunDiagnostics& d = ctx.diagnostics;
     d.max_overlap_fraction = std::max(d.max_overlap_fraction, ctx.contacts.max_overlap_fraction);
+    d.max_deep_overlaps = std::max(d.max_deep_overlaps, (long long)ctx.contacts.deep_overlaps);
     if (ctx.active_pile < 0) return;
     // the weight changes only when discs break
     if (d.weight_particles != ctx.particles.size() || d.weight_crushes != ctx.crushes) {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "files/bed_file.hpp"
+#include "packed_bed.hpp"
 #include "run_binary.hpp"
 
 using namespace scenario_test;
@@ -102,15 +102,8 @@ TEST_CASE("soft: one thread or two give the same files, byte for byte, on a pack
     // (max_coordination 6) at 628 N; threads from 1 candidate pair on, so every step of the
     // two-thread run takes the threaded path (summary.yaml: threaded_steps)
     const std::string dir = fresh_dir("soft_threads_packed");
-    const double r = 0.002, overlap = 1e-6, pitch = 2 * r - overlap, rise = pitch * std::sqrt(3.0) / 2;
-    crushbox::Bed bed;
-    bed.width = 0.202;   // 2 r + 49.5 pitch = 0.20195 m: the shifted rows 50 um off the right wall
-    bed.height = 0.3;
-    for (int j = 0; j < 50; ++j)
-        for (int i = 0; i < 50; ++i)
-            bed.discs.add(crushbox::Disc{-1, r + i * pitch + (j % 2) * 0.5 * pitch, r - overlap / 2 + j * rise, r, 0, 0, 0, 0});
-    fs::create_directories(dir);
-    crushbox::write_bed(dir + "/packed.bed", bed);
+    // bed width 2 r + 49.5 pitch = 0.20195 m: the shifted rows 50 um off the right wall
+    write_packed_bed(dir + "/packed.bed", 0.002, 50, 50, 0.202, 0.3);
     const std::string scenario = write_file(dir + "/packed.yaml", "name: soft_threads\n"
         "solver: {method: soft, time_step: auto, threads_from: 1}\n"
         "breakage: {strength_at_1mm: 2.0e5, max_coordination: 6, min_fragment_radius: 9.0e-4}\n"

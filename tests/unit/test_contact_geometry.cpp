@@ -38,24 +38,62 @@ TEST_CASE("contact geometry: a disc on a wall box, its face and its corner")
     CHECK_FALSE(disc_box_contact(0.2, 0.0031, 0.003, -1.0, -0.1, 1.0, 0.0, g));
 }
 
+TEST_CASE("contact geometry: a centre pressed into a wall box is pushed out through the nearest face")
+{
+    ContactGeometry g;
+    // 1 mm under the floor's top face (and 99 mm above its bottom): overlap 3 + 1 mm, normal down
+    REQUIRE(disc_box_contact(0.2, -0.001, 0.003, -1.0, -0.1, 1.0, 0.0, g));
+    CHECK(g.nx == 0.0);
+    CHECK(g.ny == -1.0);
+    CHECK(g.overlap == doctest::Approx(0.004));
+    // a left wall [-0.1, 0] x [0, 0.8], the centre 0.5 mm into it at mid-height: normal to the left
+    REQUIRE(disc_box_contact(-0.0005, 0.4, 0.0002, -0.1, 0.0, 0.0, 0.8, g));
+    CHECK(g.nx == -1.0);
+    CHECK(g.ny == 0.0);
+    CHECK(g.overlap == doctest::Approx(0.0007));
+}
+
 TEST_CASE("contact geometry: a disc on a pile edge, a vertex belonging to the edge that starts there")
 {
     ContactGeometry g;
     double t = 0;
-    // the edge from (0, 0) to (0.01, 0): a disc 1 mm above its middle, t = 0.5
-    REQUIRE(disc_edge_contact(0.005, 0.001, 0.003, 0.0, 0.0, 0.01, 0.0, g, t));
+    // the edge from (0.01, 0) to (0, 0), along -x: a counter-clockwise loop's upper face, the solid
+    // below it. A disc 1 mm above its middle, t = 0.5
+    REQUIRE(disc_edge_contact(0.005, 0.001, 0.003, 0.01, 0.0, -0.01, 0.0, g, t));
     CHECK(t == doctest::Approx(0.5));
     CHECK(g.ny == doctest::Approx(-1.0));
     CHECK(g.overlap == doctest::Approx(0.002));
     // beyond its end: the next edge's (t >= 1), none here
-    CHECK_FALSE(disc_edge_contact(0.0105, 0.001, 0.003, 0.0, 0.0, 0.01, 0.0, g, t));
+    CHECK_FALSE(disc_edge_contact(-0.0005, 0.001, 0.003, 0.01, 0.0, -0.01, 0.0, g, t));
     CHECK(t >= 1);
-    // before its start: the start vertex, 1.5 mm left and 2 mm up (2.5 mm away), t < 0
-    REQUIRE(disc_edge_contact(-0.0015, 0.002, 0.003, 0.0, 0.0, 0.01, 0.0, g, t));
+    // before its start: the start vertex, 1.5 mm right and 2 mm up (2.5 mm away), t < 0
+    REQUIRE(disc_edge_contact(0.0115, 0.002, 0.003, 0.01, 0.0, -0.01, 0.0, g, t));
     CHECK(t < 0);
-    CHECK(g.nx == doctest::Approx(0.6));
+    CHECK(g.nx == doctest::Approx(-0.6));
     CHECK(g.ny == doctest::Approx(-0.8));
     CHECK(g.overlap == doctest::Approx(0.0005));
+}
+
+TEST_CASE("contact geometry: a centre pressed past a pile face is pushed back out, until the whole disc is in")
+{
+    ContactGeometry g;
+    double t = 0;
+    // the same upper face: a 3 mm disc whose centre is 1 mm into the solid keeps its contact, normal
+    // into the solid (the force pushes it back up), overlap its radius plus the depth
+    REQUIRE(disc_edge_contact(0.005, -0.001, 0.003, 0.01, 0.0, -0.01, 0.0, g, t));
+    CHECK(g.nx == doctest::Approx(0.0));
+    CHECK(g.ny == doctest::Approx(-1.0));
+    CHECK(g.overlap == doctest::Approx(0.004));
+    // (the old rule, the nearest point, pointed the normal up: the force pulled the disc in)
+    // deeper than its radius: wholly inside, no contact (the health check's tunnelled disc)
+    CHECK_FALSE(disc_edge_contact(0.005, -0.0031, 0.003, 0.01, 0.0, -0.01, 0.0, g, t));
+    // inside, but behind the start vertex: the neighbouring edge's region, not this one's
+    CHECK_FALSE(disc_edge_contact(0.0105, -0.001, 0.003, 0.01, 0.0, -0.01, 0.0, g, t));
+    // the flat pile's tip (pile_geometry.cpp: (-w/2, 0) -> (w/2, 0), the solid above): a 0.09 mm
+    // fragment whose centre was pressed 0.01 mm up into it is pushed down
+    REQUIRE(disc_edge_contact(0.0, 0.00001, 0.00009, -0.015, 0.0, 0.03, 0.0, g, t));
+    CHECK(g.ny == doctest::Approx(1.0));
+    CHECK(g.overlap == doctest::Approx(0.0001));
 }
 
 TEST_CASE("contact summary: the deepest overlap, of equal ones the first in the walk, however the walk is split")
@@ -68,6 +106,12 @@ TEST_CASE("contact summary: the deepest overlap, of equal ones the first in the 
     one.add_overlap(0.1, 8, 9);
     CHECK(one.max_overlap_fraction == 0.5);
     CHECK(one.overlap_ids[0] == 3);
+    CHECK(one.deep_overlaps == 0);
+    // deeper than the smaller radius counts as deep (deep_overlap_fraction), equal to it does not
+    one.add_overlap(1.0, 10, 11);
+    one.add_overlap(1.25, 12, 13);
+    CHECK(one.deep_overlaps == 1);
+    CHECK(one.overlap_ids[0] == 12);
 
     // the same contacts in two parts (places 0-4 and 5-9), merged in either order
     for (bool later_first : {false, true}) {

@@ -95,8 +95,10 @@ std::vector<std::string> every_failure(Method method)
         }
         return std::string();
     };
-    return {message(0.05, 0.05, std::nan(""), 0), message(-0.01, 0.05, 0, 0), message(0.105, 0.21, 0, 0),
-            message(0.05, 0.05, 0, 1.5)};
+    std::vector<std::string> all{message(0.05, 0.05, std::nan(""), 0), message(-0.01, 0.05, 0, 0), message(0.105, 0.21, 0, 0)};
+    // a deep overlap stops only box2d (the soft method counts it: the next test)
+    if (method == Method::box2d) all.push_back(message(0.05, 0.05, 0, 1.5));
+    return all;
 }
 
 } // namespace
@@ -122,4 +124,35 @@ TEST_CASE("health: every hint names only keys the run's method reads (docs/healt
     const std::vector<std::string> soft = every_failure(Method::soft);
     CHECK(soft[2].find("solver.safety") != std::string::npos);
     CHECK(every_failure(Method::box2d)[2].find("solver.continuous") != std::string::npos);
+}
+
+TEST_CASE("health: a deep overlap stops box2d, and is only counted for the soft method (docs/health.md)")
+{
+    Particles p;
+    p.add(test_support::disc_at(7, 0.05, 0.05, 0.0005));
+    ContactSummary summary;
+    summary.load.resize(1);
+    summary.max_overlap_fraction = 1.5;   // the smaller centre half a radius past the other's surface
+    summary.overlap_ids[0] = 7, summary.overlap_ids[1] = 8;
+    HealthLimits limits;
+    limits.method = Method::box2d;
+    CHECK_THROWS_WITH_AS(check_health(12, p, summary, {}, limits), doctest::Contains("overlaps disc 8 by 150 %"), HealthError);
+    limits.method = Method::soft;
+    CHECK_NOTHROW(check_health(12, p, summary, {}, limits));
+}
+
+TEST_CASE("health: a centre pressed into a pile face or a wall by less than its radius is not a tunnelled disc")
+{
+    // the comb's first tooth's tip face is at y = 0.2 (x 0.10-0.11): a 0.5 mm disc 0.3 mm up into it is
+    // pushed back out by the face (contact_geometry.hpp); 0.6 mm up, the whole disc is in
+    CHECK(message_for(0.105, 0.2003).empty());
+    CHECK(message_for(0.105, 0.2006).find("inside pile 'comb'") != std::string::npos);
+    // the left wall's face is x = 0: 0.3 mm into it is pressed, 0.6 mm has left the container
+    Particles p;
+    p.add(test_support::disc_at(7, -0.0003, 0.05, 0.0005));
+    ContactSummary summary;
+    summary.load.resize(1);
+    CHECK_NOTHROW(check_health(12, p, summary, {}, HealthLimits{}));
+    p.x[0] = -0.0006;
+    CHECK_THROWS_WITH_AS(check_health(12, p, summary, {}, HealthLimits{}), doctest::Contains("left the container"), HealthError);
 }

@@ -43,6 +43,7 @@ void fill(RunContext& ctx, const std::string& dir)
     ctx.fines_kg = 1.0 / 7;
     ctx.frames_written = 3;
     ctx.diagnostics.max_overlap_fraction = 0.0123;
+    ctx.diagnostics.max_deep_overlaps = 17;
     ctx.diagnostics.window_walls_N = 11.5;
     ctx.diagnostics.window_load_N = 12.25;
     ctx.diagnostics.balance_error_sum = 0.3;
@@ -146,6 +147,7 @@ TEST_CASE("run state: every field a run carries comes back after capture, checkp
     CHECK(back.wall_s() >= c.wall_s);   // the clock goes on from the run's wall time
     const RunDiagnostics &g = back.diagnostics, &h = ctx.diagnostics;
     CHECK(g.max_overlap_fraction == h.max_overlap_fraction);
+    CHECK(g.max_deep_overlaps == h.max_deep_overlaps);
     CHECK(g.window_walls_N == h.window_walls_N);
     CHECK(g.window_load_N == h.window_load_N);
     CHECK(g.balance_error_sum == h.balance_error_sum);

@@ -225,6 +225,51 @@ TEST_CASE("soft: a disc on a pile corner has one contact, on the tip face")
     CHECK(c.normal.x() == doctest::Approx(1 / std::sqrt(2.0)).epsilon(1e-9));   // from the disc to the corner
 }
 
+TEST_CASE("soft: a small fragment whose centre is pressed past the pile's tip face, or the floor, is pushed back out")
+{
+    // a 0.09 mm fragment (the paper's fifth generation) under the flat pile's tip (y = 0.01, the solid
+    // above) with its centre 0.02 mm inside: the face pushes it down, out of the pile (contact_geometry.hpp).
+    // The nearest-point rule turned the normal over once the centre crossed, and pulled it in.
+    const double r = 9e-5, m = 2500 * kPi * r * r;
+    const double dt = 0.2 * std::sqrt(m / kDiscWall);
+    auto e = make_soft_engine(soft(dt, 0.7, 0.0));
+    e->add_pile(0, flat_pile(0.03, 0.1), Vec(0.0, 0.01), ContactMaterial(0.7, kWallK, kWallK));
+    add_floor(*e);
+    const std::vector<Disc> discs{disc_at(0, 0.0, 0.01 + 2e-5, r), disc_at(1, 0.05, -2e-5, r)};
+    for (const Disc& d : discs) e->add_disc(d, disc_material());
+    e->step();
+    const Particles first = read(*e, discs);
+    CHECK(first.vy[0] < 0);   // pushed down, out of the pile
+    CHECK(first.vy[1] > 0);   // pushed up, out of the floor
+    for (int i = 0; i < 2000; ++i) e->step();
+    const Particles p = read(*e, discs);
+    CHECK(p.y[0] < 0.01 - r);   // wholly out, below the face
+    CHECK(p.y[1] > r);          // and above the floor
+}
+
+TEST_CASE("soft: deep disc-disc overlaps are counted, the same on one thread and two")
+{
+    // pairs of a 3 mm disc and a 0.5 mm fragment with centres 3 mm apart (overlap 0.5 mm: 1.0 of the
+    // fragment's radius, not deeper), 2.9 mm (1.2: deep) and 2.7 mm (1.6: deep), far apart, no gravity
+    ContactSummary by_threads[2];
+    for (int threads : {1, 2}) {
+        auto e = make_soft_engine(soft_threaded(1e-8, 0.7, threads, 0));
+        std::vector<Disc> discs;
+        const double gaps[] = {0.003, 0.0029, 0.0027};
+        for (int k = 0; k < 3; ++k) {
+            discs.push_back(disc_at(2 * k, 0.02 * k, 0, kRadius));
+            discs.push_back(disc_at(2 * k + 1, 0.02 * k + gaps[k], 0, 0.0005));
+        }
+        for (const Disc& d : discs) e->add_disc(d, disc_material());
+        e->step();
+        const Particles p = read(*e, discs);
+        e->summarize(p, 0, by_threads[threads - 1]);
+        CHECK(by_threads[threads - 1].deep_overlaps == 2);
+        CHECK(by_threads[threads - 1].max_overlap_fraction == doctest::Approx(1.6));
+    }
+    CHECK(by_threads[0].deep_overlaps == by_threads[1].deep_overlaps);
+}
+
 TEST_CASE("soft: the order the discs come in, and a disc removed before the first step, change no bit")
 {
     // proxies are made at the next step, in Z-order (box2d_broad_phase.cpp place_discs): 600 discs in rows
