@@ -14,7 +14,8 @@
 # with a normal dashpot of 0.2 of critical (solver.viscous_damping, the law the LAMMPS bench
 # matches). box2d has neither: its rows say "box2d". Scenarios: scenarios/flat_tip.yaml (box2d, its
 # fixed 1.25e-5 s step) and scenarios/soft/flat_tip.yaml (soft, its fixed 2e-6 s step), the pile at
-# piles.0.speed. Run from the repository root after `make build`.
+# piles.0.speed; soft's fragments pinned at 0.9 mm and up (below). Run from the repository root after
+# `make build`.
 set -euo pipefail
 beds="" methods="soft box2d" speeds="1 0.5 0.2 0.1 0.05 0.02" dampings="local0.7 dashpot" depth=0.03 window=0.01
 out=runs/bench_quasi_static bin=./build/crushbox
@@ -46,6 +47,11 @@ for bed in $beds; do
         soft/local*) extra=(--set solver.damping="${damping#local}" --set solver.viscous_damping=0) ;;
         soft/dashpot) extra=(--set solver.damping=0 --set solver.viscous_damping=0.2) ;;
         box2d/*) damping=box2d ;;
+      esac
+      # soft: the fragments of the chart's rows, whatever the scenario file says now (0.9 mm and up, each
+      # with its own inertia; the paper scenarios have since kept them to the fifth generation)
+      case "$method" in
+        soft) extra+=(--set breakage.min_fragment_radius=9e-4 --set solver.min_inertial_radius=0) ;;
       esac
       for speed in $speeds; do
         key="$(basename "$bed"),$method,$damping,$speed,"

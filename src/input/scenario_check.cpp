@@ -117,6 +117,7 @@ void check_sample(const Scenario& s, Checker& c)
 
 void check_preparation(const PreparationSpec& p, Checker& c)
 {
+    c.in_range("preparation.damping", p.damping, 0.0, 0.999999, "a number in [0, 1)");
     c.non_negative("preparation.settle.max_time", p.settle.max_time);
     c.positive("preparation.settle.speed_tolerance", p.settle.speed_tolerance);
     c.in_range("preparation.compact.force_fraction", p.compact.force_fraction, 1e-9, 1.0, "a number in (0, 1]");

@@ -70,8 +70,8 @@ struct SolverSettings {
     int position_iterations = 3;      // box2d
     bool continuous = false;          // box2d continuous collision
     double length_unit = 1.0e-3;      // m per Box2D length unit
-    double damping = 0.7;             // soft: PFC local damping coefficient
-    double viscous_damping = 0.0;     // soft: normal viscous damping, fraction of critical
+    double damping = 0.0;             // soft: PFC local damping coefficient (docs/pile-speed.md: a drag on a driven bed)
+    double viscous_damping = 0.2;     // soft: normal viscous damping, fraction of critical
     double min_inertial_radius = 0.0; // m, soft: smaller discs move with this radius's inertia; 0 = off
     int threads = 0;                  // soft: worker threads, 0 = all cores
     int threads_from = 50000;         // soft: candidate pairs from which a step is shared between threads
@@ -86,8 +86,11 @@ struct SolverSettings {
         v("position_iterations", position_iterations, doc("", "Box2D position iterations per step").box2d());
         v("continuous", continuous, doc("", "Box2D continuous collision (slow; against tunnelling)").box2d());
         v("length_unit", length_unit, doc("m", "metres per Box2D length unit (the adapter's scaling)").box2d());
-        v("damping", damping, doc("", "PFC local damping coefficient").soft());
-        v("viscous_damping", viscous_damping, doc("", "normal viscous damping, fraction of critical (LAMMPS-style)").soft());
+        v("damping", damping,
+          doc("", "PFC local damping coefficient (PFC's default and the paper's is 0.7: it resists every moving disc, and "
+                  "raises a driven pile's resistance with its speed, docs/pile-speed.md)").soft());
+        v("viscous_damping", viscous_damping,
+          doc("", "normal viscous damping of each contact, fraction of critical (LAMMPS-style; 0.2: restitution 0.53)").soft());
         v("min_inertial_radius", min_inertial_radius,
           doc("m", "smaller discs move with the inertia of a disc this size (gravity and breakage keep the true mass); 0 = off").soft());
         v("threads", threads, doc("", "worker threads, 0 = all cores; results do not depend on it").soft());
@@ -227,9 +230,13 @@ struct PreparationSpec {
     SettleSettings settle;
     CompactSettings compact;
     std::string save_bed;          // path relative to the scenario file; "" = not saved
+    double damping = 0.7;          // soft: PFC local damping while settling, compacting and unloading
 
     template <class V> void describe(V& v)
     {
+        v("damping", damping,
+          doc("", "PFC local damping coefficient while the sample settles, is compacted and unloads (solver.damping "
+                  "is the drives'): a bed comes to rest sooner under it (docs/preparation.md)").soft());
         v.section("settle", settle, "settling under gravity");
         v.section("compact", compact, "compaction by a top wall, then unloading");
         v("save_bed", save_bed, doc("", "path (relative to the scenario) where the prepared sample is written; \"\" = not saved"));
@@ -258,7 +265,7 @@ struct PileSpec {
     double length = 0.60;                            // m
     double x = 0.20;                                 // m, axis
     double start_gap = 0.002;                        // m above the local ground surface
-    double speed = 0.1;                              // m/s
+    double speed = 0.2;                              // m/s
     double advance_per_step = 0;                     // m per step, instead of speed; 0 = speed
     double depth = 0.45;                             // m below the local ground surface at the start
     std::string to_tip_of;                           // name of an earlier pile, instead of depth

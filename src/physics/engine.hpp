@@ -107,6 +107,9 @@ public:
     virtual const EngineSettings& settings() const = 0;
     // a new time step from the next step on (time_step: auto, when fragments appear)
     virtual void set_time_step(double seconds) = 0;
+    // soft: PFC's local damping coefficient from the next step on (preparation.damping, solver.damping);
+    // box2d has none
+    virtual void set_local_damping(double) {}
 
     // the state a step carries to the next beyond the discs: soft, the shear springs (sorted);
     // box2d, none (its warm-start impulses are not exported)

@@ -124,6 +124,11 @@ public:
         settings_.time_step = seconds;
         solver_.set_time_step(seconds);
     }
+    void set_local_damping(double alpha) override
+    {
+        settings_.damping = alpha;
+        solver_.set_local_damping(alpha);
+    }
     std::vector<ShearSpring> shear_springs() const override { return solver_.shear_springs(); }
     void set_shear_springs(const std::vector<ShearSpring>& springs) override { solver_.set_shear_springs(springs); }
     const EnergyBalance* energy() const override { return &solver_.energy(); }

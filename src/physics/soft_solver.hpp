@@ -37,6 +37,7 @@ public:
     void move_pile_to(int pile, Eigen::Vector2d position);
     void set_frictionless(bool frictionless) { frictionless_ = frictionless; }
     void set_time_step(double seconds) { settings_.time_step = seconds; }
+    void set_local_damping(double alpha) { settings_.damping = alpha; }
     // candidates: new pairs from the broad phase (duplicates and known pairs are fine), then those
     // whose bodies' boxes no longer overlap are dropped by `still_close(contact)`
     void add_candidates(std::vector<SoftContact>& fresh);

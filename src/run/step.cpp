@@ -75,8 +75,10 @@ void RunDiagnostics::close_row()
 
 void advance_step(RunContext& ctx)
 {
-    // solve contacts
+    // solve contacts, under the local damping of the stage: the preparation's or the drives'
     auto t = std::chrono::steady_clock::now();
+    const double damping = ctx.active_pile >= 0 ? ctx.scenario.solver.damping : ctx.scenario.preparation.damping;
+    if (damping != ctx.engine->settings().damping) ctx.engine->set_local_damping(damping);
     ctx.engine->step();
     ctx.step += 1;
     ctx.profile.threaded_steps += ctx.engine->last_step_threaded();

@@ -24,7 +24,7 @@ TEST_CASE("keys: docs/scenario-keys.md is what crushbox keys prints (run make do
     const std::string printed = keys_output("");
     CHECK(printed == read_text(source("docs/scenario-keys.md")));
     // every key of the documented example has its row, with its default and the method that reads it
-    CHECK(printed.find("| `solver.damping` | `0.7` |  | soft |") != std::string::npos);
+    CHECK(printed.find("| `solver.damping` | `0` |  | soft |") != std::string::npos);
     CHECK(printed.find("| `solver.velocity_iterations` | `8` |  | box2d |") != std::string::npos);
     CHECK(printed.find("| `piles.N.vertices` | `[]` | m | both | polygon |") != std::string::npos);
     CHECK(printed.find("| `sample.generate.radius_spread` |") != std::string::npos);

@@ -18,7 +18,9 @@ TEST_CASE("pile speed: constant to rounding while the automatic time step shrink
         const Result r = run_crushbox("run " + source("tests/scenario/files/tiny_drive.yaml") + " --quiet --out " + out +
                                       " --set solver.method=" + method + " --set solver.time_step=auto"
                                       " --set piles.0.advance_per_step=0 --set piles.0.speed=0.2 --set piles.0.depth=0.004"
-                                      " --set preparation.settle.max_time=0.15 --set output.series_every=0.0002");
+                                      " --set preparation.settle.max_time=0.15 --set output.series_every=0.0002"
+                                      // the paper's local damping: soft crushes in this small drive only under its drag
+                                      " --set solver.damping=0.7 --set solver.viscous_damping=0");
         INFO(r.output);
         REQUIRE(r.status == 0);
         // the condition: fragments made the step smaller during the drive

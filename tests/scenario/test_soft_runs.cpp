@@ -2,6 +2,7 @@
 // floor carries its weight, a drive runs, and threads do not change the files.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -73,7 +74,11 @@ TEST_CASE("soft: a pile drive through a small bed runs healthy and meets resista
     REQUIRE(r.status == 0);
     const Table series = read_csv(out + "/series.csv");
     REQUIRE(series.size() >= 3);
-    CHECK(series.num(series.size() - 1, "tip_N") > 0);
+    // the tip meets the bed on the way down (at 0.2 m/s under the default dashpot the few loose rows
+    // of this bed give way around it: the last row may read 0)
+    double most = 0;
+    for (std::size_t i = 0; i < series.size(); ++i) most = std::max(most, series.num(i, "tip_N"));
+    CHECK(most > 100);
 }
 
 namespace {
@@ -105,7 +110,7 @@ TEST_CASE("soft: one thread or two give the same files, byte for byte, on a pack
     // bed width 2 r + 49.5 pitch = 0.20195 m: the shifted rows 50 um off the right wall
     write_packed_bed(dir + "/packed.bed", 0.002, 50, 50, 0.202, 0.3);
     const std::string scenario = write_file(dir + "/packed.yaml", "name: soft_threads\n"
-        "solver: {method: soft, time_step: auto, threads_from: 1}\n"
+        "solver: {method: soft, time_step: auto, threads_from: 1, damping: 0.7, viscous_damping: 0}\n"
         "breakage: {strength_at_1mm: 2.0e5, max_coordination: 6, min_fragment_radius: 9.0e-4}\n"
         "container: {width: 0.202, height: 0.3}\n"
         "sample: {bed: packed.bed}\n"
@@ -138,6 +143,7 @@ TEST_CASE("soft: one thread or two give the same pile drive, crushes included")
         const Result r = run_crushbox("run " + source("tests/scenario/files/tiny_drive.yaml") + " --quiet --out " + out +
                                       " --set solver.method=soft --set solver.time_step=auto --set piles.0.depth=0.004"
                                       " --set piles.0.advance_per_step=0 --set piles.0.speed=0.2 --set preparation.settle.max_time=0.15"
+                                      " --set solver.damping=0.7 --set solver.viscous_damping=0"   // the paper's law: crushes
                                       " --set solver.threads_from=1 --set solver.threads=" + std::to_string(threads));
         INFO(r.output);
         REQUIRE(r.status == 0);

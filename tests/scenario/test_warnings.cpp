@@ -17,12 +17,12 @@ bool has(const Result& r, const std::string& text) { return r.output.find(text) 
 TEST_CASE("warnings: stiffness and damping under box2d change nothing, and say so")
 {
     const Result r = run_crushbox(quick + " --set material.normal_stiffness=1e5 --set container.normal_stiffness=1e5"
-                                          " --set piles.0.normal_stiffness=1e5 --set solver.damping=0");
+                                          " --set piles.0.normal_stiffness=1e5 --set solver.damping=0.5");
     CHECK(r.status == 0);
     CAPTURE(r.output);
     for (const char* key : {"material.normal_stiffness", "container.normal_stiffness", "piles.0.normal_stiffness", "solver.damping"})
         CHECK(has(r, std::string(": ") + key + ": solver.method is box2d, which ignores this key (only method soft reads it)"));
-    CHECK(has(r, "crushbox: warning: --set solver.damping=0: solver.damping:"));
+    CHECK(has(r, "crushbox: warning: --set solver.damping=0.5: solver.damping:"));
     // the resolved scenario still comes out on stdout
     CHECK(has(r, "velocity_iterations: 8"));
 }
