@@ -49,6 +49,7 @@ edge-nearest-point|src/physics/contact_geometry.hpp|    if (cross < 0) {|    if 
 soft-stops-on-overlap|src/physics/health.cpp|if (limits.method == Method::box2d && contacts.max_overlap_fraction|if (contacts.max_overlap_fraction|^health
 deep-not-counted|src/physics/soft_contact_forces.cpp|if (o.overlap_fraction > deep_overlap_fraction) ++my_deep;|;|^soft: deep
 crush-below-limit|src/physics/breakage_pass.cpp|if (r < model.min_crush_radius) continue;|;|^breakage pass
+one-damping-for-all-stages|src/run/step.cpp|ctx.active_pile >= 0 ? ctx.scenario.solver.damping : ctx.scenario.preparation.damping|ctx.scenario.solver.damping|^soft: preparation runs
 EOF
 )
 

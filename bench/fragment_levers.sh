@@ -1,0 +1,75 @@
+#!/usr/bin/env bash
+# bench/fragment_levers.sh: what keeping fragments to the paper's fifth generation costs and
+# changes, lever by lever (docs/breakage.md). The soft paper flat pile (scenarios/soft/flat_tip.yaml,
+# the paper's dynamic drive: local damping 0.7, 0.5 m/s) driven DEPTH from each bed with:
+#
+#   cutoff0.9       fragments under 0.9 mm dropped, each fragment its own inertia, 2e-6 s (the soft
+#                   paper set before fragments were kept)
+#   gen5_reference  fragments to the fifth generation (min_fragment_radius 9e-5 m), each its own
+#                   inertia, time_step auto (0.2 of the lightest disc's critical step): the reference
+#   gen5_scaled     the same fragments, those under 0.9 mm moving with a 0.9 mm disc's inertia, 2e-6 s
+#                   (the soft paper set now)
+#   comminution     nothing under the fifth generation is made: discs under 0.54 mm do not break
+#                   (min_crush_radius 5.4e-4 m, min_fragment_radius 0), scaled as gen5_scaled
+#
+# One row per (bed, lever) in results.csv: the mean tip and total resistance over the last WINDOW,
+# crushes, the highest generation, the particles at the end, the fines, the most deep overlaps in a
+# step, steps, wall time and the time per cm of drive. Runs already there are skipped.
+#
+#   bench/fragment_levers.sh --beds "A.bed B.bed" [--levers "..."] [--depth 0.05] [--window 0.01]
+#                            [--out runs/bench_fragment_levers] [--bin BINARY]
+set -euo pipefail
+beds="" levers="cutoff0.9 gen5_scaled comminution gen5_reference" depth=0.05 window=0.01
+out=runs/bench_fragment_levers bin=./build/crushbox
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --beds) beds=$2; shift 2 ;;
+    --levers) levers=$2; shift 2 ;;
+    --depth) depth=$2; shift 2 ;;
+    --window) window=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    --bin) bin=$2; shift 2 ;;
+    *) echo "fragment_levers: unknown option $1" >&2; exit 2 ;;
+  esac
+done
+[ -n "$beds" ] || { echo "fragment_levers: --beds is required (paper beds: scenarios/paper_bed.yaml)" >&2; exit 2; }
+mkdir -p "$out"
+results=$out/results.csv
+[ -f "$results" ] || echo "bed,lever,depth_m,window_m,tip_N,total_N,crushed,max_generation,particles_end,fines_kg,deep_overlaps_max,steps,wall_s,s_per_cm,machine" > "$results"
+machine="$(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
+
+for bed in $beds; do
+  for lever in $levers; do
+    case "$lever" in
+      cutoff0.9) extra=(--set breakage.min_fragment_radius=9e-4 --set solver.min_inertial_radius=0) ;;
+      gen5_reference) extra=(--set breakage.min_fragment_radius=9e-5 --set solver.min_inertial_radius=0
+                             --set solver.time_step=auto --set piles.0.advance_per_step=0 --set piles.0.speed=0.5) ;;
+      gen5_scaled) extra=(--set breakage.min_fragment_radius=9e-5 --set solver.min_inertial_radius=9e-4) ;;
+      comminution) extra=(--set breakage.min_fragment_radius=0 --set breakage.min_crush_radius=5.4e-4
+                          --set solver.min_inertial_radius=9e-4) ;;
+      *) echo "fragment_levers: unknown lever $lever" >&2; exit 2 ;;
+    esac
+    key="$(basename "$bed"),$lever,"
+    if grep -q "^$key" "$results"; then continue; fi
+    run=$out/$(basename "$bed" .bed)_$lever
+    echo "fragment_levers: $key$(date +%H:%M:%S)"
+    rm -rf "$run"
+    "$bin" run scenarios/soft/flat_tip.yaml --quiet --out "$run" --set sample.bed="$(realpath "$bed")" \
+      --set piles.0.depth="$depth" --set solver.threads=1 --set output.final_average="$window" \
+      --set output.series_every=0.0005 --set output.images=false --set output.vtk=false --set output.frames_at=[] \
+      "${extra[@]}" || continue
+    python3 - "$run" "$key" "$window" "$depth" "$machine" >> "$results" <<'PY'
+import sys
+run, key, window, depth, machine = sys.argv[1], sys.argv[2], float(sys.argv[3]), float(sys.argv[4]), sys.argv[5]
+s = {}
+for line in open(run + "/summary.yaml"):
+    k, _, v = line.strip().lstrip("- ").partition(": ")
+    if k not in s: s[k] = v
+wall = float(s["wall_s"])
+print(f"{key}{depth:g},{window:g},{float(s['final_tip_N']):.6g},{float(s['final_total_N']):.6g},{s['crushed']},"
+      f"{s['max_generation']},{s['particles_end']},{float(s['fines_kg']):.4g},{s['deep_overlaps_max']},{s['steps']},"
+      f"{wall:.1f},{wall / (depth * 100):.2f},\"{machine}\"")
+PY
+  done
+done
+echo "fragment_levers: rows in $results"
