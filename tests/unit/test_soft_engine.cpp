@@ -225,6 +225,29 @@ TEST_CASE("soft: a disc on a pile corner has one contact, on the tip face")
     CHECK(c.normal.x() == doctest::Approx(1 / std::sqrt(2.0)).epsilon(1e-9));   // from the disc to the corner
 }
 
+TEST_CASE("soft: a disc under the tip by its right corner has one contact, the tip face's")
+{
+    // the flat pile's bottom-right corner (0.03, 0) starts the right shaft edge. A disc 1 mm in from
+    // it and 2 mm below the tip is 2.24 mm from the corner, within its 3 mm radius, but the corner is
+    // part of the face it touches: one contact, the tip's, overlap 1 mm. (The nearest-point rule gave
+    // the shaft edge a second contact at its start vertex on the right corners only, where that edge
+    // starts, and none on the left, where the tip edge starts.)
+    auto e = make_soft_engine(soft(kSafeStep, 0.7, 0.0));
+    e->add_pile(0, flat_pile(0.03, 0.1), Vec(0.015, 0), ContactMaterial(0.7, kWallK, kWallK));
+    e->add_disc(disc_at(0, 0.029, -0.002, kRadius), disc_material());
+    e->step();
+    REQUIRE(e->contacts().size() == 1);
+    CHECK(e->contacts()[0].b.face == Face::tip);
+    CHECK(e->contacts()[0].normal_N == doctest::Approx(kDiscWall * 1e-3).epsilon(1e-6));
+    // and its mirror image by the left corner the same
+    auto m = make_soft_engine(soft(kSafeStep, 0.7, 0.0));
+    m->add_pile(0, flat_pile(0.03, 0.1), Vec(0.015, 0), ContactMaterial(0.7, kWallK, kWallK));
+    m->add_disc(disc_at(0, 0.001, -0.002, kRadius), disc_material());
+    m->step();
+    REQUIRE(m->contacts().size() == 1);
+    CHECK(m->contacts()[0].normal_N == doctest::Approx(kDiscWall * 1e-3).epsilon(1e-6));
+}
+
 TEST_CASE("soft: a small fragment whose centre is pressed past the pile's tip face, or the floor, is pushed back out")
 {
     // a 0.09 mm fragment (the paper's fifth generation) under the flat pile's tip (y = 0.01, the solid
