@@ -50,6 +50,7 @@ soft-stops-on-overlap|src/physics/health.cpp|if (limits.method == Method::box2d 
 deep-not-counted|src/physics/soft_contact_forces.cpp|if (o.overlap_fraction > deep_overlap_fraction) ++my_deep;|;|^soft: deep
 crush-below-limit|src/physics/breakage_pass.cpp|if (r < model.min_crush_radius) continue;|;|^breakage pass
 one-damping-for-all-stages|src/run/step.cpp|ctx.active_pile >= 0 ? ctx.scenario.solver.damping : ctx.scenario.preparation.damping|ctx.scenario.solver.damping|^soft: preparation runs
+soft-bed-not-relaxed|src/run/run.cpp|start.from_bed && !relaxes_bed(s) ?|start.from_bed ?|^beds: the soft method
 EOF
 )
 

@@ -104,8 +104,10 @@ void show_progress(RunContext& ctx, const char* quantity, const char* unit, cons
 void start_settle(RunContext& ctx, PreparationState& st)
 {
     // discs placed at rest are "slow" before they fall: judge speed only after the highest could land
+    // (a bed's discs lie on each other already: judged from the start)
     const double g = std::hypot(ctx.scenario.gravity[0], ctx.scenario.gravity[1]);
-    const double drop_s = g > 0 ? std::sqrt(2 * ground_surface(ctx.particles, 0, ctx.scenario.container.width) / g) : 0;
+    const bool placed = ctx.scenario.sample.source != SampleSource::bed;
+    const double drop_s = g > 0 && placed ? std::sqrt(2 * ground_surface(ctx.particles, 0, ctx.scenario.container.width) / g) : 0;
     st.settle_end_s = ctx.time_s + ctx.scenario.preparation.settle.max_time;
     st.judge_from_s = ctx.time_s + drop_s;
     st.stage = PrepStage::settle;
@@ -205,6 +207,11 @@ void start_compact(RunContext& ctx, PreparationState& st)
 
 } // namespace
 
+bool relaxes_bed(const Scenario& s)
+{
+    return s.sample.source == SampleSource::bed && s.solver.method == Method::soft && s.preparation.settle.max_time > 0;
+}
+
 double kinetic_energy(const Particles& p, double areal_density)
 {
     double e = 0;
@@ -236,7 +243,7 @@ void prepare_sample(RunContext& ctx, CsvWriter& csv, PreparationState& st, const
             warn_unsettled(ctx, st, "settling", "preparation.settle.max_time");
         }
         write_row(ctx, csv, false, st.balance);   // the bed as settling leaves it
-        if (c.enabled) start_compact(ctx, st);
+        if (c.enabled && ctx.scenario.sample.source != SampleSource::bed) start_compact(ctx, st);
         else st.stage = PrepStage::done;
     }
     if (st.stage == PrepStage::compact) {

@@ -36,6 +36,12 @@ struct PreparationState {
 // the length of the blocks the force balance is averaged over (s of simulated time)
 constexpr double balance_block_s = 2e-3;
 
+// Whether a run from a bed settles it first: with the soft method (unless settle.max_time is 0),
+// under preparation.damping until at rest, without compaction. A bed made by box2d holds the rigid
+// solver's overlaps, which soft contacts would release as springs into a drive without local
+// damping, launching surface discs at 1-2.5 m/s (docs/preparation.md); a soft bed is at rest at once.
+bool relaxes_bed(const Scenario& scenario);
+
 // Runs settle and compact on ctx.particles (already in the engine) from `state` on, writing
 // preparation.csv rows; `after_step` runs after every step that the stage goes on from.
 void prepare_sample(RunContext& ctx, CsvWriter& preparation_csv, PreparationState& state,

@@ -183,7 +183,8 @@ void run_scenario(const Scenario& s, const RunOptions& options)
 
     // the engine and the stages' state: new, or the checkpoint's
     PreparationState prep;
-    prep.stage = start.from_bed ? PrepStage::done : PrepStage::start;
+    // a bed is prepared; the soft method settles it first all the same (relaxes_bed, preparation.hpp)
+    prep.stage = start.from_bed && !relaxes_bed(s) ? PrepStage::done : PrepStage::start;
     DriveState drive;
     std::unique_ptr<Checkpoint> last;
     if (start.resuming) {

@@ -2,6 +2,8 @@
 // the same series; a bad bed stops the run with exit status 2 and the reason, writing nothing.
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 #include "run_binary.hpp"
 
 using namespace scenario_test;
@@ -79,4 +81,32 @@ TEST_CASE("beds: truncated, foreign, NaN and outside beds are bad input")
         CHECK(r.output.find(c.name + std::string(".bed")) != std::string::npos);
         CHECK_FALSE(fs::exists(out));
     }
+}
+
+TEST_CASE("beds: the soft method settles a box2d bed before its drive, the box2d method does not")
+{
+    // a box2d bed holds the rigid solver's overlaps; soft contacts would release them as springs
+    // into a drive without local damping (docs/preparation.md). A soft run from it settles it first,
+    // under preparation.damping, until at rest; settle.max_time 0 turns that off
+    const std::string dir = fresh_dir("beds_relax");
+    const std::string bed = dir + "/tiny.bed";
+    const Result made = run_crushbox("run " + source("tests/scenario/files/tiny_bed.yaml") + " --quiet --out " + dir +
+                                     "/prepare --set preparation.save_bed=" + bed);
+    REQUIRE(made.status == 0);
+    auto drive = [&](const std::string& name, const std::string& extra) {
+        const Result r = run_crushbox("run " + source("tests/scenario/files/tiny_from_bed.yaml") + " --quiet --out " + dir +
+                                      "/" + name + " --set sample.bed=" + bed + " --set piles.0.depth=0.002"
+                                      " --set piles.0.advance_per_step=0 --set solver.time_step=auto " + extra);
+        INFO(r.output);
+        REQUIRE(r.status == 0);
+        return read_csv(dir + "/" + name + "/preparation.csv");
+    };
+    const Table soft = drive("soft", "--set solver.method=soft");
+    REQUIRE(soft.size() >= 1);
+    const std::size_t last = soft.size() - 1;
+    for (std::size_t i = 0; i < soft.size(); ++i) CHECK(soft.rows[i][soft.col("stage")] == "settle");   // no compaction
+    CHECK(soft.num(last, "max_speed_m_s") < 1e-3);                // at rest
+    CHECK(std::abs(soft.num(last, "balance") - 1) <= 0.005);
+    CHECK(drive("soft_off", "--set solver.method=soft --set preparation.settle.max_time=0").size() == 0);
+    CHECK(drive("box2d", "").size() == 0);
 }
