@@ -16,8 +16,8 @@ from collections import defaultdict
 args = [a for a in sys.argv[1:] if not a.startswith("--")]
 path = args[0] if args else "bench/results/quasi_static.csv"
 rows = list(csv.DictReader(open(path)))
-SETTINGS = {"local0.7": "local damping 0.7 (PFC's, the paper's)", "local0.3": "local damping 0.3",
-            "dashpot": "no local damping, dashpot 0.2 (crushbox's default)", "box2d": "box2d (rigid contacts)"}
+SETTINGS = {"local0.7": "soft, local damping 0.7 (PFC's, the paper's)", "local0.3": "soft, local damping 0.3",
+            "dashpot": "soft, dashpot 0.2, no local damping (the default)", "box2d": "box2d (rigid contacts)"}
 
 
 def mean_se(xs):
