@@ -201,7 +201,9 @@ struct SettleSettings {
 
     template <class V> void describe(V& v)
     {
-        v("max_time", max_time, doc("s", "longest settling under gravity (simulated time)"));
+        v("max_time", max_time,
+          doc("s", "longest settling under gravity (simulated time); the soft method settles a sample.bed too "
+                   "before its drives (docs/preparation.md); 0: no settling"));
         v("speed_tolerance", speed_tolerance, doc("m/s", "at rest when the fastest disc is slower than this"));
         v("balance_tolerance", balance_tolerance,
           doc("", "and the container carries the discs' weight to within this fraction (mean over 2 ms); "
