@@ -211,6 +211,8 @@ public:
 
     const EngineSettings& settings() const override { return settings_; }
     void set_time_step(double seconds) override { settings_.time_step = seconds; }
+    // box2d has no local damping: the coefficient is only kept, so a stage sets it once, not every step
+    void set_local_damping(double alpha) override { settings_.damping = alpha; }
 
 private:
     // Box2D 2.4.1 has no const access to a fixture's user data: the read-outs walk the list as non-const
