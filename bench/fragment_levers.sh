@@ -11,15 +11,21 @@
 #                   (the soft paper set now)
 #   comminution     nothing under the fifth generation is made: discs under 0.54 mm do not break
 #                   (min_crush_radius 5.4e-4 m, min_fragment_radius 0), scaled as gen5_scaled
+#   gen5_multirate  the reference's fragments and inertia, in multi-rate levels (multirate_levels 6,
+#                   docs/multirate.md), time_step auto: the heaviest disc's step, each lighter one at
+#                   its own power-of-two fraction of it
+#   gen5_multirate_2e-6  the same at the soft paper set's fixed 2e-6 s
 #
 # One row per (bed, lever) in results.csv: the mean tip and total resistance over the last WINDOW,
 # crushes, the highest generation, the particles at the end, the fines, the most deep overlaps in a
 # step, steps, wall time and the time per cm of drive. Runs already there are skipped.
+# The beds are box2d beds (scenarios/paper_bed.yaml); under the drive's local damping 0.7 their
+# overlaps are damped as the drive starts, so they are not settled first (settle.max_time 0).
 #
 #   bench/fragment_levers.sh --beds "A.bed B.bed" [--levers "..."] [--depth 0.05] [--window 0.01]
 #                            [--out runs/bench_fragment_levers] [--bin BINARY]
 set -euo pipefail
-beds="" levers="cutoff0.9 gen5_scaled comminution gen5_reference" depth=0.05 window=0.01
+beds="" levers="cutoff0.9 gen5_scaled comminution gen5_reference gen5_multirate gen5_multirate_2e-6" depth=0.05 window=0.01
 out=runs/bench_fragment_levers bin=./build/crushbox
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -47,6 +53,9 @@ for bed in $beds; do
       gen5_scaled) extra=(--set breakage.min_fragment_radius=9e-5 --set solver.min_inertial_radius=9e-4) ;;
       comminution) extra=(--set breakage.min_fragment_radius=0 --set breakage.min_crush_radius=5.4e-4
                           --set solver.min_inertial_radius=9e-4) ;;
+      gen5_multirate) extra=(--set breakage.min_fragment_radius=9e-5 --set solver.min_inertial_radius=0 --set solver.multirate_levels=6
+                             --set solver.time_step=auto --set piles.0.advance_per_step=0 --set piles.0.speed=0.5) ;;
+      gen5_multirate_2e-6) extra=(--set breakage.min_fragment_radius=9e-5 --set solver.min_inertial_radius=0 --set solver.multirate_levels=6) ;;
       *) echo "fragment_levers: unknown lever $lever" >&2; exit 2 ;;
     esac
     key="$(basename "$bed"),$lever,"
@@ -56,7 +65,7 @@ for bed in $beds; do
     rm -rf "$run"
     "$bin" run scenarios/soft/flat_tip.yaml --quiet --out "$run" --set sample.bed="$(realpath "$bed")" \
       --set piles.0.depth="$depth" --set solver.threads=1 --set output.final_average="$window" \
-      --set output.series_every=0.0005 --set output.images=false --set output.vtk=false --set output.frames_at=[] \
+      --set output.series_every=0.0005 --set preparation.settle.max_time=0 --set output.images=false --set output.vtk=false --set output.frames_at=[] \
       "${extra[@]}" || continue
     python3 - "$run" "$key" "$window" "$depth" "$machine" >> "$results" <<'PY'
 import sys

@@ -51,6 +51,8 @@ deep-not-counted|src/physics/soft_contact_forces.cpp|if (o.overlap_fraction > de
 crush-below-limit|src/physics/breakage_pass.cpp|if (r < model.min_crush_radius) continue;|;|^breakage pass
 one-damping-for-all-stages|src/run/step.cpp|ctx.active_pile >= 0 ? ctx.scenario.solver.damping : ctx.scenario.preparation.damping|ctx.scenario.solver.damping|^soft: preparation runs
 soft-bed-not-relaxed|src/run/run.cpp|start.from_bed && !relaxes_bed(s) ?|start.from_bed ?|^beds: the soft method
+multirate-one-level-not-one-rate|src/physics/soft_solver.cpp|if (last_step_levels_ > 0) {|if (true) {|multi-rate
+multirate-damping-per-impulse|src/physics/soft_multirate.cpp|d.vy += j.fy * d.inv_mass;|d.vy += locally_damped(j.fy, d.vy, alpha) * d.inv_mass;|^multi-rate
 EOF
 )
 

@@ -72,8 +72,8 @@ bed_walls() { [ -f "$1" ] || { echo "| $2 | - | - |"; return; }; awk -F, -v m="$
   echo "**box2d**: \`scenarios/*.yaml\` as shipped (Box2D's rigid contacts, 8/3 iterations, time step 1.25e-5 s,"
   echo "advance 1e-5 m per step: the pile moves at 0.8 m/s), from \`scenarios/beds/paper.bed\`."
   echo "**soft**: \`scenarios/soft/*.yaml\` (the paper's linear contacts: discs 1e8 N/m, walls and piles 1e9, friction 0.7,"
-  echo "local damping 0.7; advance 1e-6 m per step at 2e-6 s, 0.5 m/s; fragments under 0.9 mm are fines:"
-  echo "see scenarios/soft/README.md), from \`scenarios/beds/paper_soft.bed\`."
+  echo "local damping 0.7; advance 1e-6 m per step at 2e-6 s, 0.5 m/s; fragments kept to the paper's fifth generation,"
+  echo "each with its own inertia at its own multi-rate step: see scenarios/soft/README.md), from \`scenarios/beds/paper_soft.bed\`."
   echo "Forces are N per metre of thickness, means over the last 3 cm of advance (\`output.final_average\`), ± the"
   echo "standard error of the series rows there (a lower bound: rows are correlated)."
   echo
@@ -130,6 +130,12 @@ bed_walls() { [ -f "$1" ] || { echo "| $2 | - | - |"; return; }; awk -F, -v m="$
   claim "second pile tip above the first's" final_tip_N second_pile second final_tip_N second_pile first
   claim "second pile shaft above the first's" final_outer_shaft_N second_pile second final_outer_shaft_N second_pile first
   claim "second pile crushes more than the first" crushed second_pile second crushed second_pile first
+  echo
+  echo "## Crushing counts"
+  echo
+  counted=()
+  for m in $methods; do for n in $scenarios; do counted+=("$n ($m)=$(run_of $m $n)"); done; done
+  python3 tools/reproduction_counts.py "${counted[@]}"
 } > docs/reproduction.md.new
 # keep what follows the generated part (hand-written sections below the marker)
 if [ -f docs/reproduction.md ] && grep -q '^<!-- end of generated part -->' docs/reproduction.md; then

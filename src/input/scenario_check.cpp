@@ -53,6 +53,9 @@ void check_solver(const SolverSettings& s, Checker& c)
     c.in_range("solver.damping", s.damping, 0.0, 0.999999, "a number in [0, 1)");
     c.in_range("solver.viscous_damping", s.viscous_damping, 0.0, 0.999999, "a fraction of critical in [0, 1)");
     c.non_negative("solver.min_inertial_radius", s.min_inertial_radius);
+    if (s.multirate_levels < 0 || s.multirate_levels > max_multirate_levels)
+        c.fail("solver.multirate_levels", std::to_string(s.multirate_levels) + " is not allowed (an integer from 0 to " +
+                                              std::to_string(max_multirate_levels) + ")");
     c.at_least("solver.threads", s.threads, 0);
     c.at_least("solver.threads_from", s.threads_from, 1);
     c.in_range("solver.max_overlap", s.max_overlap, 1e-6, 2.0, "a fraction of the smaller radius in (0, 2]");

@@ -62,6 +62,8 @@ struct TimeStep {
     double seconds = 1.0e-4;  // s, when not automatic
 };
 
+constexpr int max_multirate_levels = 10;   // solver.multirate_levels: at most 1,024 sub-steps a step
+
 struct SolverSettings {
     Method method = Method::box2d;    // box2d | soft
     TimeStep time_step;
@@ -73,6 +75,7 @@ struct SolverSettings {
     double damping = 0.0;             // soft: PFC local damping coefficient (docs/pile-speed.md: a drag on a driven bed)
     double viscous_damping = 0.2;     // soft: normal viscous damping, fraction of critical
     double min_inertial_radius = 0.0; // m, soft: smaller discs move with this radius's inertia; 0 = off
+    int multirate_levels = 0;         // soft: finer steps time_step / 2^L, L at most this, for light discs (docs/multirate.md); 0 = off
     int threads = 0;                  // soft: worker threads, 0 = all cores
     int threads_from = 50000;         // soft: candidate pairs from which a step is shared between threads
     double max_overlap = 1.0;         // box2d health: deepest disc-disc overlap allowed, fraction of the smaller radius
@@ -93,6 +96,10 @@ struct SolverSettings {
           doc("", "normal viscous damping of each contact, fraction of critical (LAMMPS-style; 0.2: restitution 0.53)").soft());
         v("min_inertial_radius", min_inertial_radius,
           doc("m", "smaller discs move with the inertia of a disc this size (gravity and breakage keep the true mass); 0 = off").soft());
+        v("multirate_levels", multirate_levels,
+          doc("", "multi-rate stepping: a disc whose stable step (safety x its critical step) is shorter than time_step moves at "
+                  "time_step / 2^L, L at most this many levels, and each contact at the finer level of its two discs "
+                  "(docs/multirate.md); 0 = one step for all").soft());
         v("threads", threads, doc("", "worker threads, 0 = all cores; results do not depend on it").soft());
         v("threads_from", threads_from,
           doc("contacts", "candidate contact pairs from which a step is shared between the threads (the paper drive's 6,500 discs, about 19,000 pairs, ran 1.2x faster on 2 idle cores but 3.3x slower with one core busy, so it stays on one thread)").soft());

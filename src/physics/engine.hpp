@@ -68,6 +68,9 @@ struct EngineSettings {
     double damping = 0.7;                 // soft: PFC local damping coefficient
     double viscous_damping = 0;           // soft: normal viscous damping, fraction of critical
     double min_inertial_radius = 0;       // m, soft: smaller discs move with this radius's inertia
+    int multirate_levels = 0;             // soft: at most this many levels of halved steps (docs/multirate.md)
+    double safety = 0.2;                  // soft: a disc's stable step is safety x sqrt(m / stiffest_contact)
+    double stiffest_contact = 0;          // N/m, soft: the stiffest contact any disc can make
     int threads = 1;                      // soft: worker threads
     std::size_t threads_from = 50000;     // soft: candidate pairs from which a step uses the threads
 };

@@ -34,6 +34,7 @@ struct SoftContact {
     double kn = 0, ks = 0, mu = 0, damping_c = 0;
     double half_compliance = 0;                // 1 / (2 ks), 0 without a shear spring: the spring's energy
     double inv_min_radius = 0;                 // two discs: 1 / the smaller radius
+    std::uint8_t level = 0;                    // multi-rate: taken every time_step / 2^level (SoftSolver)
     // the last step
     bool touching = false;
     Face face = Face::tip;                     // pile: the face (a corner of a tip face counts as tip)

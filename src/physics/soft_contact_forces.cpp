@@ -48,8 +48,9 @@ void SoftSolver::cache_law(SoftContact& c) const
 }
 
 // the geometry and force of one candidate, at x(t) with v(t - dt/2); writes only to c and out.
-// False when apart (the shear spring is released).
-[[gnu::always_inline]] inline bool SoftSolver::contact_force(SoftContact& c, ContactLoad& out) const
+// False when apart (the shear spring is released). `tau` (s) into a multi-rate step the walls and
+// piles have moved on by their velocity; `dt` is the contact's step (the shear spring's increment).
+[[gnu::always_inline]] inline bool SoftSolver::contact_force(SoftContact& c, ContactLoad& out, double dt, double tau) const
 {
     c.touching = false;
     const DiscState& A = discs_[c.slot_a];
@@ -69,14 +70,21 @@ void SoftSolver::cache_law(SoftContact& c) const
     }
     case BodyKind::wall: {
         const Box& w = walls_[c.key.b];
-        if (!disc_box_contact(A.x, A.y, ra, w.lo.x(), w.lo.y(), w.hi.x(), w.hi.y(), g)) { c.shear_N = 0; return false; }
+        Eigen::Vector2d lo = w.lo, hi = w.hi;
+        if (tau != 0) {
+            lo += tau * w.velocity;
+            hi += tau * w.velocity;
+        }
+        if (!disc_box_contact(A.x, A.y, ra, lo.x(), lo.y(), hi.x(), hi.y(), g)) { c.shear_N = 0; return false; }
         vbx = w.velocity.x(), vby = w.velocity.y();
         break;
     }
     case BodyKind::pile: {
         const Pile& p = piles_[c.key.b];
         const Edge& e = p.edges[c.key.feature];
-        const Eigen::Vector2d p0 = p.position + e.p0, seg = e.p1 - e.p0;
+        Eigen::Vector2d p0 = p.position + e.p0;
+        if (tau != 0) p0 = (p.position + tau * p.velocity) + e.p0;
+        const Eigen::Vector2d seg = e.p1 - e.p0;
         double t = 0;
         if (!disc_edge_contact(A.x, A.y, ra, p0.x(), p0.y(), seg.x(), seg.y(), g, t)) { c.shear_N = 0; return false; }
         c.face = t <= 0 && e.start_is_tip_corner ? Face::tip : e.face;
@@ -101,7 +109,7 @@ void SoftSolver::cache_law(SoftContact& c) const
     in.half_compliance = c.half_compliance;
     in.mu = frictionless_ ? 0.0 : c.mu;
     in.damping_c = c.damping_c;
-    in.dt = settings_.time_step;
+    in.dt = dt;
     in.shear_N = c.shear_N;
     const LinearContactForce f = linear_contact(in);
 
@@ -119,7 +127,7 @@ void SoftSolver::cache_law(SoftContact& c) const
     out.torque_b = rb_lever * f.shear_N;
     out.energy_J = f.energy_J;
     // a moving wall or pile works on a through the contact: -on_b . v_b dt
-    out.work_J = c.key.kind != BodyKind::disc ? -(out.fx * vbx + out.fy * vby) * settings_.time_step : 0.0;
+    out.work_J = c.key.kind != BodyKind::disc ? -(out.fx * vbx + out.fy * vby) * dt : 0.0;
     return true;
 }
 
@@ -158,12 +166,33 @@ inline void SoftSolver::apply(const SoftContact& c, const ContactLoad& o, double
     summary_.add_overlap(c.overlap_fraction, c.key.a, c.key.b);
 }
 
+// the multi-rate step's contact (soft_multirate.cpp), out of line
+bool SoftSolver::contact_force_at(SoftContact& c, ContactLoad& out, double dt, double tau) const
+{
+    return contact_force(c, out, dt, tau);
+}
+
+// a contact's part of the model's summary, as apply() adds it (the multi-rate step, from each
+// contact's last evaluation)
+void SoftSolver::summarize_contact(const SoftContact& c, const ContactLoad& o)
+{
+    if (!(c.normal_N > 0)) return;
+    summary_.add_force(c.normal_N);
+    add_contact(summary_.load[c.slot_a], c.normal_N, c.normal);
+    if (c.slot_b < 0) {
+        add_body_force(summary_, BodyRef{c.key.kind, c.key.b, c.face}, c.normal_N, Eigen::Vector2d(o.fx, o.fy));
+        return;
+    }
+    add_contact(summary_.load[c.slot_b], c.normal_N, c.normal);
+    summary_.add_overlap(c.overlap_fraction, c.key.a, c.key.b);
+}
+
 void SoftSolver::contact_forces_serial()
 {
     double work = 0;
     ContactLoad o;
     for (SoftContact& c : contacts_)
-        if (contact_force(c, o)) apply(c, o, work);
+        if (contact_force(c, o, settings_.time_step, 0.0)) apply(c, o, work);
     energy_.work_J += work;
 }
 
@@ -205,7 +234,7 @@ void SoftSolver::contact_forces_threaded()
         for (std::int64_t k = 0; k < m; ++k) {
             SoftContact& c = contacts_[k];
             ContactLoad& o = loads_[k];
-            o.touching = contact_force(c, o);
+            o.touching = contact_force(c, o, settings_.time_step, 0.0);
             o.two_discs = c.slot_b >= 0;
             o.normal_N = c.normal_N;
             o.nx = c.normal.x();

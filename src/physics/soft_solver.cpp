@@ -35,6 +35,7 @@ void SoftSolver::add_disc(const Disc& d, const ContactMaterial& m)
     slots_.add(d.id);
     discs_.push_back(b);
     sums_.push_back(DiscSum{});
+    levels_.push_back(std::uint8_t(level_of(b)));
     summary_current_ = false;
     reset_energy_ = true;
 }
@@ -44,6 +45,7 @@ std::size_t SoftSolver::remove_disc(std::int64_t id)
     const std::size_t hole = slots_.remove(id);
     SlotMap::fill_hole(discs_, hole);
     SlotMap::fill_hole(sums_, hole);
+    SlotMap::fill_hole(levels_, hole);
     contacts_stale_ = true;
     summary_current_ = false;
     reset_energy_ = true;
@@ -61,6 +63,18 @@ void SoftSolver::set_wall(Wall wall, Eigen::Vector2d lo, Eigen::Vector2d hi, con
     b.material = m;
     contacts_stale_ = true;   // a wall made again may have another material
     reset_energy_ = true;
+}
+
+// the least L at which time_step / 2^L is within the disc's stable step, safety x sqrt(m / k) with its
+// inertial mass on the stiffest contact (the rule of time_step: auto, time_step_choice.hpp), at most
+// multirate_levels
+int SoftSolver::level_of(const DiscState& d) const
+{
+    if (settings_.multirate_levels <= 0 || !(settings_.stiffest_contact > 0)) return 0;
+    const double stable = settings_.safety * std::sqrt(d.inertial_mass / settings_.stiffest_contact);
+    int level = 0;
+    while (level < settings_.multirate_levels && std::ldexp(settings_.time_step, -level) > stable) ++level;
+    return level;
 }
 
 void SoftSolver::remove_wall(Wall wall)
@@ -193,10 +207,20 @@ void SoftSolver::integrate(bool parallel)
 void SoftSolver::step()
 {
     if (contacts_stale_) refresh_contacts();
+    begin_summary(discs_.size(), int(piles_.size()), summary_);
+    // multi-rate only where a contact needs a finer step (soft_multirate.cpp), on one thread
+    if (settings_.multirate_levels > 0) {
+        last_step_levels_ = assign_contact_levels();
+        if (last_step_levels_ > 0) {
+            last_step_threaded_ = false;
+            step_multirate(last_step_levels_);
+            finish_step();
+            return;
+        }
+    }
     // threads pay only on large scenes (solver.threads_from)
     const bool threaded = this->threaded();
     last_step_threaded_ = threaded;
-    begin_summary(discs_.size(), int(piles_.size()), summary_);
     if (threaded) contact_forces_threaded();
     else {
         std::fill(sums_.begin(), sums_.end(), DiscSum{});
@@ -206,6 +230,12 @@ void SoftSolver::step()
     for (const DiscSum& f : sums_) elastic += f.elastic_J;
     energy_.elastic_J = elastic;
     integrate(threaded);
+    finish_step();
+}
+
+// the energy reference, the summary's validity, and the walls and piles on their targets
+void SoftSolver::finish_step()
+{
     if (reset_energy_) {
         double scale = 0;
         const double g = gravity_.norm();

@@ -9,6 +9,11 @@
 // Every sum is taken in an order fixed by the contacts' keys and the disc slots, never by threads
 // or by the broad phase's history, so results do not depend on solver.threads and a resumed run
 // repeats an uninterrupted one.
+//
+// Multi-rate (solver.multirate_levels, docs/multirate.md; soft_multirate.cpp): a disc whose stable
+// step is shorter than the step moves at step / 2^L, and each contact is taken at the finer level of
+// its two discs, its impulse given to both at its own instants (an asynchronous leapfrog). A step
+// whose contacts are all at level 0 is the one-rate step above, bit for bit.
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
@@ -36,7 +41,11 @@ public:
     void move_wall_to(Wall wall, Eigen::Vector2d centre);
     void move_pile_to(int pile, Eigen::Vector2d position);
     void set_frictionless(bool frictionless) { frictionless_ = frictionless; }
-    void set_time_step(double seconds) { settings_.time_step = seconds; }
+    void set_time_step(double seconds)
+    {
+        settings_.time_step = seconds;
+        for (std::size_t i = 0; i < discs_.size(); ++i) levels_[i] = level_of(discs_[i]);
+    }
     void set_local_damping(double alpha) { settings_.damping = alpha; }
     // candidates: new pairs from the broad phase (duplicates and known pairs are fine), then those
     // whose bodies' boxes no longer overlap are dropped by `still_close(contact)`
@@ -60,6 +69,10 @@ public:
     Eigen::Vector2d velocity(std::size_t slot) const { return {discs_[slot].vx, discs_[slot].vy}; }
     double spin(std::size_t slot) const { return discs_[slot].w; }
     double radius(std::size_t slot) const { return discs_[slot].r; }
+    // the disc's multi-rate level: it moves at time_step / 2^level (0 without multirate_levels)
+    int level(std::size_t slot) const { return levels_[slot]; }
+    // the finest level of the last step's contacts: it had 2^level sub-steps
+    int last_step_levels() const { return last_step_levels_; }
     bool has_wall(Wall wall) const { return walls_[int(wall)].present; }
     Eigen::Vector2d wall_centre(Wall wall) const { return 0.5 * (walls_[int(wall)].lo + walls_[int(wall)].hi); }
     Eigen::Vector2d wall_lo(Wall wall) const { return walls_[int(wall)].lo; }
@@ -100,13 +113,20 @@ private:
 
     // the contact walk (soft_contact_forces.cpp)
     void cache_law(SoftContact& c) const;
-    bool contact_force(SoftContact& c, ContactLoad& out) const;
+    // at the step's start, or `tau` s into it (multi-rate sub-steps: walls and piles moved on), over `dt` s
+    bool contact_force(SoftContact& c, ContactLoad& out, double dt, double tau) const;
+    bool contact_force_at(SoftContact& c, ContactLoad& out, double dt, double tau) const;
     void apply(const SoftContact& c, const ContactLoad& load, double& work);
     void add_body_side(const SoftContact& c, const ContactLoad& load, double& work);
     void contact_forces_serial();
     void contact_forces_threaded();
     void build_incidence();
     void integrate(bool parallel);
+    void finish_step();
+    // multi-rate (soft_multirate.cpp): each contact's level; the finest one
+    int assign_contact_levels();
+    void step_multirate(int top);
+    void summarize_contact(const SoftContact& c, const ContactLoad& load);
 
     // one disc: the first cache line holds what a contact and the broad phase read
     struct DiscState {
@@ -120,6 +140,7 @@ private:
         double kn = 0, ks = 0, mu = 0; // N/m, N/m, friction
     };
     void refresh_contacts();
+    int level_of(const DiscState& d) const;
 
     EngineSettings settings_;
     Eigen::Vector2d gravity_;
@@ -134,7 +155,16 @@ private:
         double torque = 0;              // N m
         double elastic_J = 0;           // J, the springs of the contacts where the disc is a
     };
-    std::vector<DiscSum> sums_;                     // by slot
+    std::vector<DiscSum> sums_;                     // by slot (multi-rate: impulses, N s and N m s)
+    std::vector<std::uint8_t> levels_;              // by slot: the disc's multi-rate level
+    // multi-rate step: the contacts of each level in key order, each disc's sub-step, the discs to kick
+    std::vector<std::vector<std::uint32_t>> by_level_;
+    std::vector<std::int32_t> sub_step_;            // by slot
+    std::vector<std::vector<std::uint32_t>> fine_discs_;   // the discs of each level above 0
+    std::vector<DiscSum> forces_;                   // by slot: the forces of the contacts taken this sub-step, N and N m
+    std::vector<std::uint32_t> kicks_;
+    std::vector<std::uint8_t> kicked_;              // by slot
+    int last_step_levels_ = 0;
     std::array<Box, 4> walls_{};
     std::vector<Pile> piles_;
     std::vector<SoftContact> contacts_;             // sorted by key

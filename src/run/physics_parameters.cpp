@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <thread>
 
+#include "physics/critical_time_step.hpp"
+
 namespace crushbox {
 
 ContactMaterial disc_material(const Scenario& s)
@@ -24,9 +26,19 @@ EngineSettings engine_settings(const Scenario& s, double time_step)
     es.damping = s.solver.damping;
     es.viscous_damping = s.solver.viscous_damping;
     es.min_inertial_radius = s.solver.min_inertial_radius;
+    es.multirate_levels = s.solver.method == Method::soft ? s.solver.multirate_levels : 0;
+    es.safety = s.solver.safety;
+    es.stiffest_contact = soft_stiffest_contact(s);
     es.threads_from = std::size_t(s.solver.threads_from);
     es.threads = s.solver.threads > 0 ? s.solver.threads : int(std::max(1u, std::thread::hardware_concurrency()));
     return es;
+}
+
+double soft_stiffest_contact(const Scenario& s)
+{
+    std::vector<Stiffness> others{{s.container.normal_stiffness, s.container.shear_stiffness}};
+    for (const PileSpec& p : s.piles) others.push_back({p.normal_stiffness, p.shear_stiffness});
+    return stiffest_contact({s.material.normal_stiffness, s.material.shear_stiffness}, others);
 }
 
 BreakageModel breakage_model(const Scenario& s)

@@ -18,6 +18,9 @@ ContactMaterial pile_material(const PileSpec& pile);
 StrengthModel strength_model(const Scenario& scenario);
 BreakageModel breakage_model(const Scenario& scenario);
 
+// N/m: the stiffest contact a disc can make, with another disc, the container or a pile (soft)
+double soft_stiffest_contact(const Scenario& scenario);
+
 // the engine's settings at `time_step` (s); solver.threads 0 is all cores (results do not depend on it)
 EngineSettings engine_settings(const Scenario& scenario, double time_step);
 

@@ -114,15 +114,17 @@ std::vector<Problem> check_start(const Scenario& s, const SourceMap& where)
         return problems;   // the run reports it, with its line
     }
     const TimeStepChoice c = choose_time_step(s, discs);
-    if (!(c.critical_s > 0 && c.seconds > c.critical_s)) return problems;
+    const double finest = std::ldexp(c.seconds, -s.solver.multirate_levels);   // docs/multirate.md
+    if (!(c.critical_s > 0 && finest > c.critical_s)) return problems;
     // the critical step to three digits, rounded down for the limit
     const double unit = std::pow(10.0, std::floor(std::log10(c.critical_s)) - 2);
     const std::string critical = format_number(std::floor(c.critical_s / unit) * unit);
+    const std::string levels = s.solver.multirate_levels > 0 ? " / 2^" + std::to_string(s.solver.multirate_levels) + " levels" : "";
     problems.push_back(where.at("solver.time_step",
-                                format_number(c.seconds) + " s is above the critical step sqrt(m / k) = " + critical +
+                                format_number(c.seconds) + " s" + levels + " is above the critical step sqrt(m / k) = " + critical +
                                     " s of the lightest disc (radius " + format_number(c.smallest_radius_m) +
                                     " m) on its stiffest contact: the soft method's explicit integration would be "
-                                    "unstable; at most " + critical + " s, or time_step: auto (solver.safety x the critical step)"));
+                                    "unstable; at most " + critical + " s" + (levels.empty() ? "" : " x 2^" + std::to_string(s.solver.multirate_levels)) + ", or time_step: auto (solver.safety x the critical step)"));
     return problems;
 }
 

@@ -20,19 +20,33 @@ double smallest_radius(const Particles& p)
     return r;
 }
 
+double largest_radius(const Particles& p)
+{
+    double r = 0;
+    for (double x : p.radius) r = std::max(r, x);
+    return r;
+}
+
 TimeStepChoice soft_choice(const Scenario& s, const Particles& present)
 {
     TimeStepChoice c;
     const double r = smallest_radius(present);
     double inertial_r = std::max(r, s.solver.min_inertial_radius);
     if (!std::isfinite(inertial_r)) inertial_r = s.sample.generate.radius;   // no discs: any step will do
-    std::vector<Stiffness> others{{s.container.normal_stiffness, s.container.shear_stiffness}};
-    for (const PileSpec& p : s.piles) others.push_back({p.normal_stiffness, p.shear_stiffness});
-    const double k = stiffest_contact({s.material.normal_stiffness, s.material.shear_stiffness}, others);
+    const double k = soft_stiffest_contact(s);
     const double mass = s.material.density * s.material.thickness * disc_area(inertial_r);
     c.critical_s = critical_time_step(mass, k);
     c.smallest_radius_m = inertial_r;
     c.seconds = s.solver.safety * c.critical_s;
+    c.levels = s.solver.multirate_levels;
+    if (c.levels > 0 && std::isfinite(r)) {
+        // multi-rate (docs/multirate.md): the step of the heaviest disc, unless the lightest would then
+        // need more levels than there are
+        const double heaviest_r = std::max(largest_radius(present), s.solver.min_inertial_radius);
+        const double heaviest = s.solver.safety * critical_time_step(s.material.density * s.material.thickness * disc_area(heaviest_r), k);
+        c.seconds = std::min(heaviest, std::ldexp(c.seconds, c.levels));
+        c.largest_radius_m = heaviest_r;
+    }
     return c;
 }
 
@@ -58,6 +72,11 @@ TimeStepChoice box2d_choice(const Scenario& s, const Particles& present)
 std::string TimeStepChoice::explain() const
 {
     if (!automatic) return "time_step " + format_number(seconds) + " s (given)";
+    if (critical_s > 0 && largest_radius_m > 0)
+        return "time_step auto = " + format_number(seconds) + " s (a disc of radius " + format_number(largest_radius_m) +
+               " m), down to " + format_number(std::ldexp(seconds, -levels)) + " s in " + std::to_string(levels) +
+               " multi-rate levels (critical step " + format_number(critical_s) + " s of a disc of radius " +
+               format_number(smallest_radius_m) + " m)";
     if (critical_s > 0)
         return "time_step auto = " + format_number(seconds) + " s (critical step " + format_number(critical_s) +
                " s of a disc of radius " + format_number(smallest_radius_m) + " m)";

@@ -5,7 +5,8 @@
 //
 // soft:  safety x the critical step sqrt(m / k) of the lightest disc present (moving with the
 //        inertia of at least solver.min_inertial_radius) on its stiffest possible contact
-//        (src/physics/critical_time_step.hpp).
+//        (src/physics/critical_time_step.hpp). With solver.multirate_levels L, that of the heaviest
+//        disc, at most 2^L x the lightest's (docs/multirate.md).
 // box2d: a rigid contact behaves like a spring of velocity_iterations m / dt^2 (README, How it
 //        works): a pile pushes P dt^2 / (iterations m) into a disc before the contact carries P. The
 //        step is the largest at which that is at most box2d_sink_fraction of the smallest disc's
@@ -26,6 +27,8 @@ struct TimeStepChoice {
     bool automatic = false;
     double critical_s = 0;          // s, soft: the critical step; box2d: 0
     double smallest_radius_m = 0;   // m, the disc the choice was made for (its inertial radius, soft)
+    int levels = 0;                 // soft: solver.multirate_levels; the finest step is seconds / 2^levels
+    double largest_radius_m = 0;    // m, soft, auto with levels: the disc the coarsest step is for
     std::string explain() const;    // one line for run.yaml
 };
 

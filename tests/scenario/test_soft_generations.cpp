@@ -19,13 +19,8 @@ TEST_CASE("soft: fragments to the fifth generation break again, each crush dropp
     const std::string dir = fresh_dir("soft_generations");
     write_packed_bed(dir + "/packed.bed", 0.002, 30, 12, 0.122, 0.1);
     const double min_fragment = 9e-5;   // m: the R/2 line of a 2 mm disc to its fourth generation (0.125 mm)
-    const std::string scenario = write_file(dir + "/packed.yaml", "name: soft_generations\n"
-        "solver: {method: soft, time_step: auto, min_inertial_radius: 3.0e-4}\n"
-        "breakage: {strength_at_1mm: 2.0e5, max_coordination: 6, min_fragment_radius: 9.0e-5}\n"
-        "container: {width: 0.122, height: 0.1}\n"
-        "sample: {bed: packed.bed}\n"
-        "piles:\n  - {name: p, shape: flat, width: 0.02, x: 0.061, start_gap: 0.0002, depth: 0.003, speed: 0.2}\n"
-        "output: {series_every: 0.0002, final_average: 0.001, images: false, vtk: false}\n");
+    const std::string scenario = write_file(dir + "/packed.yaml", packed_scenario("soft_generations", ", min_inertial_radius: 3.0e-4",
+                                                                                 ", min_fragment_radius: 9.0e-5", 0.122, 0.1, 0.003));
     const std::string out = dir + "/run";
     const Result run = run_crushbox("run " + scenario + " --quiet --out " + out);
     INFO(run.output);
@@ -61,4 +56,35 @@ TEST_CASE("soft: fragments to the fifth generation break again, each crush dropp
     double row_max = 0;
     for (std::size_t i = 0; i < series.size(); ++i) row_max = std::max(row_max, series.num(i, "deep_overlaps"));
     CHECK(row_max <= number_after(summary, "deep_overlaps_max: "));
+}
+
+TEST_CASE("soft: multi-rate levels leave a scene of one level as it was, file for file, and step fragments finer")
+{
+    // the packed bed of equal 2 mm discs, time_step auto: with breakage off every disc needs the same
+    // step, so solver.multirate_levels changes nothing (docs/multirate.md: a one-level step is the
+    // one-rate step bit for bit); with breakage on, fragments appear below the discs' step and move
+    // at finer levels: the run stays healthy, keeps crushing fragments, and its series differ
+    const std::string dir = fresh_dir("soft_multirate");
+    write_packed_bed(dir + "/packed.bed", 0.002, 30, 12, 0.122, 0.1);
+    const std::string scenario = write_file(dir + "/packed.yaml", packed_scenario("soft_multirate", "", ", min_fragment_radius: 9.0e-5",
+                                                                                 0.122, 0.1, 0.002, "preparation: {settle: {max_time: 0}}\n"));
+    auto run = [&](const std::string& name, const std::string& sets) {
+        const Result r = run_crushbox("run " + scenario + " --quiet --out " + dir + "/" + name + " " + sets);
+        INFO(r.output);
+        REQUIRE(r.status == 0);
+        return dir + "/" + name;
+    };
+    const std::string one = run("one", "--set breakage.enabled=false");
+    const std::string levels = run("levels", "--set breakage.enabled=false --set solver.multirate_levels=6");
+    CHECK(without_column(one + "/series.csv", "wall_s") == without_column(levels + "/series.csv", "wall_s"));
+    CHECK(read_text(one + "/particles_final.csv") == read_text(levels + "/particles_final.csv"));
+
+    const std::string crushing_one = run("crushing_one", "--set solver.min_inertial_radius=3.0e-4");
+    const std::string crushing = run("crushing", "--set solver.multirate_levels=6");
+    CHECK(read_text(crushing + "/run.yaml").find("multi-rate levels") != std::string::npos);   // the step line says so
+    const Table crushes = read_csv(crushing + "/crush_events.csv");
+    int generation_max = 0;
+    for (std::size_t i = 0; i < crushes.size(); ++i) generation_max = std::max(generation_max, int(crushes.num(i, "generation")));
+    CHECK(generation_max >= 3);
+    CHECK(without_column(crushing_one + "/series.csv", "wall_s") != without_column(crushing + "/series.csv", "wall_s"));
 }
