@@ -15,6 +15,7 @@
 #                   docs/multirate.md), time_step auto: the heaviest disc's step, each lighter one at
 #                   its own power-of-two fraction of it
 #   gen5_multirate_2e-6  the same at the soft paper set's fixed 2e-6 s
+#   gen5_multirate_judged  the same, each finer disc judged at its own sub-steps (breakage.judge_sub_steps)
 #
 # One row per (bed, lever) in results.csv: the mean tip and total resistance over the last WINDOW,
 # crushes, the highest generation, the particles at the end, the fines, the most deep overlaps in a
@@ -25,7 +26,7 @@
 #   bench/fragment_levers.sh --beds "A.bed B.bed" [--levers "..."] [--depth 0.05] [--window 0.01]
 #                            [--out runs/bench_fragment_levers] [--bin BINARY]
 set -euo pipefail
-beds="" levers="cutoff0.9 gen5_scaled comminution gen5_reference gen5_multirate gen5_multirate_2e-6" depth=0.05 window=0.01
+beds="" levers="cutoff0.9 gen5_scaled comminution gen5_reference gen5_multirate gen5_multirate_2e-6 gen5_multirate_judged" depth=0.05 window=0.01
 out=runs/bench_fragment_levers bin=./build/crushbox
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -56,6 +57,8 @@ for bed in $beds; do
       gen5_multirate) extra=(--set breakage.min_fragment_radius=9e-5 --set solver.min_inertial_radius=0 --set solver.multirate_levels=6
                              --set solver.time_step=auto --set piles.0.advance_per_step=0 --set piles.0.speed=0.5) ;;
       gen5_multirate_2e-6) extra=(--set breakage.min_fragment_radius=9e-5 --set solver.min_inertial_radius=0 --set solver.multirate_levels=6) ;;
+      gen5_multirate_judged) extra=(--set breakage.min_fragment_radius=9e-5 --set solver.min_inertial_radius=0 --set solver.multirate_levels=6
+                                    --set breakage.judge_sub_steps=true) ;;
       *) echo "fragment_levers: unknown lever $lever" >&2; exit 2 ;;
     esac
     key="$(basename "$bed"),$lever,"

@@ -3,7 +3,7 @@
 # the resistance depends on the speed (docs/pile-speed.md); fragments kept to the paper's fifth generation.
 name: open_pile_soft
 solver: {method: soft, time_step: 2.0e-6, damping: 0.7, viscous_damping: 0, multirate_levels: 6}
-breakage: {min_fragment_radius: 9.0e-5}
+breakage: {min_fragment_radius: 9.0e-5, judge_sub_steps: true}
 sample: {bed: ../beds/paper_soft.bed}
 piles:
   - {name: open, shape: open, width: 0.03, wall_thickness: 0.001, x: 0.20, depth: 0.45, advance_per_step: 1.0e-6}

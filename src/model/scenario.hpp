@@ -135,6 +135,7 @@ struct BreakageSettings {
     double min_crush_radius = 0.0;         // m, 0 = off
     Orientation orientation = Orientation::split;
     int every = 1;                         // steps between breakage passes
+    bool judge_sub_steps = false;          // soft multi-rate: fine discs judged at their own sub-steps (docs/multirate.md)
 
     template <class V> void describe(V& v)
     {
@@ -148,6 +149,10 @@ struct BreakageSettings {
                    "docs/breakage.md); 0 = off"));
         v("orientation", orientation, doc("", "split: crack plane along the load, the two large halves either side; along: rotated 90 degrees").choice(choice_list<Orientation>()));
         v("every", every, doc("", "steps between breakage passes"));
+        v("judge_sub_steps", judge_sub_steps,
+          doc("", "with solver.multirate_levels: a disc on a finer level is judged on the most critical of its own "
+                  "sub-steps (at most max_coordination loaded contacts, the largest P1), not only on its contacts as "
+                  "the step ends (docs/multirate.md)").soft());
     }
 };
 

@@ -71,6 +71,7 @@ struct EngineSettings {
     int multirate_levels = 0;             // soft: at most this many levels of halved steps (docs/multirate.md)
     double safety = 0.2;                  // soft: a disc's stable step is safety x sqrt(m / stiffest_contact)
     double stiffest_contact = 0;          // N/m, soft: the stiffest contact any disc can make
+    int judge_sub_steps = -1;             // soft multi-rate: max_coordination, to keep a finer disc's most critical sub-step; -1 = off
     int threads = 1;                      // soft: worker threads
     std::size_t threads_from = 50000;     // soft: candidate pairs from which a step uses the threads
 };

@@ -17,7 +17,9 @@
 // impulse that resists the motion and take it from every one that drives it).
 //
 // One thread, in key order at every instant, so the files do not depend on solver.threads. The
-// step's summary is taken from each contact's last evaluation.
+// step's summary is taken from each contact's last evaluation; with breakage.judge_sub_steps, a disc
+// on a finer level that had at most max_coordination loaded contacts at one of its own sub-steps is
+// summarised by the one of those with the largest P1, so that breakage judges it as often as it moves.
 #include <algorithm>
 #include <cmath>
 
@@ -60,6 +62,12 @@ void SoftSolver::step_multirate(int top)
     kicks_.clear();
     std::fill(sums_.begin(), sums_.end(), DiscSum{});
     forces_.assign(n, DiscSum{});
+    const int judged = settings_.judge_sub_steps;   // max_coordination, or -1
+    if (judged >= 0) {
+        instant_load_.assign(n, LoadState{});
+        critical_load_.assign(n, LoadState{});
+        critical_found_.assign(n, 0);
+    }
 
     double work = 0, gravity_work = 0;
     // a disc's position at sub-step s: it drifted at its velocity since it was last brought up to date
@@ -101,6 +109,7 @@ void SoftSolver::step_multirate(int top)
                 fa.fx -= o.fx;
                 fa.fy -= o.fy;
                 fa.torque += o.torque_a;
+                if (judged >= 0) add_contact(instant_load_[a], c.normal_N, c.normal);
                 to_kick(a);
                 if (c.slot_b < 0) {
                     work += o.work_J;
@@ -115,6 +124,7 @@ void SoftSolver::step_multirate(int top)
                 fb.fx += o.fx;
                 fb.fy += o.fy;
                 fb.torque += o.torque_b;
+                if (judged >= 0) add_contact(instant_load_[b], c.normal_N, c.normal);
                 to_kick(b);
             }
         }
@@ -137,7 +147,17 @@ void SoftSolver::step_multirate(int top)
                 j.fx += step * (d.mass * g.x() + (locally_damped(fx, d.vx, alpha) - fx));
                 j.fy += step * (d.mass * g.y() + (locally_damped(fy, d.vy, alpha) - fy));
                 j.torque += step * (locally_damped(f.torque, d.w, alpha) - f.torque);
+                // every contact of the disc was taken now: its load, if breakage could judge it, and the
+                // largest such P1 of the step is what the breakage pass will see
+                if (judged >= 0 && own > 0) {
+                    const LoadState& now = instant_load_[i];
+                    if (now.coordination <= judged && now.p1 > critical_load_[i].p1) {
+                        critical_load_[i] = now;
+                        critical_found_[i] = 1;
+                    }
+                }
             }
+            if (judged >= 0) instant_load_[i] = LoadState{};
             d.vx += j.fx * d.inv_mass;
             d.vy += j.fy * d.inv_mass;
             d.w += j.torque * d.inv_inertia;
@@ -161,6 +181,10 @@ void SoftSolver::step_multirate(int top)
         summarize_contact(contacts_[k], loads_[k]);
         elastic += loads_[k].energy_J;
     }
+    // a finer disc that could break at one of its sub-steps is judged on the most critical of them
+    if (judged >= 0)
+        for (std::size_t i = 0; i < n; ++i)
+            if (critical_found_[i]) summary_.load[i] = critical_load_[i];
     energy_.kinetic_J = kinetic;
     energy_.elastic_J = elastic;
     energy_.work_J += work + gravity_work;

@@ -162,6 +162,9 @@ private:
     std::vector<std::int32_t> sub_step_;            // by slot
     std::vector<std::vector<std::uint32_t>> fine_discs_;   // the discs of each level above 0
     std::vector<DiscSum> forces_;                   // by slot: the forces of the contacts taken this sub-step, N and N m
+    // breakage.judge_sub_steps: a finer disc's load at this sub-step, and its most critical one so far
+    std::vector<LoadState> instant_load_, critical_load_;   // by slot
+    std::vector<std::uint8_t> critical_found_;      // by slot
     std::vector<std::uint32_t> kicks_;
     std::vector<std::uint8_t> kicked_;              // by slot
     int last_step_levels_ = 0;

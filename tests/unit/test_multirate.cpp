@@ -11,6 +11,7 @@
 #include "box2d/engines.hpp"
 #include "model/particles.hpp"
 #include "model/pile_geometry.hpp"
+#include "physics/contact_summary.hpp"
 #include "physics/engine.hpp"
 #include "soft_engine_support.hpp"
 #include "test_support.hpp"
@@ -187,4 +188,41 @@ TEST_CASE("multi-rate: a heavy disc hitting a light fragment keeps the momentum 
     const double v1_after = ((m1 - m2) * v1 + 2 * m2 * v2) / (m1 + m2), v2_after = ((m2 - m1) * v2 + 2 * m1 * v1) / (m1 + m2);
     CHECK(p.vx[0] == doctest::Approx(v1_after).epsilon(1e-3));
     CHECK(p.vx[1] == doctest::Approx(v2_after).epsilon(1e-2));
+}
+
+TEST_CASE("multi-rate: with judge_sub_steps a fragment is judged on its most loaded sub-step, as a one-rate run at its step would")
+{
+    // a 0.2 mm fragment at 0.3 m/s hits a paper disc at rest, no gravity: the contact lasts
+    // pi sqrt(m_eff / k) = 7.9e-6 s, two of the paper disc's steps. The largest P1 breakage could
+    // see on the fragment (its load in the step's summary) over the impact: a one-rate run at the
+    // fragment's step sees every sub-step; multi-rate sees each step's end, or with judge_sub_steps
+    // (breakage.max_coordination 3) the most loaded of the fragment's own sub-steps. Measured: fine
+    // 37.49 N, at the step's end 29.9 N, judged at the sub-steps 37.49 N.
+    const double dt = stable_step(kRadius);
+    const double gap = 1.6e-6;   // m: the impact's peak falls between two of the paper disc's step ends
+    auto peak = [&](const EngineSettings& s) {
+        auto e = make_soft_engine(s);
+        const std::vector<Disc> discs{disc_at(0, 0, 0, kFragment, 0.3, 0), disc_at(1, kFragment + kRadius + gap, 0, kRadius)};
+        Particles p;
+        for (const Disc& d : discs) {
+            e->add_disc(d, disc_material());
+            p.add(d);
+        }
+        ContactSummary summary;
+        double most = 0;
+        for (long long i = 0, steps = std::llround(1e-4 / s.time_step); i < steps; ++i) {
+            e->step();
+            e->summarize(p, 0, summary);
+            if (summary.load[0].coordination <= 3) most = std::max(most, summary.load[0].p1);
+        }
+        return most;
+    };
+    const double fine = peak(soft(dt / 16, 0.0, 0.0));
+    EngineSettings at_end = multirate(dt, 0.0, 6, 0.0);
+    EngineSettings judged = at_end;
+    judged.judge_sub_steps = 3;
+    const double end = peak(at_end), sub = peak(judged);
+    REQUIRE(fine > 10);   // N: v sqrt(k m_eff) = 0.3 x sqrt(5e7 x 3.1e-4) = 37.5
+    CHECK(sub == doctest::Approx(fine).epsilon(0.02));
+    CHECK(end < 0.9 * fine);
 }
