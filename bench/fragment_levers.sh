@@ -47,18 +47,20 @@ machine="$(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | s
 
 for bed in $beds; do
   for lever in $levers; do
+    # every lever sets each of these keys, whatever the scenario file says
+    one_rate=(--set solver.multirate_levels=0 --set breakage.judge_sub_steps=false)
+    multi_rate=(--set solver.multirate_levels=6 --set solver.min_inertial_radius=0 --set breakage.min_fragment_radius=9e-5)
     case "$lever" in
-      cutoff0.9) extra=(--set breakage.min_fragment_radius=9e-4 --set solver.min_inertial_radius=0) ;;
-      gen5_reference) extra=(--set breakage.min_fragment_radius=9e-5 --set solver.min_inertial_radius=0
+      cutoff0.9) extra=("${one_rate[@]}" --set breakage.min_fragment_radius=9e-4 --set solver.min_inertial_radius=0) ;;
+      gen5_reference) extra=("${one_rate[@]}" --set breakage.min_fragment_radius=9e-5 --set solver.min_inertial_radius=0
                              --set solver.time_step=auto --set piles.0.advance_per_step=0 --set piles.0.speed=0.5) ;;
-      gen5_scaled) extra=(--set breakage.min_fragment_radius=9e-5 --set solver.min_inertial_radius=9e-4) ;;
-      comminution) extra=(--set breakage.min_fragment_radius=0 --set breakage.min_crush_radius=5.4e-4
+      gen5_scaled) extra=("${one_rate[@]}" --set breakage.min_fragment_radius=9e-5 --set solver.min_inertial_radius=9e-4) ;;
+      comminution) extra=("${one_rate[@]}" --set breakage.min_fragment_radius=0 --set breakage.min_crush_radius=5.4e-4
                           --set solver.min_inertial_radius=9e-4) ;;
-      gen5_multirate) extra=(--set breakage.min_fragment_radius=9e-5 --set solver.min_inertial_radius=0 --set solver.multirate_levels=6
+      gen5_multirate) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=false
                              --set solver.time_step=auto --set piles.0.advance_per_step=0 --set piles.0.speed=0.5) ;;
-      gen5_multirate_2e-6) extra=(--set breakage.min_fragment_radius=9e-5 --set solver.min_inertial_radius=0 --set solver.multirate_levels=6) ;;
-      gen5_multirate_judged) extra=(--set breakage.min_fragment_radius=9e-5 --set solver.min_inertial_radius=0 --set solver.multirate_levels=6
-                                    --set breakage.judge_sub_steps=true) ;;
+      gen5_multirate_2e-6) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=false) ;;
+      gen5_multirate_judged) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=true) ;;
       *) echo "fragment_levers: unknown lever $lever" >&2; exit 2 ;;
     esac
     key="$(basename "$bed"),$lever,"

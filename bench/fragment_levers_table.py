@@ -61,9 +61,10 @@ def main(argv):
         gens = sorted({int(r["max_generation"]) for r in mine})
         particles = [float(r["particles_end"]) for r in mine]
         cost = [float(r["s_per_cm"]) for r in mine]
+        cost_text = f"{min(cost):.1f}" if min(cost) == max(cost) else f"{min(cost):.1f}-{max(cost):.1f}"
         gen = str(gens[0]) if len(gens) == 1 else f"{gens[0]}-{gens[-1]}"
         print(f"| {lever}: {LEVERS[lever]} | {len(mine)} | {pm(total, 1)} | {pm(force_ratio)} | {pm(crush_ratio)} | "
-              f"{gen} | {mean_se(particles)[0]:.0f} | {min(cost):.1f}-{max(cost):.1f} |")
+              f"{gen} | {mean_se(particles)[0]:.0f} | {cost_text} |")
 
 
 if __name__ == "__main__":
