@@ -69,11 +69,14 @@ bed_walls() { [ -f "$1" ] || { echo "| $2 | - | - |"; return; }; awk -F, -v m="$
   echo
   echo "Made by \`make reproduce\` on $(date -u +%Y-%m-%d), crushbox $($bin --version | cut -d' ' -f2),"
   echo "$(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')."
-  echo "**box2d**: \`scenarios/*.yaml\` as shipped (Box2D's rigid contacts, 8/3 iterations, time step 1.25e-5 s,"
-  echo "advance 1e-5 m per step: the pile moves at 0.8 m/s), from \`scenarios/beds/paper.bed\`."
+  if [[ " $methods " == *" box2d "* ]]; then
+    echo "**box2d**: \`scenarios/*.yaml\` as shipped (Box2D's rigid contacts, 8/3 iterations, time step 1.25e-5 s,"
+    echo "advance 1e-5 m per step: the pile moves at 0.8 m/s), from \`scenarios/beds/paper.bed\`."
+  fi
   echo "**soft**: \`scenarios/soft/*.yaml\` (the paper's linear contacts: discs 1e8 N/m, walls and piles 1e9, friction 0.7,"
   echo "local damping 0.7; advance 1e-6 m per step at 2e-6 s, 0.5 m/s; fragments kept to the paper's fifth generation,"
-  echo "each with its own inertia at its own multi-rate step: see scenarios/soft/README.md), from \`scenarios/beds/paper_soft.bed\`."
+  echo "each with its own inertia at its own multi-rate step and judged for breakage there: see scenarios/soft/README.md),"
+  echo "from \`scenarios/beds/paper_soft.bed\`."
   echo "Forces are N per metre of thickness, means over the last 3 cm of advance (\`output.final_average\`), ± the"
   echo "standard error of the series rows there (a lower bound: rows are correlated)."
   echo
