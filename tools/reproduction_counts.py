@@ -86,8 +86,11 @@ def main(argv):
             sixth += parent / 6
             if int(c["fragments"]) == 8 and abs(f - parent / 6) <= 1e-9 * parent:
                 exact += 1
-        counts = generation_counts(folder)
-        per_gen = ", ".join(str(counts.get(g, 0)) for g in range(max(counts) + 1))
+        if os.path.exists(os.path.join(folder, "particles_final.csv")):
+            counts = generation_counts(folder)
+            per_gen = ", ".join(str(counts.get(g, 0)) for g in range(max(counts) + 1))
+        else:
+            per_gen = "(run not finished)"
         ratio = f"{fines / sixth:.3f}" if sixth > 0 else "-"
         print(f"| {label} | {per_gen} | {len(crushes)} | {exact} | {fines:.4g} | {ratio} |")
 

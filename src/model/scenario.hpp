@@ -83,7 +83,7 @@ struct SolverSettings {
     template <class V> void describe(V& v)
     {
         v("method", method, doc("", "contact engine: box2d (rigid contacts solved by Box2D) or soft (linear springs and Coulomb friction, PFC-style)").choice(choice_list<Method>()));
-        v("time_step", time_step, doc("s", "time step, or auto: chosen from the discs present, again whenever fragments appear (soft: safety x the critical step of the lightest disc; box2d: the largest step at which a contact sinks at most 0.2 of the smallest radius before it carries the crushing force, at most 1e-4 s)"));
+        v("time_step", time_step, doc("s", "time step, or auto: chosen from the discs present, again whenever fragments appear (soft: safety x the critical step of the lightest disc, or with multirate_levels the heaviest's; box2d: the largest step at which a contact sinks at most 0.2 of the smallest radius before it carries the crushing force, at most 1e-4 s)"));
         v("safety", safety, doc("", "fraction of the critical time step used with time_step: auto").soft());
         v("velocity_iterations", velocity_iterations, doc("", "Box2D velocity iterations per step").box2d());
         v("position_iterations", position_iterations, doc("", "Box2D position iterations per step").box2d());
