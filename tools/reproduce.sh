@@ -62,7 +62,7 @@ bed_walls() { [ -f "$1" ] || { echo "| $2 | - | - |"; return; }; awk -F, -v m="$
   NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
   $1 == "compact" { loaded = sprintf("top %.3g, bottom %.3g, left %.3g, right %.3g", $c["top_N"], $c["bottom_N"], $c["left_N"], $c["right_N"]) }
   { last = sprintf("bottom %.3g, left %.3g, right %.3g", $c["bottom_N"], $c["left_N"], $c["right_N"]); top = $c["top_wall_y_m"] }
-  END { printf "| %s | %s | %s (surface %.3f m) |\n", m, loaded, last, top }' "$1"; }
+  END { printf "| %s | %s | %s (top wall removed at %.3f m) |\n", m, loaded, last, top }' "$1"; }
 
 {
   echo "# Reproduction of Lobo-Guerrero & Vallejo (2007), Table 1 and section 6"
@@ -92,6 +92,14 @@ bed_walls() { [ -f "$1" ] || { echo "| $2 | - | - |"; return; }; awk -F, -v m="$
   echo "|---|---|---|---|---|---|---|---|---|---|"
   row() { # name method summary pile paper_tip paper_outer paper_inner paper_total paper_gen
     local f=$3 p=$4
+    if [ ! -f "$f" ] && [ -f "$(dirname $f)/series.csv" ]; then   # still running, or stopped: where it got to
+      awk -F, -v name="$1" -v m="$2" -v pile="$p" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+        $c["pile"] == pile { d[n] = $c["depth_m"]; t[n] = $c["total_N"]; k[n] = $c["tip_N"]; x[n] = $c["crushed"]; g[n] = $c["max_generation"]; q[n] = $c["particles"]; w[n] = $c["wall_s"]; n++ }
+        END { if (n == 0) { printf "| %s | %s | not run | | | | | | | |\n", name, m; exit }
+              for (i = 0; i < n; i++) if (d[i] > d[n - 1] - 0.03) { st += t[i]; sk += k[i]; r++ }
+              printf "| %s | %s | %.3g (not finished: at %.1f cm, means over its last 3 cm) | | | %.3g | %s | %s | %s | %.0f |\n", name, m, sk / r, 100 * d[n - 1], st / r, x[n - 1], g[n - 1], q[n - 1], w[n - 1] }' "$(dirname $f)/series.csv"
+      return
+    fi
     if [ ! -f "$f" ]; then echo "| $1 | $2 | not run | | | | | | | |"; return; fi
     echo "| $1 | $2 | $(kn "$(pile_value $f $p final_tip_N)") ($5) | $(kn "$(pile_value $f $p final_outer_shaft_N)") ($6) | $(kn "$(pile_value $f $p final_inner_shaft_N)") ($7) | $(kn "$(pile_value $f $p final_total_N)") ± $(spread "$(dirname $f)/series.csv" $p) ($8) | $(pile_value $f $p crushed) | $(pile_value $f $p max_generation) ($9) | $(pile_value $f $p particles_end) | $(run_value $f wall_s | cut -d. -f1) |"
   }
