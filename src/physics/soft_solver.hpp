@@ -69,10 +69,6 @@ public:
     Eigen::Vector2d velocity(std::size_t slot) const { return {discs_[slot].vx, discs_[slot].vy}; }
     double spin(std::size_t slot) const { return discs_[slot].w; }
     double radius(std::size_t slot) const { return discs_[slot].r; }
-    // the disc's multi-rate level: it moves at time_step / 2^level (0 without multirate_levels)
-    int level(std::size_t slot) const { return levels_[slot]; }
-    // the finest level of the last step's contacts: it had 2^level sub-steps
-    int last_step_levels() const { return last_step_levels_; }
     bool has_wall(Wall wall) const { return walls_[int(wall)].present; }
     Eigen::Vector2d wall_centre(Wall wall) const { return 0.5 * (walls_[int(wall)].lo + walls_[int(wall)].hi); }
     Eigen::Vector2d wall_lo(Wall wall) const { return walls_[int(wall)].lo; }
