@@ -45,7 +45,7 @@ namespace {
 
 constexpr double quick_depth_m = 0.01;
 constexpr double quick_final_average_m = 0.005;
-const std::vector<std::string> methods = {"box2d", "soft"};
+const std::vector<std::string> methods = {"box2d", "soft"};   // the beds' (families: speed_accuracy_grid.hpp)
 
 std::vector<std::string> overrides(const Setting& s, bool quick)
 {
@@ -55,6 +55,7 @@ std::vector<std::string> overrides(const Setting& s, bool quick)
         "piles.0.advance_per_step=" + number(speed_accuracy::advance_per_step(s)),
         "breakage.every=" + std::to_string(s.breakage_every),
     };
+    if (s.method == "box2d") sets.push_back("breakage.load_window=" + number(s.load_window));
     if (s.method == "soft") {
         sets.push_back("solver.damping=" + number(s.damping));
         sets.push_back("solver.min_inertial_radius=" + number(s.min_inertial_radius));
@@ -188,6 +189,7 @@ void write_rows_csv(const fs::path& path, const std::vector<Row>& rows)
     CsvWriter csv(path.string(),
                   {"setting", "method", "role", "time_step", "advance_per_step", "pile_speed", "safety", "damping",
                    "min_inertial_radius", "velocity_iterations", "position_iterations", "continuous", "breakage_every",
+                   "load_window", "beds_of",
                    "beds", "failed", "median_wall_s", "err_crushed_mean", "err_crushed_min", "err_crushed_max",
                    "err_total_mean", "err_total_min", "err_total_max", "err_tip_mean", "err_tip_min", "err_tip_max"});
     for (const Row& row : rows) {
@@ -197,7 +199,8 @@ void write_rows_csv(const fs::path& path, const std::vector<Row>& rows)
         csv.row({s.name, s.method, role, speed_accuracy::time_step(s), speed_accuracy::advance_per_step(s), s.speed,
                  soft ? cell(s.safety) : "", soft ? cell(s.damping) : "", soft ? cell(s.min_inertial_radius) : "",
                  soft ? "" : std::to_string(s.velocity_iterations), soft ? "" : std::to_string(s.position_iterations),
-                 soft ? "" : (s.continuous ? "true" : "false"), s.breakage_every, row.done, row.failed, cell(row.wall_s),
+                 soft ? "" : (s.continuous ? "true" : "false"), s.breakage_every, soft ? "" : cell(s.load_window),
+                 s.beds_of(), row.done, row.failed, cell(row.wall_s),
                  cell(row.err_crushed.mean), cell(row.err_crushed.lo), cell(row.err_crushed.hi),
                  cell(row.err_total.mean), cell(row.err_total.lo), cell(row.err_total.hi), cell(row.err_tip.mean),
                  cell(row.err_tip.lo), cell(row.err_tip.hi)});
@@ -225,10 +228,10 @@ void write_reference_check(const fs::path& path, const std::vector<Row>& rows)
                                   "crushed_bed_spread", "total_bed_spread", "refined_crushed_change",
                                   "refined_total_change", "crushed_converged", "total_converged"});
     std::printf("\nreference check (refined = half the reference's time step, same pile speed):\n");
-    for (const std::string& method : methods) {
+    for (const std::string& method : speed_accuracy::families()) {
         const Row* refined = nullptr;
         for (const Row& row : rows)
-            if (row.setting.method == method && row.setting.role == Role::refined) refined = &row;
+            if (row.setting.family() == method && row.setting.role == Role::refined) refined = &row;
         if (!refined) continue;
         std::vector<double> crushed, total;
         for (const Result& r : refined->references)
@@ -242,7 +245,7 @@ void write_reference_check(const fs::path& path, const std::vector<Row>& rows)
         csv.row({method, int(crushed.size()), cell(band(crushed).mean), cell(band(total).mean), cell(crushed_spread),
                  cell(total_spread), cell(c.mean), cell(t.mean), verdict(c.mean, crushed_spread),
                  verdict(t.mean, total_spread)});
-        std::printf("  %-6s crushes: refining changes them by %s (mean over beds), bed-to-bed spread %s; "
+        std::printf("  %-12s crushes: refining changes them by %s (mean over beds), bed-to-bed spread %s; "
                     "total resistance: %s against %s\n",
                     method.c_str(), fixed(c.mean, "%.3f").c_str(), fixed(crushed_spread, "%.3f").c_str(),
                     fixed(t.mean, "%.3f").c_str(), fixed(total_spread, "%.3f").c_str());
@@ -264,11 +267,14 @@ void write_chart(const fs::path& path, const std::vector<Row>& rows, bool quick,
                                                : "Error in the number of crushes |n - n_ref| / n_ref (mean, min-max)";
     chart.failed_label = "failed on a bed (unhealthy)";
     chart.series = {{"box2d", 0x1f77b4, crushbox::MarkerShape::circle, {}},
+                    {"box2d, load window 1 contact time", 0x2ca02c, crushbox::MarkerShape::circle, {}},
                     {"soft", 0xe66100, crushbox::MarkerShape::square, {}}};
-    std::vector<std::vector<std::size_t>> candidates(methods.size());   // runs that can be on a front
+    const std::vector<std::string>& families = speed_accuracy::families();
+    std::vector<std::vector<std::size_t>> candidates(families.size());   // runs that can be on a front
     for (const Row& row : rows) {
         if (!row.done || !std::isfinite(row.wall_s)) continue;
-        const std::size_t series = row.setting.method == "soft" ? 1 : 0;
+        const std::size_t series =
+            std::size_t(std::find(families.begin(), families.end(), row.setting.family()) - families.begin());
         if (row.setting.role == Role::reference) {
             chart.x_marks.emplace_back(row.wall_s, row.setting.name);
             continue;
@@ -276,7 +282,7 @@ void write_chart(const fs::path& path, const std::vector<Row>& rows, bool quick,
         const Band& err = error == ChartError::total ? row.err_total : row.err_crushed;
         if (!row.failed && !std::isfinite(err.mean)) continue;   // no reference to compare with
         crushbox::ScatterPoint p;
-        p.label = row.setting.name.substr(row.setting.method.size() + 1);
+        p.label = row.setting.name.substr(row.setting.family().size() + 1);
         p.x = row.wall_s;
         p.series = series;
         p.failed = row.failed > 0;
@@ -286,7 +292,7 @@ void write_chart(const fs::path& path, const std::vector<Row>& rows, bool quick,
         chart.points.push_back(p);
     }
     // each method's Pareto front: no other of its runs is both faster (or as fast) and more accurate
-    for (std::size_t m = 0; m < methods.size(); ++m) {
+    for (std::size_t m = 0; m < families.size(); ++m) {
         std::vector<std::size_t>& c = candidates[m];
         std::sort(c.begin(), c.end(), [&](std::size_t a, std::size_t b) {
             const auto &pa = chart.points[a], &pb = chart.points[b];
@@ -384,7 +390,7 @@ int main(int argc, char** argv)
     for (const Setting& s : to_run)
         for (int seed = 1; seed <= beds; ++seed) {
             std::vector<std::string> sets = overrides(s, quick);
-            sets.push_back("sample.bed=" + fs::absolute(bed_path(s.method, seed)).string());
+            sets.push_back("sample.bed=" + fs::absolute(bed_path(s.beds_of(), seed)).string());
             bench::run_crushbox(binary, bench / "reference.yaml", run_dir(s, seed), sets);
             print_run(s, seed, bench::collect(run_dir(s, seed)));
         }
@@ -393,12 +399,12 @@ int main(int argc, char** argv)
     std::map<std::string, std::vector<Result>> reference;   // per method, per bed
     for (const Setting& s : grid)
         if (s.role == Role::reference)
-            for (int seed = 1; seed <= beds; ++seed) reference[s.method].push_back(bench::collect(run_dir(s, seed)));
+            for (int seed = 1; seed <= beds; ++seed) reference[s.family()].push_back(bench::collect(run_dir(s, seed)));
     std::vector<Row> rows;
     for (const Setting& s : grid) {
         std::vector<Result> results_per_bed;
         for (int seed = 1; seed <= beds; ++seed) results_per_bed.push_back(bench::collect(run_dir(s, seed)));
-        Row row = make_row(s, results_per_bed, reference[s.method]);
+        Row row = make_row(s, results_per_bed, reference[s.family()]);
         if (row.done) rows.push_back(row);
     }
     print_rows(rows);

@@ -38,7 +38,20 @@ struct Setting {
     double speed = pile_speed;        // m/s of the pile
     bool continuous = false;          // box2d
     int breakage_every = 1;           // steps
+    double load_window = 0;           // box2d: breakage.load_window, contact times (0: the one-step load)
+    std::string bed_method;           // the method whose beds it runs on (empty: its own)
+
+    // its family: a method with its own reference (box2d, box2d_window, soft)
+    std::string family() const { return load_window > 0 ? method + "_window" : method; }
+    std::string beds_of() const { return bed_method.empty() ? method : bed_method; }
 };
+
+// the families, in the chart's order; and the methods that make beds
+inline const std::vector<std::string>& families()
+{
+    static const std::vector<std::string> f = {"box2d", "box2d_window", "soft"};
+    return f;
+}
 
 // m: the smallest fragment a disc of radius r can end as, fragments below `smallest` not being made
 inline double smallest_fragment(double r, double smallest)
@@ -65,12 +78,14 @@ inline double time_step(const Setting& s)
 
 inline double advance_per_step(const Setting& s) { return s.speed * time_step(s); }
 
+// `family`: box2d, box2d_window (box2d with breakage.load_window 1) or soft
 template <class Change>
-Setting with(std::string method, std::string name, Change change, Role role = Role::setting)
+Setting with(std::string family, std::string name, Change change, Role role = Role::setting)
 {
     Setting s;
-    s.method = std::move(method);
-    s.name = s.method + "_" + name;
+    s.method = family == "soft" ? "soft" : "box2d";
+    s.load_window = family == "box2d_window" ? 1.0 : 0.0;
+    s.name = family + "_" + name;
     s.role = role;
     change(s);
     return s;
@@ -95,6 +110,15 @@ inline std::vector<Setting> full_grid()
         with("box2d", "continuous", [](Setting& s) { s.continuous = true; }),
         with("box2d", "breakage_every_10", [](Setting& s) { s.breakage_every = 10; }),
         with("box2d", "dt_2.5e-5_iterations_16_6", [](Setting& s) { s.time_step = 2.5e-5, s.velocity_iterations = 16, s.position_iterations = 6; }),
+        // box2d with the load window of one contact time: the reference is finer than every setting of it
+        with("box2d_window", "reference", [](Setting& s) { s.time_step = 1.5625e-6, s.velocity_iterations = 30, s.position_iterations = 10; }, Role::reference),
+        with("box2d_window", "refined", [](Setting& s) { s.time_step = 7.8125e-7, s.velocity_iterations = 30, s.position_iterations = 10; }, Role::refined),
+        with("box2d_window", "dt_1e-4", same),
+        with("box2d_window", "dt_2.5e-5", [](Setting& s) { s.time_step = 2.5e-5; }),
+        with("box2d_window", "dt_1.25e-5", [](Setting& s) { s.time_step = 1.25e-5; }),
+        with("box2d_window", "dt_6.25e-6", [](Setting& s) { s.time_step = 6.25e-6; }),
+        with("box2d_window", "dt_3.125e-6", [](Setting& s) { s.time_step = 3.125e-6; }),
+        with("box2d_window", "dt_1.5625e-6", [](Setting& s) { s.time_step = 1.5625e-6; }),
         // soft: the reference is finer than every soft setting (safety, no density scaling); refined halves its step
         with("soft", "reference", [](Setting& s) { s.safety = 0.05, s.min_inertial_radius = 0; }, Role::reference),
         with("soft", "refined", [](Setting& s) { s.safety = 0.025, s.min_inertial_radius = 0; }, Role::refined),
@@ -107,6 +131,8 @@ inline std::vector<Setting> full_grid()
         with("soft", "inertial_0", [](Setting& s) { s.min_inertial_radius = 0; }),
         with("soft", "inertial_0_safety_0.4", [](Setting& s) { s.min_inertial_radius = 0, s.safety = 0.4; }),
         with("soft", "safety_0.4_speed_2", [](Setting& s) { s.safety = 0.4, s.speed = 2 * pile_speed; }),
+        // the soft reference on the box2d beds: the two methods' converged answers on the same grains
+        with("soft", "reference_on_box2d_beds", [](Setting& s) { s.safety = 0.05, s.min_inertial_radius = 0, s.bed_method = "box2d"; }),
     };
 }
 
@@ -115,7 +141,9 @@ inline std::vector<Setting> quick_grid()
 {
     std::vector<Setting> grid;
     for (const Setting& s : full_grid())
-        if (s.role == Role::reference || s.name == "box2d_dt_1e-4" || s.name == "soft_safety_0.2") grid.push_back(s);
+        if (s.role == Role::reference || s.name == "box2d_dt_1e-4" || s.name == "box2d_window_dt_1e-4" ||
+            s.name == "soft_safety_0.2")
+            grid.push_back(s);
     return grid;
 }
 

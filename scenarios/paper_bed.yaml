@@ -3,6 +3,7 @@
 # largest contact force reaches 0.9 of the crushing force (9.42 kN), unloaded, wall removed.
 # No piles: it only prepares the bed that flat_tip, open_pile, triangular_tip and second_pile start from.
 name: paper_bed
+solver: {method: box2d}
 sample:
   generate: {count: 6500, radius: 0.003}
 preparation:

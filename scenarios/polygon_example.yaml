@@ -1,6 +1,7 @@
 # Prototyping a new pile geometry: a stepped (concave) pile drawn as a polygon, counter-clockwise,
 # origin at the tip centre. Faces whose outward normal points down are tip faces.
 name: polygon_example
+solver: {method: box2d}
 container: {width: 0.12, height: 0.20}
 sample:
   generate: {count: 600, radius: 0.002}

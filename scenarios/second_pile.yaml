@@ -3,7 +3,7 @@
 name: second_pile
 # dt 1.25e-5 s, not the default 1e-4: Box2D's rigid contacts stiffen as m / dt^2, and at 1e-4 the
 # light fragments under this pile overlap past solver.max_overlap before 45 cm (README, limitations).
-solver: {time_step: 1.25e-5}
+solver: {method: box2d, time_step: 1.25e-5}
 sample: {bed: beds/paper.bed}
 # the pile: 1e-5 m per step at 1.25e-5 s, 0.8 m/s, a dynamic drive (docs/pile-speed.md)
 piles:

@@ -19,7 +19,7 @@ run_scenes() {
     bin=$(realpath "$bin")
     export OMP_NUM_THREADS=1
     echo "same_outputs: quick (box2d)"
-    "$bin" run "$root/scenarios/quick.yaml" --quiet --out "$dir/quick_box2d"
+    "$bin" run "$root/scenarios/quick.yaml" --quiet --out "$dir/quick_box2d" --set solver.method=box2d --set solver.time_step=5e-5
     echo "same_outputs: quick (soft)"
     "$bin" run "$root/scenarios/quick.yaml" --quiet --out "$dir/quick_soft" --set solver.method=soft \
         --set solver.time_step=auto

@@ -76,6 +76,7 @@ void check_breakage(const BreakageSettings& b, Checker& c)
     c.positive("breakage.strength_at_1mm", b.strength_at_1mm);
     c.non_negative("breakage.min_fragment_radius", b.min_fragment_radius);
     c.non_negative("breakage.min_crush_radius", b.min_crush_radius);
+    c.non_negative("breakage.load_window", b.load_window);
     c.at_least("breakage.every", b.every, 1);
 }
 

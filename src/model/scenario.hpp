@@ -65,7 +65,7 @@ struct TimeStep {
 constexpr int max_multirate_levels = 10;   // solver.multirate_levels: at most 1,024 sub-steps a step
 
 struct SolverSettings {
-    Method method = Method::box2d;    // box2d | soft
+    Method method = Method::soft;     // soft | box2d (the default: docs/speed-accuracy.md)
     TimeStep time_step;
     double safety = 0.2;              // fraction of the critical step, soft with time_step: auto
     int velocity_iterations = 8;      // box2d
@@ -113,7 +113,7 @@ struct Material {
     double density = 2500;             // kg/m^3
     double thickness = 1.0;            // m, L of the Brazilian formula
     double friction = 0.7;
-    double normal_stiffness = 1.0e8;   // N/m, soft only
+    double normal_stiffness = 1.0e8;   // N/m, soft; box2d's load window
     double shear_stiffness = 1.0e8;    // N/m, soft only
 
     template <class V> void describe(V& v)
@@ -121,7 +121,7 @@ struct Material {
         v("density", density, doc("kg/m^3", "density of the discs and their fragments"));
         v("thickness", thickness, doc("m", "disc thickness L (Brazilian formula); forces are per this thickness"));
         v("friction", friction, doc("", "Coulomb friction coefficient of the discs"));
-        v("normal_stiffness", normal_stiffness, doc("N/m", "normal stiffness per disc, as in PFC (a contact is the series of its two)").soft());
+        v("normal_stiffness", normal_stiffness, doc("N/m", "normal stiffness per disc, as in PFC (a contact is the series of its two); box2d: sets breakage.load_window's contact time"));
         v("shear_stiffness", shear_stiffness, doc("N/m", "shear stiffness per disc").soft());
     }
 };
@@ -136,6 +136,7 @@ struct BreakageSettings {
     Orientation orientation = Orientation::split;
     int every = 1;                         // steps between breakage passes
     bool judge_sub_steps = false;          // soft multi-rate: fine discs judged at their own sub-steps (docs/multirate.md)
+    double load_window = 1.0;              // box2d: contact times the breakage load is averaged over (docs/breakage.md); 0 = one step
 
     template <class V> void describe(V& v)
     {
@@ -153,6 +154,10 @@ struct BreakageSettings {
           doc("", "with solver.multirate_levels: a disc on a finer level is judged on the most critical of its own "
                   "sub-steps (at most max_coordination loaded contacts, the largest P1), not only on its contacts as "
                   "the step ends (docs/multirate.md)").soft());
+        v("load_window", load_window,
+          doc("contact times", "box2d: the breakage rule reads each contact's normal force averaged (exponentially) over this many "
+                               "contact times pi sqrt(m_eff / kn), kn from the bodies' normal_stiffness, instead of one step's "
+                               "impulse / dt, which grows without limit as the step falls (docs/breakage.md); 0 = one step").box2d());
     }
 };
 
@@ -160,7 +165,7 @@ struct ContainerSpec {
     double width = 0.40;               // m
     double height = 0.80;              // m
     double friction = 0.7;
-    double normal_stiffness = 1.0e9;   // N/m, soft only
+    double normal_stiffness = 1.0e9;   // N/m, soft; box2d's load window
     double shear_stiffness = 1.0e9;    // N/m, soft only
 
     template <class V> void describe(V& v)
@@ -168,7 +173,7 @@ struct ContainerSpec {
         v("width", width, doc("m", "inner width of the open-topped box (bottom-left corner at 0, 0)"));
         v("height", height, doc("m", "height of the side walls"));
         v("friction", friction, doc("", "friction coefficient of the walls"));
-        v("normal_stiffness", normal_stiffness, doc("N/m", "normal stiffness of the walls").soft());
+        v("normal_stiffness", normal_stiffness, doc("N/m", "normal stiffness of the walls; box2d: sets breakage.load_window's contact time"));
         v("shear_stiffness", shear_stiffness, doc("N/m", "shear stiffness of the walls").soft());
     }
 };
@@ -284,7 +289,7 @@ struct PileSpec {
     double depth = 0.45;                             // m below the local ground surface at the start
     std::string to_tip_of;                           // name of an earlier pile, instead of depth
     double friction = 0.7;
-    double normal_stiffness = 1.0e9;                 // N/m, soft only
+    double normal_stiffness = 1.0e9;                 // N/m, soft; box2d's load window
     double shear_stiffness = 1.0e9;                  // N/m, soft only
 
     template <class V> void describe(V& v)
@@ -306,7 +311,7 @@ struct PileSpec {
         v("depth", depth, doc("m", "penetration below the local ground surface at the start"));
         v("to_tip_of", to_tip_of, doc("", "instead of depth: drive until the tip reaches that of the named earlier pile"));
         v("friction", friction, doc("", "friction coefficient of the pile"));
-        v("normal_stiffness", normal_stiffness, doc("N/m", "normal stiffness of the pile").soft());
+        v("normal_stiffness", normal_stiffness, doc("N/m", "normal stiffness of the pile; box2d: sets breakage.load_window's contact time"));
         v("shear_stiffness", shear_stiffness, doc("N/m", "shear stiffness of the pile").soft());
     }
 };

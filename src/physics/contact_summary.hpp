@@ -99,11 +99,14 @@ inline void add_body_force(ContactSummary& s, const BodyRef& body, double normal
 
 // one loaded contact: normal force (N), signed tangential force along (normal.y, -normal.x) (N), unit
 // normal a to b; two discs' overlap / the smaller radius. `slot_of(id)` gives a disc's slot in
-// summary.load (< 0: removed since the step, its side is skipped).
+// summary.load (< 0: removed since the step, its side is skipped). `load_N` (N) is the force the
+// breakage rule reads on the discs' sides: the normal force unless given (box2d's load window).
 template <class SlotOf>
 inline void add_to_summary_at(ContactSummary& s, SlotOf slot_of, const BodyRef& a, const BodyRef& b, double normal_N,
-                              double tangent_N, const Eigen::Vector2d& normal, double overlap_fraction)
+                              double tangent_N, const Eigen::Vector2d& normal, double overlap_fraction,
+                              double load_N = std::nan(""))
 {
+    if (std::isnan(load_N)) load_N = normal_N;
     s.add_force(normal_N);
     const Eigen::Vector2d on_b = contact_force_on_b(normal_N, tangent_N, normal);
     // each side: a disc gets a loaded contact; a wall or pile gets the force the other side puts on it
@@ -115,7 +118,7 @@ inline void add_to_summary_at(ContactSummary& s, SlotOf slot_of, const BodyRef& 
             continue;
         }
         const std::int64_t slot = slot_of(self.index);
-        if (slot >= 0) add_contact(s.load[slot], normal_N, normal);
+        if (slot >= 0) add_contact(s.load[slot], load_N, normal);
         else both_present = false;
     }
     // the deepest overlap of two discs, relative to the smaller one
@@ -125,7 +128,7 @@ inline void add_to_summary_at(ContactSummary& s, SlotOf slot_of, const BodyRef& 
 // the same for `particles` (load by particle slot); an unknown overlap (NaN) is taken from the positions
 inline void add_to_summary(ContactSummary& s, const Particles& particles, const BodyRef& a, const BodyRef& b,
                            double normal_N, double tangent_N, const Eigen::Vector2d& normal,
-                           double overlap_fraction = std::nan(""))
+                           double overlap_fraction = std::nan(""), double load_N = std::nan(""))
 {
     auto slot_of = [&](std::int64_t id) { return particles.slot_of(id); };
     if (std::isnan(overlap_fraction) && a.kind == BodyKind::disc && b.kind == BodyKind::disc) {
@@ -136,7 +139,7 @@ inline void add_to_summary(ContactSummary& s, const Particles& particles, const 
             overlap_fraction = (ri + rj - std::sqrt(dx * dx + dy * dy)) / std::min(ri, rj);
         }
     }
-    add_to_summary_at(s, slot_of, a, b, normal_N, tangent_N, normal, overlap_fraction);
+    add_to_summary_at(s, slot_of, a, b, normal_N, tangent_N, normal, overlap_fraction, load_N);
 }
 
 } // namespace crushbox

@@ -13,6 +13,7 @@
 #include "model/scenario_choices.hpp"
 #include "model/particles.hpp"
 #include "model/pile_geometry.hpp"
+#include "physics/load_window.hpp"
 
 namespace crushbox {
 
@@ -38,7 +39,7 @@ struct ContactForce {
 // what one body brings to its contacts; a contact combines its two bodies' (linear_contact.hpp)
 struct ContactMaterial {
     double friction = 0.7;                // Coulomb coefficient
-    double normal_stiffness = 1e8;        // N/m, soft only
+    double normal_stiffness = 1e8;        // N/m, soft; box2d: the contact time of breakage.load_window
     double shear_stiffness = 1e8;         // N/m, soft only
     ContactMaterial() = default;
     ContactMaterial(double mu) : friction(mu) {}   // a friction alone (box2d needs no more)
@@ -72,6 +73,7 @@ struct EngineSettings {
     double safety = 0.2;                  // soft: a disc's stable step is safety x sqrt(m / stiffest_contact)
     double stiffest_contact = 0;          // N/m, soft: the stiffest contact any disc can make
     int judge_sub_steps = -1;             // soft multi-rate: max_coordination, to keep a finer disc's most critical sub-step; -1 = off
+    double load_window = 0;               // box2d: breakage loads averaged over this many contact times (load_window.hpp); 0 = one step
     int threads = 1;                      // soft: worker threads
     std::size_t threads_from = 50000;     // soft: candidate pairs from which a step uses the threads
 };
@@ -119,6 +121,10 @@ public:
     // box2d, none (its warm-start impulses are not exported)
     virtual std::vector<ShearSpring> shear_springs() const { return {}; }
     virtual void set_shear_springs(const std::vector<ShearSpring>&) {}
+    // box2d with breakage.load_window: each contact's averaged load (load_window.hpp), which a
+    // checkpoint keeps so that the engine rebuilt from it goes on exactly; soft: none
+    virtual std::vector<WindowedLoad> contact_loads() const { return {}; }
+    virtual void set_contact_loads(const std::vector<WindowedLoad>&) {}
     // whether the discs (read_discs) and shear_springs() are the engine's whole state between steps,
     // so that a new engine given them goes on bit for bit (soft); box2d's warm-start impulses, body
     // and contact order cannot be exported, so a run rebuilds it at every checkpoint step

@@ -14,7 +14,7 @@
 namespace crushbox {
 namespace {
 
-constexpr int format_version = 6;
+constexpr int format_version = 7;
 constexpr long long max_next_id = 100000000;   // ids a checkpoint may hold (memory for the id tables)
 
 // The file's records, in order: the one list that the writer and the reader both walk. `io.line`
@@ -49,6 +49,9 @@ template <class Io, class C> void records(Io& io, C& c)
     });
     io.list("springs", "s", c.springs, [](Io& io, auto& k) {
         io.fields(k.a.kind, k.a.index, k.a.face, k.b.kind, k.b.index, k.b.face, k.feature, k.shear_N);
+    });
+    io.list("loads", "l", c.loads, [](Io& io, auto& l) {
+        io.fields(l.a.kind, l.a.index, l.a.face, l.b.kind, l.b.index, l.b.face, l.average_N, l.decay, l.window_steps, l.age);
     });
     io.discs(c.particles);
 }

@@ -2,9 +2,9 @@
 // Checkpoints for `crushbox run --resume` (docs/output-files.md, docs/beds-and-resume.md): the state of a pile drive,
 // written to DIR/state/checkpoint.txt atomically (temporary file, then rename).
 //
-// Format `crushbox-checkpoint 6`, text, one record per line, numbers in their shortest exact form
+// Format `crushbox-checkpoint 7`, text, one record per line, numbers in their shortest exact form
 // (doubles as format_number writes them: they read back to the same bits):
-//   crushbox-checkpoint 6
+//   crushbox-checkpoint 7
 //   scenario <fingerprint of the resolved scenario>     resuming another scenario is refused
 //   run <step> <time_s> <crushes> <fines_kg> <wall_s> <frames written>
 //   files <bytes of series.csv> <bytes of crush_events.csv> <bytes of preparation.csv>   cut back to these
@@ -18,6 +18,7 @@
 //       <crushes_before> <steps_before> <particles_start>          pile -1: no drive begun
 //   recent <n>, then n lines: advance tip outer inner
 //   springs <n>, then n lines: kind_a index_a face_a kind_b index_b face_b feature shear_N   (soft engine)
+//   loads <n>, then n lines: kind_a index_a face_a kind_b index_b face_b average_N decay window_steps age   (box2d, breakage.load_window)
 //   discs <n> <next_id>, then n lines: id x y radius generation vx vy omega   (in slot order)
 //   end
 // Exact resume (docs/beds-and-resume.md): this is the whole state of a soft run, and a box2d run
@@ -50,6 +51,7 @@ struct Checkpoint {
     std::vector<PileResult> results;         // piles already driven
     DriveState drive;                        // the pile being driven
     std::vector<ShearSpring> springs;        // the engine's state beyond the discs (soft)
+    std::vector<WindowedLoad> loads;          // box2d's averaged breakage loads (breakage.load_window)
     Particles particles;                     // in slot order
 };
 

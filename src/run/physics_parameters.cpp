@@ -30,6 +30,7 @@ EngineSettings engine_settings(const Scenario& s, double time_step)
     es.safety = s.solver.safety;
     es.stiffest_contact = soft_stiffest_contact(s);
     es.judge_sub_steps = s.breakage.enabled && s.breakage.judge_sub_steps ? s.breakage.max_coordination : -1;
+    es.load_window = s.solver.method == Method::box2d && s.breakage.enabled ? s.breakage.load_window : 0;
     es.threads_from = std::size_t(s.solver.threads_from);
     es.threads = s.solver.threads > 0 ? s.solver.threads : int(std::max(1u, std::thread::hardware_concurrency()));
     return es;

@@ -47,6 +47,7 @@ Checkpoint capture_run_state(const RunContext& ctx, const PreparationState& prep
     c.results = ctx.results;
     c.drive = drive;
     c.springs = ctx.engine->shear_springs();
+    c.loads = ctx.engine->contact_loads();
     c.particles = ctx.particles;
     return c;
 }
@@ -67,6 +68,7 @@ void rebuild_engine(RunContext& ctx, const Checkpoint& c)
     for (int k = 0; k < int(ctx.results.size()); ++k) place_pile(ctx, k, ctx.results[k].tip_elevation_m);
     if (stage == PrepStage::done && c.drive.pile >= 0) place_pile(ctx, c.drive.pile, c.drive.tip);
     ctx.engine->set_shear_springs(c.springs);
+    ctx.engine->set_contact_loads(c.loads);
     ctx.profile.rebuild_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 }
 

@@ -112,9 +112,9 @@ TEST_CASE("check prints a resolved scenario that reads back to itself")
 TEST_CASE("--set overrides a key and a list item")
 {
     const Result r = run_crushbox("check " + source("scenarios/quick.yaml") +
-                                  " --set solver.time_step=5e-5 --set piles.0.depth=0.015 --set output.frames_at=[0.01]");
+                                  " --set solver.time_step=5e-6 --set piles.0.depth=0.015 --set output.frames_at=[0.01]");
     REQUIRE(r.status == 0);
-    CHECK(r.output.find("time_step: 5.0e-05") != std::string::npos);
+    CHECK(r.output.find("time_step: 5.0e-06") != std::string::npos);
     CHECK(r.output.find("depth: 0.015") != std::string::npos);
     CHECK(r.output.find("frames_at: [0.01]") != std::string::npos);
     CHECK(run_crushbox("check " + source("scenarios/quick.yaml") + " --set piles.3.depth=1").status == 2);

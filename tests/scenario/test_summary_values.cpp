@@ -82,7 +82,7 @@ TEST_CASE("summary: final forces, crushes, generations, fines and heave agree wi
     const Result bed = run_crushbox("run " + source("tests/scenario/files/tiny_bed.yaml") + " --quiet --out " + dir +
                                     "/bed_run --set preparation.save_bed=" + dir + "/v.bed");
     REQUIRE(bed.status == 0);
-    write_file(dir + "/drive.yaml", "name: values\nsolver: {time_step: 5.0e-5}\nbreakage: {strength_at_1mm: 6.0e5}\n"
+    write_file(dir + "/drive.yaml", "name: values\nsolver: {method: box2d, time_step: 5.0e-5}\nbreakage: {strength_at_1mm: 6.0e5}\n"
                                     "container: {width: 0.08, height: 0.12}\nsample: {bed: v.bed}\n"
                                     "piles:\n  - {name: p, shape: flat, width: 0.016, x: 0.04, depth: 0.02, "
                                     "advance_per_step: 1.0e-5}\n"

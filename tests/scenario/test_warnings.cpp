@@ -14,14 +14,19 @@ bool has(const Result& r, const std::string& text) { return r.output.find(text) 
 
 } // namespace
 
-TEST_CASE("warnings: stiffness and damping under box2d change nothing, and say so")
+TEST_CASE("warnings: shear stiffness and damping under box2d change nothing, and say so")
 {
-    const Result r = run_crushbox(quick + " --set material.normal_stiffness=1e5 --set container.normal_stiffness=1e5"
-                                          " --set piles.0.normal_stiffness=1e5 --set solver.damping=0.5");
+    // quick.yaml is a soft scene (the default method): box2d with Box2D's step of 5e-5 s. The normal
+    // stiffnesses are read by both (box2d: the contact time of breakage.load_window)
+    const Result r = run_crushbox(quick + " --set solver.method=box2d --set solver.time_step=5e-5"
+                                          " --set material.shear_stiffness=1e5 --set container.shear_stiffness=1e5"
+                                          " --set piles.0.shear_stiffness=1e5 --set solver.damping=0.5"
+                                          " --set material.normal_stiffness=1e5");
     CHECK(r.status == 0);
     CAPTURE(r.output);
-    for (const char* key : {"material.normal_stiffness", "container.normal_stiffness", "piles.0.normal_stiffness", "solver.damping"})
+    for (const char* key : {"material.shear_stiffness", "container.shear_stiffness", "piles.0.shear_stiffness", "solver.damping"})
         CHECK(has(r, std::string(": ") + key + ": solver.method is box2d, which ignores this key (only method soft reads it)"));
+    CHECK_FALSE(has(r, "material.normal_stiffness: solver.method"));
     CHECK(has(r, "crushbox: warning: --set solver.damping=0.5: solver.damping:"));
     // the resolved scenario still comes out on stdout
     CHECK(has(r, "velocity_iterations: 8"));
@@ -29,8 +34,7 @@ TEST_CASE("warnings: stiffness and damping under box2d change nothing, and say s
 
 TEST_CASE("warnings: Box2D's iterations and continuous collision under soft change nothing, and say so")
 {
-    // quick.yaml's 5e-5 s step is box2d's: soft takes its own (a fixed one above the critical step is refused)
-    const Result r = run_crushbox(quick + " --set solver.method=soft --set solver.time_step=auto --set solver.velocity_iterations=20"
+    const Result r = run_crushbox(quick + " --set solver.velocity_iterations=20"
                                           " --set solver.continuous=true --set solver.damping=0.5");
     CHECK(r.status == 0);
     CAPTURE(r.output);

@@ -34,6 +34,8 @@ Checkpoint awkward_state()
     c.preparation.top_wall_N = 2.0 / 7;
     c.drive.pile = -1;
     c.springs.push_back(ShearSpring{BodyRef{BodyKind::disc, 4, Face::tip}, BodyRef{BodyKind::pile, 1, Face::inner_shaft}, 3, -0.1});
+    c.loads.push_back(crushbox::WindowedLoad{BodyRef{BodyKind::disc, 4, Face::tip}, BodyRef{BodyKind::pile, 0, Face::outer_shaft},
+                                             1.0 / 3, std::exp(-0.1), 12.5, 7});
     for (int i = 0; i < 3; ++i) {
         Disc d = disc_at(10 - i, double(float(0.01 + i / 3.0)) * 1e-3, double(float(0.02 / (i + 1))), 0.002 / (i + 1),
                          double(float(-1e-7 * i)));
@@ -75,6 +77,13 @@ TEST_CASE("checkpoint: written and read back, every number is the same double an
     CHECK(b.springs[0].b.face == Face::inner_shaft);
     CHECK(b.springs[0].shear_N == -0.1);
     CHECK(b.springs[0].feature == 3);
+    // box2d's averaged breakage loads (breakage.load_window), to the bit
+    REQUIRE(b.loads.size() == 1);
+    CHECK(b.loads[0].b.face == Face::outer_shaft);
+    CHECK(b.loads[0].average_N == 1.0 / 3);
+    CHECK(b.loads[0].decay == std::exp(-0.1));
+    CHECK(b.loads[0].window_steps == 12.5);
+    CHECK(b.loads[0].age == 7);
     REQUIRE(b.particles.size() == 3);
     CHECK(b.particles.next_id == 42);
     for (std::size_t i = 0; i < 3; ++i) {
@@ -106,7 +115,7 @@ TEST_CASE("checkpoint: broken files are refused, not half read")
     };
     CHECK_NOTHROW(parse(good));
     CHECK_THROWS_AS(parse(good.substr(0, good.size() / 2)), InputError);              // truncated
-    CHECK_THROWS_AS(parse(replaced("crushbox-checkpoint 6", "crushbox-checkpoint 5")), InputError);   // old format
+    CHECK_THROWS_AS(parse(replaced("crushbox-checkpoint 7", "crushbox-checkpoint 6")), InputError);   // old format
     CHECK_THROWS_AS(parse(replaced("preparation compact", "preparation squash")), InputError);
     CHECK_THROWS_AS(parse(replaced("springs 1", "springs -1")), InputError);          // not a huge count
     CHECK_THROWS_AS(parse(replaced("discs 3 42", "discs 3 10")), InputError);         // ids must be below next_id

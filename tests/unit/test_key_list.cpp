@@ -28,12 +28,12 @@ TEST_CASE("key list: every key once, in file order, each with a meaning, items n
 TEST_CASE("key list: values as YAML text, and the keys changed from their defaults")
 {
     Scenario s;
-    s.material.normal_stiffness = 1e5;
+    s.material.shear_stiffness = 1e5;
     s.piles.push_back(PileSpec{});
     s.piles[1].vertices = {{0, 0}, {1, 0}, {0, 1}};
     const std::vector<KeyEntry> changed = changed_keys(s);
     REQUIRE(changed.size() == 2);
-    CHECK(changed[0].path == "material.normal_stiffness");
+    CHECK(changed[0].path == "material.shear_stiffness");
     CHECK(changed[0].value == "100000");
     CHECK(changed[0].doc.method == Method::soft);
     CHECK(changed[1].path == "piles.1.vertices");
@@ -46,7 +46,7 @@ TEST_CASE("key reference: one table per mapping, a shapes column for piles only"
 {
     const std::string md = key_reference_markdown();
     CHECK(md.find("## `solver`\n\nHow contacts are solved and checked.\n") != std::string::npos);
-    CHECK(md.find("| `solver.method` | `box2d` |  | both | contact engine") != std::string::npos);
+    CHECK(md.find("| `solver.method` | `soft` |  | both | contact engine") != std::string::npos);
     CHECK(md.find("(one of: box2d, soft)") != std::string::npos);
     CHECK(md.find("| `piles.N.wall_thickness` | `0.001` | m | both | open |") != std::string::npos);
     CHECK(md.find("runs/&lt;name&gt;") != std::string::npos);   // no bare tag for Markdown to swallow

@@ -41,20 +41,38 @@ TEST_CASE("a box2d setting keeps its own step, and the pile's speed is the same 
         if (g.name.find("speed") == std::string::npos) CHECK(advance_per_step(g) / time_step(g) == doctest::Approx(pile_speed));
 }
 
-TEST_CASE("each method's reference is finer than each of its settings, and the refinement finer still")
+TEST_CASE("each family's reference is finer than each of its settings, and the refinement finer still")
 {
     std::set<std::string> names;
     for (const Setting& ref : full_grid()) {
         CHECK(names.insert(ref.name).second);   // names are unique: they name the run folders
         if (ref.role != Role::reference) continue;
         for (const Setting& s : full_grid()) {
-            if (s.method != ref.method || s.role == Role::reference) continue;
+            // the same family on the same beds (the soft reference on the box2d beds is a comparison, not a setting)
+            if (s.family() != ref.family() || s.beds_of() != ref.beds_of() || s.role == Role::reference) continue;
             CAPTURE(s.name);
             if (s.role == Role::refined) CHECK(time_step(s) < time_step(ref));
+            else if (s.method == "box2d") CHECK((time_step(s) > time_step(ref) || s.velocity_iterations < ref.velocity_iterations));
             else CHECK(time_step(s) > time_step(ref));
             CHECK(s.speed >= ref.speed);
             if (s.method == "soft") CHECK(s.min_inertial_radius >= ref.min_inertial_radius);
             else CHECK(s.velocity_iterations <= ref.velocity_iterations);
         }
     }
+}
+
+TEST_CASE("the box2d_window family runs box2d with a load window of one contact time, the others without")
+{
+    int window = 0;
+    for (const Setting& s : full_grid()) {
+        CAPTURE(s.name);
+        CHECK(s.name.rfind(s.family() + "_", 0) == 0);   // its name starts with its family
+        if (s.family() == "box2d_window") {
+            CHECK((s.method == "box2d" && s.load_window == 1.0));
+            ++window;
+        } else {
+            CHECK(s.load_window == 0.0);
+        }
+    }
+    CHECK(window >= 4);   // a reference, its refinement and settings
 }

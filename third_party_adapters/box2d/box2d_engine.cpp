@@ -10,10 +10,12 @@
 #include <algorithm>
 #include <array>
 #include <cassert>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 
 #include "box2d/engines.hpp"
+#include "model/constants.hpp"
 #include "model/slot_map.hpp"
 #include "physics/contact_summary.hpp"
 #include "physics/engine.hpp"
@@ -78,6 +80,7 @@ public:
         add_fixture(body, circle, BodyRef{BodyKind::disc, d.id, Face::tip}, material.friction, disc_density());
         slots_.add(d.id);
         disc_body_.push_back(body);
+        disc_kn_.push_back(material.normal_stiffness);
     }
 
     void remove_disc(std::int64_t id) override
@@ -86,7 +89,9 @@ public:
         b2Body* body = disc_body_[std::size_t(slots_.slot_of(id))];
         forget_fixtures(body);
         world_.DestroyBody(body);
-        SlotMap::fill_hole(disc_body_, slots_.remove(id));
+        const std::size_t hole = slots_.remove(id);
+        SlotMap::fill_hole(disc_body_, hole);
+        SlotMap::fill_hole(disc_kn_, hole);
     }
 
     void add_wall(Wall wall, Eigen::Vector2d lo, Eigen::Vector2d hi, const ContactMaterial& material, bool moving) override
@@ -101,6 +106,7 @@ public:
         box.SetAsBox(float(half.x()), float(half.y()));
         add_fixture(body, box, BodyRef{BodyKind::wall, std::int64_t(wall), Face::tip}, material.friction, 0);
         walls_[int(wall)] = body;
+        wall_kn_[int(wall)] = material.normal_stiffness;
     }
 
     void remove_wall(Wall wall) override
@@ -134,8 +140,9 @@ public:
                 add_fixture(body, edge, BodyRef{BodyKind::pile, pile, faces[i]}, material.friction, 0, ends);
             }
         }
-        if (std::size_t(pile) >= piles_.size()) piles_.resize(pile + 1, nullptr);
+        if (std::size_t(pile) >= piles_.size()) piles_.resize(pile + 1, nullptr), pile_kn_.resize(pile + 1, 0);
         piles_[pile] = body;
+        pile_kn_[pile] = material.normal_stiffness;
     }
 
     void move_wall_to(Wall wall, Eigen::Vector2d position) override { move_to(walls_[int(wall)], position); }
@@ -154,6 +161,11 @@ public:
     {
         world_.Step(float(settings_.time_step), settings_.velocity_iterations, settings_.position_iterations);
         contacts_current_ = false;
+        if (settings_.load_window > 0) {
+            window_.advance();
+            // contacts that ended: forgotten once their average is far below any crushing force
+            if (++steps_ % prune_every == 0) window_.prune(negligible_load_N);
+        }
         // kinematic bodies stop unless told to move again
         for (b2Body* b : piles_)
             if (b) b->SetLinearVelocity(b2Vec2(0, 0));
@@ -183,17 +195,25 @@ public:
         others_.clear();
         ContactForce f;
         double fraction = 0;
+        const bool window = settings_.load_window > 0;
         for (b2Contact* c = contact_list(); c; c = c->GetNext()) {
-            if (!read_contact(c, f, fraction)) continue;
+            if (!read_contact(c, f, fraction)) {
+                if (window && c->IsTouching()) add_recent(c, particles, summary);
+                continue;
+            }
             // two discs go straight in; walls and piles after their corner contacts are merged
             if (f.a.kind == BodyKind::disc && f.b.kind == BodyKind::disc)
-                add_to_summary(summary, particles, f.a, f.b, f.normal_N, f.tangent_N, f.normal, fraction);
+                add_to_summary(summary, particles, f.a, f.b, f.normal_N, f.tangent_N, f.normal, fraction, load_of(f, particles));
             else
                 others_.push_back(f);
         }
         merge_corner_contacts(others_);
-        for (const ContactForce& o : others_) add_to_summary(summary, particles, o.a, o.b, o.normal_N, o.tangent_N, o.normal);
+        for (const ContactForce& o : others_)
+            add_to_summary(summary, particles, o.a, o.b, o.normal_N, o.tangent_N, o.normal, std::nan(""), load_of(o, particles));
     }
+
+    std::vector<WindowedLoad> contact_loads() const override { return window_.records(); }
+    void set_contact_loads(const std::vector<WindowedLoad>& loads) override { window_.set_records(loads); }
 
     void read_discs(Particles& p) const override
     {
@@ -253,6 +273,53 @@ private:
         }
         const Eigen::Vector2d v = (position - now) / settings_.time_step;
         body->SetLinearVelocity(b2Vec2(float(v.x() / unit_), float(v.y() / unit_)));
+    }
+
+    // the load the breakage rule reads from a contact: its normal force, or with breakage.load_window
+    // that force averaged over the window of the contact's two bodies (load_window.hpp)
+    double load_of(const ContactForce& f, const Particles& particles) const
+    {
+        if (!(settings_.load_window > 0)) return f.normal_N;
+        double mass[2] = {0, 0}, kn[2] = {0, 0};
+        for (int side = 0; side < 2; ++side) {
+            const BodyRef& r = side == 0 ? f.a : f.b;
+            if (r.kind == BodyKind::disc) {
+                const std::int64_t slot = particles.slot_of(r.index);
+                if (slot < 0 || !slots_.contains(r.index)) return f.normal_N;   // removed since the step
+                const double radius = particles.radius[std::size_t(slot)];
+                mass[side] = settings_.areal_density * pi * radius * radius;
+                kn[side] = disc_kn_[std::size_t(slots_.slot_of(r.index))];
+            } else {
+                kn[side] = r.kind == BodyKind::wall ? wall_kn_[std::size_t(r.index)] : pile_kn_[std::size_t(r.index)];
+            }
+        }
+        // the disc first: a wall or pile has no mass of its own here
+        if (mass[0] <= 0) std::swap(mass[0], mass[1]);
+        const double window = load_window_seconds(settings_.load_window, mass[0], mass[1], kn[0] * kn[1] / (kn[0] + kn[1]));
+        return window_.average(f.a, f.b, f.normal_N, settings_.time_step, window);
+    }
+
+    // with breakage.load_window, a touching contact that carried no force this step but did within its
+    // window is one of the disc's loaded contacts, at its decayed average: Box2D's iterations load a
+    // resting contact in some steps and not in others, and the coordination must not flicker with them
+    void add_recent(b2Contact* c, const Particles& particles, ContactSummary& summary) const
+    {
+        BodyRef a = decode(c->GetFixtureA()->GetUserData().pointer), b = decode(c->GetFixtureB()->GetUserData().pointer);
+        if (a.kind == BodyKind::pile) a.face = pile_face(c, c->GetFixtureA(), a.face);
+        if (b.kind == BodyKind::pile) b.face = pile_face(c, c->GetFixtureB(), b.face);
+        const double load = window_.recent(a, b);
+        if (!(load > 0)) return;
+        b2Vec2 n;
+        if (a.kind == BodyKind::disc && b.kind == BodyKind::disc) {
+            const b2Vec2 d = c->GetFixtureB()->GetBody()->GetPosition() - c->GetFixtureA()->GetBody()->GetPosition();
+            const float length = d.Length();
+            n = length > b2_epsilon ? (1.0f / length) * d : b2Vec2(1, 0);
+        } else {
+            b2WorldManifold wm;
+            c->GetWorldManifold(&wm);
+            n = wm.normal;
+        }
+        add_to_summary(summary, particles, a, b, 0.0, 0.0, Eigen::Vector2d(n.x, n.y), 0.0, load);
     }
 
     // one contact with the regular solve's impulses (never the TOI reports): false when it carried no
@@ -344,6 +411,13 @@ private:
     mutable bool contacts_current_ = false;
     mutable std::vector<ContactForce> others_;      // scratch of summarize: contacts with walls and piles
     mutable std::vector<std::size_t> pile_contacts_;   // scratch of merge_corner_contacts
+    std::vector<double> disc_kn_;                   // N/m, by slot: material.normal_stiffness (the load window's)
+    std::array<double, 4> wall_kn_{};               // N/m, indexed by Wall
+    std::vector<double> pile_kn_;                   // N/m, indexed by pile
+    mutable LoadWindow window_;                     // breakage.load_window: each contact's averaged load
+    long long steps_ = 0;                           // steps of this engine (the window's pruning)
+    static constexpr long long prune_every = 256;   // steps
+    static constexpr double negligible_load_N = 1e-6;   // N, an average the window forgets
 };
 
 } // namespace

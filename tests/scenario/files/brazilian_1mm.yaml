@@ -1,6 +1,7 @@
 # The Brazilian test through the binary: one disc of radius 1 mm on the floor, no gravity,
 # squeezed by a flat pile moving at 0.01 m/s. It must break at P = pi L sigma r = 9425 N.
 name: brazilian_1mm
+solver: {method: box2d}
 gravity: [0, 0]
 container: {width: 0.03, height: 0.03}
 sample:

@@ -1,6 +1,7 @@
 # A pile moving through nothing: 5 cm of air above a row of discs (no gravity), then 0.5 mm into it.
 # The rows while the tip is in the air must carry no force.
 name: empty_drive
+solver: {method: box2d}
 gravity: [0, 0]
 container: {width: 0.2, height: 0.1}
 sample:

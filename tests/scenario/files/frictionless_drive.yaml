@@ -1,6 +1,6 @@
 # Friction 0 everywhere: only tip faces can resist a vertical push (the frictionless-shaft check).
 name: frictionless_drive
-solver: {time_step: 5.0e-5}
+solver: {method: box2d, time_step: 5.0e-5}
 breakage: {enabled: false}
 material: {friction: 0}
 container: {width: 0.08, height: 0.10, friction: 0}

@@ -2,6 +2,7 @@
 # the whole weight (docs/preparation.md). Settling ends when the fastest disc is below the default
 # 1 mm/s and the container carries the weight to within the default 0.5 %.
 name: rest_settle
+solver: {method: box2d}
 container: {width: 0.06, height: 0.1, friction: 0.0}
 sample:
   generate: {count: 200, radius: 0.002}

@@ -1,6 +1,6 @@
 # A drive long enough to be killed in the middle (a few seconds), checkpointing often.
 name: resume_drive
-solver: {time_step: 5.0e-5}
+solver: {method: box2d, time_step: 5.0e-5}
 breakage: {strength_at_1mm: 6.0e5}
 container: {width: 0.08, height: 0.10}
 sample:

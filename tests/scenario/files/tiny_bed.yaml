@@ -1,5 +1,6 @@
 # Prepares a small bed and saves it (no piles); the bed tests point save_bed at a temporary file.
 name: tiny_bed
+solver: {method: box2d}
 container: {width: 0.08, height: 0.12}
 sample:
   generate: {count: 200, radius: 0.002}

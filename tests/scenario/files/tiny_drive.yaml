@@ -1,6 +1,6 @@
 # A small complete run for the output-file and determinism tests: 200 discs, a flat pile 2 cm down.
 name: tiny_drive
-solver: {time_step: 5.0e-5}
+solver: {method: box2d, time_step: 5.0e-5}
 breakage: {strength_at_1mm: 6.0e5}
 container: {width: 0.08, height: 0.14}
 sample:

@@ -1,6 +1,6 @@
 # A drive into a saved bed (the bed tests point sample.bed at the file tiny_bed.yaml wrote).
 name: tiny_from_bed
-solver: {time_step: 5.0e-5}
+solver: {method: box2d, time_step: 5.0e-5}
 breakage: {strength_at_1mm: 6.0e5}
 container: {width: 0.08, height: 0.12}
 sample: {bed: tiny.bed}
