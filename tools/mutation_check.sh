@@ -53,6 +53,7 @@ one-damping-for-all-stages|src/run/step.cpp|ctx.active_pile >= 0 ? ctx.scenario.
 soft-bed-not-relaxed|src/run/run.cpp|start.from_bed && !relaxes_bed(s) ?|start.from_bed ?|^beds: the soft method
 multirate-one-level-not-one-rate|src/physics/soft_solver.cpp|if (last_step_levels_ > 0) {|if (true) {|multi-rate
 multirate-damping-per-impulse|src/physics/soft_multirate.cpp|d.vy += j.fy * d.inv_mass;|d.vy += locally_damped(j.fy, d.vy, alpha) * d.inv_mass;|^multi-rate
+load-window-off|third_party_adapters/box2d/box2d_engine.cpp|        if (!(settings_.load_window > 0)) return f.normal_N;|        return f.normal_N;|^box2d: with the load|^load window
 multirate-judged-at-step-end|src/physics/soft_multirate.cpp|if (critical_found_[i]) summary_.load[i] = critical_load_[i];|if (critical_found_[i]) {}|^multi-rate
 EOF
 )

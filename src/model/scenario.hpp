@@ -360,7 +360,7 @@ struct Scenario {
 
     template <class V> void describe(V& v)
     {
-        v("name", name, doc("", "the scenario's name; default output folder runs/<name>"));
+        v("name", name, doc("", "the scenario's name, and its default output folder runs/<name>; without it, the scenario file's name without .yaml"));
         v("seed", seed, doc("", "all randomness comes from this"));
         v("gravity", gravity, doc("m/s^2", "gravity vector [x, y]"));
         v.section("solver", solver, "how contacts are solved and checked");

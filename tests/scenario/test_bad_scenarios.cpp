@@ -166,3 +166,18 @@ TEST_CASE("check on a polygon pile lists its outline edge by edge with each edge
     CHECK(flat.output.find("    width: 0.02") != std::string::npos);
     CHECK(flat.output.find("vertices:") == std::string::npos);
 }
+
+TEST_CASE("a scenario without a name is named after its file, so its output folder is its own")
+{
+    const std::string dir = fresh_dir("nameless");
+    const std::string text = "container: {width: 0.12, height: 0.2}\nsample: {generate: {count: 60, radius: 0.002}}\npiles: []\n";
+    for (const std::string stem : {"first_try", "second.try"}) {
+        const Result r = run_crushbox("check " + write_file(dir + "/" + stem + ".yaml", text));
+        CAPTURE(r.output);
+        REQUIRE(r.status == 0);
+        CHECK(r.output.find("name: \"" + stem + "\"") != std::string::npos);
+    }
+    // a name in the file wins
+    const Result named = run_crushbox("check " + write_file(dir + "/third.yaml", "name: mine\n" + text));
+    CHECK(named.output.find("name: \"mine\"") != std::string::npos);
+}

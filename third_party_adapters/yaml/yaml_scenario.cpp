@@ -1,4 +1,5 @@
 #include "yaml/yaml_scenario.hpp"
+#include "yaml/yaml_syntax.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -335,14 +336,7 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
     ReadContext ctx{where, problems};
 
     // the file itself
-    std::ifstream in(path);
-    if (!in) throw InputError(Problem{path, 0, 0, "", "cannot read the scenario file (does it exist?)"});
-    YAML::Node root;
-    try {
-        root = YAML::Load(in);
-    } catch (const YAML::ParserException& e) {
-        throw InputError(Problem{path, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg});
-    }
+    YAML::Node root = load_yaml_file(path, "scenario");
     if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
     if (!root.IsMap()) throw InputError(Problem{path, 1, 1, "", "a scenario is a mapping of keys (name, solver, piles, ...)"});
 
@@ -358,6 +352,8 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
                                       std::pair{SampleSource::bed, "bed"}})
         if (where.has(std::string("sample.") + key)) scenario.sample.source = source;
 
+    // without a name the scenario is named after its file (runs/<file name>/), never after another's
+    if (!where.has("name")) scenario.name = std::filesystem::path(path).stem().string();
     scenario.file = path;
     scenario.folder = std::filesystem::path(path).parent_path().string();
     return scenario;

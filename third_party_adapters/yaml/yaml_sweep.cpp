@@ -1,4 +1,5 @@
 #include "yaml/yaml_sweep.hpp"
+#include "yaml/yaml_syntax.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -209,14 +210,7 @@ private:
 SweepSpec load_sweep(const std::string& path, SourceMap& where)
 {
     where.file = path;
-    std::ifstream in(path);
-    if (!in) throw InputError(Problem{path, 0, 0, "", "cannot read the sweep file (does it exist?)"});
-    YAML::Node root;
-    try {
-        root = YAML::Load(in);
-    } catch (const YAML::ParserException& e) {
-        throw InputError(Problem{path, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg});
-    }
+    YAML::Node root = load_yaml_file(path, "sweep");
     if (!root.IsMap()) throw InputError(Problem{path, 1, 1, "", "a sweep file is a mapping of keys (sweep, scenario, bed, grid, group_by, figures)"});
     SweepReader reader(path, where);
     SweepSpec spec = reader.read(root);
