@@ -10,6 +10,7 @@
 #include "files/atomic_file.hpp"
 #include "model/input_error.hpp"
 #include "model/number_format.hpp"
+#include "sweep/axis_labels.hpp"
 #include "sweep/statistics.hpp"
 #include "sweep/sweep_grid.hpp"
 #include "sweep/sweep_run_state.hpp"
@@ -179,11 +180,11 @@ GatherResult gather(const std::string& dir)
     // the charts of the named figures
     fs::create_directories(root / "charts");
     std::string x_label;
-    for (const std::string& k : spec.group_by) x_label += (x_label.empty() ? "" : ", ") + k;
+    for (const std::string& k : spec.group_by) x_label += (x_label.empty() ? "" : ", ") + key_axis_label(k);
     for (const std::string& f : spec.figures) {
         if (std::find(figure_names.begin(), figure_names.end(), f) == figure_names.end())
             result.warnings.push_back(dir + "/sweep.yaml: figures: '" + f + "' is in no finished run's summary.yaml");
-        GroupChart chart{f + ": mean ± 2 standard errors", f, x_label.empty() ? "all runs" : x_label, {}};
+        GroupChart chart{f + ": mean ± 2 standard errors", figure_axis_label(f), x_label.empty() ? "all runs" : x_label, {}};
         for (const Group& g : groups) {
             const Statistics st = figure_statistics(g, f);
             chart.groups.push_back(GroupPoint{g.label(), st.mean, st.standard_error, st.count});
