@@ -115,6 +115,10 @@ const std::vector<OutputFile>& output_files()
          "generation, velocity [m/s], max_force_N [N/m], id), contacts as lines (normal_N [N/m]), piles and walls as "
          "polylines",
          {}},
+        {"frames.pvd",
+         "ParaView collection of the frames/NNNN.vtp, each at its simulated time (s): File > Open frames.pvd opens the "
+         "run as one time series",
+         {}},
         {"frames/NNNN.png, forces_NNNN.png, velocity_NNNN.png",
          "snapshots at the same moments: discs coloured by crushing generation, force chains (line width by force), "
          "velocity vectors, zoomed on the piles",

@@ -1,4 +1,5 @@
 #include "run/frame_capture.hpp"
+#include "files/pvd_file.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -94,6 +95,7 @@ void save_frame(RunContext& ctx)
         char name[32];
         std::snprintf(name, sizeof name, "/frames/%04d.vtp", index);
         write_vtp(ctx.out_dir + name, frame);
+        add_to_pvd(ctx.out_dir + "/frames.pvd", index, frame.time_s);   // ParaView's time series of the frames
     }
     if (out.images) draw_snapshots(frame, ctx.out_dir, index);
 }

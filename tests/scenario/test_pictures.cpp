@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include "cairo/cairo_pictures.hpp"
+#include "files/pvd_file.hpp"
 #include "files/vtp_writer.hpp"
 #include "run_binary.hpp"
 
@@ -82,4 +83,16 @@ TEST_CASE("frames: one frame per frames_at depth passed, and the end when it is 
     CHECK(end == doctest::Approx(0.02).epsilon(1e-3));
     const Table series = read_csv(out + "/series.csv");
     CHECK(end == series.num(series.size() - 1, "depth_m"));
+
+    // frames.pvd lists both frames in order, each at the simulated time its .vtp says (FieldData TimeValue)
+    const std::vector<crushbox::PvdEntry> pvd = crushbox::read_pvd(out + "/frames.pvd");
+    REQUIRE(pvd.size() == 2);
+    for (int i = 0; i < 2; ++i) {
+        CHECK(pvd[i].index == i);
+        char name[32];
+        std::snprintf(name, sizeof name, "/frames/%04d.vtp", i);
+        CHECK(pvd[i].time_s == crushbox::read_vtp(out + name).time_s);
+    }
+    CHECK(pvd[1].time_s > pvd[0].time_s);
+    CHECK(read_text(out + "/frames.pvd").find("<VTKFile type=\"Collection\"") != std::string::npos);
 }

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "files/pvd_file.hpp"
 #include "files/vtp_writer.hpp"
 #include "test_support.hpp"
 
@@ -184,4 +185,21 @@ TEST_CASE("vtp: a file that is not a crushbox frame is refused with its name")
     }
     CHECK_THROWS_AS(read_vtp(dir.file("cut.vtp")), std::runtime_error);
     CHECK_THROWS_WITH_AS(read_vtp(dir.file("missing.vtp")), doctest::Contains("missing.vtp"), std::runtime_error);
+}
+
+TEST_CASE("frames.pvd: a frame saved again after a resume replaces those from its index on")
+{
+    const std::string path = (std::filesystem::temp_directory_path() / "crushbox_test_frames.pvd").string();
+    std::filesystem::remove(path);
+    crushbox::add_to_pvd(path, 0, 0.5);
+    crushbox::add_to_pvd(path, 1, 0.75);
+    crushbox::add_to_pvd(path, 2, 1.0);
+    crushbox::add_to_pvd(path, 1, 0.7);   // the run resumed from a checkpoint before frame 1
+    const std::vector<crushbox::PvdEntry> e = crushbox::read_pvd(path);
+    REQUIRE(e.size() == 2);
+    CHECK(e[0].index == 0);
+    CHECK(e[0].time_s == 0.5);
+    CHECK(e[1].index == 1);
+    CHECK(e[1].time_s == 0.7);
+    std::filesystem::remove(path);
 }
