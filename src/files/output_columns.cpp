@@ -111,7 +111,7 @@ const std::vector<OutputFile>& output_files()
            "pairs; the files are the same either way)"},
           {"stopped", "", "only when the health check stopped the run: {step, reason}"}}},
         {"frames/NNNN.vtp",
-         "ParaView PolyData at each output.frames_at depth and at the end: discs as points (arrays radius [m], "
+         "ParaView PolyData at each output.frames_at depth, every output.frames_every of advance and at the end: discs as points (arrays radius [m], "
          "generation, velocity [m/s], max_force_N [N/m], id), contacts as lines (normal_N [N/m]), piles and walls as "
          "polylines",
          {}},

@@ -320,6 +320,7 @@ struct OutputSpec {
     std::string directory;                             // "" = runs/<name>
     double series_every = 0.001;                       // m of pile advance between rows
     std::vector<double> frames_at{0.10, 0.20, 0.30, 0.45};  // m of depth
+    double frames_every = 0;                           // m of pile advance between further frames; 0 = none
     double final_average = 0.03;                       // m of advance
     bool images = true;
     bool vtk = true;
@@ -331,6 +332,8 @@ struct OutputSpec {
         v("directory", directory, doc("", "output folder; \"\" = runs/<name>; --out overrides"));
         v("series_every", series_every, doc("m", "pile advance between rows of series.csv"));
         v("frames_at", frames_at, doc("m", "depths at which frames and pictures are saved (increasing)"));
+        v("frames_every", frames_every,
+          doc("m", "also a frame every this much advance of each pile, for a time series or a movie (frames.pvd); 0 = none"));
         v("final_average", final_average, doc("m", "summary forces are the mean over the last this much advance"));
         v("images", images, doc("", "draw PNG pictures and charts"));
         v("vtk", vtk, doc("", "write ParaView frames (.vtp)"));

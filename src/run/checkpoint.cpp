@@ -14,7 +14,7 @@
 namespace crushbox {
 namespace {
 
-constexpr int format_version = 7;
+constexpr int format_version = 8;
 constexpr long long max_next_id = 100000000;   // ids a checkpoint may hold (memory for the id tables)
 
 // The file's records, in order: the one list that the writer and the reader both walk. `io.line`
@@ -41,7 +41,7 @@ template <class Io, class C> void records(Io& io, C& c)
         io.tail(r.generation_counts);
     });
     auto& d = c.drive;
-    io.line("drive", d.pile, d.surface, d.side_before, d.tip_start, d.tip_final, d.tip, d.next_row, d.next_frame,
+    io.line("drive", d.pile, d.surface, d.side_before, d.tip_start, d.tip_final, d.tip, d.next_row, d.next_frame, d.next_frame_advance,
             d.row.sum.tip_N, d.row.sum.outer_shaft_N, d.row.sum.inner_shaft_N, d.row.steps, d.row.moved_m, d.row.time_s,
             d.crushes_before, d.steps_before, d.particles_start);
     io.list("recent", "f", d.recent, [](Io& io, auto& r) {

@@ -2,9 +2,9 @@
 // Checkpoints for `crushbox run --resume` (docs/output-files.md, docs/beds-and-resume.md): the state of a pile drive,
 // written to DIR/state/checkpoint.txt atomically (temporary file, then rename).
 //
-// Format `crushbox-checkpoint 7`, text, one record per line, numbers in their shortest exact form
+// Format `crushbox-checkpoint 8`, text, one record per line, numbers in their shortest exact form
 // (doubles as format_number writes them: they read back to the same bits):
-//   crushbox-checkpoint 7
+//   crushbox-checkpoint 8
 //   scenario <fingerprint of the resolved scenario>     resuming another scenario is refused
 //   run <step> <time_s> <crushes> <fines_kg> <wall_s> <frames written>
 //   files <bytes of series.csv> <bytes of crush_events.csv> <bytes of preparation.csv>   cut back to these
@@ -14,7 +14,7 @@
 //       <balance> <balance_before> <rest_from_s> <settle_unsettled 0|1> <unload_unsettled 0|1>   stage: settle compact unload done
 //   results <n>, then n lines: name tip outer inner depth tip_elevation steps particles_start
 //       particles_end crushed max_generation heave mean_diameter count_0 ... count_max_generation
-//   drive <pile> <surface> <side_before> <tip_start> <tip_final> <tip> <next_row> <next_frame> <row tip outer inner steps moved_m time_s>
+//   drive <pile> <surface> <side_before> <tip_start> <tip_final> <tip> <next_row> <next_frame> <next_frame_advance> <row tip outer inner steps moved_m time_s>
 //       <crushes_before> <steps_before> <particles_start>          pile -1: no drive begun
 //   recent <n>, then n lines: advance tip outer inner
 //   springs <n>, then n lines: kind_a index_a face_a kind_b index_b face_b feature shear_N   (soft engine)

@@ -74,6 +74,7 @@ Frame capture_frame(const RunContext& ctx, int index)
 bool frame_saved_at_end(const RunContext& ctx)
 {
     if (ctx.results.empty()) return false;
+    if (ctx.frame_step == ctx.step) return true;   // the last step saved one (frames_at or frames_every)
     const PileResult& last = ctx.results.back();
     double advance = 0;   // m, the last pile's move in its last step
     for (const PileSpec& p : ctx.scenario.piles)
@@ -89,6 +90,7 @@ void save_frame(RunContext& ctx)
     const OutputSpec& out = ctx.scenario.output;
     if (!out.vtk && !out.images) return;
     const int index = ctx.frames_written++;
+    ctx.frame_step = ctx.step;
     const Frame frame = capture_frame(ctx, index);
     std::filesystem::create_directories(ctx.out_dir + "/frames");
     if (out.vtk) {

@@ -9,7 +9,7 @@ namespace crushbox {
 Frame capture_frame(const RunContext& ctx, int index);
 
 // true when the last pile's last step saved a frame (its final depth is in output.frames_at, or
-// within its last advance): the end frame would repeat it
+// within its last advance, or an output.frames_every frame fell on it): the end frame would repeat it
 bool frame_saved_at_end(const RunContext& ctx);
 
 // writes frames/NNNN.vtp (output.vtk) and the three snapshots (output.images); ctx.frames_written + 1

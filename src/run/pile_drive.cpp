@@ -87,6 +87,7 @@ DriveState start_drive(RunContext& ctx, int k)
         for (const PileResult& r : ctx.results)
             if (r.name == spec.to_tip_of) d.tip_final = r.tip_elevation_m;
     d.next_row = ctx.scenario.output.series_every;
+    d.next_frame_advance = ctx.scenario.output.frames_every;
     // a kinematic pile passes through the static floor: stop before it would
     if (d.tip_final < 0)
         throw InputError(Problem{ctx.scenario.file, 0, 0, "piles." + std::to_string(k) + (spec.to_tip_of.empty() ? ".depth" : ".to_tip_of"),
@@ -162,11 +163,18 @@ public:
             // the next multiple of series_every past this advance (one row per step at most)
             d_.next_row = out_.series_every * (std::floor(d_.advance() / out_.series_every + 1e-9) + 1);
         }
-        // frames at the output.frames_at depths this pile passes
+        // frames at the output.frames_at depths this pile passes, and every output.frames_every of
+        // advance (one frame for a step that is both)
         const std::vector<double>& frames_at = out_.frames_at;
+        bool saved = false;
         while (d_.next_frame < int(frames_at.size()) && d_.depth() + 1e-12 >= frames_at[d_.next_frame]) {
             save_frame(ctx_);
             ++d_.next_frame;
+            saved = true;
+        }
+        if (out_.frames_every > 0 && d_.advance() + 1e-12 >= d_.next_frame_advance) {
+            if (!saved) save_frame(ctx_);
+            d_.next_frame_advance = out_.frames_every * (std::floor(d_.advance() / out_.frames_every + 1e-9) + 1);
         }
         show_progress();
     }

@@ -30,6 +30,7 @@ struct DriveState {
     double tip = 0;             // m, now
     double next_row = 0;        // m of advance at which the next series row is written
     int next_frame = 0;         // index into output.frames_at of the next frame depth
+    double next_frame_advance = 0;   // m of advance at which the next output.frames_every frame is saved
     ForceSum row;               // since the last row
     std::deque<std::pair<double, PileForces>> recent;   // (advance m, forces) within final_average
     long long crushes_before = 0, steps_before = 0;

@@ -80,6 +80,7 @@ struct RunContext {
     double active_depth_m = 0;
     long long crushes = 0;                    // over the run
     int frames_written = 0;                   // frames/NNNN so far
+    long long frame_step = -1;                // the step of the last frame saved (-1: none in this process)
     double fines_kg = 0;
     CsvWriter crush_log;
     StageProfile profile;

@@ -39,15 +39,21 @@ void check_all(const std::string& out, int frames)
     check_png(out + "/charts/particles.png", crushbox::chart_width_px, crushbox::chart_height_px);
 }
 
+// tiny_drive.yaml run into a fresh folder `name` with `sets` (--set ...), which must succeed; the folder
+std::string run_tiny(const std::string& name, const std::string& sets)
+{
+    const std::string out = fresh_dir(name);
+    const Result r = run_crushbox("run " + source("tests/scenario/files/tiny_drive.yaml") + " --quiet --out " + out + " " + sets);
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    return out;
+}
+
 } // namespace
 
 TEST_CASE("pictures: a small run draws its frames and charts, and render redraws them")
 {
-    const std::string out = fresh_dir("pictures");
-    const Result r = run_crushbox("run " + source("tests/scenario/files/tiny_drive.yaml") + " --quiet --out " + out +
-                                  " --set output.images=true --set output.vtk=true --set output.frames_at=[0.01,0.02]");
-    INFO(r.output);
-    REQUIRE(r.status == 0);
+    const std::string out = run_tiny("pictures", "--set output.images=true --set output.vtk=true --set output.frames_at=[0.01,0.02]");
     // two frames_at depths; the second is the final depth, so it is also the end (no repeat)
     check_all(out, 2);
     CHECK_FALSE(fs::exists(out + "/frames/0002.vtp"));
@@ -66,11 +72,7 @@ TEST_CASE("pictures: a small run draws its frames and charts, and render redraws
 
 TEST_CASE("frames: one frame per frames_at depth passed, and the end when it is not one of them")
 {
-    const std::string out = fresh_dir("frames_end");
-    const Result r = run_crushbox("run " + source("tests/scenario/files/tiny_drive.yaml") + " --quiet --out " + out +
-                                  " --set output.vtk=true --set output.frames_at=[0.01]");
-    INFO(r.output);
-    REQUIRE(r.status == 0);
+    const std::string out = run_tiny("frames_end", "--set output.vtk=true --set output.frames_at=[0.01]");
     // 0.01 m on the way down (the first step at or past it: the pile moves 1e-5 m a step), then the
     // end at 0.02 m; each frame says its depth (FieldData depth_m)
     REQUIRE(fs::exists(out + "/frames/0000.vtp"));
@@ -95,4 +97,28 @@ TEST_CASE("frames: one frame per frames_at depth passed, and the end when it is 
     }
     CHECK(pvd[1].time_s > pvd[0].time_s);
     CHECK(read_text(out + "/frames.pvd").find("<VTKFile type=\"Collection\"") != std::string::npos);
+}
+
+TEST_CASE("frames: output.frames_every adds a frame every so much advance, each in frames.pvd, none twice")
+{
+    // tiny_drive's pile advances 2.2 cm (1e-5 m a step) from 2 mm above the ground to 2 cm deep: a frame
+    // every 0.5 cm of advance is 4 (depths 0.3, 0.8, 1.3, 1.8 cm), the frames_at depth 1 cm one more,
+    // and the end (2 cm) the last
+    const std::string out = run_tiny("frames_every", "--set output.vtk=true --set output.frames_at=[0.01] --set output.frames_every=0.005");
+    const std::vector<crushbox::PvdEntry> pvd = crushbox::read_pvd(out + "/frames.pvd");
+    REQUIRE(pvd.size() == 6);
+    CHECK_FALSE(fs::exists(out + "/frames/0006.vtp"));
+    std::vector<double> depth;
+    for (std::size_t i = 0; i < pvd.size(); ++i) {
+        char name[32];
+        std::snprintf(name, sizeof name, "/frames/%04d.vtp", int(i));
+        const crushbox::Frame f = crushbox::read_vtp(out + name);
+        CHECK(pvd[i].time_s == f.time_s);
+        if (i) CHECK(pvd[i].time_s > pvd[i - 1].time_s);
+        depth.push_back(f.depth_m);
+    }
+    CHECK(depth[2] == doctest::Approx(0.01).epsilon(1e-3));   // frames_at
+    CHECK(depth[5] == doctest::Approx(0.02).epsilon(1e-3));   // the end
+    for (double step : {depth[1] - depth[0], depth[3] - depth[1], depth[4] - depth[3]})
+        CHECK(step == doctest::Approx(0.005).epsilon(1e-3));
 }
