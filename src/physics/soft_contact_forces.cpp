@@ -138,32 +138,40 @@ inline void SoftSolver::add_body_side(const SoftContact& c, const ContactLoad& o
     if (c.normal_N > 0) add_body_force(summary_, BodyRef{c.key.kind, c.key.b, c.face}, c.normal_N, Eigen::Vector2d(o.fx, o.fy));
 }
 
+// a loaded contact's part of the model's summary: the one rule of apply() and of the multi-rate
+// step's summarize_contact (soft_multirate.cpp, from each contact's last evaluation)
+namespace {
+inline void add_loaded_contact(ContactSummary& summary, const SoftContact& c, const ContactLoad& o)
+{
+    if (!(c.normal_N > 0)) return;
+    summary.add_force(c.normal_N);
+    add_contact(summary.load[c.slot_a], c.normal_N, c.normal);
+    if (c.slot_b < 0) {
+        add_body_force(summary, BodyRef{c.key.kind, c.key.b, c.face}, c.normal_N, Eigen::Vector2d(o.fx, o.fy));
+        return;
+    }
+    add_contact(summary.load[c.slot_b], c.normal_N, c.normal);
+    summary.add_overlap(c.overlap_fraction, c.key.a, c.key.b);
+}
+} // namespace
+
 // one touching contact onto its bodies and into the model's summary (key order fixes the rounding)
 inline void SoftSolver::apply(const SoftContact& c, const ContactLoad& o, double& work)
 {
-    const std::int32_t a = c.slot_a;
-    DiscSum& sa = sums_[a];
+    DiscSum& sa = sums_[c.slot_a];
     sa.fx -= o.fx;
     sa.fy -= o.fy;
     sa.torque += o.torque_a;
     sa.elastic_J += o.energy_J;
-    const bool loaded = c.normal_N > 0;
-    if (loaded) {
-        summary_.add_force(c.normal_N);
-        add_contact(summary_.load[a], c.normal_N, c.normal);
-    }
     if (c.slot_b < 0) {
-        add_body_side(c, o, work);
-        return;
+        work += o.work_J;
+    } else {
+        DiscSum& sb = sums_[c.slot_b];
+        sb.fx += o.fx;
+        sb.fy += o.fy;
+        sb.torque += o.torque_b;
     }
-    const std::int32_t b = c.slot_b;
-    DiscSum& sb = sums_[b];
-    sb.fx += o.fx;
-    sb.fy += o.fy;
-    sb.torque += o.torque_b;
-    if (!loaded) return;
-    add_contact(summary_.load[b], c.normal_N, c.normal);
-    summary_.add_overlap(c.overlap_fraction, c.key.a, c.key.b);
+    add_loaded_contact(summary_, c, o);
 }
 
 // the multi-rate step's contact (soft_multirate.cpp), out of line
@@ -172,20 +180,7 @@ bool SoftSolver::contact_force_at(SoftContact& c, ContactLoad& out, double dt, d
     return contact_force(c, out, dt, tau);
 }
 
-// a contact's part of the model's summary, as apply() adds it (the multi-rate step, from each
-// contact's last evaluation)
-void SoftSolver::summarize_contact(const SoftContact& c, const ContactLoad& o)
-{
-    if (!(c.normal_N > 0)) return;
-    summary_.add_force(c.normal_N);
-    add_contact(summary_.load[c.slot_a], c.normal_N, c.normal);
-    if (c.slot_b < 0) {
-        add_body_force(summary_, BodyRef{c.key.kind, c.key.b, c.face}, c.normal_N, Eigen::Vector2d(o.fx, o.fy));
-        return;
-    }
-    add_contact(summary_.load[c.slot_b], c.normal_N, c.normal);
-    summary_.add_overlap(c.overlap_fraction, c.key.a, c.key.b);
-}
+void SoftSolver::summarize_contact(const SoftContact& c, const ContactLoad& o) { add_loaded_contact(summary_, c, o); }
 
 void SoftSolver::contact_forces_serial()
 {
