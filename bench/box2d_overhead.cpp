@@ -42,6 +42,7 @@ Scenario bench_scenario()
 {
     Scenario s;
     s.name = "box2d_overhead";
+    s.solver.method = Method::box2d;   // not the default method: the engine settings must be box2d's (load window on)
     s.piles.clear();
     return s;
 }
