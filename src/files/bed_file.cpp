@@ -12,11 +12,15 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <set>
 #include <stdexcept>
+#include <type_traits>
 #include <unordered_map>
 #include <vector>
 
 #include "model/input_error.hpp"
+#include "model/pile_geometry.hpp"
+#include "model/scenario_choices.hpp"
 
 namespace crushbox {
 
@@ -27,9 +31,15 @@ constexpr double wall_penetration_allowed = 0.1;   // of the radius: a settled d
 constexpr const char* kMagic = "crushbox-bed";
 constexpr int kVersion = 2;              // written when the bed has shear springs (soft); else version 1
 constexpr int kVersionNoSprings = 1;
+constexpr int kVersionState = 3;         // a run's end state (final.bed)
 constexpr const char* kColumns = "columns id x_m y_m radius_m generation vx_m_s vy_m_s omega_rad_s";
 constexpr const char* kSpringColumns = "columns disc_id other_kind other_index feature shear_N";
 constexpr int kSpringFields = 5;
+constexpr const char* kStateSpringColumns = "columns disc_id other_kind other_index feature face shear_N";
+constexpr const char* kPileColumns =
+    "columns name shape x_m tip_elevation_m width_m wall_thickness_m tip_angle_deg length_m friction "
+    "normal_stiffness_N_m shear_stiffness_N_m vertices_m tip_edges inner_edges";
+constexpr int kPileFields = 14;
 constexpr const char* kKeyPath = "sample.bed";
 constexpr int kDiscFields = 8;
 // Particles keeps a table indexed by id, so ids (below next_id) are bounded to keep it allocatable
@@ -48,12 +58,39 @@ void append_number(std::string& out, double v)
 
 void append_number(std::string& out, std::int64_t v) { out += std::to_string(v); }
 
+// a comma-joined list, "-" when empty
+template <class T> std::string joined(const std::vector<T>& values)
+{
+    std::string out;
+    for (const T& v : values) {
+        if (!out.empty()) out += ',';
+        if constexpr (std::is_same_v<T, double>) append_number(out, v);
+        else out += std::to_string(v);
+    }
+    return out.empty() ? "-" : out;
+}
+
+std::string format_pile(const HeldPile& h)
+{
+    const PileSpec& p = h.spec;
+    std::string out = p.name + " " + word_of(p.shape);
+    for (double v : {p.x, h.tip_elevation_m, p.width, p.wall_thickness, p.tip_angle, p.length, p.friction,
+                     p.normal_stiffness, p.shear_stiffness}) {
+        out += ' ';
+        append_number(out, v);
+    }
+    std::vector<double> xy;
+    for (const auto& [x, y] : p.vertices) xy.push_back(x), xy.push_back(y);
+    return out + " " + joined(xy) + " " + joined(p.faces.tip) + " " + joined(p.faces.inner_shaft);
+}
+
 std::string format_bed(const Bed& bed)
 {
     const Particles& p = bed.discs;
     std::string out;
     out.reserve(160 * (p.size() + 8));
-    out += std::string(kMagic) + " " + std::to_string(bed.springs.empty() ? kVersionNoSprings : kVersion) + "\n";
+    const int version = bed.end_state ? kVersionState : bed.springs.empty() ? kVersionNoSprings : kVersion;
+    out += std::string(kMagic) + " " + std::to_string(version) + "\n";
     out += "container ";
     append_number(out, bed.width);
     out += " ";
@@ -75,17 +112,24 @@ std::string format_bed(const Bed& bed)
         }
         out += '\n';
     }
-    if (!bed.springs.empty()) {
+    if (!bed.springs.empty() || bed.end_state) {
         out += "springs " + std::to_string(bed.springs.size()) + "\n";
-        out += std::string(kSpringColumns) + "\n";
+        out += std::string(bed.end_state ? kStateSpringColumns : kSpringColumns) + "\n";
         for (const ShearSpring& s : bed.springs) {
             append_number(out, s.a.index);
             out += ' ' + std::to_string(int(s.b.kind)) + ' ';
             append_number(out, s.b.index);
             out += ' ' + std::to_string(s.feature) + ' ';
+            if (bed.end_state) out += std::to_string(int(s.b.face)) + ' ';
             append_number(out, s.shear_N);
             out += '\n';
         }
+    }
+    if (bed.end_state) {
+        out += "state " + std::to_string(bed.step) + " ";
+        append_number(out, bed.time_s);
+        out += "\npiles " + std::to_string(bed.piles.size()) + "\n" + kPileColumns + "\n";
+        for (const HeldPile& h : bed.piles) out += format_pile(h) + "\n";
     }
     out += "end " + std::to_string(p.size()) + "\n";
     return out;
@@ -224,6 +268,73 @@ std::string read_text(const std::string& path)
     return text.str();
 }
 
+// a comma-joined list of numbers ("-": none)
+std::vector<double> real_list(const BedReader& r, const Token& t, const std::string& what)
+{
+    std::vector<double> values;
+    if (t.text == "-") return values;
+    for (std::size_t from = 0; from <= t.text.size();) {
+        const std::size_t comma = std::min(t.text.find(',', from), t.text.size());
+        values.push_back(r.real(Token{t.text.substr(from, comma - from), t.column + int(from)}, what));
+        from = comma + 1;
+    }
+    return values;
+}
+
+// version 3, after the springs: `state STEP TIME_S`, then the piles; `t` holds the state line
+void read_state(BedReader& r, std::vector<Token>& t, Bed& bed)
+{
+    if (t.size() != 3 || t[0].text != "state")
+        r.fail(r.line(), 1, "expected 'state STEP TIME_S' (bed format version 3), found '" + BedReader::quote(t) + "'");
+    bed.end_state = true;
+    bed.step = r.integer(t[1], "state step", 0, INT64_MAX);
+    bed.time_s = r.real(t[2], "state time");
+    t = r.keyed("piles", 1, "piles COUNT");
+    const std::int64_t count = r.integer(t[1], "pile count", 0, 1000);
+    t = r.require("'" + std::string(kPileColumns) + "'");
+    if (BedReader::join(t) != kPileColumns)
+        r.fail(r.line(), 1, "expected the columns line '" + std::string(kPileColumns) + "', found '" + BedReader::quote(t) + "'");
+    std::set<std::string> names;
+    for (std::int64_t k = 0; k < count; ++k) {
+        t = r.require("pile line " + std::to_string(k + 1) + " of " + std::to_string(count));
+        if (t.size() != kPileFields)
+            r.fail(r.line(), 1, "expected " + std::to_string(kPileFields) + " values (" + std::string(kPileColumns).substr(8) +
+                                    "), found " + std::to_string(t.size()));
+        HeldPile h;
+        PileSpec& p = h.spec;
+        p.name = std::string(t[0].text);
+        if (!names.insert(p.name).second) r.fail(t[0], "pile '" + p.name + "' appears twice (names are unique)");
+        if (!parse_word(std::string(t[1].text), p.shape))
+            r.fail(t[1], "pile shape '" + std::string(t[1].text) + "' (one of " + choice_list<PileShape>() + ")");
+        double* reals[] = {&p.x, &h.tip_elevation_m, &p.width, &p.wall_thickness, &p.tip_angle, &p.length,
+                           &p.friction, &p.normal_stiffness, &p.shear_stiffness};
+        const char* what[] = {"pile x", "pile tip_elevation", "pile width", "pile wall_thickness", "pile tip_angle",
+                              "pile length", "pile friction", "pile normal_stiffness", "pile shear_stiffness"};
+        for (int i = 0; i < 9; ++i) *reals[i] = r.real(t[2 + i], what[i]);
+        for (int i : {2, 3, 5, 7, 8})
+            if (!(*reals[i] > 0)) r.fail(t[2 + i], std::string(what[i]) + " is " + num(*reals[i]) + " (must be > 0)");
+        if (!(p.friction >= 0)) r.fail(t[8], "pile friction is " + num(p.friction) + " (must be >= 0)");
+        if (!(p.tip_angle >= 1 && p.tip_angle <= 89)) r.fail(t[6], "pile tip_angle is " + num(p.tip_angle) + " (degrees in [1, 89])");
+        const std::vector<double> xy = real_list(r, t[11], "pile vertex coordinate");
+        if (xy.size() % 2) r.fail(t[11], "pile vertices_m has " + std::to_string(xy.size()) + " numbers (x,y pairs)");
+        for (std::size_t i = 0; i + 1 < xy.size(); i += 2) p.vertices.push_back({xy[i], xy[i + 1]});
+        for (int list = 0; list < 2; ++list)
+            for (double e : real_list(r, t[12 + list], "pile edge index")) {
+                if (e != std::floor(e) || e < 0 || e > 1e6) r.fail(t[12 + list], "pile edge index " + num(e) + " (an integer >= 0)");
+                (list == 0 ? p.faces.tip : p.faces.inner_shaft).push_back(int(e));
+            }
+        if (p.shape == PileShape::polygon) {
+            std::vector<Eigen::Vector2d> points;
+            for (const auto& [x, y] : p.vertices) points.emplace_back(x, y);
+            if (const std::string why = check_polygon(points, p.faces.tip, p.faces.inner_shaft); !why.empty())
+                r.fail(t[11], "pile '" + p.name + "': " + why);
+        } else if (p.shape == PileShape::triangular && (p.width / 2) / std::tan(p.tip_angle * M_PI / 180) >= p.length) {
+            r.fail(t[6], "pile '" + p.name + "': its tip is longer than the pile");
+        }
+        bed.piles.push_back(std::move(h));
+    }
+}
+
 } // namespace
 
 void write_bed(const std::string& path, const Bed& bed)
@@ -247,6 +358,8 @@ Bed parse_bed(const std::string& path, std::string text)
     BedReader r(path, std::move(text));
     std::vector<Token> t;
     std::string_view raw;
+    std::vector<Face> springs_face;   // version 3
+    std::vector<int> spring_lines;
 
     // magic word and version
     const std::string first_line = std::string(kMagic) + " " + std::to_string(kVersion);
@@ -255,9 +368,10 @@ Bed parse_bed(const std::string& path, std::string text)
         r.fail(1, 1, "not a crushbox bed file (first line '" + BedReader::quote(t) + "'; expected '" + first_line + "')");
     if (t.size() != 2) r.fail(1, 1, std::string("expected '") + kMagic + " VERSION' on the first line, found '" + BedReader::quote(t) + "'");
     const std::int64_t version = r.integer(t[1], "bed format version", 0, INT64_MAX);
-    if (version != kVersion && version != kVersionNoSprings)
+    if (version != kVersion && version != kVersionNoSprings && version != kVersionState)
         r.fail(t[1], "bed format version " + std::to_string(version) + " is not supported (this crushbox reads versions " +
-                         std::to_string(kVersionNoSprings) + " and " + std::to_string(kVersion) + ")");
+                         std::to_string(kVersionNoSprings) + " to " + std::to_string(kVersionState) + ")");
+    const bool state = version == kVersionState;
 
     // header: container, next_id, count, columns
     Bed bed;
@@ -302,12 +416,15 @@ Bed parse_bed(const std::string& path, std::string text)
         const std::string name = "disc " + std::to_string(d.id);
         if (!(d.radius > 0)) r.fail(t[3], name + " has radius " + num(d.radius) + " m (must be > 0)");
         // a settled disc rests slightly inside a wall (the rigid solver's slop): allow a sliver of it
-        const double reach = d.radius * (1 - wall_penetration_allowed);
+        // a run's end state (version 3) holds what the run's health check allowed: a centre pressed
+        // up to its radius into a wall (docs/health.md)
+        const double reach = state ? -d.radius : d.radius * (1 - wall_penetration_allowed);
+        const std::string bound = state ? "-r" : "0.9 r";
         if (d.x < reach || d.x > bed.width - reach)
-            r.fail(t[1], name + " at x = " + num(d.x) + " m with radius " + num(d.radius) + " m is outside the container (x must be in [0.9 r, " +
-                             num(bed.width) + " - 0.9 r])");
+            r.fail(t[1], name + " at x = " + num(d.x) + " m with radius " + num(d.radius) + " m is outside the container (x must be in [" + bound + ", " +
+                             num(bed.width) + " - " + bound + "])");
         if (d.y < reach)
-            r.fail(t[2], name + " at y = " + num(d.y) + " m with radius " + num(d.radius) + " m is below the floor (y must be >= 0.9 r)");
+            r.fail(t[2], name + " at y = " + num(d.y) + " m with radius " + num(d.radius) + " m is below the floor (y must be >= " + bound + ")");
         const auto [it, fresh] = id_line.emplace(d.id, r.line());
         if (!fresh) r.fail(t[0], name + " appears twice (also on line " + std::to_string(it->second) + "); ids must be unique");
         p.add(d);
@@ -316,16 +433,24 @@ Bed parse_bed(const std::string& path, std::string text)
 
     // version 2: the soft method's shear springs, by the ids of the bodies they join
     t = r.require("'end " + counted + "'");
-    if (version == kVersion) {
-        if (t.size() != 2 || t[0].text != "springs") r.fail(r.line(), 1, "expected 'springs COUNT' (bed format version 2), found '" + BedReader::quote(t) + "'");
+    if (version == kVersion || state) {
+        if (t.size() != 2 || t[0].text != "springs")
+            r.fail(r.line(), 1, "expected 'springs COUNT' (bed format version " + std::to_string(version) + "), found '" + BedReader::quote(t) + "'");
         const std::int64_t springs = r.integer(t[1], "spring count", 0, INT32_MAX);
-        t = r.require("'" + std::string(kSpringColumns) + "'");
-        if (BedReader::join(t) != kSpringColumns)
-            r.fail(r.line(), 1, "expected the columns line '" + std::string(kSpringColumns) + "', found '" + BedReader::quote(t) + "'");
+        const std::string columns = state ? kStateSpringColumns : kSpringColumns;
+        t = r.require("'" + columns + "'");
+        if (BedReader::join(t) != columns)
+            r.fail(r.line(), 1, "expected the columns line '" + columns + "', found '" + BedReader::quote(t) + "'");
+        const std::size_t fields = kSpringFields + (state ? 1 : 0);
         for (std::int64_t k = 0; k < springs; ++k) {
             t = r.require("spring line " + std::to_string(k + 1) + " of " + std::to_string(springs));
-            if (t.size() != kSpringFields)
-                r.fail(r.line(), 1, "expected 5 values (disc_id other_kind other_index feature shear_N), found " + std::to_string(t.size()));
+            if (t.size() != fields)
+                r.fail(r.line(), 1, "expected " + std::to_string(fields) + " values (" + columns.substr(8) + "), found " + std::to_string(t.size()));
+            if (state) {
+                const Token face = t[4];
+                t.erase(t.begin() + 4);
+                springs_face.push_back(Face(r.integer(face, "spring face (0 tip, 1 outer shaft, 2 inner shaft)", 0, 2)));
+            }
             ShearSpring s;
             s.a = BodyRef{BodyKind::disc, r.integer(t[0], "spring disc id", 0, INT64_MAX), Face::tip};
             if (!id_line.count(s.a.index)) r.fail(t[0], "spring of disc " + std::to_string(s.a.index) + ", which is not in the bed");
@@ -336,9 +461,19 @@ Bed parse_bed(const std::string& path, std::string text)
             if (s.b.kind == BodyKind::wall && s.b.index > 3) r.fail(t[2], "spring to wall " + std::to_string(s.b.index) + " (walls are 0 to 3)");
             s.feature = int(r.integer(t[3], "spring feature", 0, INT32_MAX));
             s.shear_N = r.real(t[4], "spring shear_N");
+            if (state) s.b.face = springs_face.back();
             bed.springs.push_back(s);
+            spring_lines.push_back(r.line());
         }
         t = r.require("'end " + counted + "'");
+    }
+    if (state) {
+        read_state(r, t, bed);
+        t = r.require("'end " + counted + "'");
+        for (std::size_t k = 0; k < bed.springs.size(); ++k)
+            if (const ShearSpring& s = bed.springs[k]; s.b.kind == BodyKind::pile && s.b.index >= std::int64_t(bed.piles.size()))
+                r.fail(spring_lines[k], 3, "a spring of disc " + std::to_string(s.a.index) + " joins pile " + std::to_string(s.b.index) +
+                                        ", and the bed holds " + std::to_string(bed.piles.size()) + " piles");
     }
 
     // the end line, then nothing

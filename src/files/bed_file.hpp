@@ -1,7 +1,8 @@
 #pragma once
 // Bed files: a prepared sample saved by `preparation.save_bed` and read by `sample.bed` (docs/beds-and-resume.md).
 //
-// Format `crushbox-bed`, version 1, or 2 for a bed with shear springs (the soft method). ASCII text, one record per line, fields separated by one space
+// Format `crushbox-bed`, version 1, or 2 for a bed with shear springs (the soft method), or 3 for a
+// run's end state (`final.bed`: springs, the run's step and time, and the piles where they stopped). ASCII text, one record per line, fields separated by one space
 // and lines ended by "\n" (reading also takes runs of spaces or tabs, and "\r\n"). SI units. Every real
 // number is written as printf "%.17g" writes it in the C locale (17 significant digits: it reads
 // back as the same double), so write -> read -> write gives the same bytes. Example:
@@ -30,6 +31,15 @@
 //             1 wall (other_index 0 bottom, 1 left, 2 right, 3 top), 2 pile; feature the pile
 //             edge; shear_N the spring force, N, along the tangent (n.y, -n.x) of the normal n
 //             from the disc to the other body), so that a soft bed's frictional stress is kept
+// version 3   the springs section always (M may be 0), its columns line
+//             `columns disc_id other_kind other_index feature face shear_N` (face of a pile spring:
+//             0 tip, 1 outer shaft, 2 inner shaft; 0 otherwise), then
+//             `state STEP TIME_S`: the run's step count and time, s, where it ended, and
+//             `piles P`, the columns line `columns name shape x_m tip_elevation_m width_m
+//             wall_thickness_m tip_angle_deg length_m friction normal_stiffness_N_m
+//             shear_stiffness_N_m vertices_m tip_edges inner_edges` and P pile lines: each pile as its
+//             scenario gave it (piles[] keys) and the elevation of its tip, m; vertices_m
+//             `x,y,x,y,...`, tip_edges and inner_edges `i,j,...` (polygon piles; `-` when empty)
 // end N       the last line, repeating N, so that a truncated file is detected
 //
 // Reading checks all of it: magic word and version, the columns line, every count, every value
@@ -40,13 +50,26 @@
 
 #include "model/bodies.hpp"
 #include "model/particles.hpp"
+#include "model/scenario.hpp"
 
 namespace crushbox {
+
+// a pile a run left in the ground: its scenario keys (shape, size, x, material) and its tip
+struct HeldPile {
+    PileSpec spec;
+    double tip_elevation_m = 0;
+};
 
 struct Bed {
     double width = 0, height = 0;  ///< m, the container
     Particles discs;
     std::vector<ShearSpring> springs;   ///< the soft method's shear springs (version 2); none for box2d
+    // a run's end state (version 3): a scenario starting from it goes on from this step and time,
+    // with these piles held where they are (docs/beds-and-resume.md)
+    bool end_state = false;
+    long long step = 0;
+    double time_s = 0;
+    std::vector<HeldPile> piles;
 };
 
 // Writes atomically: a temporary file in the same folder, then renamed over `path`, so a reader

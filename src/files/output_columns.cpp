@@ -74,8 +74,14 @@ const std::vector<OutputFile>& output_files()
           {"omega_rad_s", "rad/s", "angular velocity"},
           {"coordination", "", "contacts that carried a normal force in the last step"},
           {"max_force_N", "N/m", "largest normal force of the last step"}}},
+        {"final.bed",
+         "the run's end state as a bed (format crushbox-bed 3): discs, the soft method's shear springs, the step and "
+         "time, and every pile where it stopped; a scenario whose sample.bed is this file goes on from here with those "
+         "piles held in place (docs/beds-and-resume.md)",
+         {}},
         {"summary.yaml",
-         "per pile (a list under `piles`) the figures of its drive, then the run's totals",
+         "per pile (a list under `piles`) the figures of its drive, then the run's totals (a run from a final.bed lists "
+         "only the piles it drives)",
          {{"name", "", "the pile's name"},
           {"final_tip_N", "N/m", "tip force, mean over the last output.final_average of advance"},
           {"final_outer_shaft_N", "N/m", "outer shaft force, same mean"},

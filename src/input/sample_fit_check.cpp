@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <set>
 #include <stdexcept>
 
 #include "files/bed_file.hpp"
@@ -25,6 +26,30 @@ std::string bed_width_problem(double bed_width, const Scenario& s)
     if (std::abs(bed_width - s.container.width) <= 1e-9 * s.container.width) return "";
     return "the bed's container is " + format_number(bed_width) + " m wide, the scenario's " +
            format_number(s.container.width) + " m (they must match: container.width " + format_number(bed_width) + ")";
+}
+
+// piles named after a pile the bed holds (a run's final.bed), and to_tip_of naming a pile that is
+// neither earlier in the scenario nor held (scenario_check leaves that to here on a bed)
+static std::vector<Problem> check_held_piles(const Scenario& s, const Bed& bed, const SourceMap& where)
+{
+    std::vector<Problem> problems;
+    std::set<std::string> held, earlier;
+    std::string held_list;
+    for (const HeldPile& h : bed.piles) {
+        held.insert(h.spec.name);
+        held_list += (held_list.empty() ? "" : ", ") + h.spec.name;
+    }
+    for (std::size_t i = 0; i < s.piles.size(); ++i) {
+        const PileSpec& p = s.piles[i];
+        const std::string at = "piles." + std::to_string(i) + ".";
+        if (held.count(p.name))
+            problems.push_back(where.at(at + "name", "'" + p.name + "' is the name of a pile the bed holds (names must be unique)"));
+        if (!p.to_tip_of.empty() && !earlier.count(p.to_tip_of) && !held.count(p.to_tip_of))
+            problems.push_back(where.at(at + "to_tip_of", "'" + p.to_tip_of + "' names no earlier pile (the name of a pile listed before this one" +
+                                                              (held_list.empty() ? std::string(")") : ", or of one the bed holds: " + held_list + ")")));
+        earlier.insert(p.name);
+    }
+    return problems;
 }
 
 std::vector<Problem> check_sample_fit(const Scenario& s, const SourceMap& where)
@@ -68,6 +93,7 @@ std::vector<Problem> check_sample_fit(const Scenario& s, const SourceMap& where)
                 return problems;
             }
             discs = bed.discs;
+            if (const std::vector<Problem> held = check_held_piles(s, bed, where); !held.empty()) return held;
         } catch (const std::exception&) {
             return problems;   // the run reports an unreadable bed, with its line
         }

@@ -216,8 +216,9 @@ void check_pile(const Scenario& s, std::size_t index, std::set<std::string>& ear
 
     // depth, or the tip of an earlier pile
     if (p.to_tip_of.empty()) c.positive(at + "depth", p.depth);
-    else if (!earlier.count(p.to_tip_of))
+    else if (!earlier.count(p.to_tip_of) && s.sample.source != SampleSource::bed)
         c.fail(at + "to_tip_of", "'" + p.to_tip_of + "' names no earlier pile (the name of a pile listed before this one)");
+    // on a bed, it may name a pile the bed holds (a run's final.bed): check_sample_fit reads the bed
     earlier.insert(p.name);
 }
 

@@ -207,7 +207,7 @@ struct SampleSpec {
             v.section("generate", generate, "discs placed without overlap, then settled (one of generate / discs / bed)");
         if (v.include("discs", source == SampleSource::discs)) v("discs", discs, doc("m", "explicit discs [[x, y, r], ...]"));
         if (v.include("bed", source == SampleSource::bed))
-            v("bed", bed, doc("", "a saved prepared sample (path relative to the scenario; preparation is skipped)"));
+            v("bed", bed, doc("", "a saved prepared sample (path relative to the scenario; preparation is skipped), or a run's final.bed: goes on from its end, its piles held in place"));
     }
 };
 

@@ -54,9 +54,11 @@ void write_summary(const RunContext& ctx, const PreparationState& prep, const st
                    const std::string& stopped = "")
 {
     std::string s = "piles:\n";
-    if (results.empty()) s = "piles: []\n";
+    bool any = false;
     for (std::size_t k = 0; k < results.size(); ++k) {
         const PileResult& r = results[k];   // the piles in order, as they were driven
+        if (r.held) continue;               // a final.bed's pile: driven by the run that wrote it
+        any = true;
         s += "  - name: \"" + r.name + "\"\n";
         s += "    final_tip_N: " + format_number(r.final_forces.tip_N) + "\n";
         s += "    final_outer_shaft_N: " + format_number(r.final_forces.outer_shaft_N) + "\n";
@@ -79,6 +81,7 @@ void write_summary(const RunContext& ctx, const PreparationState& prep, const st
         s += "    speed_m_s: " + format_number(speed) + "\n";
         s += "    inertial_number: " + (std::isfinite(inertial) ? format_number(inertial) : std::string(".inf")) + "\n";
     }
+    if (!any) s = "piles: []\n";
     const double wall = ctx.wall_s();
     s += "wall_s: " + format_number(wall) + "\n";
     s += "steps_per_s: " + format_number(ctx.step / std::max(wall, 1e-9)) + "\n";
@@ -128,6 +131,15 @@ void build_engine(RunContext& ctx, const RunStart& start, const TimeStepChoice& 
     ctx.engine = make_engine(engine_settings(s, time_step.seconds));
     add_container(*ctx.engine, s.container);
     for (std::size_t i = 0; i < ctx.particles.size(); ++i) ctx.engine->add_disc(ctx.particles.get(i), disc_material(s));
+    // a final.bed's piles, where they stopped, in the order a rebuild places them (run_state.cpp)
+    for (std::size_t k = 0; k < start.held.size(); ++k) {
+        PileResult held;
+        held.name = start.held[k].spec.name;
+        held.held = true;
+        held.tip_elevation_m = start.held[k].tip_elevation_m;
+        ctx.results.push_back(held);
+        place_pile(ctx, int(k), held.tip_elevation_m);
+    }
     if (s.solver.method == Method::soft) ctx.engine->set_shear_springs(start.bed_springs);
 }
 
@@ -138,7 +150,12 @@ void save_bed(const RunContext& ctx)
     if (s.preparation.save_bed.empty()) return;
     const std::string path = scenario_relative(s, s.preparation.save_bed);
     if (fs::path(path).has_parent_path()) fs::create_directories(fs::path(path).parent_path());
-    write_bed(path, Bed{s.container.width, s.container.height, ctx.particles, ctx.engine->shear_springs()});
+    Bed bed;
+    bed.width = s.container.width;
+    bed.height = s.container.height;
+    bed.discs = ctx.particles;
+    bed.springs = ctx.engine->shear_springs();
+    write_bed(path, bed);
 }
 
 // what the user needs to look at an unhealthy run: the summary so far, a last frame, the checkpoint
@@ -153,9 +170,27 @@ void write_failure(RunContext& ctx, const PreparationState& prep, const DriveSta
 }
 
 // a finished run: the final particles, the last frame, the charts, the summary; no checkpoint left
+// the run's end state as a bed (docs/beds-and-resume.md): discs, springs, step and time, and every
+// pile where it stopped, so that another scenario goes on from here
+void write_final_bed(const RunContext& ctx)
+{
+    Bed end;
+    end.width = ctx.scenario.container.width;
+    end.height = ctx.scenario.container.height;
+    end.discs = ctx.particles;
+    end.springs = ctx.engine->shear_springs();
+    end.end_state = true;
+    end.step = ctx.step;
+    end.time_s = ctx.time_s;
+    for (std::size_t k = 0; k < ctx.results.size(); ++k)
+        end.piles.push_back(HeldPile{ctx.scenario.piles[k], ctx.results[k].tip_elevation_m});
+    write_bed(ctx.out_dir + "/final.bed", end);
+}
+
 void write_finish(RunContext& ctx, const PreparationState& prep)
 {
     write_particles_final(ctx);
+    write_final_bed(ctx);
     if (!frame_saved_at_end(ctx)) save_frame(ctx);   // the end, unless the last frames_at frame is it
     if (ctx.scenario.output.images) draw_charts(ctx.out_dir + "/series.csv", ctx.out_dir);
     write_summary(ctx, prep, ctx.results);
@@ -166,11 +201,13 @@ void write_finish(RunContext& ctx, const PreparationState& prep)
 
 } // namespace
 
-void run_scenario(const Scenario& s, const RunOptions& options)
+void run_scenario(const Scenario& scenario, const RunOptions& options)
 {
     // everything that can be bad input is looked at before the folder is touched
     const std::uint64_t scenario_id = fingerprint(options.resolved_yaml);
-    RunStart start = read_run_start(s, options, scenario_id);
+    RunStart start = read_run_start(scenario, options, scenario_id);
+    // the run's piles: a final.bed's ahead of the scenario's own
+    const Scenario s = with_held_piles(scenario, start.held);
     // time_step: auto follows the smallest disc present, so a resumed run takes the step it had
     const TimeStepChoice time_step = choose_time_step(s, start.resuming ? start.resumed.particles : start.particles);
     open_run_folder(options, start, time_step);
@@ -184,11 +221,13 @@ void run_scenario(const Scenario& s, const RunOptions& options)
     // the engine and the stages' state: new, or the checkpoint's
     PreparationState prep;
     // a bed is prepared; the soft method settles it first all the same (relaxes_bed, preparation.hpp)
-    prep.stage = start.from_bed && !relaxes_bed(s) ? PrepStage::done : PrepStage::start;
+    // a run's end state goes on as it was, unsettled
+    prep.stage = start.from_bed && (start.from_state || !relaxes_bed(s)) ? PrepStage::done : PrepStage::start;
     DriveState drive;
     std::unique_ptr<Checkpoint> last;
     if (start.resuming) {
         restore_run_state(ctx, start.resumed);
+        for (std::size_t k = 0; k < start.held.size(); ++k) ctx.results[k].held = true;
         prep = start.resumed.preparation;
         drive = start.resumed.drive;
         if (options.notice) options.notice("resumed " + ctx.out_dir + " at " + resume_point(s, start.resumed));
@@ -196,6 +235,8 @@ void run_scenario(const Scenario& s, const RunOptions& options)
     } else {
         ctx.particles = std::move(start.particles);
         build_engine(ctx, start, time_step);
+        ctx.step = start.state_step;
+        ctx.time_s = start.state_time_s;
     }
     CheckpointHook after_step(ctx, prep, drive, scenario_id, std::move(last));
     const std::function<void()> hook = [&] { after_step(); };

@@ -47,6 +47,7 @@ struct RunDiagnostics {
 // what a pile drive leaves for summary.yaml
 struct PileResult {
     std::string name;
+    bool held = false;                // a pile a final.bed holds: placed, never driven, not in summary.yaml
     PileForces final_forces;          // N, mean over output.final_average
     double depth_m = 0;
     double tip_elevation_m = 0;

@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // the discs a run starts from; a bed file is read and checked here, before any output exists
-Particles initial_particles(const Scenario& s, bool& from_bed, std::vector<ShearSpring>* springs = nullptr)
+Particles initial_particles(const Scenario& s, bool& from_bed, RunStart* start = nullptr)
 {
     from_bed = s.sample.source == SampleSource::bed;
     if (s.sample.source == SampleSource::generate) {
@@ -36,7 +36,13 @@ Particles initial_particles(const Scenario& s, bool& from_bed, std::vector<Shear
     const std::string path = scenario_relative(s, s.sample.bed);
     Bed bed = read_bed(path);
     if (const std::string why = bed_width_problem(bed.width, s); !why.empty()) throw InputError(Problem{path, 0, 0, "sample.bed", why});
-    if (springs) *springs = bed.springs;
+    if (start) {
+        start->bed_springs = bed.springs;
+        start->from_state = bed.end_state;
+        start->state_step = bed.step;
+        start->state_time_s = bed.time_s;
+        start->held = bed.piles;
+    }
     return bed.discs;
 }
 
@@ -68,7 +74,7 @@ void open_out_dir(const std::string& dir)
 // what a fresh run replaces: the files of an earlier run in the same folder
 void clear_earlier_run(const std::string& dir)
 {
-    for (const char* name : {"frames", "charts", "state", "summary.yaml", "particles_final.csv"})
+    for (const char* name : {"frames", "charts", "state", "summary.yaml", "particles_final.csv", "final.bed"})
         fs::remove_all(fs::path(dir) / name);
 }
 
@@ -102,18 +108,28 @@ void check_fits(const Scenario& s, const Checkpoint& c, const std::string& path)
 
 } // namespace
 
+Scenario with_held_piles(const Scenario& s, const std::vector<HeldPile>& held)
+{
+    Scenario run = s;
+    std::vector<PileSpec> piles;
+    for (const HeldPile& h : held) piles.push_back(h.spec);
+    run.piles.insert(run.piles.begin(), piles.begin(), piles.end());
+    return run;
+}
+
 std::vector<Problem> check_start(const Scenario& s, const SourceMap& where)
 {
     std::vector<Problem> problems;
     if (s.solver.method != Method::soft || s.solver.time_step.automatic) return problems;
     Particles discs;
     bool from_bed = false;
+    RunStart bed;
     try {
-        discs = initial_particles(s, from_bed);
+        discs = initial_particles(s, from_bed, &bed);
     } catch (const InputError&) {
         return problems;   // the run reports it, with its line
     }
-    const TimeStepChoice c = choose_time_step(s, discs);
+    const TimeStepChoice c = choose_time_step(with_held_piles(s, bed.held), discs);
     const double finest = std::ldexp(c.seconds, -s.solver.multirate_levels);   // docs/multirate.md
     if (!(c.critical_s > 0 && finest > c.critical_s)) return problems;
     // the critical step to three digits, rounded down for the limit
@@ -151,14 +167,22 @@ RunStart read_run_start(const Scenario& s, const RunOptions& options, std::uint6
             throw InputError(Problem{checkpoint_path(options.out_dir), 0, 0, "",
                                      "the checkpoint belongs to another scenario or other --set values (resume with "
                                      "the same ones, or run without --resume)"});
-        check_fits(s, start.resumed, checkpoint_path(options.out_dir));
+        // the piles a final.bed holds are the run's first piles (with_held_piles)
+        if (s.sample.source == SampleSource::bed) {
+            bool from_bed = false;
+            RunStart bed;
+            (void)initial_particles(s, from_bed, &bed);
+            start.from_state = bed.from_state;
+            start.held = bed.held;
+        }
+        check_fits(with_held_piles(s, start.held), start.resumed, checkpoint_path(options.out_dir));
         return start;
     }
     if (options.resume && fs::exists(fs::path(options.out_dir) / "summary.yaml"))
         throw InputError(Problem{options.out_dir, 0, 0, "",
                                  "this run has finished (summary.yaml exists, no checkpoint): nothing to resume "
                                  "(run without --resume to start again)"});
-    start.particles = initial_particles(s, start.from_bed, &start.bed_springs);
+    start.particles = initial_particles(s, start.from_bed, &start);
     if (!start.from_bed && !s.preparation.save_bed.empty() &&
         !writable_folder(fs::path(scenario_relative(s, s.preparation.save_bed)).parent_path(), false))
         throw InputError(Problem{s.file, 0, 0, "preparation.save_bed",

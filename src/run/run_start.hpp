@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "files/bed_file.hpp"
 #include "input/source_map.hpp"
 #include "run/checkpoint.hpp"
 #include "run/run.hpp"
@@ -20,7 +21,17 @@ struct RunStart {
     bool from_bed = false;                  // the sample is a prepared bed (no preparation)
     Particles particles;                    // not resuming: the discs to start from
     std::vector<ShearSpring> bed_springs;   // a soft bed's frictional stress
+    // a bed that is a run's end state (final.bed): its step and time, and the piles it holds, which
+    // the run keeps in place ahead of its own (also read when resuming)
+    bool from_state = false;
+    long long state_step = 0;
+    double state_time_s = 0;
+    std::vector<HeldPile> held;
 };
+
+// The scenario a run drives: `scenario` with the piles a final.bed holds ahead of its own piles,
+// so that pile k of the run is pile k of the engine, the checkpoint and the run that made the bed.
+Scenario with_held_piles(const Scenario& scenario, const std::vector<HeldPile>& held);
 
 // Throws InputError: another scenario's checkpoint, a finished run to --resume, a bad bed file, an
 // unwritable save_bed.

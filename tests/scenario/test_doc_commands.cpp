@@ -1,7 +1,7 @@
 // The commands the README and docs/ show (```sh blocks) stay runnable: each `build/crushbox run` or
 // `check` line is checked with `crushbox check` (its scenario file and --set overrides; a run's
-// --out, --resume and --quiet dropped; a paper bed of scenarios/beds/ that a fresh clone has not
-// made yet is the one error allowed), `keys` is run, the other subcommands answer --help and name
+// --out, --resume and --quiet dropped; a paper bed of scenarios/beds/ or a run's final.bed that a
+// fresh clone has not made yet is the one error allowed), `keys` is run, the other subcommands answer --help and name
 // files that exist, and each `make TARGET` names a target of the Makefile.
 #include <doctest/doctest.h>
 
@@ -77,10 +77,12 @@ TEST_CASE("docs: every crushbox and make command shown in README.md and docs/ is
                 }
                 const Result r = run_crushbox(args);
                 INFO(r.output);
-                // a paper scenario's bed (scenarios/beds/, not in the repository) is made by a command
-                // shown before it; on a fresh clone only its absence may be wrong
+                // a paper scenario's bed (scenarios/beds/, not in the repository), or a run's final.bed
+                // (runs/NAME/), is made by a command shown before it; on a fresh clone only its absence
+                // may be wrong
                 const bool bed_not_made = r.output.find("sample.bed: bed file") != std::string::npos &&
-                                          r.output.find("scenarios/beds/") != std::string::npos &&
+                                          (r.output.find("scenarios/beds/") != std::string::npos ||
+                                           std::regex_search(r.output, std::regex("runs/[A-Za-z0-9_.-]+/final\\.bed"))) &&
                                           r.output.find("does not exist") != std::string::npos;
                 CHECK((r.status == 0 || (r.status == 2 && bed_not_made)));
             } else if (command == "keys") {

@@ -21,15 +21,21 @@ TEST_CASE("soft: every scenario in scenarios/ is accepted with solver.method sof
                                      "/bed --set container.width=0.4 --set sample.generate.count=60 "
                                      "--set preparation.settle.max_time=0.01 --set preparation.save_bed=" + bed);
     REQUIRE(made.status == 0);
+    // and a small run's end state, holding a pile named flat, for a scenario that goes on from a final.bed
+    const Result ended = run_crushbox("run " + source("tests/scenario/files/state_first_pile.yaml") + " --quiet --out " + dir +
+                                      "/end --set container.width=0.4 --set piles.0.name=flat --set piles.0.depth=0.001");
+    REQUIRE(ended.status == 0);
     int checked = 0;
     for (const auto& entry : fs::recursive_directory_iterator(source("scenarios"))) {
         // sweep files are not scenarios
         if (entry.path().extension() != ".yaml" || entry.path().parent_path().filename() == "sweeps") continue;
         const bool from_bed = read_text(entry.path().string()).find("{bed: ") != std::string::npos;
+        const bool from_state = read_text(entry.path().string()).find("/final.bed}") != std::string::npos;
         // the small bed is a few millimetres deep: a pile driven 45 cm into it is refused before the run;
         // a box2d scenario's fixed step is above soft's critical one (refused): soft's paper step instead
         const Result r = run_crushbox("check " + entry.path().string() + " --set solver.method=soft --set solver.time_step=2e-6" +
-                                      (from_bed ? " --set sample.bed=" + bed + " --set piles.0.depth=0.002" : std::string()));
+                                      (from_state ? " --set sample.bed=" + dir + "/end/final.bed"
+                                                  : from_bed ? " --set sample.bed=" + bed + " --set piles.0.depth=0.002" : std::string()));
         INFO(entry.path().string() << "\n" << r.output);
         CHECK(r.status == 0);
         CHECK(r.output.find("soft") != std::string::npos);

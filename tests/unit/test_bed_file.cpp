@@ -180,9 +180,9 @@ TEST_CASE("bed file: another format version is refused, naming both versions")
 {
     TempDir dir;
     write_bed(dir.file("a.bed"), sample_bed());
-    spit(dir.file("v3.bed"), replace_line(slurp(dir.file("a.bed")), 1, "crushbox-bed 3"));
-    const Problem p = read_problem(dir.file("v3.bed"));
-    CHECK(p.message.find("version 3 is not supported (this crushbox reads versions 1 and 2)") != std::string::npos);
+    spit(dir.file("v4.bed"), replace_line(slurp(dir.file("a.bed")), 1, "crushbox-bed 4"));
+    const Problem p = read_problem(dir.file("v4.bed"));
+    CHECK(p.message.find("version 4 is not supported (this crushbox reads versions 1 to 3)") != std::string::npos);
     CHECK(p.line == 1);
 }
 
@@ -286,4 +286,79 @@ TEST_CASE("bed file: duplicate ids, a stale next_id and trailing content are ref
     CHECK(read_problem(dir.file("tail.bed")).message.find("unexpected content after 'end'") != std::string::npos);
     spit(dir.file("columns.bed"), replace_line(text, 5, "columns id x y r"));
     CHECK(read_problem(dir.file("columns.bed")).message.find("expected the columns line") != std::string::npos);
+}
+
+TEST_CASE("bed file: a run's end state (version 3) round-trips its step, time, springs with their faces and held piles")
+{
+    TempDir dir;
+    Bed bed = sample_bed();
+    bed.end_state = true;
+    bed.step = 123456789;
+    bed.time_s = 0.1 + 0.2;   // 0.30000000000000004: read back to the bit
+    const std::int64_t a = bed.discs.id_of(0);
+    bed.springs = {ShearSpring{BodyRef{BodyKind::disc, a, Face::tip}, BodyRef{BodyKind::pile, 1, Face::inner_shaft}, 5, -0.25}};
+    HeldPile flat;
+    flat.spec.name = "first";
+    flat.spec.x = 0.1;
+    flat.spec.width = 0.03;
+    flat.spec.friction = 0.35;
+    flat.tip_elevation_m = 0.07169986587313;
+    HeldPile polygon;
+    polygon.spec.name = "shaped";
+    polygon.spec.shape = PileShape::polygon;
+    polygon.spec.x = 0.3;
+    polygon.spec.vertices = {{-0.01, 0.0}, {0.01, 0.0}, {0.01, 0.5}, {-0.01, 0.5}};
+    polygon.spec.faces.tip = {0};
+    polygon.spec.normal_stiffness = 2.5e8;
+    polygon.tip_elevation_m = 0.5;
+    bed.piles = {flat, polygon};
+    write_bed(dir.file("end.bed"), bed);
+    const std::string text = slurp(dir.file("end.bed"));
+    CHECK(text.rfind("crushbox-bed 3\n", 0) == 0);
+    CHECK(text.find("\nstate 123456789 0.30000000000000004\npiles 2\n") != std::string::npos);
+    CHECK(text.find("\nshaped polygon 0.29999999999999999 0.5 ") != std::string::npos);
+    CHECK(text.find(" -0.01,0,0.01,0,0.01,0.5,-0.01,0.5 0 -\n") != std::string::npos);
+
+    const Bed back = read_bed(dir.file("end.bed"));
+    CHECK(back.end_state);
+    CHECK(back.step == bed.step);
+    CHECK(back.time_s == bed.time_s);
+    REQUIRE(back.springs.size() == 1);
+    CHECK(back.springs[0].b.face == Face::inner_shaft);
+    CHECK(back.springs[0].feature == 5);
+    REQUIRE(back.piles.size() == 2);
+    CHECK(back.piles[0].spec.name == "first");
+    CHECK(back.piles[0].spec.shape == PileShape::flat);
+    CHECK(back.piles[0].spec.friction == 0.35);
+    CHECK(back.piles[0].tip_elevation_m == flat.tip_elevation_m);
+    CHECK(back.piles[1].spec.shape == PileShape::polygon);
+    CHECK(back.piles[1].spec.vertices == polygon.spec.vertices);
+    CHECK(back.piles[1].spec.faces.tip == std::vector<int>{0});
+    CHECK(back.piles[1].spec.faces.inner_shaft.empty());
+    CHECK(back.piles[1].spec.normal_stiffness == 2.5e8);
+    write_bed(dir.file("again.bed"), back);
+    CHECK(slurp(dir.file("again.bed")) == text);
+
+    // refused at their lines: an unknown shape, a pile spring beyond the piles, a crossing outline
+    // lines: 5 of header, the discs, springs (3), state, piles, columns
+    const int first_pile_line = int(bed.discs.size()) + 12;
+    auto refused = [&](const std::string& changed, int line, const std::string& expected) {
+        spit(dir.file("bad.bed"), changed);
+        const Problem p = read_problem(dir.file("bad.bed"));
+        CAPTURE(p.message);
+        CHECK(p.message.find(expected) != std::string::npos);
+        CHECK(p.line == line);
+    };
+    std::string shape = text;
+    shape.replace(shape.find("first flat"), 10, "first round");
+    refused(shape, first_pile_line, "pile shape 'round' (one of flat|open|triangular|polygon)");
+    std::string spring = text;
+    spring.replace(spring.find(" 2 1 5 2 -0.25"), 14, " 2 7 5 2 -0.25");
+    refused(spring, first_pile_line - 4, "joins pile 7, and the bed holds 2 piles");
+    std::string crossing = text;
+    crossing.replace(crossing.find("-0.01,0,0.01,0,0.01,0.5,-0.01,0.5"), 33, "-0.01,0,0.01,0.5,0.01,0,-0.01,0.5");
+    refused(crossing, first_pile_line + 1, "pile 'shaped': ");
+    std::string no_state = text;
+    no_state.replace(no_state.find("state 123456789"), 15, "stat 123456789");
+    refused(no_state, first_pile_line - 3, "expected 'state STEP TIME_S' (bed format version 3)");
 }

@@ -1,0 +1,142 @@
+// Runs that go on from runs (docs/beds-and-resume.md): every finished run writes final.bed, its end
+// state; a scenario whose sample.bed is a final.bed starts at that step and time with the bed's
+// piles held where they stopped, and drives its own. For the soft method (whose state is all in the
+// bed: discs and shear springs) a second pile driven from the first pile's final.bed must be the
+// second pile of the run that drives both, bit for bit.
+#include <doctest/doctest.h>
+
+#include <unistd.h>
+
+#include "files/bed_file.hpp"
+#include "run_binary.hpp"
+
+using namespace scenario_test;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string two_piles = source("tests/scenario/files/state_two_piles.yaml");
+const std::string first_pile = source("tests/scenario/files/state_first_pile.yaml");
+const std::string second_pile = source("tests/scenario/files/state_second_pile.yaml");
+
+std::string run_ok(const std::string& args)
+{
+    const Result r = run_crushbox(args + " --quiet");
+    INFO(args << "\n" << r.output);
+    REQUIRE(r.status == 0);
+    return r.output;
+}
+
+// the rows of series.csv whose pile is `pile`, without the wall_s column (the only one that may differ)
+std::string rows_of_pile(const std::string& dir, const std::string& pile)
+{
+    std::stringstream in(without_column(dir + "/series.csv", "wall_s"));
+    std::string rows;
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind(pile + ",", 0) == 0) rows += line + "\n";
+    return rows;
+}
+
+// the crush_events.csv rows of `pile`
+std::string crushes_of_pile(const std::string& dir, const std::string& pile)
+{
+    std::stringstream in(read_text(dir + "/crush_events.csv"));
+    std::string rows;
+    for (std::string line; std::getline(in, line);)
+        if (line.find("," + pile + ",") != std::string::npos) rows += line + "\n";
+    return rows;
+}
+
+} // namespace
+
+TEST_CASE("from state: the second pile driven from the first pile's final.bed is the two-pile run's second pile, bit for bit")
+{
+    const std::string both = fresh_dir("state_both_" + std::to_string(getpid()));
+    const std::string first = fresh_dir("state_first_" + std::to_string(getpid()));
+    const std::string second = fresh_dir("state_second_" + std::to_string(getpid()));
+    run_ok("run " + two_piles + " --out " + both);
+    run_ok("run " + first_pile + " --out " + first);
+
+    // the first run's end: its step and time, the first pile held at its tip, the springs with it
+    const crushbox::Bed end = crushbox::read_bed(first + "/final.bed");
+    REQUIRE(end.end_state);
+    REQUIRE(end.piles.size() == 1);
+    CHECK(end.piles[0].spec.name == "first");
+    CHECK(end.piles[0].spec.x == 0.012);
+    CHECK(end.piles[0].spec.width == 0.008);
+    const Table first_series = read_csv(first + "/series.csv");
+    const std::size_t last = first_series.size() - 1;
+    CHECK(end.step == (long long)first_series.num(last, "step"));
+    CHECK(end.piles[0].tip_elevation_m == doctest::Approx(first_series.num(last, "tip_elevation_m")).epsilon(1e-15));
+    CHECK(end.discs.size() == std::size_t(first_series.num(last, "particles")));
+    std::size_t pile_springs = 0;
+    for (const crushbox::ShearSpring& s : end.springs) pile_springs += s.b.kind == crushbox::BodyKind::pile;
+    CHECK(end.springs.size() > 50);   // the bed's frictional state travels with it
+    CHECK(pile_springs >= 1);         // and the discs' grip on the held pile
+
+    run_ok("run " + second_pile + " --out " + second + " --set sample.bed=" + first + "/final.bed");
+    // the second pile's rows (step, time, depth, tip, forces, particles, crushes ...) and crushes
+    const std::string expected = rows_of_pile(both, "second");
+    CHECK(std::count(expected.begin(), expected.end(), '\n') >= 20);
+    CHECK(rows_of_pile(second, "second") == expected);
+    CHECK(rows_of_pile(second, "first").empty());   // the held pile is not driven again
+    CHECK_FALSE(crushes_of_pile(both, "second").empty());
+    CHECK(crushes_of_pile(second, "second") == crushes_of_pile(both, "second"));
+    // and the end: the same discs and springs, both piles held in the last final.bed
+    CHECK(read_text(second + "/final.bed") == read_text(both + "/final.bed"));
+    CHECK(read_text(second + "/particles_final.csv") == read_text(both + "/particles_final.csv"));
+    // summary.yaml lists the piles this run drove
+    const std::string summary = read_text(second + "/summary.yaml");
+    CHECK(summary.find("name: \"second\"") != std::string::npos);
+    CHECK(summary.find("name: \"first\"") == std::string::npos);
+    // no preparation: a run's end state goes on as it was
+    CHECK(read_csv(second + "/preparation.csv").rows.empty());
+}
+
+TEST_CASE("from state: a run from a final.bed resumes exactly, its held pile read again from the bed")
+{
+    const std::string first = fresh_dir("state_resume_first_" + std::to_string(getpid()));
+    const std::string whole = fresh_dir("state_resume_whole_" + std::to_string(getpid()));
+    const std::string killed = fresh_dir("state_resume_killed_" + std::to_string(getpid()));
+    run_ok("run " + first_pile + " --out " + first);
+    const std::string bed = " --set sample.bed=" + first + "/final.bed";
+    run_ok("run " + second_pile + " --out " + whole + bed);
+    const long long from = crushbox::read_bed(first + "/final.bed").step;
+    // checkpoint steps every 1000 steps, each written; killed after the third of the drive
+    const std::string often = " --set output.checkpoint_every=1e-9";
+    std::vector<std::string> args = {"run", second_pile, "--quiet", "--out", killed, "--set",
+                                     "sample.bed=" + first + "/final.bed", "--set", "output.checkpoint_every=1e-9"};
+    const long long at = kill_after_checkpoint(args, killed, (from / 1000 + 3) * 1000);
+    REQUIRE(at > from);
+    run_ok("run " + second_pile + " --resume --out " + killed + bed + often);
+    CHECK(without_column(killed + "/series.csv", "wall_s") == without_column(whole + "/series.csv", "wall_s"));
+    CHECK(read_text(killed + "/final.bed") == read_text(whole + "/final.bed"));
+}
+
+TEST_CASE("from state: a pile named after a held one, or following a pile the bed does not hold, is refused with exit 2")
+{
+    const std::string first = fresh_dir("state_refused_" + std::to_string(getpid()));
+    run_ok("run " + first_pile + " --out " + first);
+    const std::string bed = " --set sample.bed=" + first + "/final.bed";
+
+    const Result same_name = run_crushbox("check " + second_pile + bed + " --set piles.0.name=first");
+    CHECK(same_name.status == 2);
+    CHECK(same_name.output.find("piles.0.name") != std::string::npos);
+    CHECK(same_name.output.find("'first' is the name of a pile the bed holds") != std::string::npos);
+
+    const Result unknown = run_crushbox("check " + second_pile + bed + " --set piles.0.to_tip_of=third");
+    CHECK(unknown.status == 2);
+    CHECK(unknown.output.find("piles.0.to_tip_of") != std::string::npos);
+    CHECK(unknown.output.find("'third' names no earlier pile") != std::string::npos);
+    CHECK(unknown.output.find("the bed holds: first") != std::string::npos);
+
+    // on a prepared bed, which holds no piles, to_tip_of must name an earlier pile of the scenario
+    crushbox::Bed prepared = crushbox::read_bed(first + "/final.bed");
+    prepared.end_state = false;
+    prepared.piles.clear();
+    prepared.springs.clear();
+    crushbox::write_bed(first + "/prepared.bed", prepared);
+    const Result plain = run_crushbox("check " + second_pile + " --set sample.bed=" + first + "/prepared.bed");
+    CHECK(plain.status == 2);
+    CHECK(plain.output.find("'first' names no earlier pile (the name of a pile listed before this one)") != std::string::npos);
+}
