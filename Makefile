@@ -1,40 +1,43 @@
 # The README's two commands: `make demo` and `make test`. Each installs what it needs on a fresh
 # Debian machine, configures and builds (Release) into build/, then runs.
 PACKAGES := cmake g++ make libbox2d-dev libeigen3-dev libyaml-cpp-dev doctest-dev libcairo2-dev pkg-config
+# what the tests read crushbox's files with: ffprobe (render --movie) and VTK's readers (frames.pvd); the
+# movie itself needs ffmpeg only when asked for
+TEST_PACKAGES := ffmpeg python3-vtk9
 JOBS ?= 2
 
 # fuzzing: clang, its compiler-rt (libFuzzer, the sanitizer runtimes) and OpenMP runtime (the soft solver), from Debian
 FUZZ_PACKAGES := clang libclang-rt-dev libomp-dev
 FUZZ_RUNS ?= 50000 400000 400000
 
-.PHONY: demo test test-slurm test-sanitize fuzz build bench deps fuzz-deps reproduce docs clean
-
-deps:
-	@missing=""; for p in $(PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+# installs those of the Debian packages $(1) that are missing (apt-get, with sudo unless root)
+define install_missing
+	@missing=""; for p in $(1); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
 	if [ -n "$$missing" ]; then \
 	  echo "installing:$$missing"; \
 	  SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
 	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing; \
 	fi
+endef
+
+.PHONY: demo test test-deps test-slurm test-sanitize fuzz build bench deps fuzz-deps reproduce docs clean
+
+deps:
+	$(call install_missing,$(PACKAGES))
 
 build: deps
 	cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 	cmake --build build -j $(JOBS)
 
 # the whole suite again, built with AddressSanitizer + UndefinedBehaviorSanitizer (first report fails)
-test-sanitize: deps
+test-sanitize: deps test-deps
 	cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Release -DCRUSHBOX_SANITIZE=ON >/dev/null
 	cmake --build build-sanitize -j $(JOBS)
 	cd build-sanitize && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp \
 	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS)
 
 fuzz-deps: deps
-	@missing=""; for p in $(FUZZ_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
-	if [ -n "$$missing" ]; then \
-	  echo "installing:$$missing"; \
-	  SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
-	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing; \
-	fi
+	$(call install_missing,$(FUZZ_PACKAGES))
 
 # the libFuzzer targets of tests/fuzz/, a fixed number of executions each (FUZZ_RUNS: scenario bed checkpoint)
 fuzz: fuzz-deps
@@ -53,7 +56,10 @@ bench: deps
 	cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DCRUSHBOX_BENCHMARKS=ON >/dev/null
 	cmake --build build -j $(JOBS)
 
-test: build
+test-deps:
+	$(call install_missing,$(TEST_PACKAGES))
+
+test: build test-deps
 	cd build && ctest --output-on-failure -j $(JOBS)
 
 # crushbox sweep --slurm against a real one-node Slurm on localhost (installs slurm-wlm and munge; ~15 s)

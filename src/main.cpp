@@ -18,6 +18,7 @@
 #include "model/input_error.hpp"
 #include "physics/health.hpp"
 #include "run/run.hpp"
+#include "run/movie.hpp"
 #include "run/run_start.hpp"
 #include "run/stop_signal.hpp"
 #include "sweep/gather.hpp"
@@ -40,7 +41,7 @@ constexpr int exit_unhealthy = 3;
 const char* usage =
     "usage: crushbox run FILE.yaml [--out DIR] [--set KEY=VALUE]... [--quiet] [--resume]\n"
     "       crushbox check FILE.yaml [--set KEY=VALUE]...\n"
-    "       crushbox render DIR\n"
+    "       crushbox render DIR [--movie]\n"
     "       crushbox sweep FILE.yaml [--jobs N] [--out DIR] [--quiet] [--slurm [--slurm-option=OPT]...]\n"
     "       crushbox gather DIR\n"
     "       crushbox keys [output]\n"
@@ -71,8 +72,10 @@ const char* help_keys =
     "  (docs/output-files.md).\n";
 
 const char* help_render =
-    "crushbox render DIR\n"
-    "  Redraws the pictures of a run from its saved frames and CSV files.\n";
+    "crushbox render DIR [--movie]\n"
+    "  Redraws the pictures of a run from its saved frames and CSV files. With --movie, also joins the\n"
+    "  frames' pictures (frames/NNNN.png, at output.frames_at and every output.frames_every) into\n"
+    "  DIR/drive.mp4, 10 frames a second (needs Debian's ffmpeg).\n";
 
 const char* help_sweep =
     "crushbox sweep FILE.yaml [--jobs N] [--out DIR] [--quiet] [--slurm [--slurm-option=OPT]...]\n"
@@ -103,7 +106,7 @@ const char* help_gather =
 struct Arguments {
     std::string command, file, out;
     std::vector<std::string> sets;
-    bool quiet = false, resume = false, help = false, version = false;
+    bool quiet = false, resume = false, movie = false, help = false, version = false;
     int jobs = 0;                              // sweep
     bool slurm = false;                        // sweep
     std::vector<std::string> slurm_options;    // sweep
@@ -129,6 +132,7 @@ int parse(int argc, char** argv, Arguments& a)
         else if (arg == "--version") a.version = true;
         else if (arg == "--quiet" || arg == "-q") a.quiet = true;
         else if (arg == "--resume") a.resume = true;
+        else if (arg == "--movie") a.movie = true;
         else if (arg == "--out") {
             if (!value(a.out)) return bad_usage("--out needs a folder");
         } else if (arg.rfind("--out=", 0) == 0) a.out = arg.substr(6);
@@ -226,6 +230,11 @@ int dispatch(const Arguments& a, int argc, char** argv)
         throw InputError(Problem{a.file, 0, 0, "", "not a run folder with frames/ or series.csv (the output folder of crushbox run)"});
     render_run(a.file);
     if (!a.quiet) std::fprintf(stderr, "crushbox: drew the pictures of %s\n", a.file.c_str());
+    if (a.movie) {
+        const int frames = make_movie(a.file);
+        if (!a.quiet)
+            std::fprintf(stderr, "crushbox: made %s/drive.mp4 (%d frames, %d a second)\n", a.file.c_str(), frames, movie_frames_per_s);
+    }
     return exit_done;
 }
 
@@ -269,6 +278,7 @@ int main(int argc, char** argv)
     }
     if ((a.jobs > 0 || a.slurm || !a.slurm_options.empty()) && a.command != "sweep")
         return bad_usage("--jobs, --slurm and --slurm-option belong to crushbox sweep");
+    if (a.movie && a.command != "render") return bad_usage("--movie belongs to crushbox render");
     if ((!a.sets.empty() || a.resume) && a.command != "run" && a.command != "check")
         return bad_usage("--set and --resume belong to crushbox run (a sweep sets its values in the sweep file's grid)");
     if (a.command == "keys" && !a.file.empty() && a.file != "output")

@@ -129,6 +129,10 @@ const std::vector<OutputFile>& output_files()
          "snapshots at the same moments: discs coloured by crushing generation, force chains (line width by force), "
          "velocity vectors, zoomed on the piles",
          {}},
+        {"drive.mp4",
+         "crushbox render DIR --movie: the frames' generation pictures (frames/NNNN.png) as an H.264 film, 10 frames a "
+         "second; output.frames_every sets how many there are",
+         {}},
         {"charts/forces.png, charts/particles.png",
          "resistance (tip, shaft, total; N/m) and number of particles against depth", {}},
         {"state/", "checkpoints for --resume (removed when the run finishes)", {}},
