@@ -185,6 +185,31 @@ TEST_CASE("charts: a tip that carries the whole resistance is drawn over the tot
     CHECK(tip_pixels > 300);
 }
 
+TEST_CASE("charts: depth runs downward on the vertical axis, resistance along the horizontal one")
+{
+    // a resistance that grows with depth is a line from the top left (shallow, small) to the bottom
+    // right (deep, large) when depth is drawn downward: x and y of its pixels rise together (y is
+    // downward in an image); with depth along x it would run from bottom left to top right
+    TempDir dir;
+    {
+        std::ofstream out(dir.file("series.csv"));
+        out << "pile,step,time_s,depth_m,tip_elevation_m,tip_N,outer_shaft_N,inner_shaft_N,total_N,particles,crushed,"
+               "max_generation,wall_s\n";
+        for (int k = 0; k <= 60; ++k) {
+            const double depth = 0.005 * k, tip = 1e4 * depth;
+            out << "p," << k << "," << k << "," << depth << ",0," << tip << ",0,0," << tip << "," << 100 + 10 * k << ",0,0,0\n";
+        }
+    }
+    draw_charts(dir.file("series.csv"), dir.path.string());
+    const PixelStats tip = pixels_near(dir.file("charts/forces.png"), 0xc0392b, 40);   // the tip's colour (cairo_charts.cpp)
+    REQUIRE(tip.count > 300);
+    CHECK(tip.covariance_xy > 0);
+    // the particle count, rising with depth, also runs from top left to bottom right (pile colour 0x1f4e9c)
+    const PixelStats count = pixels_near(dir.file("charts/particles.png"), 0x1f4e9c, 40);
+    REQUIRE(count.count > 300);
+    CHECK(count.covariance_xy > 0);
+}
+
 TEST_CASE("pictures: a snapshot's title quotes the pile's name (no 'pile pile')")
 {
     Frame f;

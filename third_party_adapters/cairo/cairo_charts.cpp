@@ -140,6 +140,7 @@ void draw_charts(const std::string& series_csv, const std::string& dir)
     forces.y_label = "Vertical resistance";
     forces.y_unit = "N/m";
     forces.y_power_of_ten = true;
+    forces.depth_down = true;
     // drawn total first, tip last: for a closed pile the tip carries nearly all and must stay visible
     for (std::size_t k = 0; k < series.size(); ++k)
         for (auto q = quantities.rbegin(); q != quantities.rend(); ++q)
@@ -160,6 +161,7 @@ void draw_charts(const std::string& series_csv, const std::string& dir)
     count.x_label = "Penetration depth (m)";
     count.y_label = "Number of particles";
     count.y_from_zero = false;
+    count.depth_down = true;
     for (std::size_t k = 0; k < series.size(); ++k) {
         const Rgb c = pile_colours[k % (sizeof pile_colours / sizeof pile_colours[0])];
         count.lines.push_back({series[k].depth_m, series[k].particles, c, dash_of(static_cast<int>(k)), 2.0});

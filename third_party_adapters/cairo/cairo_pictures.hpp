@@ -44,6 +44,14 @@ PngInfo inspect_png(const std::string& path);
 // pixels of a PNG within `tolerance` (per channel, 0-255) of the colour 0xRRGGBB; -1 when it does not decode
 int count_pixels_near(const std::string& path, unsigned rgb, int tolerance);
 
+// where those pixels are: their count (-1: no PNG), mean position and the covariance of x and y (px;
+// y downward): > 0 for a line from top left to bottom right
+struct PixelStats {
+    int count = -1;
+    double mean_x = 0, mean_y = 0, covariance_xy = 0;
+};
+PixelStats pixels_near(const std::string& path, unsigned rgb, int tolerance);
+
 // the title of a snapshot: "Force chains — pile “p1”, depth 0.040 m", or "... — preparation"
 std::string snapshot_title(const Frame& frame, const std::string& what);
 

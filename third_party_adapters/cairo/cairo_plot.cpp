@@ -173,7 +173,9 @@ void draw_line_plot(cairo_t* cr, const LinePlot& plot, double width, double heig
     const double left = margin_left, right = width - margin_right - legend_w;
     const double top = margin_top, bottom = height - margin_bottom;
 
-    // data ranges, widened to round ticks
+    // data ranges, widened to round ticks; x and y are the data's, h and v the axes' (depth_down
+    // puts the data's x on the vertical axis, downward)
+    const bool down = plot.depth_down;
     Range xr, yr;
     for (const PlotLine& l : plot.lines) {
         for (double v : l.x) xr.add(v);
@@ -183,17 +185,27 @@ void draw_line_plot(cairo_t* cr, const LinePlot& plot, double width, double heig
     if (plot.y_from_zero) yr.add(0);
     xr.settle();
     yr.settle();
-    const std::vector<double> xt = nice_ticks(xr.lo, xr.hi, 8);
-    const std::vector<double> yt = nice_ticks(yr.lo, yr.hi, 6);
-    const double x0 = xt.front(), x1 = xt.back(), y0 = yt.front(), y1 = yt.back();
-    auto px = [&](double x) { return left + (x - x0) / (x1 - x0) * (right - left); };
-    auto py = [&](double y) { return bottom - (y - y0) / (y1 - y0) * (bottom - top); };
+    const std::vector<double> data_xt = nice_ticks(xr.lo, xr.hi, down ? 6 : 8);
+    const std::vector<double> data_yt = nice_ticks(yr.lo, yr.hi, down ? 8 : 6);
+    const double x0 = data_xt.front(), x1 = data_xt.back(), y0 = data_yt.front(), y1 = data_yt.back();
+    // a data point (x, y) at pixel (ph, pv)
+    auto ph = [&](double x, double y) {
+        return down ? left + (y - y0) / (y1 - y0) * (right - left) : left + (x - x0) / (x1 - x0) * (right - left);
+    };
+    auto pv = [&](double x, double y) {
+        return down ? top + (x - x0) / (x1 - x0) * (bottom - top) : bottom - (y - y0) / (y1 - y0) * (bottom - top);
+    };
+    const std::vector<double>& xt = down ? data_yt : data_xt;   // horizontal axis ticks
+    const std::vector<double>& yt = down ? data_xt : data_yt;   // vertical axis ticks
+    auto px = [&](double t) { return down ? ph(0, t) : ph(t, 0); };
+    auto py = [&](double t) { return down ? pv(t, 0) : pv(0, t); };
 
-    // y in units of 10^k when asked and the values are large
+    // the data's y in units of 10^k when asked and the values are large
     int power = 0;
     const double y_abs = std::max(std::abs(y0), std::abs(y1));
     if (plot.y_power_of_ten && y_abs >= 1e4) power = static_cast<int>(std::floor(std::log10(y_abs)));
     const double y_scale = std::pow(10.0, power);
+    const double h_scale = down ? y_scale : 1, v_scale = down ? 1 : y_scale;
 
     // grid, ticks and their labels
     cairo_set_line_width(cr, 1);
@@ -206,16 +218,16 @@ void draw_line_plot(cairo_t* cr, const LinePlot& plot, double width, double heig
     for (double t : xt) cairo_move_to(cr, px(t), bottom), cairo_line_to(cr, px(t), bottom + tick_length);
     for (double t : yt) cairo_move_to(cr, left - tick_length, py(t)), cairo_line_to(cr, left, py(t));
     cairo_stroke(cr);
-    for (double t : xt) draw_text(cr, tick_label(t, x_step), px(t), bottom + tick_length + 4, tick_size, 0.5, 0);
+    for (double t : xt) draw_text(cr, tick_label(t / h_scale, x_step / h_scale), px(t), bottom + tick_length + 4, tick_size, 0.5, 0);
     for (double t : yt)
-        draw_text(cr, tick_label(t / y_scale, y_step / y_scale), left - tick_length - 4, py(t), tick_size, 1, 0.5);
+        draw_text(cr, tick_label(t / v_scale, y_step / v_scale), left - tick_length - 4, py(t), tick_size, 1, 0.5);
 
     // axis labels and title
     std::string y_label = plot.y_label;
     if (power != 0) y_label += " (×10" + superscript(power) + (plot.y_unit.empty() ? ")" : " " + plot.y_unit + ")");
     else if (!plot.y_unit.empty()) y_label += " (" + plot.y_unit + ")";
-    draw_text(cr, plot.x_label, (left + right) / 2, height - 14, label_size, 0.5, 1);
-    draw_text(cr, y_label, 22, (top + bottom) / 2, label_size, 0.5, 0, Weight::normal, -pi / 2);
+    draw_text(cr, down ? y_label : plot.x_label, (left + right) / 2, height - 14, label_size, 0.5, 1);
+    draw_text(cr, down ? plot.x_label : y_label, 22, (top + bottom) / 2, label_size, 0.5, 0, Weight::normal, -pi / 2);
     draw_text(cr, plot.title, (left + right) / 2, top - 18, title_size, 0.5, 1, Weight::bold);
 
     // the lines, clipped to the plot area
@@ -226,7 +238,7 @@ void draw_line_plot(cairo_t* cr, const LinePlot& plot, double width, double heig
     for (const PlotLine& l : plot.lines) {
         const std::size_t n = std::min(l.x.size(), l.y.size());
         if (n == 0) continue;
-        for (std::size_t i = 0; i < n; ++i) (i == 0 ? cairo_move_to : cairo_line_to)(cr, px(l.x[i]), py(l.y[i]));
+        for (std::size_t i = 0; i < n; ++i) (i == 0 ? cairo_move_to : cairo_line_to)(cr, ph(l.x[i], l.y[i]), pv(l.x[i], l.y[i]));
         set_colour(cr, l.colour);
         cairo_set_line_width(cr, l.width);
         set_dash(cr, l.dash, l.width);

@@ -74,6 +74,9 @@ struct LinePlot {
     bool x_from_zero = true;               // the axis range includes 0
     bool y_from_zero = true;
     bool y_power_of_ten = false;           // values >= 1e4: ticks in units of 10^k, "(×10^k N)" in the label
+    // x is a depth: drawn on the vertical axis, increasing downward, and y along the horizontal axis
+    // (geotechnical plots of resistance against depth, as the paper's Figs. 7 and 8)
+    bool depth_down = false;
 };
 
 // draws the whole plot onto a width x height px surface (white background)

@@ -66,13 +66,14 @@ PngInfo inspect_png(const std::string& path)
     return info;
 }
 
-int count_pixels_near(const std::string& path, unsigned rgb, int tolerance)
+PixelStats pixels_near(const std::string& path, unsigned rgb, int tolerance)
 {
     cairo_surface_t* image = cairo_image_surface_create_from_png(path.c_str());
-    int count = -1;
+    PixelStats stats;
+    double sx = 0, sy = 0, sxy = 0;
     if (cairo_surface_status(image) == CAIRO_STATUS_SUCCESS) {
         cairo_surface_flush(image);
-        count = 0;
+        stats.count = 0;
         const int width = cairo_image_surface_get_width(image), height = cairo_image_surface_get_height(image);
         const int stride = cairo_image_surface_get_stride(image);
         const unsigned char* data = cairo_image_surface_get_data(image);
@@ -81,11 +82,22 @@ int count_pixels_near(const std::string& path, unsigned rgb, int tolerance)
         };
         for (int y = 0; y < height; ++y) {
             const auto* row = reinterpret_cast<const std::uint32_t*>(data + static_cast<std::size_t>(y) * stride);
-            for (int x = 0; x < width; ++x) count += near(row[x], 16) && near(row[x], 8) && near(row[x], 0);
+            for (int x = 0; x < width; ++x)
+                if (near(row[x], 16) && near(row[x], 8) && near(row[x], 0)) {
+                    ++stats.count;
+                    sx += x, sy += y, sxy += double(x) * y;
+                }
         }
     }
     cairo_surface_destroy(image);
-    return count;
+    if (stats.count > 0) {
+        stats.mean_x = sx / stats.count;
+        stats.mean_y = sy / stats.count;
+        stats.covariance_xy = sxy / stats.count - stats.mean_x * stats.mean_y;
+    }
+    return stats;
 }
+
+int count_pixels_near(const std::string& path, unsigned rgb, int tolerance) { return pixels_near(path, rgb, tolerance).count; }
 
 } // namespace crushbox
