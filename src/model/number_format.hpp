@@ -1,10 +1,18 @@
 #pragma once
 // Numbers as text for CSV, YAML and bed files: the shortest form that reads back to the same double.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
 namespace crushbox {
+
+// A pile's depth as the output files write it: on a grid of 1e-9 m (a zero as 0, not -0). The drive
+// moves the tip by adding up its advances of each step, whose round-off (below 1e-11 m over a 45 cm
+// drive of 1e-6 m steps) would otherwise show 6 mm as 0.005999999999994159 and the ground as
+// -3.2e-15; a nanometre is a thousandth of the smallest advance per step in use. The run itself
+// compares the unrounded depth (frames_at, the final depth).
+inline double reported_depth(double depth_m) { return std::round(depth_m * 1e9) / 1e9 + 0.0; }
 
 inline std::string format_number(double v)
 {

@@ -1,11 +1,12 @@
 #include "run/frame_capture.hpp"
-#include "files/pvd_file.hpp"
 
 #include <cstdio>
 #include <filesystem>
 
 #include "cairo/cairo_pictures.hpp"
+#include "files/pvd_file.hpp"
 #include "files/vtp_writer.hpp"
+#include "model/number_format.hpp"
 #include "model/pile_spec.hpp"
 
 namespace crushbox {
@@ -17,7 +18,7 @@ Frame capture_frame(const RunContext& ctx, int index)
     f.index = index;
     // the pile being driven, or at the end the last one driven
     if (ctx.active_pile >= 0) {
-        f.depth_m = ctx.active_depth_m;
+        f.depth_m = reported_depth(ctx.active_depth_m);
         f.pile = ctx.scenario.piles[ctx.active_pile].name;
     } else if (!ctx.results.empty()) {
         f.depth_m = ctx.results.back().depth_m;

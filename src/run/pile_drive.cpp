@@ -184,7 +184,7 @@ public:
     void write_row()
     {
         const PileForces m = d_.row.mean();
-        series_.row({spec_.name, ctx_.step, ctx_.time_s, d_.depth(), d_.tip, m.tip_N, m.outer_shaft_N, m.inner_shaft_N,
+        series_.row({spec_.name, ctx_.step, ctx_.time_s, reported_depth(d_.depth()), d_.tip, m.tip_N, m.outer_shaft_N, m.inner_shaft_N,
                      m.total_N(), ctx_.particles.size(), ctx_.crushes - d_.crushes_before, max_generation(ctx_.particles),
                      ctx_.wall_s(), d_.row.time_s > 0 ? d_.row.moved_m / d_.row.time_s : 0.0,
                      (long long)ctx_.contacts.deep_overlaps});

@@ -64,7 +64,7 @@ void write_summary(const RunContext& ctx, const PreparationState& prep, const st
         s += "    final_outer_shaft_N: " + format_number(r.final_forces.outer_shaft_N) + "\n";
         s += "    final_inner_shaft_N: " + format_number(r.final_forces.inner_shaft_N) + "\n";
         s += "    final_total_N: " + format_number(r.final_forces.total_N()) + "\n";
-        s += "    depth_m: " + format_number(r.depth_m) + "\n";
+        s += "    depth_m: " + format_number(reported_depth(r.depth_m)) + "\n";
         s += "    steps: " + std::to_string(r.steps) + "\n";
         s += "    particles_start: " + std::to_string(r.particles_start) + "\n";
         s += "    particles_end: " + std::to_string(r.particles_end) + "\n";

@@ -154,7 +154,7 @@ std::string resume_point(const Scenario& s, const Checkpoint& c)
     std::string where = "step " + std::to_string(c.step) + ", ";
     if (c.preparation.stage != PrepStage::done)
         return where + "preparation (" + word_of(c.preparation.stage) + ", t = " + format_number(c.time_s) + " s)";
-    return where + "pile " + s.piles[c.drive.pile].name + " at depth " + format_number(c.drive.depth()) + " m";
+    return where + "pile " + s.piles[c.drive.pile].name + " at depth " + format_number(reported_depth(c.drive.depth())) + " m";
 }
 
 RunStart read_run_start(const Scenario& s, const RunOptions& options, std::uint64_t scenario_id)

@@ -23,7 +23,7 @@ void log_crushes(RunContext& ctx, const std::vector<CrushEvent>& events)
 {
     const std::string pile = ctx.active_pile >= 0 ? ctx.scenario.piles[ctx.active_pile].name : "";
     for (const CrushEvent& e : events) {
-        ctx.crush_log.row({ctx.step, pile, ctx.active_depth_m, e.parent_id, e.generation, e.x, e.y, e.radius, e.coordination,
+        ctx.crush_log.row({ctx.step, pile, reported_depth(ctx.active_depth_m), e.parent_id, e.generation, e.x, e.y, e.radius, e.coordination,
                            e.max_force_N, e.sigma_t_Pa, e.strength_Pa, e.fragments, e.fines_kg});
         ctx.fines_kg += e.fines_kg;
     }

@@ -105,3 +105,27 @@ TEST_CASE("run: with friction 0 everywhere the shaft carries no vertical force")
     // shaft faces are vertical: a frictionless contact on them pushes horizontally (float normals: 1e-6)
     CHECK(shaft <= 1e-6 * tip);
 }
+
+TEST_CASE("run: depths are written without round-off: series.csv, crush_events.csv, summary.yaml")
+{
+    // tiny_drive's pile starts 2 mm above the ground (start_gap) and moves 1e-5 m a step, a row every
+    // 2 mm of advance: its depths are 0, 0.002, 0.004, ... exactly, not sums of advances such as
+    // 0.0009999999999994458 or -7.8e-16 (model/number_format.hpp, reported_depth)
+    const std::string out = fresh_dir("tiny_depths");
+    const Result r = run_file("tiny_drive", out);
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    const Table series = read_csv(out + "/series.csv");
+    REQUIRE(series.size() >= 10);
+    const std::size_t depth = series.col("depth_m");
+    bool zero_seen = false;
+    for (const auto& row : series.rows) {
+        CAPTURE(row[depth]);
+        CHECK(row[depth].size() <= 7);   // "-0.002", "0.0135": nothing like 0.0009999999999994458
+        zero_seen = zero_seen || row[depth] == "0";
+    }
+    CHECK(zero_seen);
+    const Table crushes = read_csv(out + "/crush_events.csv");
+    for (const auto& row : crushes.rows) CHECK(row[crushes.col("depth_m")].size() <= 12);
+    CHECK(read_text(out + "/summary.yaml").find("    depth_m: 0.02\n") != std::string::npos);
+}
