@@ -16,3 +16,4 @@ grid:
   piles.0.shape: [flat, open, triangular]
 group_by: [piles.0.shape]
 figures: [final_total_N, final_tip_N, final_outer_shaft_N, final_inner_shaft_N, crushed]
+study: ../../studies/paper/shapes_soft

@@ -30,6 +30,9 @@ struct SweepSpec {
     std::vector<GridAxis> grid;             // every combination is one run
     std::vector<std::string> group_by;      // grid keys that make a group in groups.csv
     std::vector<std::string> figures{"final_total_N"};   // summary.yaml figures charted per group
+    // `study:` a folder (relative to the sweep file) that keeps each finished run's small files and
+    // the tables across sweeps, machines and days (docs/sweeps.md); "" = none
+    std::string study;
 };
 
 } // namespace crushbox

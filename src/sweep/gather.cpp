@@ -12,6 +12,7 @@
 #include "model/number_format.hpp"
 #include "sweep/axis_labels.hpp"
 #include "sweep/statistics.hpp"
+#include "sweep/study.hpp"
 #include "sweep/sweep_grid.hpp"
 #include "sweep/sweep_run_state.hpp"
 #include "sweep/sweep_table.hpp"
@@ -193,6 +194,15 @@ GatherResult gather(const std::string& dir)
     }
 
     write_file_atomically((root / "sweep.md").string(), markdown(spec, groups, result));
+
+    // a sweep that feeds a study: its finished runs added there, and the study's tables gathered anew
+    if (!spec.study.empty()) {
+        result.added_to_study = add_to_study(spec.study, spec, table, dir);
+        const GatherResult study = gather(spec.study);
+        result.warnings.insert(result.warnings.end(), study.warnings.begin(), study.warnings.end());
+        result.study_finished = study.finished;
+        result.study_runs = study.runs;
+    }
     return result;
 }
 

@@ -19,6 +19,8 @@ struct GatherResult {
     int finished = 0;      // counted in the statistics
     int failed = 0;        // ran, and did not finish (exit status other than 0, or no summary.yaml)
     std::vector<std::string> warnings;   // e.g. a named figure no finished run has
+    // a sweep with a study (sweep.yaml `study`): runs added to it now, and its finished and listed runs
+    int added_to_study = 0, study_finished = 0, study_runs = 0;
 };
 
 // throws InputError when DIR is not a sweep folder, std::runtime_error when a file cannot be written

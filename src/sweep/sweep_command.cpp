@@ -12,6 +12,7 @@
 #include "sweep/sweep_local.hpp"
 #include "sweep/sweep_slurm.hpp"
 #include "sweep/sweep_table.hpp"
+#include "sweep/study.hpp"
 #include "yaml/yaml_scenario.hpp"
 #include "yaml/yaml_sweep.hpp"
 
@@ -116,8 +117,15 @@ int sweep_command(const SweepOptions& options)
     SweepSpec copy = spec;
     copy.scenario = paths.scenario;
     copy.bed_scenario = paths.bed_scenario;
+    if (!spec.study.empty()) copy.study = fs::absolute(fs::path(spec.folder) / spec.study).lexically_normal().string();
     write_file_atomically((dir / "sweep.yaml").string(), "# written by crushbox sweep " + options.file +
                                                              "; crushbox gather reads it\n" + sweep_to_yaml(copy));
+
+    // runs a study already holds are not run again (their beds neither, unless another run needs one)
+    if (!copy.study.empty()) (void)study_runs(copy.study, runs);   // a study of this grid, or none yet
+    const int from_study = copy.study.empty() ? 0 : take_from_study(copy.study, runs, paths.sweep_dir);
+    if (from_study > 0 && !options.quiet)
+        std::fprintf(stderr, "crushbox: sweep %s: %d runs taken from the study %s\n", spec.name.c_str(), from_study, copy.study.c_str());
 
     if (options.slurm) {
         for (const std::string& p : {paths.sweep_dir, paths.scenario, paths.bed_scenario})
@@ -139,7 +147,7 @@ int sweep_command(const SweepOptions& options)
     local.workers = options.jobs > 0 ? options.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
     local.quiet = options.quiet;
     local.name = spec.name;
-    const LocalOutcome outcome = run_local(sweep_jobs(beds, runs, paths), local);
+    const LocalOutcome outcome = run_local(without_unneeded_beds(sweep_jobs(beds, runs, paths)), local);
     if (outcome.stopped_by) {
         std::fprintf(stderr, "crushbox: sweep %s stopped; run the same command again to continue\n", spec.name.c_str());
         return 128 + outcome.stopped_by;
@@ -150,6 +158,9 @@ int sweep_command(const SweepOptions& options)
     if (!options.quiet || failed > 0)
         std::fprintf(stderr, "crushbox: sweep %s: %d of %zu runs finished (%d runs and beds skipped as finished before), %d failed; tables in %s\n",
                      spec.name.c_str(), gathered.finished, plan.runs.size(), outcome.skipped, failed, paths.sweep_dir.c_str());
+    if (!copy.study.empty() && (!options.quiet || failed > 0))
+        std::fprintf(stderr, "crushbox: study %s: %d runs added, %d of %d finished\n", copy.study.c_str(), gathered.added_to_study,
+                     gathered.study_finished, gathered.study_runs);
     if (outcome.unhealthy > 0) return 3;
     return failed > 0 ? 1 : 0;
 }

@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "sweep/sweep_run_state.hpp"
+
 namespace crushbox {
 
 std::string yaml_quoted(const std::string& text)
@@ -47,6 +49,23 @@ std::vector<SweepJob> sweep_jobs(const SweepTable& beds, const SweepTable& runs,
         jobs.push_back(job);
     }
     return jobs;
+}
+
+std::vector<SweepJob> without_unneeded_beds(const std::vector<SweepJob>& jobs)
+{
+    std::vector<bool> needed(jobs.size(), false);
+    for (const SweepJob& j : jobs)
+        if (!j.is_bed && j.depends_on >= 0 && run_state(j.dir) != RunState::finished) needed[std::size_t(j.depends_on)] = true;
+    std::vector<int> new_index(jobs.size(), -1);
+    std::vector<SweepJob> kept;
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+        if (jobs[i].is_bed && !needed[i]) continue;
+        new_index[i] = int(kept.size());
+        kept.push_back(jobs[i]);
+    }
+    for (SweepJob& j : kept)
+        if (j.depends_on >= 0) j.depends_on = new_index[std::size_t(j.depends_on)];   // -1: a finished drive's dropped bed
+    return kept;
 }
 
 } // namespace crushbox

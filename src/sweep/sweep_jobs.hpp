@@ -28,6 +28,10 @@ struct SweepJob {
 // the bed runs first (in beds.csv order), then the drives (in runs.csv order)
 std::vector<SweepJob> sweep_jobs(const SweepTable& beds, const SweepTable& runs, const SweepPaths& paths);
 
+// `jobs` without the bed runs that no unfinished drive needs (a drive a study or an earlier sweep
+// finished needs no bed), the drives' depends_on renumbered
+std::vector<SweepJob> without_unneeded_beds(const std::vector<SweepJob>& jobs);
+
 // a text as a single-quoted YAML scalar ('it''s')
 std::string yaml_quoted(const std::string& text);
 

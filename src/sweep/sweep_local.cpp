@@ -152,27 +152,31 @@ LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& op
             report("crushbox: sweep: stopping (signal " + std::to_string(stop_signal) + "), waiting for the running runs");
         }
 
-        // start what may start: in order, a drive only once its bed has succeeded
-        for (std::size_t i = 0; i < jobs.size() && running < options.workers && !stop_signal; ++i) {
-            if (slots[i].state != JobState::waiting) continue;
-            const int dep = jobs[i].depends_on;
-            if (dep >= 0 && (slots[dep].state == JobState::waiting || slots[dep].state == JobState::running)) continue;
-            if (dep >= 0 && (slots[dep].state == JobState::failed || slots[dep].state == JobState::not_started)) {
-                slots[i].state = JobState::not_started;
-                outcome.not_started++;
-                report("crushbox: sweep: not started, its bed " + jobs[dep].folder + " failed: " + jobs[i].dir);
-                continue;
+        // start what may start: in order, a drive only once its bed has succeeded; drives whose bed is
+        // made before new beds (pass 0), so that with few workers each bed's drives follow it and
+        // results come in while the sweep goes on
+        for (int pass = 0; pass < 2; ++pass) {
+            for (std::size_t i = 0; i < jobs.size() && running < options.workers && !stop_signal; ++i) {
+                if (slots[i].state != JobState::waiting || jobs[i].is_bed != (pass == 1)) continue;
+                const int dep = jobs[i].depends_on;
+                if (dep >= 0 && (slots[dep].state == JobState::waiting || slots[dep].state == JobState::running)) continue;
+                if (dep >= 0 && (slots[dep].state == JobState::failed || slots[dep].state == JobState::not_started)) {
+                    slots[i].state = JobState::not_started;
+                    outcome.not_started++;
+                    report("crushbox: sweep: not started, its bed " + jobs[dep].folder + " failed: " + jobs[i].dir);
+                    continue;
+                }
+                const RunState state = run_state(jobs[i].dir);
+                if (state == RunState::finished) {
+                    slots[i].state = JobState::skipped;
+                    outcome.skipped++;
+                    continue;
+                }
+                slots[i].pid = start_child(jobs[i], state == RunState::resumable, options.program);
+                slots[i].state = JobState::running;
+                slots[i].started = Clock::now();
+                running++;
             }
-            const RunState state = run_state(jobs[i].dir);
-            if (state == RunState::finished) {
-                slots[i].state = JobState::skipped;
-                outcome.skipped++;
-                continue;
-            }
-            slots[i].pid = start_child(jobs[i], state == RunState::resumable, options.program);
-            slots[i].state = JobState::running;
-            slots[i].started = Clock::now();
-            running++;
         }
         if (running == 0) {
             bool waiting = false;

@@ -122,7 +122,9 @@ TEST_CASE("sweep: 2 seeds x 2 shapes, a bed per seed, gathered against the runs'
         const Result again = run_crushbox("sweep " + tiny_sweep() + " --jobs 2 --out " + dir);
         INFO(again.output);
         CHECK(again.status == 0);
-        CHECK(again.output.find("5 runs and beds skipped") != std::string::npos);
+        // 3 drives and the bed of seed 2, which the missing run needs; the bed of seed 1, whose drives
+        // are both finished, is left out of the sweep (sweep_jobs.hpp, without_unneeded_beds)
+        CHECK(again.output.find("4 runs and beds skipped") != std::string::npos);
         for (int k = 0; k < 3; ++k) CHECK(read_text(dir + "/" + folders[k] + "/summary.yaml") == summaries[folders[k]]);
         CHECK(fs::exists(dir + "/" + folders[3] + "/summary.yaml"));
     }

@@ -170,7 +170,7 @@ public:
         spec.file = path_;
         spec.folder = std::filesystem::path(path_).parent_path().string();
         spec.name = std::filesystem::path(path_).stem().string();
-        auto top = keys(root, "", {"sweep", "scenario", "bed", "grid", "group_by", "figures"});
+        auto top = keys(root, "", {"sweep", "scenario", "bed", "grid", "group_by", "figures", "study"});
 
         if (top.count("sweep") && text(top["sweep"], "sweep", spec.name) && !is_folder_word(spec.name))
             fail(top["sweep"], "sweep", "'" + spec.name + "' cannot be a folder name (letters, digits, . _ -)");
@@ -195,6 +195,7 @@ public:
         }
         if (top.count("group_by")) spec.group_by = words(top["group_by"], "group_by", &grid_keys, "a grid key");
         if (top.count("figures")) figures(top["figures"], spec);
+        if (top.count("study")) text(top["study"], "study", spec.study);
         return spec;
     }
 
@@ -211,7 +212,7 @@ SweepSpec load_sweep(const std::string& path, SourceMap& where)
 {
     where.file = path;
     YAML::Node root = load_yaml_file(path, "sweep");
-    if (!root.IsMap()) throw InputError(Problem{path, 1, 1, "", "a sweep file is a mapping of keys (sweep, scenario, bed, grid, group_by, figures)"});
+    if (!root.IsMap()) throw InputError(Problem{path, 1, 1, "", "a sweep file is a mapping of keys (sweep, scenario, bed, grid, group_by, figures, study)"});
     SweepReader reader(path, where);
     SweepSpec spec = reader.read(root);
     if (!reader.problems_.empty()) throw InputError(reader.problems_);
@@ -235,6 +236,7 @@ std::string sweep_to_yaml(const SweepSpec& spec)
     out << YAML::EndMap;
     out << YAML::Key << "group_by" << YAML::Value << YAML::Flow << spec.group_by;
     out << YAML::Key << "figures" << YAML::Value << YAML::Flow << spec.figures;
+    if (!spec.study.empty()) out << YAML::Key << "study" << YAML::Value << spec.study;
     out << YAML::EndMap;
     return std::string(out.c_str()) + "\n";
 }

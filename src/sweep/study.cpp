@@ -1,0 +1,103 @@
+#include "sweep/study.hpp"
+
+#include <filesystem>
+
+#include "files/atomic_file.hpp"
+#include "model/input_error.hpp"
+#include "sweep/sweep_run_state.hpp"
+#include "yaml/yaml_sweep.hpp"
+
+namespace crushbox {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// the study's files of one run from `from` to `to` (a run folder each), written atomically
+void copy_run(const fs::path& from, const fs::path& to)
+{
+    fs::create_directories(to);
+    for (const char* name : study_files) {
+        if (!fs::exists(from / name)) continue;
+        const std::string tmp = (to / (std::string(".") + name + ".partial")).string();
+        fs::copy_file(from / name, tmp, fs::copy_options::overwrite_existing);
+        fs::rename(tmp, to / name);
+    }
+}
+
+std::string relative_to(const std::string& path, const fs::path& folder)
+{
+    return path.empty() ? path : fs::relative(fs::absolute(path), fs::absolute(folder)).lexically_normal().string();
+}
+
+} // namespace
+
+int take_from_study(const std::string& study_dir, const SweepTable& runs, const std::string& sweep_dir)
+{
+    int taken = 0;
+    for (const TableRow& row : runs.rows) {
+        const fs::path kept = fs::path(study_dir) / row.folder, here = fs::path(sweep_dir) / row.folder;
+        if (!fs::is_directory(kept) || run_state(kept.string()) != RunState::finished) continue;
+        if (fs::is_directory(here) && run_state(here.string()) != RunState::fresh) continue;   // its own, finished or to resume
+        copy_run(kept, here);
+        ++taken;
+    }
+    return taken;
+}
+
+SweepTable study_runs(const std::string& study_dir, const SweepTable& runs)
+{
+    const std::string runs_csv = (fs::path(study_dir) / "runs.csv").string();
+    SweepTable table;
+    if (fs::exists(runs_csv)) {
+        try {
+            table = read_table(runs_csv);
+        } catch (const std::runtime_error& e) {
+            throw InputError(Problem{runs_csv, 0, 0, "study", e.what()});
+        }
+        if (table.keys != runs.keys) {
+            std::string theirs, ours;
+            for (const std::string& k : table.keys) theirs += (theirs.empty() ? "" : ", ") + k;
+            for (const std::string& k : runs.keys) ours += (ours.empty() ? "" : ", ") + k;
+            throw InputError(Problem{runs_csv, 1, 0, "study", "this study's runs have the grid keys [" + theirs + "], the sweep's [" +
+                                                                  ours + "] (a study keeps the runs of one grid: another study folder)"});
+        }
+    } else {
+        table.keys = runs.keys;
+    }
+    return table;
+}
+
+int add_to_study(const std::string& study_dir, const SweepSpec& spec, const SweepTable& runs, const std::string& sweep_dir)
+{
+    const fs::path study(study_dir);
+    SweepTable table = study_runs(study_dir, runs);
+    fs::create_directories(study);
+    const std::string runs_csv = (study / "runs.csv").string();
+    // the union of the rows, the study's first, in order
+    for (const TableRow& row : runs.rows) {
+        bool known = false;
+        for (const TableRow& r : table.rows) known = known || r.folder == row.folder;
+        if (known) continue;
+        TableRow added = row;
+        added.index = int(table.rows.size());
+        table.rows.push_back(added);
+    }
+    int added = 0;
+    for (const TableRow& row : runs.rows) {
+        const fs::path here = fs::path(sweep_dir) / row.folder, kept = study / row.folder;
+        if (run_state(here.string()) != RunState::finished || run_state(kept.string()) == RunState::finished) continue;
+        copy_run(here, kept);
+        ++added;
+    }
+    write_file_atomically(runs_csv, table_to_csv(table));
+    SweepSpec own = spec;
+    own.study.clear();
+    own.scenario = relative_to(spec.scenario, study);
+    own.bed_scenario = relative_to(spec.bed_scenario, study);
+    write_file_atomically((study / "sweep.yaml").string(),
+                          "# a study of crushbox sweep " + spec.name + " (docs/sweeps.md); crushbox gather reads it\n" + sweep_to_yaml(own));
+    return added;
+}
+
+} // namespace crushbox

@@ -1,0 +1,31 @@
+#pragma once
+// A study (docs/sweeps.md, "Studies"): a folder, kept in the repository, that holds the small files
+// of every finished run of a sweep (summary.yaml, series.csv, run.yaml, exit_status; no frames, no
+// particle or bed files) and the tables gathered from them, so that runs made on different days and
+// machines add up. It is a sweep folder of its own: runs.csv (the union of the sweeps' rows),
+// sweep.yaml, one folder per finished run, and what `crushbox gather STUDY` writes.
+#include <string>
+
+#include "model/sweep_spec.hpp"
+#include "sweep/sweep_table.hpp"
+
+namespace crushbox {
+
+// the files a study keeps of each finished run
+inline constexpr const char* study_files[] = {"summary.yaml", "series.csv", "run.yaml", "exit_status"};
+
+// The runs the study holds finished and the sweep folder does not: their files copied into the
+// sweep's run folders, where the sweep then finds them finished and skips them. Returns how many.
+int take_from_study(const std::string& study_dir, const SweepTable& runs, const std::string& sweep_dir);
+
+// The study's runs.csv (none yet: no rows, the sweep's keys). Throws InputError when the study was
+// made by a sweep with other grid keys, or its runs.csv is not such a table.
+SweepTable study_runs(const std::string& study_dir, const SweepTable& runs);
+
+// Each finished run of the sweep folder that the study lacks: its files copied into the study; the
+// study's runs.csv becomes the union of its rows and the sweep's, and its sweep.yaml the sweep's
+// (scenario paths relative to the study, no `study` key). Returns how many runs were added. Throws
+// InputError when the study was made by a sweep with other grid keys.
+int add_to_study(const std::string& study_dir, const SweepSpec& spec, const SweepTable& runs, const std::string& sweep_dir);
+
+} // namespace crushbox

@@ -1,0 +1,106 @@
+// Studies (docs/sweeps.md): a sweep with `study:` keeps each finished run's small files in the study
+// folder; a later sweep, in another sweep folder (another day, another machine), takes the runs the
+// study holds instead of running them and makes only the beds its new runs need; `crushbox gather
+// STUDY` rebuilds the study's tables from what is there, byte for byte.
+#include <doctest/doctest.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+
+#include "run_binary.hpp"
+#include "sweep/sweep_table.hpp"
+
+using namespace scenario_test;
+namespace fs = std::filesystem;
+
+namespace {
+
+// a sweep of tiny drives (tests/scenario/files/tiny_*.yaml) over `seeds` x two shapes into `study`
+std::string sweep_file(const std::string& dir, const std::string& seeds, const std::string& extra_axis = "")
+{
+    return write_file(dir + "/study_sweep.yaml",
+                      "sweep: tiny_study\n"
+                      "scenario: " + source("tests/scenario/files/tiny_from_bed.yaml") + "\n"
+                      "bed: {scenario: " + source("tests/scenario/files/tiny_bed.yaml") + ", per: [seed]}\n"
+                      "grid:\n"
+                      "  seed: [" + seeds + "]\n"
+                      "  piles.0.shape: [flat, triangular]\n" + extra_axis +
+                      "group_by: [piles.0.shape]\n"
+                      "figures: [final_total_N, crushed]\n"
+                      "study: study\n");
+}
+
+std::vector<std::string> names_in(const std::string& dir)
+{
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+} // namespace
+
+TEST_CASE("study: runs accumulate in the study across sweep folders, a held run is not run again, gather rebuilds the tables")
+{
+    const std::string root = fresh_dir("study_" + std::to_string(getpid()));
+    const std::string study = root + "/study";
+
+    // day 1: seed 1, both shapes
+    const Result first = run_crushbox("sweep " + sweep_file(root, "1") + " --jobs 2 --out " + root + "/day1");
+    INFO(first.output);
+    REQUIRE(first.status == 0);
+    CHECK(first.output.find("study " + study + ": 2 runs added, 2 of 2 finished") != std::string::npos);
+    const std::string flat1 = "seed=1,piles.0.shape=flat";
+    // only the small files of each run: no frames, particles, bed or checkpoint
+    CHECK(names_in(study + "/" + flat1) == std::vector<std::string>{"exit_status", "run.yaml", "series.csv", "summary.yaml"});
+    CHECK(read_text(study + "/" + flat1 + "/summary.yaml") == read_text(root + "/day1/" + flat1 + "/summary.yaml"));
+    CHECK_FALSE(fs::exists(study + "/beds"));
+    const std::string study_yaml = read_text(study + "/sweep.yaml");
+    CHECK(study_yaml.find("study:") == std::string::npos);   // gathering the study does not feed another
+    CHECK(crushbox::read_table(study + "/runs.csv").rows.size() == 2);
+
+    // day 2, another sweep folder: seeds 1 and 2; seed 1's runs come from the study and its bed is not made
+    const Result second = run_crushbox("sweep " + sweep_file(root, "1, 2") + " --jobs 2 --out " + root + "/day2");
+    INFO(second.output);
+    REQUIRE(second.status == 0);
+    CHECK(second.output.find("2 runs taken from the study") != std::string::npos);
+    CHECK(second.output.find("study " + study + ": 2 runs added, 4 of 4 finished") != std::string::npos);
+    CHECK_FALSE(fs::exists(root + "/day2/beds/seed=1"));
+    CHECK(fs::exists(root + "/day2/beds/seed=2/bed.bed"));
+    CHECK_FALSE(fs::exists(root + "/day2/" + flat1 + "/particles_final.csv"));   // taken, not run
+    CHECK(read_text(root + "/day2/" + flat1 + "/summary.yaml") == read_text(study + "/" + flat1 + "/summary.yaml"));
+    const crushbox::SweepTable runs = crushbox::read_table(study + "/runs.csv");
+    REQUIRE(runs.rows.size() == 4);
+    CHECK(runs.rows[0].folder == flat1);   // the study's rows first, in their order, then the new ones
+    CHECK(runs.rows[3].folder == "seed=2,piles.0.shape=triangular");
+    CHECK(runs.rows[3].index == 3);
+
+    // the study's tables: the mean of the flat pile's two runs, from their summary.yaml
+    const Table groups = read_csv(study + "/groups.csv");
+    double flat_mean = 0;
+    for (std::size_t r = 0; r < groups.size(); ++r)
+        if (groups.rows[r][0] == "flat" && groups.rows[r][1] == "final_total_N") {
+            CHECK(groups.num(r, "count") == 2);
+            flat_mean = groups.num(r, "mean");
+        }
+    const double a = number_after(read_text(study + "/" + flat1 + "/summary.yaml"), " final_total_N: ");
+    const double b = number_after(read_text(study + "/seed=2,piles.0.shape=flat/summary.yaml"), " final_total_N: ");
+    CHECK(flat_mean == doctest::Approx((a + b) / 2).epsilon(1e-12));
+
+    // gather on the study alone, as on a fresh clone of it: the same tables, byte for byte
+    const std::string md = read_text(study + "/sweep.md"), csv = read_text(study + "/groups.csv");
+    fs::remove(study + "/sweep.md");
+    fs::remove(study + "/groups.csv");
+    const Result gathered = run_crushbox("gather " + study);
+    INFO(gathered.output);
+    REQUIRE(gathered.status == 0);
+    CHECK(read_text(study + "/sweep.md") == md);
+    CHECK(read_text(study + "/groups.csv") == csv);
+    CHECK(md.find("4 runs: 4 finished, 0 failed, 0 not run") != std::string::npos);
+
+    // a sweep of another grid cannot feed this study
+    const Result other = run_crushbox("sweep " + sweep_file(root, "3", "  piles.0.width: [0.016]\n") + " --jobs 2 --out " + root + "/day3");
+    CHECK(other.status == 2);
+    CHECK(other.output.find("a study keeps the runs of one grid") != std::string::npos);
+}
