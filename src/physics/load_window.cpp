@@ -9,40 +9,41 @@
 namespace crushbox {
 namespace {
 
-auto ordered(const BodyRef& r) { return std::make_tuple(int(r.kind), r.index, int(r.face)); }
+// kind (2 bits) | index (60) | face (2): an id is below 2^31 (bed_file.hpp), a wall or pile index small
+std::uint64_t packed(const BodyRef& r)
+{
+    return (std::uint64_t(r.kind) << 62) | (std::uint64_t(r.index) << 2) | std::uint64_t(r.face);
+}
+
+BodyRef unpacked(std::uint64_t v)
+{
+    return BodyRef{BodyKind(v >> 62), std::int64_t((v >> 2) & ((std::uint64_t(1) << 60) - 1)), Face(v & 3)};
+}
 
 } // namespace
 
-bool LoadWindow::Key::operator==(const Key& o) const { return ordered(a) == ordered(o.a) && ordered(b) == ordered(o.b); }
-
 std::size_t LoadWindow::KeyHash::operator()(const Key& k) const
 {
-    std::uint64_t h = 1469598103934665603ull;   // FNV-1a over the fields
-    for (std::uint64_t v : {std::uint64_t(k.a.kind), std::uint64_t(k.a.index), std::uint64_t(k.a.face),
-                            std::uint64_t(k.b.kind), std::uint64_t(k.b.index), std::uint64_t(k.b.face)})
-        h = (h ^ v) * 1099511628211ull;
-    return std::size_t(h);
+    // two multiplicative hashes mixed (the low bits of an id alone would crowd the buckets)
+    const std::uint64_t h = k.a * 0x9E3779B97F4A7C15ull ^ (k.b * 0xC2B2AE3D27D4EB4Full + (k.a >> 29));
+    return std::size_t(h ^ (h >> 32));
 }
 
 LoadWindow::Key LoadWindow::key_of(const BodyRef& a, const BodyRef& b)
 {
     // the disc of lower id first, so that Box2D's fixture order does not matter
-    return ordered(b) < ordered(a) ? Key{b, a} : Key{a, b};
+    const std::uint64_t pa = packed(a), pb = packed(b);
+    return pb < pa ? Key{pb, pa} : Key{pa, pb};
 }
 
 void LoadWindow::advance() { ++now_; }
 
-double LoadWindow::average(const BodyRef& a, const BodyRef& b, double force_N, double dt, double window_s)
+double LoadWindow::load(Entry& e, bool inserted, double force_N) const
 {
-    auto [it, inserted] = entries_.try_emplace(key_of(a, b));
-    Entry& e = it->second;
-    if (!inserted && e.step == now_) return e.average_N;
-    const double decay = std::exp(-dt / window_s);
-    // F_avg(k) = a^n F_avg(k - n) + (1 - a) F(k), n steps since the last load (a new contact: 0)
-    const double before = inserted ? 0.0 : e.average_N * std::pow(decay, double(now_ - e.step));
-    e.average_N = before + (1.0 - decay) * force_N;
-    e.decay = decay;
-    e.window_steps = window_s / dt;
+    // most contacts were loaded the step before: a^1 is a itself (pow(a, 1) == a exactly)
+    const long long n = now_ - e.step;
+    const double before = inserted ? 0.0 : n == 1 ? e.average_N * e.decay : e.average_N * std::pow(e.decay, double(n));
+    e.average_N = before + (1.0 - e.decay) * force_N;
     e.step = now_;
     return e.average_N;
 }
@@ -70,9 +71,10 @@ std::vector<WindowedLoad> LoadWindow::records() const
 {
     std::vector<WindowedLoad> out;
     out.reserve(entries_.size());
-    for (const auto& [k, e] : entries_) out.push_back(WindowedLoad{k.a, k.b, e.average_N, e.decay, e.window_steps, now_ - e.step});
+    for (const auto& [k, e] : entries_)
+        out.push_back(WindowedLoad{unpacked(k.a), unpacked(k.b), e.average_N, e.decay, e.window_steps, now_ - e.step});
     std::sort(out.begin(), out.end(), [](const WindowedLoad& x, const WindowedLoad& y) {
-        return std::make_tuple(ordered(x.a), ordered(x.b)) < std::make_tuple(ordered(y.a), ordered(y.b));
+        return std::make_pair(packed(x.a), packed(x.b)) < std::make_pair(packed(y.a), packed(y.b));
     });
     return out;
 }
@@ -80,7 +82,8 @@ std::vector<WindowedLoad> LoadWindow::records() const
 void LoadWindow::set_records(const std::vector<WindowedLoad>& records)
 {
     entries_.clear();
-    for (const WindowedLoad& r : records) entries_[key_of(r.a, r.b)] = Entry{r.average_N, r.decay, r.window_steps, now_ - r.age};
+    // the window itself is taken again at the next load (Entry::window_s 0), giving the same decay
+    for (const WindowedLoad& r : records) entries_[key_of(r.a, r.b)] = Entry{r.average_N, r.decay, r.window_steps, now_ - r.age, 0, 0};
 }
 
 double load_window_seconds(double contact_times, double mass_a_kg, double mass_b_kg, double kn)

@@ -16,6 +16,7 @@
 // constant over each step:
 //   F_avg(k) = a F_avg(k-1) + (1 - a) F(k),    a = exp(-dt / T)
 // A contact not loaded for n steps decays as a^n (taken when it is next loaded).
+#include <cmath>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
@@ -37,9 +38,29 @@ class LoadWindow {
 public:
     // the next step: contacts loaded now are averaged with this step's force
     void advance();
-    // F_avg of the contact of `a` and `b` (either order) loaded with `force_N` this step, whose
-    // window is `window_s` (s) under steps of `dt` (s); asked again in the same step, the same value
-    double average(const BodyRef& a, const BodyRef& b, double force_N, double dt, double window_s);
+    // F_avg of the contact of `a` and `b` (either order) loaded with `force_N` this step under steps
+    // of `dt` (s); asked again in the same step, the same value. `window_s()` gives the contact's
+    // window (s), a function of the two bodies alone (ids are never reused): it is called when the
+    // contact is new, and a = exp(-dt / T) is computed again only when dt changes.
+    template <class WindowSeconds>
+    double average(const BodyRef& a, const BodyRef& b, double force_N, double dt, WindowSeconds&& window_s)
+    {
+        auto [it, inserted] = entries_.try_emplace(key_of(a, b));
+        Entry& e = it->second;
+        if (!inserted && e.step == now_) return e.average_N;
+        if (inserted || !(e.window_s > 0)) e.window_s = window_s();
+        if (inserted || e.dt != dt) {
+            e.decay = std::exp(-dt / e.window_s);
+            e.window_steps = e.window_s / dt;
+            e.dt = dt;
+        }
+        return load(e, inserted, force_N);
+    }
+    // the same with the window given (s)
+    double average(const BodyRef& a, const BodyRef& b, double force_N, double dt, double window_s)
+    {
+        return average(a, b, force_N, dt, [window_s] { return window_s; });
+    }
     // a contact not loaded this step: its decayed average if it was loaded within its window (the
     // breakage rule counts it as loaded: a rigid contact carries its load in some steps, not all),
     // else 0
@@ -52,9 +73,11 @@ public:
     std::size_t size() const { return entries_.size(); }
 
 private:
+    // a body as one number: kind, index, face, in that order of significance (so that numbers sort
+    // as the bodies do)
     struct Key {
-        BodyRef a, b;
-        bool operator==(const Key& o) const;
+        std::uint64_t a = 0, b = 0;
+        bool operator==(const Key& o) const { return a == o.a && b == o.b; }
     };
     struct KeyHash {
         std::size_t operator()(const Key& k) const;
@@ -64,8 +87,12 @@ private:
         double decay = 0;
         double window_steps = 0;   // the window in steps (T / dt) of the last load
         long long step = 0;
+        double window_s = 0;       // T, s (0: not known yet, as after set_records)
+        double dt = 0;             // s, the step decay and window_steps were computed for
     };
     static Key key_of(const BodyRef& a, const BodyRef& b);
+    // F_avg(k) = a^n F_avg(k - n) + (1 - a) F(k), n steps since the last load (a new contact: 0)
+    double load(Entry& e, bool inserted, double force_N) const;
 
     long long now_ = 0;
     std::unordered_map<Key, Entry, KeyHash> entries_;   // only looked up; records() sorts

@@ -280,22 +280,26 @@ private:
     double load_of(const ContactForce& f, const Particles& particles) const
     {
         if (!(settings_.load_window > 0)) return f.normal_N;
-        double mass[2] = {0, 0}, kn[2] = {0, 0};
-        for (int side = 0; side < 2; ++side) {
-            const BodyRef& r = side == 0 ? f.a : f.b;
-            if (r.kind == BodyKind::disc) {
-                const std::int64_t slot = particles.slot_of(r.index);
-                if (slot < 0 || !slots_.contains(r.index)) return f.normal_N;   // removed since the step
-                const double radius = particles.radius[std::size_t(slot)];
-                mass[side] = settings_.areal_density * pi * radius * radius;
-                kn[side] = disc_kn_[std::size_t(slots_.slot_of(r.index))];
-            } else {
-                kn[side] = r.kind == BodyKind::wall ? wall_kn_[std::size_t(r.index)] : pile_kn_[std::size_t(r.index)];
+        for (const BodyRef* r : {&f.a, &f.b})
+            if (r->kind == BodyKind::disc && (particles.slot_of(r->index) < 0 || !slots_.contains(r->index)))
+                return f.normal_N;   // removed since the step
+        // the window of the two bodies, taken when their contact is new
+        auto window = [&] {
+            double mass[2] = {0, 0}, kn[2] = {0, 0};
+            for (int side = 0; side < 2; ++side) {
+                const BodyRef& r = side == 0 ? f.a : f.b;
+                if (r.kind == BodyKind::disc) {
+                    const double radius = particles.radius[std::size_t(particles.slot_of(r.index))];
+                    mass[side] = settings_.areal_density * pi * radius * radius;
+                    kn[side] = disc_kn_[std::size_t(slots_.slot_of(r.index))];
+                } else {
+                    kn[side] = r.kind == BodyKind::wall ? wall_kn_[std::size_t(r.index)] : pile_kn_[std::size_t(r.index)];
+                }
             }
-        }
-        // the disc first: a wall or pile has no mass of its own here
-        if (mass[0] <= 0) std::swap(mass[0], mass[1]);
-        const double window = load_window_seconds(settings_.load_window, mass[0], mass[1], kn[0] * kn[1] / (kn[0] + kn[1]));
+            // the disc first: a wall or pile has no mass of its own here
+            if (mass[0] <= 0) std::swap(mass[0], mass[1]);
+            return load_window_seconds(settings_.load_window, mass[0], mass[1], kn[0] * kn[1] / (kn[0] + kn[1]));
+        };
         return window_.average(f.a, f.b, f.normal_N, settings_.time_step, window);
     }
 
