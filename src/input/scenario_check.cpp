@@ -113,9 +113,13 @@ void check_sample(const Scenario& s, Checker& c)
         c.fail("sample.bed", "empty path (the path of a bed file, relative to the scenario)");
     } else if (const std::string path = (std::filesystem::path(s.folder) / sample.bed).lexically_normal().string();
                !std::filesystem::exists(path)) {
-        c.fail("sample.bed", "bed file '" + path + "' does not exist (make it first with a scenario whose "
-                             "preparation.save_bed names it and whose piles list is empty, e.g. "
-                             "crushbox run scenarios/paper_bed.yaml)");
+        const bool end_state = std::filesystem::path(path).filename() == "final.bed";
+        c.fail("sample.bed", "bed file '" + path + "' does not exist (" +
+                                 (end_state ? std::string("a run writes final.bed into its output folder when it finishes: "
+                                                          "finish that run first")
+                                            : std::string("make it first with a scenario whose preparation.save_bed names it "
+                                                          "and whose piles list is empty, e.g. crushbox run scenarios/paper_bed.yaml")) +
+                                 ")");
     }
 }
 
