@@ -30,9 +30,9 @@ const std::vector<OutputFile>& output_files()
          "one row per output.series_every of pile advance; forces are the vertical resistance on the pile (upward "
          "positive), averaged over the steps since the previous row",
          {{"pile", "", "the pile's name"},
-          {"step", "", "step number since the start of the run"},
-          {"time_s", "s", "simulated time"},
-          {"depth_m", "m", "penetration below the ground surface at the pile's start"},
+          {"step", "", "step number since the start of the run (a run from a final.bed: of the run that wrote it)"},
+          {"time_s", "s", "simulated time, to 10 significant digits (a sum of steps: the rest is round-off)"},
+          {"depth_m", "m", "penetration below the ground surface at the pile's start, to 1e-9 m (the rest is the round-off of summed advances)"},
           {"tip_elevation_m", "m", "height of the tip above the floor"},
           {"tip_N", "N/m", "force on the tip faces"},
           {"outer_shaft_N", "N/m", "force on the outer shaft"},
@@ -42,7 +42,7 @@ const std::vector<OutputFile>& output_files()
           {"crushed", "", "discs broken since this pile started"},
           {"max_generation", "", "highest crushing generation present"},
           {"wall_s", "s", "wall-clock time since the start of the run"},
-          {"speed_m_s", "m/s", "the pile's speed over the row: its move / the simulated time since the previous row"},
+          {"speed_m_s", "m/s", "the pile's speed over the row: its move / the simulated time since the previous row, to 10 significant digits"},
           {"deep_overlaps", "", "loaded disc-disc contacts at the row's step overlapping more than the smaller radius "
                                 "(docs/health.md)"}}},
         {"crush_events.csv",

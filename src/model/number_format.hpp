@@ -14,6 +14,18 @@ namespace crushbox {
 // compares the unrounded depth (frames_at, the final depth).
 inline double reported_depth(double depth_m) { return std::round(depth_m * 1e9) / 1e9 + 0.0; }
 
+// `v` to `digits` significant digits, for sums whose last digits are round-off: series.csv's time
+// (a sum of steps, 1e-11 off after 457,001 steps of 2e-6 s: 10 digits, 0.9140019999893818 s is
+// 0.914002 s) and a row's speed (distance over time, both sums: 10 digits, 0.39999999999935365 m/s
+// is 0.4 m/s)
+inline double significant(double v, int digits)
+{
+    if (!std::isfinite(v) || v == 0) return v + 0.0;
+    char buffer[40];
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
+    return std::strtod(buffer, nullptr) + 0.0;
+}
+
 inline std::string format_number(double v)
 {
     char buffer[32];

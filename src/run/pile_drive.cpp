@@ -184,9 +184,9 @@ public:
     void write_row()
     {
         const PileForces m = d_.row.mean();
-        series_.row({spec_.name, ctx_.step, ctx_.time_s, reported_depth(d_.depth()), d_.tip, m.tip_N, m.outer_shaft_N, m.inner_shaft_N,
+        series_.row({spec_.name, ctx_.step, significant(ctx_.time_s, 10), reported_depth(d_.depth()), d_.tip, m.tip_N, m.outer_shaft_N, m.inner_shaft_N,
                      m.total_N(), ctx_.particles.size(), ctx_.crushes - d_.crushes_before, max_generation(ctx_.particles),
-                     ctx_.wall_s(), d_.row.time_s > 0 ? d_.row.moved_m / d_.row.time_s : 0.0,
+                     ctx_.wall_s(), d_.row.time_s > 0 ? significant(d_.row.moved_m / d_.row.time_s, 10) : 0.0,
                      (long long)ctx_.contacts.deep_overlaps});
         d_.row = ForceSum{};
         ctx_.diagnostics.close_row();

@@ -128,4 +128,11 @@ TEST_CASE("run: depths are written without round-off: series.csv, crush_events.c
     const Table crushes = read_csv(out + "/crush_events.csv");
     for (const auto& row : crushes.rows) CHECK(row[crushes.col("depth_m")].size() <= 12);
     CHECK(read_text(out + "/summary.yaml").find("    depth_m: 0.02\n") != std::string::npos);
+    // the time (5e-5 s steps) and the speed (1e-5 m a step: 0.2 m/s) without their round-off
+    // (the last row may end short: the pile stops at its depth)
+    for (std::size_t r = 0; r + 1 < series.size(); ++r) {
+        CAPTURE(series.rows[r][series.col("time_s")]);
+        CHECK(series.rows[r][series.col("time_s")].size() <= 8);      // e.g. 0.60875
+        CHECK(series.rows[r][series.col("speed_m_s")] == "0.2");
+    }
 }

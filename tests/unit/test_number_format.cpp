@@ -32,3 +32,13 @@ TEST_CASE("numbers: a pile's depth is written on a 1e-9 m grid, its round-off an
     CHECK(format_number(reported_depth(0.4500012)) == "0.4500012");
     CHECK(reported_depth(0.45) == 0.45);
 }
+
+TEST_CASE("numbers: sums of steps to their significant digits")
+{
+    CHECK(format_number(significant(0.05693000000001563, 10)) == "0.05693");
+    CHECK(format_number(significant(0.39999999999935365, 10)) == "0.4");
+    CHECK(format_number(significant(0.9140019999893818, 10)) == "0.914002");   // after 457,001 steps of 2e-6 s
+    CHECK(format_number(significant(123456.789, 4)) == "123500");
+    CHECK_FALSE(std::signbit(significant(-0.0, 12)));
+    CHECK(std::isnan(significant(std::nan(""), 12)));
+}
