@@ -8,6 +8,6 @@ bed:
   per: [seed]
 grid:
   seed: [1, 2, 3, 4]
-figures: [final_tip_N, final_outer_shaft_N, final_total_N, crushed, second.final_tip_N, second.final_outer_shaft_N,
-          second.final_total_N, second.crushed, second.depth_m]
+figures: [second.tip_ratio, second.outer_shaft_ratio, second.total_ratio, second.depth_m, final_tip_N, final_outer_shaft_N,
+          final_total_N, crushed, second.final_tip_N, second.final_outer_shaft_N, second.final_total_N, second.crushed]
 study: ../../studies/paper/second_pile_box2d

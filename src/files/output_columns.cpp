@@ -96,6 +96,10 @@ const std::vector<OutputFile>& output_files()
           {"generation_counts", "", "discs per generation (list, index = generation)"},
           {"ground_heave_m", "m", "rise of the ground 1 to 3 pile widths either side of the axis"},
           {"speed_m_s", "m/s", "the pile's speed (piles[].speed, or advance_per_step / solver.time_step)"},
+          {"tip_ratio", "", "a pile with to_tip_of, when the pile it follows was driven in the same run: its final_tip_N "
+                            "over that pile's (the paper's second pile: 1.78); left out where that pile's force is 0"},
+          {"outer_shaft_ratio", "", "the same for final_outer_shaft_N (the paper: 3.33)"},
+          {"total_ratio", "", "the same for final_total_N"},
           {"inertial_number", "", "(speed / B) d / sqrt(p / rho) over the final average: B the pile's outer width, d the "
                                   "mean disc diameter at the end, p the tip force / B, rho the density; quasi-static "
                                   "below about 1e-3 (docs/pile-speed.md); .inf when the tip carries nothing"},

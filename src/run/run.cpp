@@ -79,6 +79,19 @@ void write_summary(const RunContext& ctx, const PreparationState& prep, const st
         const double inertial = inertial_number(speed, 2 * pile_half_width(spec), r.mean_diameter_m, r.final_forces.tip_N,
                                                 ctx.scenario.material.density);
         s += "    speed_m_s: " + format_number(speed) + "\n";
+        // a pile driven to the tip of an earlier one of this run: its final forces over that pile's
+        for (std::size_t j = 0; j < k; ++j)
+            if (!spec.to_tip_of.empty() && results[j].name == spec.to_tip_of && !results[j].held) {
+                const PileForces& mine = r.final_forces;
+                const PileForces& theirs = results[j].final_forces;
+                // (left out where that pile's force is 0)
+                auto ratio = [&](const char* name, double a, double b) {
+                    if (b != 0) s += std::string("    ") + name + ": " + format_number(a / b) + "\n";
+                };
+                ratio("tip_ratio", mine.tip_N, theirs.tip_N);
+                ratio("outer_shaft_ratio", mine.outer_shaft_N, theirs.outer_shaft_N);
+                ratio("total_ratio", mine.total_N(), theirs.total_N());
+            }
         s += "    inertial_number: " + (std::isfinite(inertial) ? format_number(inertial) : std::string(".inf")) + "\n";
     }
     if (!any) s = "piles: []\n";

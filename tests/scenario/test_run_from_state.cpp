@@ -89,6 +89,16 @@ TEST_CASE("from state: the second pile driven from the first pile's final.bed is
     const std::string summary = read_text(second + "/summary.yaml");
     CHECK(summary.find("name: \"second\"") != std::string::npos);
     CHECK(summary.find("name: \"first\"") == std::string::npos);
+    // the second pile's forces over the first's, in the run that drove both (not where first is held:
+    // its forces are the other run's)
+    const std::string both_summary = read_text(both + "/summary.yaml");
+    const std::string second_part = both_summary.substr(both_summary.find("name: \"second\""));
+    CHECK(number_after(second_part, "tip_ratio: ") ==
+          doctest::Approx(number_after(second_part, "final_tip_N: ") / number_after(both_summary, "final_tip_N: ")).epsilon(1e-15));
+    CHECK(number_after(second_part, "total_ratio: ") ==
+          doctest::Approx(number_after(second_part, "final_total_N: ") / number_after(both_summary, "final_total_N: ")).epsilon(1e-15));
+    CHECK(both_summary.find("tip_ratio") == both_summary.rfind("tip_ratio"));   // the second pile's only
+    CHECK(summary.find("tip_ratio") == std::string::npos);
     // no preparation: a run's end state goes on as it was
     CHECK(read_csv(second + "/preparation.csv").rows.empty());
 }
