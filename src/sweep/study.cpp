@@ -25,6 +25,13 @@ void copy_run(const fs::path& from, const fs::path& to)
     }
 }
 
+// finished, and its exit status 0 recorded: a run whose summary.yaml is written while its process
+// has not ended yet (gather runs while other runs of the sweep go on) is not taken
+bool recorded_finished(const fs::path& dir)
+{
+    return fs::is_directory(dir) && run_state(dir.string()) == RunState::finished && read_exit_status(dir.string()) == "0";
+}
+
 std::string relative_to(const std::string& path, const fs::path& folder)
 {
     return path.empty() ? path : fs::relative(fs::absolute(path), fs::absolute(folder)).lexically_normal().string();
@@ -37,7 +44,7 @@ int take_from_study(const std::string& study_dir, const SweepTable& runs, const 
     int taken = 0;
     for (const TableRow& row : runs.rows) {
         const fs::path kept = fs::path(study_dir) / row.folder, here = fs::path(sweep_dir) / row.folder;
-        if (!fs::is_directory(kept) || run_state(kept.string()) != RunState::finished) continue;
+        if (!recorded_finished(kept)) continue;
         if (fs::is_directory(here) && run_state(here.string()) != RunState::fresh) continue;   // its own, finished or to resume
         copy_run(kept, here);
         ++taken;
@@ -86,7 +93,7 @@ int add_to_study(const std::string& study_dir, const SweepSpec& spec, const Swee
     int added = 0;
     for (const TableRow& row : runs.rows) {
         const fs::path here = fs::path(sweep_dir) / row.folder, kept = study / row.folder;
-        if (run_state(here.string()) != RunState::finished || run_state(kept.string()) == RunState::finished) continue;
+        if (!recorded_finished(here) || recorded_finished(kept)) continue;
         copy_run(here, kept);
         ++added;
     }

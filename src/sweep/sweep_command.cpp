@@ -147,6 +147,9 @@ int sweep_command(const SweepOptions& options)
     local.workers = options.jobs > 0 ? options.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
     local.quiet = options.quiet;
     local.name = spec.name;
+    // a study gets each run as it finishes, not only when the whole sweep has (gather adds it)
+    int added_to_study = 0;
+    if (!copy.study.empty()) local.after_drive = [&] { added_to_study += gather(paths.sweep_dir).added_to_study; };
     const LocalOutcome outcome = run_local(without_unneeded_beds(sweep_jobs(beds, runs, paths)), local);
     if (outcome.stopped_by) {
         std::fprintf(stderr, "crushbox: sweep %s stopped; run the same command again to continue\n", spec.name.c_str());
@@ -159,7 +162,8 @@ int sweep_command(const SweepOptions& options)
         std::fprintf(stderr, "crushbox: sweep %s: %d of %zu runs finished (%d runs and beds skipped as finished before), %d failed; tables in %s\n",
                      spec.name.c_str(), gathered.finished, plan.runs.size(), outcome.skipped, failed, paths.sweep_dir.c_str());
     if (!copy.study.empty() && (!options.quiet || failed > 0))
-        std::fprintf(stderr, "crushbox: study %s: %d runs added, %d of %d finished\n", copy.study.c_str(), gathered.added_to_study,
+        std::fprintf(stderr, "crushbox: study %s: %d runs added, %d of %d finished\n", copy.study.c_str(),
+                     added_to_study + gathered.added_to_study,
                      gathered.study_finished, gathered.study_runs);
     if (outcome.unhealthy > 0) return 3;
     return failed > 0 ? 1 : 0;

@@ -203,6 +203,7 @@ LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& op
         if (status == 0) {
             slots[i].state = JobState::succeeded;
             outcome.succeeded++;
+            if (!jobs[i].is_bed && options.after_drive) options.after_drive();
         } else {
             slots[i].state = JobState::failed;
             outcome.failed++;

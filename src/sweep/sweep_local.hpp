@@ -5,6 +5,7 @@
 // child's stdout and stderr go to DIR/log.txt, its exit status to DIR/exit_status. On stderr: the
 // progress line of the sweep (done, running, failed, time left) and one line per failed run.
 // SIGINT / SIGTERM stop the sweep: passed on to the running runs, which are waited for.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ struct LocalOptions {
     int workers = 1;
     bool quiet = false;                       // only the failed runs are reported
     std::string name;                         // the sweep's, for the progress line
+    std::function<void()> after_drive;        // called when a drive (not a bed) has finished; may be empty
 };
 
 struct LocalOutcome {
