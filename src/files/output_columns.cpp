@@ -88,7 +88,7 @@ const std::vector<OutputFile>& output_files()
           {"final_inner_shaft_N", "N/m", "inner shaft force, same mean"},
           {"final_total_N", "N/m", "total force, same mean"},
           {"depth_m", "m", "final depth"},
-          {"steps", "", "steps of this drive (at the top level: of the whole run)"},
+          {"steps", "", "steps of this drive (at the top level: of the whole run; a run from a final.bed counts its own)"},
           {"particles_start", "", "discs when the drive started"},
           {"particles_end", "", "discs when it ended"},
           {"crushed", "", "discs broken during the drive"},

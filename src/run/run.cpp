@@ -97,9 +97,10 @@ void write_summary(const RunContext& ctx, const PreparationState& prep, const st
     if (!any) s = "piles: []\n";
     const double wall = ctx.wall_s();
     s += "wall_s: " + format_number(wall) + "\n";
-    s += "steps_per_s: " + format_number(ctx.step / std::max(wall, 1e-9)) + "\n";
+    const long long steps = ctx.step - ctx.first_step;   // this run's (a run from a final.bed starts at its step)
+    s += "steps_per_s: " + format_number(double(steps) / std::max(wall, 1e-9)) + "\n";
     s += "fines_kg: " + format_number(ctx.fines_kg) + "\n";
-    s += "steps: " + std::to_string(ctx.step) + "\n";
+    s += "steps: " + std::to_string(steps) + "\n";
     s += "time_step_s: " + format_number(ctx.engine->settings().time_step) + "\n";
     s += "max_overlap_fraction: " + format_number(ctx.diagnostics.max_overlap_fraction) + "\n";
     s += "deep_overlaps_max: " + std::to_string(ctx.diagnostics.max_deep_overlaps) + "\n";
@@ -182,7 +183,6 @@ void write_failure(RunContext& ctx, const PreparationState& prep, const DriveSta
     if (last) write_checkpoint(ctx.out_dir, *last);
 }
 
-// a finished run: the final particles, the last frame, the charts, the summary; no checkpoint left
 // the run's end state as a bed (docs/beds-and-resume.md): discs, springs, step and time, and every
 // pile where it stopped, so that another scenario goes on from here
 void write_final_bed(const RunContext& ctx)
@@ -200,6 +200,7 @@ void write_final_bed(const RunContext& ctx)
     write_bed(ctx.out_dir + "/final.bed", end);
 }
 
+// a finished run: the final particles and state, the last frame, the charts, the summary; no checkpoint left
 void write_finish(RunContext& ctx, const PreparationState& prep)
 {
     write_particles_final(ctx);
@@ -251,6 +252,7 @@ void run_scenario(const Scenario& scenario, const RunOptions& options)
         ctx.step = start.state_step;
         ctx.time_s = start.state_time_s;
     }
+    ctx.first_step = start.state_step;
     CheckpointHook after_step(ctx, prep, drive, scenario_id, std::move(last));
     const std::function<void()> hook = [&] { after_step(); };
 

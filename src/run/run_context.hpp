@@ -75,6 +75,7 @@ struct RunContext {
     std::vector<PlacedPile> placed;           // piles in the world so far
 
     long long step = 0;
+    long long first_step = 0;                 // the step this run began at (a run from a final.bed: its step)
     double time_s = 0;
     std::string stage = "setup";
     int active_pile = -1;                     // the pile being driven, -1 while preparing

@@ -173,6 +173,7 @@ RunStart read_run_start(const Scenario& s, const RunOptions& options, std::uint6
             RunStart bed;
             (void)initial_particles(s, from_bed, &bed);
             start.from_state = bed.from_state;
+            start.state_step = bed.state_step;
             start.held = bed.held;
         }
         check_fits(with_held_piles(s, start.held), start.resumed, checkpoint_path(options.out_dir));

@@ -99,6 +99,8 @@ TEST_CASE("from state: the second pile driven from the first pile's final.bed is
           doctest::Approx(number_after(second_part, "final_total_N: ") / number_after(both_summary, "final_total_N: ")).epsilon(1e-15));
     CHECK(both_summary.find("tip_ratio") == both_summary.rfind("tip_ratio"));   // the second pile's only
     CHECK(summary.find("tip_ratio") == std::string::npos);
+    // its step count is its own: the second pile's steps, not the first run's too (no preparation)
+    CHECK(number_after(summary, "\nsteps: ") == number_after(summary, "    steps: "));
     // no preparation: a run's end state goes on as it was
     CHECK(read_csv(second + "/preparation.csv").rows.empty());
 }
