@@ -79,8 +79,12 @@ int add_to_study(const std::string& study_dir, const SweepSpec& spec, const Swee
 {
     const fs::path study(study_dir);
     SweepTable table = study_runs(study_dir, runs);
-    fs::create_directories(study);
     const std::string runs_csv = (study / "runs.csv").string();
+    // a study begins with its first finished run
+    bool any = fs::exists(runs_csv);
+    for (const TableRow& row : runs.rows) any = any || recorded_finished(fs::path(sweep_dir) / row.folder);
+    if (!any) return 0;
+    fs::create_directories(study);
     // the union of the rows, the study's first, in order
     for (const TableRow& row : runs.rows) {
         bool known = false;

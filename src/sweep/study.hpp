@@ -22,10 +22,11 @@ int take_from_study(const std::string& study_dir, const SweepTable& runs, const 
 // made by a sweep with other grid keys, or its runs.csv is not such a table.
 SweepTable study_runs(const std::string& study_dir, const SweepTable& runs);
 
-// Each finished run of the sweep folder (exit status 0 recorded) that the study lacks: its files copied into the study; the
-// study's runs.csv becomes the union of its rows and the sweep's, and its sweep.yaml the sweep's
-// (scenario paths relative to the study, no `study` key). Returns how many runs were added. Throws
-// InputError when the study was made by a sweep with other grid keys.
+// Each finished run of the sweep folder (exit status 0 recorded) that the study lacks: its files
+// copied into the study, whose runs.csv becomes the union of its rows and the sweep's and whose
+// sweep.yaml the sweep's (scenario paths relative to the study, no `study` key). A study folder is
+// made with its first finished run. Returns how many runs were added. Throws InputError when the
+// study was made by a sweep with other grid keys.
 int add_to_study(const std::string& study_dir, const SweepSpec& spec, const SweepTable& runs, const std::string& sweep_dir);
 
 } // namespace crushbox
