@@ -149,7 +149,14 @@ int sweep_command(const SweepOptions& options)
     local.name = spec.name;
     // a study gets each run as it finishes, not only when the whole sweep has (gather adds it)
     int added_to_study = 0;
-    if (!copy.study.empty()) local.after_drive = [&] { added_to_study += gather(paths.sweep_dir).added_to_study; };
+    if (!copy.study.empty())
+        local.after_drive = [&] {
+            try {
+                added_to_study += gather(paths.sweep_dir).added_to_study;
+            } catch (const std::exception& e) {   // the runs go on; the gather at the end says it again
+                std::fprintf(stderr, "crushbox: warning: sweep %s: gathering into the study failed: %s\n", spec.name.c_str(), e.what());
+            }
+        };
     const LocalOutcome outcome = run_local(without_unneeded_beds(sweep_jobs(beds, runs, paths)), local);
     if (outcome.stopped_by) {
         std::fprintf(stderr, "crushbox: sweep %s stopped; run the same command again to continue\n", spec.name.c_str());
