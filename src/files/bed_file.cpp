@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <climits>
@@ -18,6 +19,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "model/constants.hpp"
 #include "model/input_error.hpp"
 #include "model/pile_geometry.hpp"
 #include "model/scenario_choices.hpp"
@@ -303,6 +305,10 @@ void read_state(BedReader& r, std::vector<Token>& t, Bed& bed)
         HeldPile h;
         PileSpec& p = h.spec;
         p.name = std::string(t[0].text);
+        const bool plain = std::all_of(p.name.begin(), p.name.end(), [](char ch) {
+            return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.';
+        });
+        if (!plain) r.fail(t[0], "pile name '" + p.name + "' (letters, digits, '_', '-' and '.', as piles[].name)");
         if (!names.insert(p.name).second) r.fail(t[0], "pile '" + p.name + "' appears twice (names are unique)");
         if (!parse_word(std::string(t[1].text), p.shape))
             r.fail(t[1], "pile shape '" + std::string(t[1].text) + "' (one of " + choice_list<PileShape>() + ")");
@@ -328,7 +334,7 @@ void read_state(BedReader& r, std::vector<Token>& t, Bed& bed)
             for (const auto& [x, y] : p.vertices) points.emplace_back(x, y);
             if (const std::string why = check_polygon(points, p.faces.tip, p.faces.inner_shaft); !why.empty())
                 r.fail(t[11], "pile '" + p.name + "': " + why);
-        } else if (p.shape == PileShape::triangular && (p.width / 2) / std::tan(p.tip_angle * M_PI / 180) >= p.length) {
+        } else if (p.shape == PileShape::triangular && (p.width / 2) / std::tan(p.tip_angle * pi / 180) >= p.length) {
             r.fail(t[6], "pile '" + p.name + "': its tip is longer than the pile");
         }
         bed.piles.push_back(std::move(h));
