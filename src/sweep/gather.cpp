@@ -6,11 +6,13 @@
 #include <filesystem>
 #include <map>
 
+#include "cairo/cairo_depth_chart.hpp"
 #include "cairo/cairo_group_chart.hpp"
 #include "files/atomic_file.hpp"
 #include "model/input_error.hpp"
 #include "model/number_format.hpp"
 #include "sweep/axis_labels.hpp"
+#include "sweep/depth_profiles.hpp"
 #include "sweep/statistics.hpp"
 #include "sweep/study.hpp"
 #include "sweep/sweep_grid.hpp"
@@ -90,6 +92,43 @@ std::string markdown(const SweepSpec& spec, const std::vector<Group>& groups, co
         s += "\n";
     }
     return s;
+}
+
+// depth_profiles.csv and charts/depth_<column>.png: each group's curves against depth over its beds
+void write_depth_profiles(const fs::path& root, const std::vector<Group>& groups, GatherResult& result)
+{
+    std::vector<DepthProfile> profiles;
+    for (const Group& g : groups) {
+        std::vector<std::map<long long, std::vector<double>>> runs;
+        for (const RunRecord* r : g.runs) {
+            if (!r->finished) continue;
+            try {
+                runs.push_back(first_pile_rows((root / r->row->folder / "series.csv").string()));
+            } catch (const std::runtime_error& e) {
+                result.warnings.push_back(e.what());
+            }
+        }
+        profiles.push_back(depth_profile(g.label(), runs));
+    }
+    write_file_atomically((root / "depth_profiles.csv").string(), depth_profiles_csv(profiles));
+    const std::map<std::string, std::pair<std::string, std::string>> labels = {
+        {"tip_N", {"Tip resistance", "N/m"}}, {"outer_shaft_N", {"Outer shaft resistance", "N/m"}},
+        {"total_N", {"Total resistance", "N/m"}}, {"particles", {"Number of particles", ""}}};
+    for (const std::string& column : profile_columns) {
+        const auto& [label, unit] = labels.at(column);
+        DepthChart chart{label + " against depth: mean of each group, band ± 2 standard errors", label, unit, {}};
+        for (const DepthProfile& p : profiles) {
+            DepthBandLine line{p.group, p.depth_m, {}, {}, {}};
+            for (const Statistics& st : p.at.at(column)) {
+                const double half = std::isfinite(st.standard_error) ? 2 * st.standard_error : 0.0;
+                line.mean.push_back(st.mean);
+                line.low.push_back(st.mean - half);
+                line.high.push_back(st.mean + half);
+            }
+            chart.lines.push_back(line);
+        }
+        draw_depth_chart(chart, (root / "charts" / ("depth_" + column + ".png")).string());
+    }
 }
 
 } // namespace
@@ -194,6 +233,7 @@ GatherResult gather(const std::string& dir)
     }
 
     write_file_atomically((root / "sweep.md").string(), markdown(spec, groups, result));
+    write_depth_profiles(root, groups, result);
 
     // a sweep that feeds a study: its finished runs added there, and the study's tables gathered anew
     if (!spec.study.empty()) {

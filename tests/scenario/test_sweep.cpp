@@ -108,6 +108,28 @@ TEST_CASE("sweep: 2 seeds x 2 shapes, a bed per seed, gathered against the runs'
     CHECK(md.find("| flat | 2 |") != std::string::npos);
     CHECK(md.find("| triangular | 2 |") != std::string::npos);
 
+    // depth_profiles.csv: each shape's total resistance at 4 mm, the mean of its two beds' series rows
+    {
+        const std::string profiles = read_text(dir + "/depth_profiles.csv");
+        for (const std::string shape : {"flat", "triangular"}) {
+            double sum = 0;
+            int n = 0;
+            for (const char* f : folders) {
+                if (std::string(f).find(shape) == std::string::npos) continue;
+                const Table s = read_csv(dir + "/" + f + "/series.csv");
+                for (std::size_t r = 0; r < s.size(); ++r)
+                    if (std::abs(s.num(r, "depth_m") - 0.004) < 1e-9) sum += s.num(r, "total_N"), ++n;
+            }
+            REQUIRE(n == 2);
+            const std::string key = shape + ",0.004,total_N,2,";
+            const std::size_t at = profiles.find(key);
+            REQUIRE(at != std::string::npos);
+            CHECK(std::atof(profiles.c_str() + at + key.size()) == doctest::Approx(sum / 2).epsilon(1e-12));
+        }
+        CHECK(crushbox::inspect_png(dir + "/charts/depth_total_N.png").ok);
+        CHECK(crushbox::inspect_png(dir + "/charts/depth_particles.png").ok);
+    }
+
     // gather again by itself: the same tables
     const std::string before = read_text(dir + "/groups.csv");
     const Result g = run_crushbox("gather " + dir + " --quiet");

@@ -181,6 +181,10 @@ void draw_line_plot(cairo_t* cr, const LinePlot& plot, double width, double heig
         for (double v : l.x) xr.add(v);
         for (double v : l.y) yr.add(v);
     }
+    for (const PlotBand& b : plot.bands) {
+        for (double v : b.low) yr.add(v);
+        for (double v : b.high) yr.add(v);
+    }
     if (plot.x_from_zero) xr.add(0);
     if (plot.y_from_zero) yr.add(0);
     xr.settle();
@@ -235,6 +239,15 @@ void draw_line_plot(cairo_t* cr, const LinePlot& plot, double width, double heig
     cairo_rectangle(cr, left, top, right - left, bottom - top);
     cairo_clip(cr);
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    for (const PlotBand& b : plot.bands) {
+        const std::size_t n = std::min({b.x.size(), b.low.size(), b.high.size()});
+        if (n == 0) continue;
+        for (std::size_t i = 0; i < n; ++i) (i == 0 ? cairo_move_to : cairo_line_to)(cr, ph(b.x[i], b.low[i]), pv(b.x[i], b.low[i]));
+        for (std::size_t i = n; i-- > 0;) cairo_line_to(cr, ph(b.x[i], b.high[i]), pv(b.x[i], b.high[i]));
+        cairo_close_path(cr);
+        set_colour(cr, b.colour, 0.22);
+        cairo_fill(cr);
+    }
     for (const PlotLine& l : plot.lines) {
         const std::size_t n = std::min(l.x.size(), l.y.size());
         if (n == 0) continue;

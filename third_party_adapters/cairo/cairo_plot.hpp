@@ -57,6 +57,12 @@ struct PlotLine {
     double width = 1.6;   // px
 };
 
+// a shaded band between two curves of the same x (a spread about a line), drawn under the lines
+struct PlotBand {
+    std::vector<double> x, low, high;
+    Rgb colour;
+};
+
 // one legend row; an empty label leaves a gap, a heading (is_heading) is text only
 struct LegendEntry {
     std::string label;
@@ -70,6 +76,7 @@ struct LinePlot {
     std::string x_label;                   // with its unit, e.g. "Penetration depth (m)"
     std::string y_label, y_unit;           // "Resistance", "N" -> "Resistance (N)"; no unit -> no brackets
     std::vector<PlotLine> lines;
+    std::vector<PlotBand> bands;           // their range counts in the axes as the lines' does
     std::vector<LegendEntry> legend;       // drawn right of the plot area, never over the data
     bool x_from_zero = true;               // the axis range includes 0
     bool y_from_zero = true;

@@ -1,0 +1,81 @@
+#include "sweep/depth_profiles.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "model/number_format.hpp"
+#include "sweep/sweep_table.hpp"
+
+namespace crushbox {
+
+namespace {
+
+constexpr double depth_key_m = 1e-6;   // rows of different runs at the same depth to this
+
+} // namespace
+
+std::map<long long, std::vector<double>> first_pile_rows(const std::string& series_csv)
+{
+    std::ifstream in(series_csv);
+    if (!in) throw std::runtime_error("cannot read " + series_csv);
+    std::string line;
+    std::getline(in, line);
+    const std::vector<std::string> header = split_csv_line(line);
+    auto column = [&](const std::string& name) {
+        for (std::size_t i = 0; i < header.size(); ++i)
+            if (header[i] == name) return i;
+        throw std::runtime_error(series_csv + ": no column " + name);
+    };
+    const std::size_t pile = column("pile"), depth = column("depth_m");
+    std::vector<std::size_t> wanted;
+    for (const std::string& c : profile_columns) wanted.push_back(column(c));
+    std::map<long long, std::vector<double>> rows;
+    std::string first;
+    while (std::getline(in, line)) {
+        const std::vector<std::string> cells = split_csv_line(line);
+        if (cells.size() != header.size()) continue;   // a last line cut short
+        if (first.empty()) first = cells[pile];
+        if (cells[pile] != first) break;                // the first pile's rows only
+        std::vector<double> values;
+        for (std::size_t c : wanted) values.push_back(std::atof(cells[c].c_str()));
+        rows[std::llround(std::atof(cells[depth].c_str()) / depth_key_m)] = values;
+    }
+    return rows;
+}
+
+DepthProfile depth_profile(const std::string& group, const std::vector<std::map<long long, std::vector<double>>>& runs)
+{
+    DepthProfile p;
+    p.group = group;
+    std::set<long long> depths;
+    for (const auto& run : runs)
+        for (const auto& [key, values] : run) depths.insert(key);
+    for (long long key : depths) {
+        p.depth_m.push_back(double(key) * depth_key_m);
+        for (std::size_t c = 0; c < profile_columns.size(); ++c) {
+            std::vector<double> values;
+            for (const auto& run : runs)
+                if (auto it = run.find(key); it != run.end()) values.push_back(it->second[c]);
+            p.at[profile_columns[c]].push_back(statistics(values));
+        }
+    }
+    return p;
+}
+
+std::string depth_profiles_csv(const std::vector<DepthProfile>& profiles)
+{
+    std::string s = "group,depth_m,column,count,mean,stderr\n";
+    for (const DepthProfile& p : profiles)
+        for (const std::string& c : profile_columns)
+            for (std::size_t i = 0; i < p.depth_m.size(); ++i) {
+                const Statistics& st = p.at.at(c)[i];
+                s += csv_cell(p.group) + "," + format_number(p.depth_m[i]) + "," + c + "," + std::to_string(st.count) + "," +
+                     format_number(st.mean) + "," + (std::isfinite(st.standard_error) ? format_number(st.standard_error) : "") + "\n";
+            }
+    return s;
+}
+
+} // namespace crushbox

@@ -1,0 +1,37 @@
+#pragma once
+// A sweep's or study's curves against depth, across beds (docs/sweeps.md, depth_profiles.csv): for
+// each group, at each depth of series.csv, the mean and standard error over the group's finished
+// runs of the first pile's tip, outer shaft and total resistance and of the particle count (the
+// paper's Figs. 5, 7, 8 and 12, with their bed-to-bed uncertainty).
+//
+// A run's series rows fall at the same depths whatever the bed (every output.series_every of
+// advance from start_gap above the ground), so rows are matched by their depth (to 1e-6 m); a depth
+// counts the runs that reached it.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "sweep/statistics.hpp"
+
+namespace crushbox {
+
+// the series.csv columns profiled, in this order
+inline const std::vector<std::string> profile_columns = {"tip_N", "outer_shaft_N", "total_N", "particles"};
+
+struct DepthProfile {
+    std::string group;                                  // the group's label ("flat", "all runs")
+    std::vector<double> depth_m;                        // increasing
+    std::map<std::string, std::vector<Statistics>> at;  // column -> statistics at each depth
+};
+
+// One run's first-pile rows: depth -> column values (profile_columns order). Throws
+// std::runtime_error when series.csv cannot be read or lacks a column.
+std::map<long long, std::vector<double>> first_pile_rows(const std::string& series_csv);
+
+// The group's profile over its runs' rows (first_pile_rows of each).
+DepthProfile depth_profile(const std::string& group, const std::vector<std::map<long long, std::vector<double>>>& runs);
+
+// depth_profiles.csv: group,depth_m,column,count,mean,stderr (stderr empty below 2 runs)
+std::string depth_profiles_csv(const std::vector<DepthProfile>& profiles);
+
+} // namespace crushbox

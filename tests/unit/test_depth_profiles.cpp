@@ -1,0 +1,62 @@
+// A group's curves against depth across its runs (sweep/depth_profiles.hpp): series rows matched by
+// depth, the first pile's only, mean and standard error by hand.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "sweep/depth_profiles.hpp"
+#include "test_support.hpp"
+
+using namespace crushbox;
+using test_support::TempDir;
+
+namespace {
+
+// a series.csv with the columns the profiles read (and others around them)
+std::string series(const TempDir& dir, const std::string& name, const std::string& rows)
+{
+    const std::string path = dir.file(name);
+    std::ofstream(path) << "pile,step,time_s,depth_m,tip_elevation_m,tip_N,outer_shaft_N,inner_shaft_N,total_N,particles,crushed\n" << rows;
+    return path;
+}
+
+} // namespace
+
+TEST_CASE("depth profiles: rows matched by depth, the first pile's only, mean and standard error over the runs")
+{
+    TempDir dir;
+    // run a reaches 3 mm, run b 2 mm; b's second pile is not the profile's
+    const auto a = first_pile_rows(series(dir, "a.csv",
+                                          "p,1,0.1,0.001,0.5,10,1,0,11,100,0\n"
+                                          "p,2,0.2,0.002,0.5,20,2,0,22,110,1\n"
+                                          "p,3,0.3,0.003,0.5,30,3,0,33,120,2\n"));
+    const auto b = first_pile_rows(series(dir, "b.csv",
+                                          "p,1,0.1,0.0009999999999994458,0.5,14,1,0,15,104,0\n"
+                                          "p,2,0.2,0.002,0.5,26,2,0,28,116,1\n"
+                                          "q,9,0.9,0.003,0.4,999,9,0,999,999,9\n"));
+    CHECK(a.size() == 3);
+    CHECK(b.size() == 2);
+    const DepthProfile p = depth_profile("flat", {a, b});
+    CHECK(p.group == "flat");
+    REQUIRE(p.depth_m.size() == 3);
+    CHECK(p.depth_m[0] == doctest::Approx(0.001));   // b's 0.0009999999999994458 is the same depth
+    // total_N at 1 mm: 11 and 15: mean 13, std sqrt(8) = 2.828, stderr 2
+    const Statistics& at1 = p.at.at("total_N")[0];
+    CHECK(at1.count == 2);
+    CHECK(at1.mean == doctest::Approx(13));
+    CHECK(at1.standard_error == doctest::Approx(2));
+    // tip at 2 mm: 20 and 26 -> 23 +- 3; particles 110 and 116 -> 113 +- 3
+    CHECK(p.at.at("tip_N")[1].mean == doctest::Approx(23));
+    CHECK(p.at.at("tip_N")[1].standard_error == doctest::Approx(3));
+    CHECK(p.at.at("particles")[1].mean == doctest::Approx(113));
+    // at 3 mm only run a: its value, no standard error (b's second pile does not count)
+    CHECK(p.at.at("total_N")[2].count == 1);
+    CHECK(p.at.at("total_N")[2].mean == 33);
+    CHECK(std::isnan(p.at.at("total_N")[2].standard_error));
+
+    const std::string csv = depth_profiles_csv({p});
+    CHECK(csv.rfind("group,depth_m,column,count,mean,stderr\n", 0) == 0);
+    CHECK(csv.find("flat,0.001,total_N,2,13,2\n") != std::string::npos);
+    CHECK(csv.find("flat,0.003,total_N,1,33,\n") != std::string::npos);
+}
