@@ -50,6 +50,7 @@ DepthProfile depth_profile(const std::string& group, const std::vector<std::map<
 {
     DepthProfile p;
     p.group = group;
+    for (const std::string& c : profile_columns) p.at[c];   // a group no run finished in: every column, no depth
     std::set<long long> depths;
     for (const auto& run : runs)
         for (const auto& [key, values] : run) depths.insert(key);

@@ -60,3 +60,11 @@ TEST_CASE("depth profiles: rows matched by depth, the first pile's only, mean an
     CHECK(csv.find("flat,0.001,total_N,2,13,2\n") != std::string::npos);
     CHECK(csv.find("flat,0.003,total_N,1,33,\n") != std::string::npos);
 }
+
+TEST_CASE("depth profiles: a group without a finished run has every column and no depth")
+{
+    const DepthProfile p = depth_profile("open", {});
+    CHECK(p.depth_m.empty());
+    for (const std::string& c : profile_columns) CHECK(p.at.at(c).empty());
+    CHECK(depth_profiles_csv({p}) == "group,depth_m,column,count,mean,stderr\n");
+}
