@@ -26,7 +26,7 @@ done
 jobs=${JOBS:-2}
 
 # name | file | text | replacement | ctest -R filter of the tests that should catch it
-# (fields separated by '|'; \n in text and replacement is a newline)
+# (fields separated by '|', so a text holds none; \n in text and replacement is a newline)
 mutations=$(cat <<'EOF'
 semicolon-name|tests/unit/test_bed_file.cpp|round-trip in version 2, and a bed without springs|round-trip in version 2; a bed without springs|^bed file
 threads-reverse-sum|src/physics/soft_contact_forces.cpp|for (std::uint32_t e = incident_begin_[i]; e < incident_begin_[i + 1]; ++e) {|for (std::uint32_t e = incident_begin_[i + 1]; e-- > incident_begin_[i];) {|^soft
@@ -50,7 +50,12 @@ soft-stops-on-overlap|src/physics/health.cpp|if (limits.method == Method::box2d 
 deep-not-counted|src/physics/soft_contact_forces.cpp|if (o.overlap_fraction > deep_overlap_fraction) ++my_deep;|;|^soft: deep
 crush-below-limit|src/physics/breakage_pass.cpp|if (r < model.min_crush_radius) continue;|;|^breakage pass
 one-damping-for-all-stages|src/run/step.cpp|ctx.active_pile >= 0 ? ctx.scenario.solver.damping : ctx.scenario.preparation.damping|ctx.scenario.solver.damping|^soft: preparation runs
-soft-bed-not-relaxed|src/run/run.cpp|start.from_bed && !relaxes_bed(s) ?|start.from_bed ?|^beds: the soft method
+soft-bed-not-relaxed|src/run/preparation.cpp|    return s.sample.source == SampleSource::bed && s.solver.method == Method::soft && s.preparation.settle.max_time > 0;|    return false;|^beds: the soft method
+final-bed-drops-springs|src/run/run.cpp|    end.springs = ctx.engine->shear_springs();\n||^from state
+state-step-not-kept|src/run/run.cpp|        ctx.step = start.state_step;\n||^from state
+depth-not-rounded|src/model/number_format.hpp|return std::round(depth_m * 1e9) / 1e9 + 0.0;|return depth_m;|^run: depths|^numbers
+sweep-makes-every-bed|src/sweep/sweep_jobs.cpp|        if (jobs[i].is_bed && !needed[i]) continue;\n||^sweep: 2 seeds|^study
+depth-along-x|third_party_adapters/cairo/cairo_charts.cpp|    forces.depth_down = true;|    forces.depth_down = false;|^charts
 multirate-one-level-not-one-rate|src/physics/soft_solver.cpp|if (last_step_levels_ > 0) {|if (true) {|multi-rate
 multirate-damping-per-impulse|src/physics/soft_multirate.cpp|d.vy += j.fy * d.inv_mass;|d.vy += locally_damped(j.fy, d.vy, alpha) * d.inv_mass;|^multi-rate
 load-window-off|third_party_adapters/box2d/box2d_engine.cpp|        if (!(settings_.load_window > 0)) return f.normal_N;|        return f.normal_N;|^box2d: with the load|^load window
