@@ -165,19 +165,24 @@ TEST_CASE("pictures: render_run refuses a folder with nothing to draw, and inspe
     CHECK_FALSE(inspect_png(dir.file("not.png")).ok);
 }
 
+// a closed pile's series.csv: 61 rows to 0.3 m, shafts 0, tip = total = 1e4 N/m per m of depth, and
+// 100 particles plus `particles_per_row` more each row
+static void write_closed_pile_series(const std::string& path, int particles_per_row)
+{
+    std::ofstream out(path);
+    out << "pile,step,time_s,depth_m,tip_elevation_m,tip_N,outer_shaft_N,inner_shaft_N,total_N,particles,crushed,"
+           "max_generation,wall_s\n";
+    for (int k = 0; k <= 60; ++k) {
+        const double depth = 0.005 * k, tip = 1e4 * depth;
+        out << "p," << k << "," << k << "," << depth << ",0," << tip << ",0,0," << tip << "," << 100 + particles_per_row * k << ",0,0,0\n";
+    }
+}
+
 TEST_CASE("charts: a tip that carries the whole resistance is drawn over the total, not hidden under it")
 {
     // a closed pile: shafts 0, tip = total at every depth, so the two lines coincide
     TempDir dir;
-    {
-        std::ofstream out(dir.file("series.csv"));
-        out << "pile,step,time_s,depth_m,tip_elevation_m,tip_N,outer_shaft_N,inner_shaft_N,total_N,particles,crushed,"
-               "max_generation,wall_s\n";
-        for (int k = 0; k <= 60; ++k) {
-            const double depth = 0.005 * k, tip = 1e4 * depth;
-            out << "p," << k << "," << k << "," << depth << ",0," << tip << ",0,0," << tip << ",100,0,0,0\n";
-        }
-    }
+    write_closed_pile_series(dir.file("series.csv"), 0);
     draw_charts(dir.file("series.csv"), dir.path.string());
     // the tip's colour (0xc0392b, cairo_charts.cpp) on more pixels than its legend swatch alone would
     // give: measured 1032 with the tip drawn last, 68 with the total drawn over it
@@ -191,15 +196,7 @@ TEST_CASE("charts: depth runs downward on the vertical axis, resistance along th
     // right (deep, large) when depth is drawn downward: x and y of its pixels rise together (y is
     // downward in an image); with depth along x it would run from bottom left to top right
     TempDir dir;
-    {
-        std::ofstream out(dir.file("series.csv"));
-        out << "pile,step,time_s,depth_m,tip_elevation_m,tip_N,outer_shaft_N,inner_shaft_N,total_N,particles,crushed,"
-               "max_generation,wall_s\n";
-        for (int k = 0; k <= 60; ++k) {
-            const double depth = 0.005 * k, tip = 1e4 * depth;
-            out << "p," << k << "," << k << "," << depth << ",0," << tip << ",0,0," << tip << "," << 100 + 10 * k << ",0,0,0\n";
-        }
-    }
+    write_closed_pile_series(dir.file("series.csv"), 10);
     draw_charts(dir.file("series.csv"), dir.path.string());
     const PixelStats tip = pixels_near(dir.file("charts/forces.png"), 0xc0392b, 40);   // the tip's colour (cairo_charts.cpp)
     REQUIRE(tip.count > 300);
