@@ -144,6 +144,14 @@ LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& op
     sigaction(SIGTERM, &stop, &old_term);
     bool passed_on = false;
 
+    // a bed made before is known as made before the first drive is picked (else a drive of a made bed
+    // waits for the bed's turn in pass 1, and a new bed starts ahead of it)
+    for (std::size_t i = 0; i < jobs.size(); ++i)
+        if (jobs[i].is_bed && run_state(jobs[i].dir) == RunState::finished) {
+            slots[i].state = JobState::skipped;
+            outcome.skipped++;
+        }
+
     while (true) {
         if (stop_signal && !passed_on) {
             for (const Slot& slot : slots)

@@ -1,7 +1,12 @@
-// The local workers' progress line.
+// The local workers: the progress line, the order runs start in.
 #include <doctest/doctest.h>
 
+#include <fstream>
+
+#include "run/checkpoint.hpp"
 #include "sweep/sweep_local.hpp"
+#include "sweep/sweep_run_state.hpp"
+#include "test_support.hpp"
 
 using namespace crushbox;
 
@@ -11,4 +16,49 @@ TEST_CASE("durations for the progress line")
     CHECK(format_duration(200) == "3 min 20 s");
     CHECK(format_duration(7500) == "2 h 05 min");   // 2 h + 300 s
     CHECK(format_duration(-3) == "0 s");
+}
+
+// The order runs are started in, with a stand-in program that records the folder it was given and
+// leaves a summary.yaml there (a finished run to run_state). One worker: bed a is made before, its drive
+// has a checkpoint (killed mid-drive), bed b and its drive are new. The drive of the made bed goes
+// first (docs/sweeps.md: a free worker takes a drive whose bed is made before another bed), resumed; then bed b, then its drive.
+TEST_CASE("local sweep: a drive whose bed was made before starts ahead of a new bed")
+{
+    test_support::TempDir dir;
+    const std::string order = dir.file("order.txt");
+    const std::string program = dir.file("stand_in.sh");
+    {
+        std::ofstream script(program);
+        // $1 is "run", the folder follows --out; --resume, if given, is last
+        script << "#!/bin/sh\nout=''\nlast=''\nprev=''\nfor a in \"$@\"; do\n"
+                  "  [ \"$prev\" = --out ] && out=\"$a\"\n  prev=\"$a\"\n  last=\"$a\"\ndone\n"
+                  "echo \"$(basename \"$out\") $last\" >> '" << order << "'\n"
+                  "rm -f \"$out/state/checkpoint.txt\"\ntouch \"$out/summary.yaml\"\n";
+    }
+    std::filesystem::permissions(program, std::filesystem::perms::owner_all);
+
+    auto job = [&](const std::string& name, bool is_bed, int depends_on) {
+        SweepJob j;
+        j.is_bed = is_bed;
+        j.folder = name;
+        j.dir = dir.file(name);
+        j.arguments = {"run", "scenario.yaml", "--out", j.dir};
+        j.depends_on = depends_on;
+        return j;
+    };
+    const std::vector<SweepJob> jobs{job("bed_a", true, -1), job("bed_b", true, -1), job("drive_a", false, 0),
+                                     job("drive_b", false, 1)};
+    std::filesystem::create_directories(jobs[0].dir);
+    std::ofstream(jobs[0].dir + "/summary.yaml") << "made before\n";
+    std::filesystem::create_directories(std::filesystem::path(checkpoint_path(jobs[2].dir)).parent_path());
+    std::ofstream(checkpoint_path(jobs[2].dir)) << "killed mid-drive\n";
+    REQUIRE(run_state(jobs[2].dir) == RunState::resumable);
+
+    LocalOptions options;
+    options.program = program;
+    options.quiet = true;
+    const LocalOutcome outcome = run_local(jobs, options);
+    CHECK(outcome.skipped == 1);
+    CHECK(outcome.succeeded == 3);
+    CHECK(test_support::slurp(order) == "drive_a --resume\nbed_b " + jobs[1].dir + "\ndrive_b " + jobs[3].dir + "\n");
 }
