@@ -22,6 +22,7 @@ struct CrushEvent {
     double strength_Pa = 0;
     int fragments = 0;             // fragments created (8 unless some fall below min_fragment_radius)
     double fines_kg = 0;           // mass dropped (the 1/6 and any fragment left out)
+    bool into_pile = false;        // pressed whole into a pile and crushed to fines there (pile_crushing.hpp)
 };
 
 struct BreakageModel {

@@ -20,6 +20,17 @@ const char* hint(const HealthLimits& limits, const char* box2d, const char* soft
 
 } // namespace
 
+bool inside_pile(const PlacedPile& pile, const Eigen::Vector2d& centre, double r)
+{
+    const Eigen::Vector2d local = centre - pile.position;
+    if (local.x() <= pile.bounds.min_x + r || local.x() >= pile.bounds.max_x - r || local.y() <= pile.bounds.min_y + r ||
+        local.y() >= pile.bounds.max_y - r)
+        return false;
+    for (const auto& loop : pile.outline->loops)
+        if (point_in_loop(local, loop) && distance_to_loop(local, loop) > r) return true;
+    return false;
+}
+
 void check_health(long long step, const Particles& p, const ContactSummary& contacts,
                   const std::vector<PlacedPile>& piles, const HealthLimits& limits)
 {
@@ -42,20 +53,14 @@ void check_health(long long step, const Particles& p, const ContactSummary& cont
                  "left the container (centre at " + format_number(p.x[i]) + ", " + format_number(p.y[i]) + " m)",
                  hint(limits, "lower solver.time_step or turn on solver.continuous",
                       "lower solver.time_step (with time_step: auto, solver.safety) or raise container.normal_stiffness"));
-        // inside a pile: tunnelled through one of its faces, the whole disc in (its centre more than its
-        // radius from every face; a centre pressed in less deep is pushed back out, docs/health.md)
-        for (const PlacedPile& pile : piles) {
-            const Eigen::Vector2d local = Eigen::Vector2d(p.x[i], p.y[i]) - pile.position;
-            if (local.x() <= pile.bounds.min_x + r || local.x() >= pile.bounds.max_x - r ||
-                local.y() <= pile.bounds.min_y + r || local.y() >= pile.bounds.max_y - r)
-                continue;
-            for (const auto& loop : pile.outline->loops)
-                if (point_in_loop(local, loop) && distance_to_loop(local, loop) > r)
-                    fail(step, p.id_of(i), "is inside pile '" + pile.name + "' (it tunnelled through a face)",
-                         hint(limits, "turn on solver.continuous, or lower the pile's speed or solver.time_step",
-                              "lower the pile's speed or solver.time_step (with time_step: auto, solver.safety), or "
-                              "raise the pile's normal_stiffness"));
-        }
+        // inside a pile: tunnelled through one of its faces, the whole disc in (docs/health.md; a disc pressed
+        // in beyond its strength was crushed to fines before this check, pile_crushing.hpp)
+        for (const PlacedPile& pile : piles)
+            if (inside_pile(pile, Eigen::Vector2d(p.x[i], p.y[i]), r))
+                fail(step, p.id_of(i), "is inside pile '" + pile.name + "' (it tunnelled through a face)",
+                     hint(limits, "turn on solver.continuous, or lower the pile's speed or solver.time_step",
+                          "lower the pile's speed or solver.time_step (with time_step: auto, solver.safety), or "
+                          "raise the pile's normal_stiffness"));
     }
     // overlap deeper than the rigid solver should allow (box2d: a rigid contact overlaps only by the
     // solver's slack, so a deep one is a failure; the soft method's deep overlaps are the contact law's

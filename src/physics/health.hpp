@@ -39,6 +39,10 @@ struct HealthLimits {
 // step multiplies the energy each step, so the factor is passed within a few dozen steps
 constexpr double energy_growth_limit = 10.0;
 
+// whether the whole disc lies inside the pile's solid: its centre inside an outline loop and more than its
+// radius from every face (a centre pressed in less deep is pushed back out by the pile's contact)
+bool inside_pile(const PlacedPile& pile, const Eigen::Vector2d& centre, double radius);
+
 // Throws HealthError naming the step, the particle and what to change.
 void check_health(long long step, const Particles& particles, const ContactSummary& contacts,
                   const std::vector<PlacedPile>& piles, const HealthLimits& limits);

@@ -1,4 +1,5 @@
-// The step pipeline: solve contacts -> gather contact forces -> check health -> break particles.
+// The step pipeline: solve contacts -> gather contact forces -> crush discs pressed into piles -> check
+// health -> break particles.
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -6,6 +7,7 @@
 
 #include "model/constants.hpp"
 #include "model/number_format.hpp"
+#include "physics/pile_crushing.hpp"
 #include "run/physics_parameters.hpp"
 #include "run/run_context.hpp"
 #include "run/time_step_choice.hpp"
@@ -24,7 +26,8 @@ void log_crushes(RunContext& ctx, const std::vector<CrushEvent>& events)
     const std::string pile = ctx.active_pile >= 0 ? ctx.scenario.piles[ctx.active_pile].name : "";
     for (const CrushEvent& e : events) {
         ctx.crush_log.row({ctx.step, pile, reported_depth(ctx.active_depth_m), e.parent_id, e.generation, e.x, e.y, e.radius, e.coordination,
-                           e.max_force_N, e.sigma_t_Pa, e.strength_Pa, e.fragments, e.fines_kg});
+                           e.max_force_N, e.sigma_t_Pa, e.strength_Pa, e.fragments, e.fines_kg,
+                           std::string(e.into_pile ? "pile" : "brazilian")});
         ctx.fines_kg += e.fines_kg;
     }
     ctx.crushes += (long long)events.size();
@@ -52,6 +55,15 @@ void record_diagnostics(RunContext& ctx)
     double piles = 0;
     for (const PileForces& f : ctx.contacts.piles) piles += f.total_N();
     d.add_step(ctx.contacts.container_down_N, weight, piles);
+}
+
+// the per-slot loads of removed discs are gone: summarize again for what follows, but keep the step's
+// forces (a removed disc's contacts pushed on walls and piles)
+void summarize_after_removal(RunContext& ctx, int pile_count)
+{
+    StepForces step_forces = std::move(static_cast<StepForces&>(ctx.contacts));
+    ctx.engine->summarize(ctx.particles, pile_count, ctx.contacts);
+    static_cast<StepForces&>(ctx.contacts) = std::move(step_forces);
 }
 
 } // namespace
@@ -90,6 +102,14 @@ void advance_step(RunContext& ctx)
     ctx.engine->read_discs(ctx.particles);
     const int pile_count = int(ctx.scenario.piles.size());
     ctx.engine->summarize(ctx.particles, pile_count, ctx.contacts);
+    // a disc pressed whole into a pile beyond its strength is crushed to fines there (pile_crushing.hpp)
+    if (ctx.breakage_on) {
+        const std::vector<CrushEvent> pressed = crush_into_piles(ctx.particles, *ctx.engine, ctx.contacts, ctx.placed, ctx.breakage);
+        if (!pressed.empty()) {
+            log_crushes(ctx, pressed);
+            summarize_after_removal(ctx, pile_count);
+        }
+    }
     check_health(ctx.step, ctx.particles, ctx.contacts, ctx.placed, ctx.health);
     if (const EnergyBalance* energy = ctx.engine->energy()) check_energy(ctx.step, *energy, ctx.health);
     record_diagnostics(ctx);
@@ -101,11 +121,7 @@ void advance_step(RunContext& ctx)
     const std::vector<CrushEvent> events = break_particles(ctx.particles, *ctx.engine, ctx.contacts, ctx.breakage);
     if (!events.empty()) {
         log_crushes(ctx, events);
-        // the per-slot loads of the removed parents are gone: summarize again for what follows, but
-        // keep the step's forces (a removed parent's contacts pushed on walls and piles)
-        StepForces step_forces = std::move(static_cast<StepForces&>(ctx.contacts));
-        ctx.engine->summarize(ctx.particles, pile_count, ctx.contacts);
-        static_cast<StepForces&>(ctx.contacts) = std::move(step_forces);
+        summarize_after_removal(ctx, pile_count);
         // time_step: auto follows the smallest disc
         if (ctx.scenario.solver.time_step.automatic) {
             const TimeStepChoice c = choose_time_step(ctx.scenario, ctx.particles);

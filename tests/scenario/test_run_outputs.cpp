@@ -35,7 +35,8 @@ TEST_CASE("run: every output file of docs/output-files.md, with its columns")
                                    "max_contact_N", "kinetic_J", "particles", "balance", "max_speed_m_s"});
     CHECK(columns_of(out + "/crush_events.csv") ==
           std::vector<std::string>{"step", "pile", "depth_m", "parent_id", "generation", "x_m", "y_m", "radius_m",
-                                   "coordination", "max_force_N", "sigma_t_Pa", "strength_Pa", "fragments", "fines_kg"});
+                                   "coordination", "max_force_N", "sigma_t_Pa", "strength_Pa", "fragments", "fines_kg",
+                                   "cause"});
     CHECK(columns_of(out + "/particles_final.csv") ==
           std::vector<std::string>{"id", "x_m", "y_m", "radius_m", "generation", "vx_m_s", "vy_m_s", "omega_rad_s",
                                    "coordination", "max_force_N"});

@@ -32,6 +32,13 @@ TEST_CASE("soft: fragments to the fifth generation break again, each crush dropp
     for (std::size_t i = 0; i < crushes.size(); ++i) {
         const double R = crushes.num(i, "radius_m"), parent_kg = 2500 * 3.14159265358979323846 * R * R;
         const double fines = crushes.num(i, "fines_kg");
+        // a disc crushed whole inside the pile (cause pile) goes to fines whole, by another rule
+        const std::string cause = crushes.rows[i].at(crushes.col("cause"));
+        CHECK((cause == "brazilian" || cause == "pile"));
+        if (cause == "pile") {
+            CHECK(fines == doctest::Approx(parent_kg).epsilon(1e-12));
+            continue;
+        }
         generation_max = std::max(generation_max, int(crushes.num(i, "generation")));
         CAPTURE(R);
         if (R / 6 >= min_fragment) {
