@@ -16,6 +16,8 @@
 #                   its own power-of-two fraction of it
 #   gen5_multirate_2e-6  the same at the soft paper set's fixed 2e-6 s
 #   gen5_multirate_judged  the same, each finer disc judged at its own sub-steps (breakage.judge_sub_steps)
+#   gen5_multirate_by_contact  the same, each disc-disc contact at the level two discs' stiffness needs
+#                   (solver.multirate_by_contact), not the stiffest contact any disc makes (a wall's)
 #
 # One row per (bed, lever) in results.csv: the mean tip and total resistance over the last WINDOW,
 # crushes, the highest generation, the particles at the end, the fines, the most deep overlaps in a
@@ -26,7 +28,7 @@
 #   bench/fragment_levers.sh --beds "A.bed B.bed" [--levers "..."] [--depth 0.05] [--window 0.01]
 #                            [--out runs/bench_fragment_levers] [--bin BINARY]
 set -euo pipefail
-beds="" levers="cutoff0.9 gen5_scaled comminution gen5_reference gen5_multirate gen5_multirate_2e-6 gen5_multirate_judged" depth=0.05 window=0.01
+beds="" levers="cutoff0.9 gen5_scaled comminution gen5_reference gen5_multirate gen5_multirate_2e-6 gen5_multirate_judged gen5_multirate_by_contact" depth=0.05 window=0.01
 out=runs/bench_fragment_levers bin=./build/crushbox
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -49,7 +51,8 @@ for bed in $beds; do
   for lever in $levers; do
     # every lever sets each of these keys, whatever the scenario file says
     one_rate=(--set solver.multirate_levels=0 --set breakage.judge_sub_steps=false)
-    multi_rate=(--set solver.multirate_levels=6 --set solver.min_inertial_radius=0 --set breakage.min_fragment_radius=9e-5)
+    multi_rate=(--set solver.multirate_levels=6 --set solver.min_inertial_radius=0 --set breakage.min_fragment_radius=9e-5
+                --set solver.multirate_by_contact=false)
     case "$lever" in
       cutoff0.9) extra=("${one_rate[@]}" --set breakage.min_fragment_radius=9e-4 --set solver.min_inertial_radius=0) ;;
       gen5_reference) extra=("${one_rate[@]}" --set breakage.min_fragment_radius=9e-5 --set solver.min_inertial_radius=0
@@ -61,6 +64,7 @@ for bed in $beds; do
                              --set solver.time_step=auto --set piles.0.advance_per_step=0 --set piles.0.speed=0.5) ;;
       gen5_multirate_2e-6) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=false) ;;
       gen5_multirate_judged) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=true) ;;
+      gen5_multirate_by_contact) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=true --set solver.multirate_by_contact=true) ;;
       *) echo "fragment_levers: unknown lever $lever" >&2; exit 2 ;;
     esac
     key="$(basename "$bed"),$lever,"

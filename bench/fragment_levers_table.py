@@ -17,6 +17,7 @@ LEVERS = {
     "gen5_multirate": "fifth generation, own inertia, multi-rate, auto step (3.9e-6 s)",
     "gen5_multirate_2e-6": "fifth generation, own inertia, multi-rate, 2e-6 s",
     "gen5_multirate_judged": "the same, finer discs judged at their own sub-steps",
+    "gen5_multirate_by_contact": "the same, each disc-disc contact at its own stiffness's level (multirate_by_contact)",
     "gen5_reference": "fifth generation, own inertia, one rate, 0.2 of the lightest critical step",
 }
 

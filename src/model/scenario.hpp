@@ -76,6 +76,7 @@ struct SolverSettings {
     double viscous_damping = 0.2;     // soft: normal viscous damping, fraction of critical
     double min_inertial_radius = 0.0; // m, soft: smaller discs move with this radius's inertia; 0 = off
     int multirate_levels = 0;         // soft: finer steps time_step / 2^L, L at most this, for light discs (docs/multirate.md); 0 = off
+    bool multirate_by_contact = true;  // soft multi-rate: a disc-disc contact's level from the discs' own stiffness, not the stiffest any disc meets
     int threads = 0;                  // soft: worker threads, 0 = all cores
     int threads_from = 50000;         // soft: candidate pairs from which a step is shared between threads
     double max_overlap = 1.0;         // box2d health: deepest disc-disc overlap allowed, fraction of the smaller radius
@@ -100,6 +101,11 @@ struct SolverSettings {
           doc("", "multi-rate stepping: a disc whose stable step (safety x its critical step) is shorter than time_step moves at "
                   "time_step / 2^L, L at most this many levels, and each contact at the finer level of its two discs "
                   "(docs/multirate.md); 0 = one step for all").soft());
+        v("multirate_by_contact", multirate_by_contact,
+          doc("", "with multirate_levels: a disc's level (and that of its contacts with other discs) from the stiffest "
+                  "contact two discs make, its contacts with walls and piles at the level the stiffest of those needs; "
+                  "false: every level from the stiffest contact any disc can make, walls' and piles' included "
+                  "(docs/multirate.md)").soft());
         v("threads", threads, doc("", "worker threads, 0 = all cores; results do not depend on it").soft());
         v("threads_from", threads_from,
           doc("contacts", "candidate contact pairs from which a step is shared between the threads (the paper drive's 6,500 discs, about 19,000 pairs, ran 1.2x faster on 2 idle cores but 3.3x slower with one core busy, so it stays on one thread)").soft());

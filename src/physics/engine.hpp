@@ -72,6 +72,7 @@ struct EngineSettings {
     int multirate_levels = 0;             // soft: at most this many levels of halved steps (docs/multirate.md)
     double safety = 0.2;                  // soft: a disc's stable step is safety x sqrt(m / stiffest_contact)
     double stiffest_contact = 0;          // N/m, soft: the stiffest contact any disc can make
+    double stiffest_disc_contact = 0;     // N/m, soft multi-rate by contact: the stiffest two discs can make; 0 = stiffest_contact
     int judge_sub_steps = -1;             // soft multi-rate: max_coordination, to keep a finer disc's most critical sub-step; -1 = off
     double load_window = 0;               // box2d: breakage loads averaged over this many contact times (load_window.hpp); 0 = one step
     int threads = 1;                      // soft: worker threads
@@ -134,6 +135,8 @@ public:
     // whether the last step summed its contact forces on solver.threads threads (soft, from
     // solver.threads_from candidate pairs); box2d: never (Box2D solves on one thread)
     virtual bool last_step_threaded() const { return false; }
+    // soft multi-rate: the finest level of the last step's contacts (its sub-steps: 2^level); 0 otherwise
+    virtual int last_step_levels() const { return 0; }
 };
 
 // the engines are made in third_party_adapters/box2d/engines.hpp (both use Box2D)

@@ -133,6 +133,7 @@ public:
     void set_shear_springs(const std::vector<ShearSpring>& springs) override { solver_.set_shear_springs(springs); }
     const EnergyBalance* energy() const override { return &solver_.energy(); }
     bool last_step_threaded() const override { return solver_.last_step_threaded(); }
+    int last_step_levels() const override { return solver_.last_step_levels(); }
     bool state_exported() const override { return true; }
 
 private:

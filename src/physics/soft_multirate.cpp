@@ -2,9 +2,9 @@
 //
 // A disc whose stable step is shorter than the step has a level L (SoftSolver::level_of): it needs
 // time_step / 2^L. A contact is taken at the finer level of its two discs (a wall or pile: the
-// disc's). With `top` the finest level of the step's contacts, the step is 2^top sub-steps of
-// h = time_step / 2^top; a contact of level L is taken at every 2^(top - L)-th of them, at the
-// positions then, and gives each of its discs the impulse force x time_step / 2^L at once. Between
+// disc's on the stiffest wall or pile, solver.multirate_by_contact). With `top` the finest level of
+// the step's contacts, the step is 2^top sub-steps of h = time_step / 2^top; a contact of level L is
+// taken at every 2^(top - L)-th of them, at the positions then, and gives each of its discs the impulse force x time_step / 2^L at once. Between
 // impulses a disc drifts at its velocity, brought up to date only when one of its contacts is taken,
 // and at the end of the step. This is the asynchronous leapfrog of Lew, Marsden, Ortiz & West (2003,
 // "Asynchronous variational integrators"): each contact is a leapfrog at its own step, momentum is
@@ -32,8 +32,8 @@ int SoftSolver::assign_contact_levels()
 {
     int top = 0;
     for (SoftContact& c : contacts_) {
-        int level = levels_[std::size_t(c.slot_a)];
-        if (c.slot_b >= 0) level = std::max<int>(level, levels_[std::size_t(c.slot_b)]);
+        int level = c.slot_b >= 0 ? std::max(levels_[std::size_t(c.slot_a)], levels_[std::size_t(c.slot_b)])
+                                  : body_levels_[std::size_t(c.slot_a)];
         c.level = std::uint8_t(level);
         top = std::max(top, level);
     }
@@ -51,12 +51,23 @@ void SoftSolver::step_multirate(int top)
     by_level_.resize(std::size_t(top) + 1);
     for (auto& contacts : by_level_) contacts.clear();
     for (std::uint32_t k = 0; k < std::uint32_t(contacts_.size()); ++k) by_level_[contacts_[k].level].push_back(k);
+    loads_.resize(contacts_.size());
+    packed_begin_.assign(std::size_t(top) + 2, 0);
+    packed_contacts_.clear();
+    packed_loads_.clear();
+    for (int level = 1; level <= top; ++level) {
+        packed_begin_[std::size_t(level)] = packed_contacts_.size();
+        for (std::uint32_t k : by_level_[std::size_t(level)]) {
+            packed_contacts_.push_back(contacts_[k]);
+            packed_loads_.push_back(loads_[k]);
+        }
+    }
+    packed_begin_[std::size_t(top) + 1] = packed_contacts_.size();
     // the discs of each level above 0 (a disc without contacts finer than `top` moves at top's step)
     fine_discs_.resize(std::size_t(top) + 1);
     for (auto& discs : fine_discs_) discs.clear();
     for (std::uint32_t i = 0; i < std::uint32_t(n); ++i)
         if (levels_[i] > 0) fine_discs_[std::min<int>(levels_[i], top)].push_back(i);
-    loads_.resize(contacts_.size());
     sub_step_.assign(n, 0);
     kicked_.assign(n, 0);
     kicks_.clear();
@@ -93,9 +104,12 @@ void SoftSolver::step_multirate(int top)
         const double tau = s * h;
         for (int level = coarsest; level <= top; ++level) {
             const double step = std::ldexp(dt, -level);
-            for (std::uint32_t k : by_level_[std::size_t(level)]) {
-                SoftContact& c = contacts_[k];
-                ContactLoad& o = loads_[k];
+            // level 0 in place (taken once a step), the finer levels from their packed copies
+            const std::size_t first = level == 0 ? 0 : packed_begin_[std::size_t(level)];
+            const std::size_t count = level == 0 ? by_level_[0].size() : packed_begin_[std::size_t(level) + 1] - first;
+            for (std::size_t e = 0; e < count; ++e) {
+                SoftContact& c = level == 0 ? contacts_[by_level_[0][e]] : packed_contacts_[first + e];
+                ContactLoad& o = level == 0 ? loads_[by_level_[0][e]] : packed_loads_[first + e];
                 const std::size_t a = std::size_t(c.slot_a);
                 drift(a, s);
                 if (c.slot_b >= 0) drift(std::size_t(c.slot_b), s);
@@ -166,6 +180,14 @@ void SoftSolver::step_multirate(int top)
             kicked_[i] = 0;
         }
         kicks_.clear();
+    }
+
+    for (int level = 1; level <= top; ++level) {
+        std::size_t p = packed_begin_[std::size_t(level)];
+        for (std::uint32_t k : by_level_[std::size_t(level)]) {
+            contacts_[k] = packed_contacts_[p];
+            loads_[k] = packed_loads_[p++];
+        }
     }
 
     // every disc to the end of the step; the energies, and the summary from each contact's last evaluation

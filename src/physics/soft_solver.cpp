@@ -35,7 +35,8 @@ void SoftSolver::add_disc(const Disc& d, const ContactMaterial& m)
     slots_.add(d.id);
     discs_.push_back(b);
     sums_.push_back(DiscSum{});
-    levels_.push_back(std::uint8_t(level_of(b)));
+    levels_.push_back(std::uint8_t(level_of(b, disc_stiffness())));
+    body_levels_.push_back(std::uint8_t(level_of(b, settings_.stiffest_contact)));
     summary_current_ = false;
     reset_energy_ = true;
 }
@@ -46,6 +47,7 @@ std::size_t SoftSolver::remove_disc(std::int64_t id)
     SlotMap::fill_hole(discs_, hole);
     SlotMap::fill_hole(sums_, hole);
     SlotMap::fill_hole(levels_, hole);
+    SlotMap::fill_hole(body_levels_, hole);
     contacts_stale_ = true;
     summary_current_ = false;
     reset_energy_ = true;
@@ -66,12 +68,12 @@ void SoftSolver::set_wall(Wall wall, Eigen::Vector2d lo, Eigen::Vector2d hi, con
 }
 
 // the least L at which time_step / 2^L is within the disc's stable step, safety x sqrt(m / k) with its
-// inertial mass on the stiffest contact (the rule of time_step: auto, time_step_choice.hpp), at most
-// multirate_levels
-int SoftSolver::level_of(const DiscState& d) const
+// inertial mass on a contact of stiffness k (on the stiffest contact, the rule of time_step: auto,
+// time_step_choice.hpp), at most multirate_levels
+int SoftSolver::level_of(const DiscState& d, double k) const
 {
-    if (settings_.multirate_levels <= 0 || !(settings_.stiffest_contact > 0)) return 0;
-    const double stable = settings_.safety * std::sqrt(d.inertial_mass / settings_.stiffest_contact);
+    if (settings_.multirate_levels <= 0 || !(k > 0)) return 0;
+    const double stable = settings_.safety * std::sqrt(d.inertial_mass / k);
     int level = 0;
     while (level < settings_.multirate_levels && std::ldexp(settings_.time_step, -level) > stable) ++level;
     return level;

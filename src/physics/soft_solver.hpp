@@ -44,7 +44,10 @@ public:
     void set_time_step(double seconds)
     {
         settings_.time_step = seconds;
-        for (std::size_t i = 0; i < discs_.size(); ++i) levels_[i] = level_of(discs_[i]);
+        for (std::size_t i = 0; i < discs_.size(); ++i) {
+            levels_[i] = level_of(discs_[i], disc_stiffness());
+            body_levels_[i] = level_of(discs_[i], settings_.stiffest_contact);
+        }
     }
     void set_local_damping(double alpha) { settings_.damping = alpha; }
     // candidates: new pairs from the broad phase (duplicates and known pairs are fine), then those
@@ -58,6 +61,7 @@ public:
     bool threaded() const { return settings_.threads > 1 && contacts_.size() >= settings_.threads_from; }
     // whether the last step() did
     bool last_step_threaded() const { return last_step_threaded_; }
+    int last_step_levels() const { return last_step_levels_; }
 
     // read-out
     const EngineSettings& settings() const { return settings_; }
@@ -136,7 +140,9 @@ private:
         double kn = 0, ks = 0, mu = 0; // N/m, N/m, friction
     };
     void refresh_contacts();
-    int level_of(const DiscState& d) const;
+    // the level a disc needs on a contact of stiffness k (N/m); its own level is that of a contact with another disc
+    int level_of(const DiscState& d, double k) const;
+    double disc_stiffness() const { return settings_.stiffest_disc_contact > 0 ? settings_.stiffest_disc_contact : settings_.stiffest_contact; }
 
     EngineSettings settings_;
     Eigen::Vector2d gravity_;
@@ -152,9 +158,15 @@ private:
         double elastic_J = 0;           // J, the springs of the contacts where the disc is a
     };
     std::vector<DiscSum> sums_;                     // by slot (multi-rate: impulses, N s and N m s)
-    std::vector<std::uint8_t> levels_;              // by slot: the disc's multi-rate level
+    std::vector<std::uint8_t> levels_;              // by slot: the disc's multi-rate level (and of its contacts with discs)
+    std::vector<std::uint8_t> body_levels_;         // by slot: the level of its contacts with walls and piles
     // multi-rate step: the contacts of each level in key order, each disc's sub-step, the discs to kick
     std::vector<std::vector<std::uint32_t>> by_level_;
+    // the contacts of the levels above 0 copied in the order the sub-steps take them (level by level,
+    // key order), with their loads, so that the many sub-steps walk memory in order; copied back after
+    std::vector<SoftContact> packed_contacts_;
+    std::vector<ContactLoad> packed_loads_;
+    std::vector<std::size_t> packed_begin_;         // by level: where its contacts start in packed_contacts_
     std::vector<std::int32_t> sub_step_;            // by slot
     std::vector<std::vector<std::uint32_t>> fine_discs_;   // the discs of each level above 0
     std::vector<DiscSum> forces_;                   // by slot: the forces of the contacts taken this sub-step, N and N m

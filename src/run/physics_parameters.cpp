@@ -29,6 +29,8 @@ EngineSettings engine_settings(const Scenario& s, double time_step)
     es.multirate_levels = s.solver.method == Method::soft ? s.solver.multirate_levels : 0;
     es.safety = s.solver.safety;
     es.stiffest_contact = soft_stiffest_contact(s);
+    if (s.solver.multirate_by_contact)
+        es.stiffest_disc_contact = stiffest_contact({s.material.normal_stiffness, s.material.shear_stiffness}, {});
     es.judge_sub_steps = s.breakage.enabled && s.breakage.judge_sub_steps ? s.breakage.max_coordination : -1;
     es.load_window = s.solver.method == Method::box2d && s.breakage.enabled ? s.breakage.load_window : 0;
     es.threads_from = std::size_t(s.solver.threads_from);

@@ -190,6 +190,48 @@ TEST_CASE("multi-rate: a heavy disc hitting a light fragment keeps the momentum 
     CHECK(p.vx[1] == doctest::Approx(v2_after).epsilon(1e-2));
 }
 
+TEST_CASE("multi-rate by contact: a disc-disc contact is taken at the level its own stiffness needs, and keeps the elastic collision")
+{
+    // a 0.333 mm fragment: 0.2 sqrt(m / k) on the stiffest contact any disc makes (a wall's shear, 2 x
+    // 9.09e7 N/m) is dt / 9, so its level is 4; on two discs' stiffest (2 x 5e7 N/m, shear) it is
+    // dt / 6.7, level 3 (critical_time_step.hpp's rule with each stiffness)
+    const double fragment = 3.333e-4, dt = stable_step(kRadius);
+    const double disc_k = 2 * kDiscDisc;
+    const double stable_disc = 0.2 * std::sqrt(2500 * kPi * fragment * fragment / disc_k);
+    REQUIRE(stable_step(fragment) < dt / 8);
+    REQUIRE(stable_disc >= dt / 8);
+    const double m1 = 2500 * kPi * kRadius * kRadius, m2 = 2500 * kPi * fragment * fragment;
+    const double v1 = 0.1, v2 = -0.1;
+    const std::vector<Disc> discs{disc_at(0, 0, 0, kRadius, v1, 0), disc_at(1, kRadius + fragment + 1e-5, 0, fragment, v2, 0)};
+    for (const bool by_contact : {false, true}) {
+        CAPTURE(by_contact);
+        EngineSettings s = multirate(dt, 0.0, 6, 0.0);
+        if (by_contact) s.stiffest_disc_contact = disc_k;
+        auto e = make_soft_engine(s);
+        for (const Disc& d : discs) e->add_disc(d, disc_material(0.0));
+        int finest = 0;
+        for (int i = 0; i < 400; ++i) {
+            e->step();
+            finest = std::max(finest, e->last_step_levels());
+        }
+        CHECK(finest == (by_contact ? 3 : 4));
+        // the head-on elastic collision's outcome (the test above) at either level
+        const Particles p = read(*e, discs);
+        CHECK(m1 * p.vx[0] + m2 * p.vx[1] == doctest::Approx(m1 * v1 + m2 * v2).epsilon(1e-12));
+        const double v2_after = ((m2 - m1) * v2 + 2 * m1 * v1) / (m1 + m2);
+        CHECK(p.x[1] - p.x[0] > kRadius + fragment);
+        CHECK(p.vx[1] == doctest::Approx(v2_after).epsilon(1e-2));
+    }
+    // on a wall the fragment's contact keeps the wall's level, 4
+    EngineSettings s = multirate(dt, 0.0, 6);
+    s.stiffest_disc_contact = disc_k;
+    auto e = make_soft_engine(s);
+    add_floor(*e);
+    e->add_disc(disc_at(0, 0, fragment - 1e-7, fragment), disc_material());
+    e->step();
+    CHECK(e->last_step_levels() == 4);
+}
+
 TEST_CASE("multi-rate: with judge_sub_steps a fragment is judged on its most loaded sub-step, as a one-rate run at its step would")
 {
     // a 0.2 mm fragment at 0.3 m/s hits a paper disc at rest, no gravity: the contact lasts
