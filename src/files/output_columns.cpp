@@ -60,7 +60,7 @@ const std::vector<OutputFile>& output_files()
           {"max_force_N", "N/m", "largest normal force on the parent, P1"},
           {"sigma_t_Pa", "Pa", "2 P1 / (pi D L)"},
           {"strength_Pa", "Pa", "sigma_max of the parent's size"},
-          {"fragments", "", "fragments created (smaller ones join the fines)"},
+          {"fragments", "", "fragments created (smaller ones, and any that would lie wholly inside a pile, join the fines)"},
           {"fines_kg", "kg", "mass lost to fines by this breakage, for discs material.thickness thick (1 m by default: kg per metre)"},
           {"cause", "", "brazilian: the paper's rule broke the parent into its fragments; pile: the parent lay whole inside a pile, loaded past its strength, and went to fines (docs/breakage.md)"}}},
         {"particles_final.csv",

@@ -310,7 +310,9 @@ struct PileSpec {
         v("length", length, doc("m", "length of the pile (a polygon's comes from its vertices)").only("flat|open|triangular"));
         v("x", x, doc("m", "horizontal position of the axis"));
         v("start_gap", start_gap, doc("m", "gap between the tip and the local ground surface at the start"));
-        v("speed", speed, doc("m/s", "pile speed, the same whatever the time step does (docs/pile-speed.md)"));
+        // with advance_per_step the speed follows from it (run.yaml leaves `speed` out, so it reads back)
+        if (v.include("speed", advance_per_step == 0))
+            v("speed", speed, doc("m/s", "pile speed, the same whatever the time step does (docs/pile-speed.md)"));
         v("advance_per_step", advance_per_step,
           doc("m", "instead of speed, the paper's form: distance the pile moves down each step (the paper: 1e-6); "
                    "only with a fixed solver.time_step; 0: the pile moves at speed"));

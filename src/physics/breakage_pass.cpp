@@ -2,10 +2,27 @@
 
 #include <cmath>
 
+#include "model/constants.hpp"
+
 namespace crushbox {
 
+CrushEvent crush_event(const Disc& parent, const LoadState& load, const BreakageModel& model)
+{
+    CrushEvent e;
+    e.parent_id = parent.id;
+    e.generation = parent.generation + 1;
+    e.x = parent.x;
+    e.y = parent.y;
+    e.radius = parent.radius;
+    e.coordination = load.coordination;
+    e.max_force_N = load.p1;
+    e.sigma_t_Pa = tensile_stress(load.p1, parent.radius, model.strength.thickness);
+    e.strength_Pa = strength(parent.radius, model.strength);
+    return e;
+}
+
 std::vector<CrushEvent> break_particles(Particles& particles, Engine& engine, const ContactSummary& summary,
-                                        const BreakageModel& model)
+                                        const std::vector<PlacedPile>& piles, const BreakageModel& model)
 {
     // decide first, on one set of forces
     std::vector<std::size_t> failing;
@@ -42,24 +59,23 @@ std::vector<CrushEvent> break_particles(Particles& particles, Engine& engine, co
         const Eigen::Vector2d centre(p.x, p.y);
         const FragmentSet set =
             brazilian_fragments(centre, p.radius, load.p1_unit(), model.orientation, model.min_fragment_radius);
+        CrushEvent e = crush_event(p, load, model);
+        e.fines_kg = set.fines_area * model.areal_density;
         for (const Fragment& f : set.kept) {
+            // a parent pressed deep into a pile would leave this fragment wholly in the steel, where
+            // nothing pushes it out along a face (docs/breakage.md, "Pressed into a pile"): powder
+            bool in_pile = false;
+            for (const PlacedPile& pile : piles) in_pile = in_pile || inside_pile(pile, f.centre, f.radius);
+            if (in_pile) {
+                e.fines_kg += disc_area(f.radius) * model.areal_density;
+                continue;
+            }
+            ++e.fragments;
             const Eigen::Vector2d v = fragment_velocity(Eigen::Vector2d(p.vx, p.vy), p.omega, f.centre - centre);
             Disc d{-1, f.centre.x(), f.centre.y(), f.radius, v.x(), v.y(), p.omega, p.generation + 1};
             d.id = particles.get(particles.add(d)).id;
             engine.add_disc(d, model.material);
         }
-        CrushEvent e;
-        e.parent_id = p.id;
-        e.generation = p.generation + 1;
-        e.x = p.x;
-        e.y = p.y;
-        e.radius = p.radius;
-        e.coordination = load.coordination;
-        e.max_force_N = load.p1;
-        e.sigma_t_Pa = tensile_stress(load.p1, p.radius, model.strength.thickness);
-        e.strength_Pa = strength(p.radius, model.strength);
-        e.fragments = int(set.kept.size());
-        e.fines_kg = set.fines_area * model.areal_density;
         events.push_back(e);
     }
     return events;

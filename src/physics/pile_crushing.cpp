@@ -19,16 +19,7 @@ std::vector<CrushEvent> crush_into_piles(Particles& particles, Engine& engine, c
         const LoadState& load = summary.load[i];
         const double sigma_t = tensile_stress(load.p1, r, model.strength.thickness), sigma_max = strength(r, model.strength);
         if (!(sigma_t > sigma_max)) continue;
-        CrushEvent e;
-        e.parent_id = particles.id_of(i);
-        e.generation = particles.generation[i] + 1;
-        e.x = centre.x();
-        e.y = centre.y();
-        e.radius = r;
-        e.coordination = load.coordination;
-        e.max_force_N = load.p1;
-        e.sigma_t_Pa = sigma_t;
-        e.strength_Pa = sigma_max;
+        CrushEvent e = crush_event(particles.get(i), load, model);
         e.fragments = 0;
         e.fines_kg = disc_area(r) * model.areal_density;
         e.into_pile = true;

@@ -118,7 +118,7 @@ void advance_step(RunContext& ctx)
     // break particles
     if (!ctx.breakage_on || ctx.step % ctx.scenario.breakage.every != 0) return;
     t = std::chrono::steady_clock::now();
-    const std::vector<CrushEvent> events = break_particles(ctx.particles, *ctx.engine, ctx.contacts, ctx.breakage);
+    const std::vector<CrushEvent> events = break_particles(ctx.particles, *ctx.engine, ctx.contacts, ctx.placed, ctx.breakage);
     if (!events.empty()) {
         log_crushes(ctx, events);
         summarize_after_removal(ctx, pile_count);

@@ -45,7 +45,15 @@ TEST_CASE("run: every output file of docs/output-files.md, with its columns")
                             "steps", "particles_start", "particles_end", "crushed", "max_generation",
                             "generation_counts", "ground_heave_m", "wall_s", "steps_per_s", "fines_kg"})
         CHECK_MESSAGE(summary.find(std::string(key) + ":") != std::string::npos, key);
-    CHECK(read_text(out + "/run.yaml").find("# crushbox ") == 0);
+    const std::string resolved = read_text(out + "/run.yaml");
+    CHECK(resolved.find("# crushbox ") == 0);
+    // run.yaml reads back: with advance_per_step (tiny_drive.yaml's pile) it leaves `speed` out, which
+    // the reader refuses beside advance_per_step
+    CHECK(resolved.find("advance_per_step: 1.0e-05") != std::string::npos);
+    CHECK(resolved.find("    speed:") == std::string::npos);
+    const Result again = run_crushbox("check " + out + "/run.yaml");
+    INFO(again.output);
+    CHECK(again.status == 0);
 
     // the series reaches the depth; the particle count follows the crush events (8 fragments each here)
     const Table series = read_csv(out + "/series.csv");

@@ -31,7 +31,7 @@ std::vector<CrushEvent> crush_both(const BreakageModel& model, Particles& p)
     ContactSummary summary;
     begin_summary(p.size(), 0, summary);
     for (LoadState& load : summary.load) add_contact(load, 1.1 * crushing_force(1e-3, model.strength), Eigen::Vector2d(0, 1));
-    return break_particles(p, *e, summary, model);
+    return break_particles(p, *e, summary, {}, model);
 }
 
 } // namespace

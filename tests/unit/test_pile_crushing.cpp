@@ -1,5 +1,6 @@
 // A disc pressed whole into a pile beyond its strength goes to fines (src/physics/pile_crushing.cpp,
-// docs/breakage.md "Pressed into a pile"); any other disc inside a pile still stops the run.
+// docs/breakage.md "Pressed into a pile"), and so does a fragment the breakage pass would make wholly
+// inside a pile (src/physics/breakage_pass.cpp); any other disc inside a pile still stops the run.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -9,6 +10,7 @@
 
 #include "box2d/engines.hpp"
 #include "model/pile_geometry.hpp"
+#include "physics/breakage_pass.hpp"
 #include "physics/health.hpp"
 #include "physics/pile_crushing.hpp"
 #include "soft_engine_support.hpp"
@@ -99,4 +101,53 @@ TEST_CASE("pile crushing: a disc inside a pile below its strength stays, and the
     BreakageModel limited = model();
     limited.min_crush_radius = 2e-4;
     CHECK(crush_into_piles(small.particles, *small.engine, small.summary, piles, limited).empty());
+}
+
+TEST_CASE("breakage pass: the fragments a parent pressed into a pile would make inside the steel go to fines")
+{
+    // a 0.5 mm disc under the right wall's tip face (y = 0.3 m), its centre 0.1 mm below it and 0.5 mm
+    // from both side faces, loaded along y by the pile past its strength (coordination 1). Split
+    // orientation (breakage_geometry.hpp): the R/3 pair lies on the load axis at +-2R/3 and the R/6
+    // quartet at (+-R/2, +-2R/3). The upper R/3 (centre 0.233 mm above the face, radius 0.167 mm) and
+    // the two upper R/6 (0.233 mm above, radius 0.083 mm, 0.25 mm from the side faces) lie wholly in
+    // the wall; the R/2 pair (centres on y = 0.2999) and the lower three do not.
+    constexpr double R = 5e-4;
+    Particles particles;
+    std::unique_ptr<Engine> engine = make_soft_engine(soft(1e-7, 0.7));
+    const Disc parent = test_support::disc_at(1, 0.2155, 0.3 - 1e-4, R);
+    particles.add(parent);
+    engine->add_disc(parent, disc_material());
+    BreakageModel m = model();
+    m.min_fragment_radius = 0;
+    ContactSummary summary;
+    begin_summary(1, 0, summary);
+    add_contact(summary.load[0], 1.1 * crushing_force(R, m.strength), Eigen::Vector2d(0, 1));
+
+    const std::vector<CrushEvent> events = break_particles(particles, *engine, summary, piles, m);
+    REQUIRE(events.size() == 1);
+    CHECK(events[0].fragments == 5);
+    CHECK_FALSE(events[0].into_pile);
+    // fines: the paper's 1/6 plus one R/3 (1/9) and two R/6 (2/36) of the parent's area = 1/3
+    const double parent_kg = kPi * R * R * 2500;
+    CHECK(events[0].fines_kg == doctest::Approx(parent_kg / 3).epsilon(1e-12));
+    REQUIRE(particles.size() == 5);
+    double kept_area = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+        kept_area += kPi * particles.radius[i] * particles.radius[i];
+        CHECK_FALSE(inside_pile(piles[0], Eigen::Vector2d(particles.x[i], particles.y[i]), particles.radius[i]));
+    }
+    CHECK(kept_area == doctest::Approx(kPi * R * R * 2 / 3).epsilon(1e-12));
+    // nothing is left for the health check to stop on
+    CHECK_NOTHROW(check_health(1, particles, summary, piles, HealthLimits{}));
+
+    // the same parent far from the pile keeps all eight
+    Particles free_particles;
+    std::unique_ptr<Engine> free_engine = make_soft_engine(soft(1e-7, 0.7));
+    const Disc far = test_support::disc_at(1, 0.1, 0.1, R);
+    free_particles.add(far);
+    free_engine->add_disc(far, disc_material());
+    const std::vector<CrushEvent> free_events = break_particles(free_particles, *free_engine, summary, piles, m);
+    REQUIRE(free_events.size() == 1);
+    CHECK(free_events[0].fragments == 8);
+    CHECK(free_events[0].fines_kg == doctest::Approx(parent_kg / 6).epsilon(1e-12));
 }
