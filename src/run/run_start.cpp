@@ -9,6 +9,7 @@
 #include "input/sample_fit_check.hpp"
 #include "model/input_error.hpp"
 #include "model/number_format.hpp"
+#include "model/physics_revision.hpp"
 #include "model/sample_generation.hpp"
 
 namespace crushbox {
@@ -215,7 +216,8 @@ void open_run_folder(const RunOptions& options, const RunStart& start, const Tim
         remove_frames_from(dir, c.frames_written);
     } else {
         clear_earlier_run(dir);
-        write_file_atomically(dir + "/run.yaml", "# crushbox " + options.version + "\n# command: " + options.command_line +
+        write_file_atomically(dir + "/run.yaml", "# crushbox " + options.version + "\n" + physics_revision_prefix +
+                                                     std::to_string(physics_revision) + "\n# command: " + options.command_line +
                                                      "\n# " + time_step.explain() + "\n" + options.resolved_yaml);
     }
 }

@@ -1,9 +1,13 @@
 #include "sweep/study.hpp"
 
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "files/atomic_file.hpp"
 #include "model/input_error.hpp"
+#include "sweep/run_settings.hpp"
 #include "sweep/sweep_run_state.hpp"
 #include "yaml/yaml_sweep.hpp"
 
@@ -32,6 +36,15 @@ bool recorded_finished(const fs::path& dir)
     return fs::is_directory(dir) && run_state(dir.string()) == RunState::finished && read_exit_status(dir.string()) == "0";
 }
 
+// a run folder's settings (none without its run.yaml: revision 0, no lines, which match no build)
+RunSettings settings_of_run(const fs::path& dir)
+{
+    std::ifstream in(dir / "run.yaml", std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return settings_of_run_yaml(text.str());
+}
+
 std::string relative_to(const std::string& path, const fs::path& folder)
 {
     return path.empty() ? path : fs::relative(fs::absolute(path), fs::absolute(folder)).lexically_normal().string();
@@ -39,13 +52,22 @@ std::string relative_to(const std::string& path, const fs::path& folder)
 
 } // namespace
 
-int take_from_study(const std::string& study_dir, const SweepTable& runs, const std::string& sweep_dir)
+int take_from_study(const std::string& study_dir, const SweepTable& beds, const SweepTable& runs, const SweepPaths& paths,
+                    bool quiet)
 {
     int taken = 0;
-    for (const TableRow& row : runs.rows) {
-        const fs::path kept = fs::path(study_dir) / row.folder, here = fs::path(sweep_dir) / row.folder;
+    for (const SweepJob& job : sweep_jobs(beds, runs, paths)) {
+        if (job.is_bed) continue;
+        const fs::path kept = fs::path(study_dir) / job.folder, here = job.dir;
         if (!recorded_finished(kept)) continue;
         if (fs::is_directory(here) && run_state(here.string()) != RunState::fresh) continue;   // its own, finished or to resume
+        const std::string why = settings_difference(settings_of_run(kept), settings_of_job(job));
+        if (!why.empty()) {
+            if (!quiet)
+                std::fprintf(stderr, "crushbox: sweep: the study's %s was made at other settings (%s): it runs again, and replaces the study's\n",
+                             job.folder.c_str(), why.c_str());
+            continue;
+        }
         copy_run(kept, here);
         ++taken;
     }
@@ -97,7 +119,8 @@ int add_to_study(const std::string& study_dir, const SweepSpec& spec, const Swee
     int added = 0;
     for (const TableRow& row : runs.rows) {
         const fs::path here = fs::path(sweep_dir) / row.folder, kept = study / row.folder;
-        if (!recorded_finished(here) || recorded_finished(kept)) continue;
+        if (!recorded_finished(here)) continue;
+        if (recorded_finished(kept) && settings_difference(settings_of_run(kept), settings_of_run(here)).empty()) continue;
         copy_run(here, kept);
         ++added;
     }

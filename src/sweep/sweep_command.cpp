@@ -123,7 +123,7 @@ int sweep_command(const SweepOptions& options)
 
     // runs a study already holds are not run again (their beds neither, unless another run needs one)
     if (!copy.study.empty()) (void)study_runs(copy.study, runs);   // a study of this grid, or none yet
-    const int from_study = copy.study.empty() ? 0 : take_from_study(copy.study, runs, paths.sweep_dir);
+    const int from_study = copy.study.empty() ? 0 : take_from_study(copy.study, beds, runs, paths, options.quiet);
     if (from_study > 0 && !options.quiet)
         std::fprintf(stderr, "crushbox: sweep %s: %d runs taken from the study %s\n", spec.name.c_str(), from_study, copy.study.c_str());
 

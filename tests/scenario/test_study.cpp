@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <regex>
 
 #include "run_binary.hpp"
 #include "sweep/sweep_table.hpp"
@@ -98,6 +99,31 @@ TEST_CASE("study: runs accumulate in the study across sweep folders, a held run 
     CHECK(read_text(study + "/sweep.md") == md);
     CHECK(read_text(study + "/groups.csv") == csv);
     CHECK(md.find("4 runs: 4 finished, 0 failed, 0 not run") != std::string::npos);
+
+    // a held run made at other settings is not taken: the sweep runs it again and it replaces the
+    // study's copy (a run.yaml of an older physics revision, and one with a key's value changed)
+    const std::string tri1 = "seed=1,piles.0.shape=triangular";
+    const std::string flat_yaml = read_text(study + "/" + flat1 + "/run.yaml");
+    const std::string tri_yaml = read_text(study + "/" + tri1 + "/run.yaml");
+    REQUIRE(flat_yaml.find("\n# physics revision ") != std::string::npos);
+    const std::size_t friction = tri_yaml.find("friction: 0.7");
+    REQUIRE(friction != std::string::npos);
+    write_file(study + "/" + flat1 + "/run.yaml", std::regex_replace(flat_yaml, std::regex("# physics revision [0-9]+"), "# physics revision 0"));
+    write_file(study + "/" + tri1 + "/run.yaml", std::string(tri_yaml).replace(friction, 13, "friction: 0.6"));
+    const Result again = run_crushbox("sweep " + sweep_file(root, "1, 2") + " --jobs 2 --out " + root + "/day2b");
+    INFO(again.output);
+    REQUIRE(again.status == 0);
+    CHECK(again.output.find("the study's " + flat1 + " was made at other settings (physics revision 0, this build's") != std::string::npos);
+    CHECK(again.output.find("the study's " + tri1 + " was made at other settings (run.yaml line '") != std::string::npos);
+    CHECK(again.output.find("2 runs taken from the study") != std::string::npos);   // seed 2's
+    CHECK(fs::exists(root + "/day2b/beds/seed=1/bed.bed"));
+    CHECK(fs::exists(root + "/day2b/" + flat1 + "/particles_final.csv"));   // run, not taken
+    CHECK(again.output.find("study " + study + ": 2 runs added, 4 of 4 finished") != std::string::npos);
+    CHECK(read_text(study + "/" + flat1 + "/run.yaml").find("# physics revision 0") == std::string::npos);
+    CHECK(read_text(study + "/" + tri1 + "/run.yaml").find("friction: 0.6") == std::string::npos);
+    // the same build and scenario give the same numbers: the replaced runs equal the first ones
+    CHECK(read_text(study + "/" + flat1 + "/summary.yaml").find(" final_total_N: ") != std::string::npos);
+    CHECK(number_after(read_text(study + "/" + flat1 + "/summary.yaml"), " final_total_N: ") == a);
 
     // a sweep of another grid cannot feed this study
     const Result other = run_crushbox("sweep " + sweep_file(root, "3", "  piles.0.width: [0.016]\n") + " --jobs 2 --out " + root + "/day3");

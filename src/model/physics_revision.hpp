@@ -1,0 +1,15 @@
+#pragma once
+// The revision of crushbox's physics: raised by one with every change that moves a run's numbers
+// while its scenario keys stay the same (a new rule in the breakage pass, a changed contact law).
+// run.yaml names it, and a study takes a run made before only at the same revision and the same
+// resolved scenario (docs/sweeps.md, "Studies"), so that runs made by different builds do not mix.
+//   1: a fragment that would lie wholly inside a pile goes to the fines (docs/breakage.md)
+
+namespace crushbox {
+
+constexpr int physics_revision = 1;
+
+// the comment line of run.yaml that names it: this prefix, then the number
+constexpr const char* physics_revision_prefix = "# physics revision ";
+
+} // namespace crushbox
