@@ -1,0 +1,104 @@
+#include "files/bed_state.hpp"
+
+#include <cctype>
+#include <climits>
+#include <cmath>
+#include <set>
+
+#include "model/constants.hpp"
+#include "model/pile_geometry.hpp"
+#include "model/scenario_choices.hpp"
+
+namespace crushbox::bed_format {
+
+namespace {
+
+constexpr const char* kPileColumns =
+    "columns name shape x_m tip_elevation_m width_m wall_thickness_m tip_angle_deg length_m friction "
+    "normal_stiffness_N_m shear_stiffness_N_m vertices_m tip_edges inner_edges";
+constexpr int kPileFields = 14;
+
+std::string format_pile(const HeldPile& h)
+{
+    const PileSpec& p = h.spec;
+    std::string out = p.name + " " + word_of(p.shape);
+    for (double v : {p.x, h.tip_elevation_m, p.width, p.wall_thickness, p.tip_angle, p.length, p.friction,
+                     p.normal_stiffness, p.shear_stiffness}) {
+        out += ' ';
+        append_number(out, v);
+    }
+    std::vector<double> xy;
+    for (const auto& [x, y] : p.vertices) xy.push_back(x), xy.push_back(y);
+    return out + " " + joined(xy) + " " + joined(p.faces.tip) + " " + joined(p.faces.inner_shaft);
+}
+
+} // namespace
+
+std::string format_state(const Bed& bed)
+{
+    std::string out = "state " + std::to_string(bed.step) + " ";
+    append_number(out, bed.time_s);
+    out += "\npiles " + std::to_string(bed.piles.size()) + "\n" + kPileColumns + "\n";
+    for (const HeldPile& h : bed.piles) out += format_pile(h) + "\n";
+    return out;
+}
+
+// version 3, after the springs: `state STEP TIME_S`, then the piles; `t` holds the state line
+void read_state(BedReader& r, std::vector<Token>& t, Bed& bed)
+{
+    if (t.size() != 3 || t[0].text != "state")
+        r.fail(r.line(), 1, "expected 'state STEP TIME_S' (bed format version 3), found '" + BedReader::quote(t) + "'");
+    bed.end_state = true;
+    bed.step = r.integer(t[1], "state step", 0, INT64_MAX);
+    bed.time_s = r.real(t[2], "state time");
+    t = r.keyed("piles", 1, "piles COUNT");
+    const std::int64_t count = r.integer(t[1], "pile count", 0, 1000);
+    t = r.require("'" + std::string(kPileColumns) + "'");
+    if (BedReader::join(t) != kPileColumns)
+        r.fail(r.line(), 1, "expected the columns line '" + std::string(kPileColumns) + "', found '" + BedReader::quote(t) + "'");
+    std::set<std::string> names;
+    for (std::int64_t k = 0; k < count; ++k) {
+        t = r.require("pile line " + std::to_string(k + 1) + " of " + std::to_string(count));
+        if (t.size() != kPileFields)
+            r.fail(r.line(), 1, "expected " + std::to_string(kPileFields) + " values (" + std::string(kPileColumns).substr(8) +
+                                    "), found " + std::to_string(t.size()));
+        HeldPile h;
+        PileSpec& p = h.spec;
+        p.name = std::string(t[0].text);
+        const bool plain = std::all_of(p.name.begin(), p.name.end(), [](char ch) {
+            return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.';
+        });
+        if (!plain) r.fail(t[0], "pile name '" + p.name + "' (letters, digits, '_', '-' and '.', as piles[].name)");
+        if (!names.insert(p.name).second) r.fail(t[0], "pile '" + p.name + "' appears twice (names are unique)");
+        if (!parse_word(std::string(t[1].text), p.shape))
+            r.fail(t[1], "pile shape '" + std::string(t[1].text) + "' (one of " + choice_list<PileShape>() + ")");
+        double* reals[] = {&p.x, &h.tip_elevation_m, &p.width, &p.wall_thickness, &p.tip_angle, &p.length,
+                           &p.friction, &p.normal_stiffness, &p.shear_stiffness};
+        const char* what[] = {"pile x", "pile tip_elevation", "pile width", "pile wall_thickness", "pile tip_angle",
+                              "pile length", "pile friction", "pile normal_stiffness", "pile shear_stiffness"};
+        for (int i = 0; i < 9; ++i) *reals[i] = r.real(t[2 + i], what[i]);
+        for (int i : {2, 3, 5, 7, 8})
+            if (!(*reals[i] > 0)) r.fail(t[2 + i], std::string(what[i]) + " is " + num(*reals[i]) + " (must be > 0)");
+        if (!(p.friction >= 0)) r.fail(t[8], "pile friction is " + num(p.friction) + " (must be >= 0)");
+        if (!(p.tip_angle >= 1 && p.tip_angle <= 89)) r.fail(t[6], "pile tip_angle is " + num(p.tip_angle) + " (degrees in [1, 89])");
+        const std::vector<double> xy = real_list(r, t[11], "pile vertex coordinate");
+        if (xy.size() % 2) r.fail(t[11], "pile vertices_m has " + std::to_string(xy.size()) + " numbers (x,y pairs)");
+        for (std::size_t i = 0; i + 1 < xy.size(); i += 2) p.vertices.push_back({xy[i], xy[i + 1]});
+        for (int list = 0; list < 2; ++list)
+            for (double e : real_list(r, t[12 + list], "pile edge index")) {
+                if (e != std::floor(e) || e < 0 || e > 1e6) r.fail(t[12 + list], "pile edge index " + num(e) + " (an integer >= 0)");
+                (list == 0 ? p.faces.tip : p.faces.inner_shaft).push_back(int(e));
+            }
+        if (p.shape == PileShape::polygon) {
+            std::vector<Eigen::Vector2d> points;
+            for (const auto& [x, y] : p.vertices) points.emplace_back(x, y);
+            if (const std::string why = check_polygon(points, p.faces.tip, p.faces.inner_shaft); !why.empty())
+                r.fail(t[11], "pile '" + p.name + "': " + why);
+        } else if (p.shape == PileShape::triangular && (p.width / 2) / std::tan(p.tip_angle * pi / 180) >= p.length) {
+            r.fail(t[6], "pile '" + p.name + "': its tip is longer than the pile");
+        }
+        bed.piles.push_back(std::move(h));
+    }
+}
+
+} // namespace crushbox::bed_format
