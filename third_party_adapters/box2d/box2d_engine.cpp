@@ -4,7 +4,7 @@
 // (1 unit = 1 mm by default). Time is not scaled; mass is kept in kg by giving fixtures the
 // density areal_density * length_unit^2 (kg per unit^2). Hence a Box2D force (kg unit / s^2)
 // is length_unit N, and an impulse (kg unit / s) is length_unit N s. Everything leaving this
-// file is SI. The README (How it works) gives the measured facts behind these choices.
+// file is SI. docs/how-it-works.md gives the measured facts behind these choices.
 #include <box2d/box2d.h>
 
 #include <algorithm>
@@ -14,6 +14,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "box2d/box2d_contacts.hpp"
 #include "box2d/engines.hpp"
 #include "model/constants.hpp"
 #include "model/slot_map.hpp"
@@ -23,39 +24,7 @@
 namespace crushbox {
 namespace {
 
-// what a fixture's user data encodes: kind, face and index in one integer
-constexpr int kind_shift = 60;
-constexpr int face_shift = 56;
-constexpr int tip_end_shift = 54;   // pile edges: bit 54 (55) set when vertex 1 (2) is shared with a tip face
-constexpr std::uint64_t index_mask = (std::uint64_t(1) << tip_end_shift) - 1;
-
-std::uintptr_t encode(BodyRef ref)
-{
-    return (std::uint64_t(ref.kind) << kind_shift) | (std::uint64_t(ref.face) << face_shift) |
-           (std::uint64_t(ref.index) & index_mask);
-}
-
-BodyRef decode(std::uintptr_t bits)
-{
-    const std::uint64_t b = bits;
-    return BodyRef{BodyKind((b >> kind_shift) & 0xF), std::int64_t(b & index_mask), Face((b >> face_shift) & 0xF)};
-}
-
-bool end_touches_tip(std::uintptr_t bits, int end) { return (std::uint64_t(bits) >> (tip_end_shift + end)) & 1; }
-
-// A disc touching the end of a pile edge (a corner) pushes on the corner, not on the face: a corner
-// shared with a tip face is counted as tip, so that frictionless shaft faces carry no vertical force.
-Face pile_face(b2Contact* c, b2Fixture* pile_fixture, Face face)
-{
-    const b2Manifold* m = c->GetManifold();
-    if (m->type != b2Manifold::e_circles || pile_fixture->GetType() != b2Shape::e_edge) return face;
-    const auto* edge = static_cast<const b2EdgeShape*>(pile_fixture->GetShape());
-    const std::uintptr_t bits = pile_fixture->GetUserData().pointer;
-    // the manifold point of the edge side is the touched vertex (pile is fixture A or B)
-    const b2Vec2 vertex = c->GetFixtureA() == pile_fixture ? m->localPoint : m->points[0].localPoint;
-    const int end = b2DistanceSquared(vertex, edge->m_vertex1) <= b2DistanceSquared(vertex, edge->m_vertex2) ? 0 : 1;
-    return end_touches_tip(bits, end) ? Face::tip : face;
-}
+using namespace box2d_contacts;
 
 class Box2dEngine final : public Engine {
 public:
@@ -182,8 +151,8 @@ public:
             ContactForce f;
             double fraction = 0;
             for (b2Contact* c = contact_list(); c; c = c->GetNext())
-                if (read_contact(c, f, fraction)) contacts_.push_back(f);
-            merge_corner_contacts(contacts_);
+                if (read_contact(c, unit_, settings_.time_step, f, fraction)) contacts_.push_back(f);
+            merge_corner_contacts(contacts_, unit_, pile_contacts_);
             contacts_current_ = true;
         }
         return contacts_;
@@ -197,7 +166,7 @@ public:
         double fraction = 0;
         const bool window = settings_.load_window > 0;
         for (b2Contact* c = contact_list(); c; c = c->GetNext()) {
-            if (!read_contact(c, f, fraction)) {
+            if (!read_contact(c, unit_, settings_.time_step, f, fraction)) {
                 if (window && c->IsTouching()) add_recent(c, particles, summary);
                 continue;
             }
@@ -207,7 +176,7 @@ public:
             else
                 others_.push_back(f);
         }
-        merge_corner_contacts(others_);
+        merge_corner_contacts(others_, unit_, pile_contacts_);
         for (const ContactForce& o : others_)
             add_to_summary(summary, particles, o.a, o.b, o.normal_N, o.tangent_N, o.normal, std::nan(""), load_of(o, particles));
     }
@@ -308,98 +277,11 @@ private:
     // resting contact in some steps and not in others, and the coordination must not flicker with them
     void add_recent(b2Contact* c, const Particles& particles, ContactSummary& summary) const
     {
-        BodyRef a = decode(c->GetFixtureA()->GetUserData().pointer), b = decode(c->GetFixtureB()->GetUserData().pointer);
-        if (a.kind == BodyKind::pile) a.face = pile_face(c, c->GetFixtureA(), a.face);
-        if (b.kind == BodyKind::pile) b.face = pile_face(c, c->GetFixtureB(), b.face);
+        BodyRef a, b;
+        contact_bodies(c, a, b);
         const double load = window_.recent(a, b);
         if (!(load > 0)) return;
-        b2Vec2 n;
-        if (a.kind == BodyKind::disc && b.kind == BodyKind::disc) {
-            const b2Vec2 d = c->GetFixtureB()->GetBody()->GetPosition() - c->GetFixtureA()->GetBody()->GetPosition();
-            const float length = d.Length();
-            n = length > b2_epsilon ? (1.0f / length) * d : b2Vec2(1, 0);
-        } else {
-            b2WorldManifold wm;
-            c->GetWorldManifold(&wm);
-            n = wm.normal;
-        }
-        add_to_summary(summary, particles, a, b, 0.0, 0.0, Eigen::Vector2d(n.x, n.y), 0.0, load);
-    }
-
-    // one contact with the regular solve's impulses (never the TOI reports): false when it carried no
-    // force; two discs: also their overlap / the smaller radius
-    bool read_contact(b2Contact* c, ContactForce& f, double& overlap_fraction) const
-    {
-        if (!c->IsTouching()) return false;
-        const b2Manifold* m = c->GetManifold();
-        // a touching contact that carried no force counts for nothing downstream: skip it cheaply
-        float impulse = 0;
-        for (int i = 0; i < m->pointCount; ++i) impulse += m->points[i].normalImpulse;
-        if (!(impulse > 0)) return false;
-        const double impulse_to_force = unit_ / settings_.time_step;   // (kg unit / s) -> N
-        f = ContactForce{};
-        f.a = decode(c->GetFixtureA()->GetUserData().pointer);
-        f.b = decode(c->GetFixtureB()->GetUserData().pointer);
-        if (f.a.kind == BodyKind::disc && f.b.kind == BodyKind::disc) {
-            // two discs (most contacts): the normal joins the centres, the point lies between the
-            // surfaces; cheaper than GetWorldManifold, and the same for circles
-            const b2Vec2 ca = c->GetFixtureA()->GetBody()->GetPosition();
-            const b2Vec2 cb = c->GetFixtureB()->GetBody()->GetPosition();
-            const b2Vec2 d = cb - ca;
-            const float length = d.Length();
-            const b2Vec2 n = length > b2_epsilon ? (1.0f / length) * d : b2Vec2(1, 0);
-            const float ra = c->GetFixtureA()->GetShape()->m_radius, rb = c->GetFixtureB()->GetShape()->m_radius;
-            f.normal_N = impulse * impulse_to_force;
-            f.tangent_N = m->points[0].tangentImpulse * impulse_to_force;
-            f.normal = Eigen::Vector2d(n.x, n.y);
-            f.point = from_b2(0.5f * ((ca + ra * n) + (cb - rb * n)));
-            overlap_fraction = (double(ra) + double(rb) - double(length)) / double(std::min(ra, rb));
-            return true;
-        }
-        b2WorldManifold wm;
-        c->GetWorldManifold(&wm);
-        if (f.a.kind == BodyKind::pile) f.a.face = pile_face(c, c->GetFixtureA(), f.a.face);
-        if (f.b.kind == BodyKind::pile) f.b.face = pile_face(c, c->GetFixtureB(), f.b.face);
-        b2Vec2 point(0, 0);
-        for (int i = 0; i < m->pointCount; ++i) {
-            f.normal_N += m->points[i].normalImpulse * impulse_to_force;
-            f.tangent_N += m->points[i].tangentImpulse * impulse_to_force;
-            point += (1.0f / m->pointCount) * wm.points[i];
-        }
-        f.point = from_b2(point);
-        f.normal = Eigen::Vector2d(wm.normal.x, wm.normal.y);   // unit already (b2WorldManifold)
-        return true;
-    }
-
-    // Two-sided edges do not know their neighbours: a disc on a pile corner touches the vertex of
-    // both edges that meet there and Box2D solves two contacts at one point. The disc has one
-    // contact there (coordination and P1 of the breakage rule): merge them, forces added.
-    void merge_corner_contacts(std::vector<ContactForce>& list) const
-    {
-        const double same_point = 1e-6 * unit_;   // m: both contacts lie on the one vertex
-        pile_contacts_.clear();
-        for (std::size_t i = 0; i < list.size(); ++i)
-            if (list[i].a.kind == BodyKind::pile || list[i].b.kind == BodyKind::pile) pile_contacts_.push_back(i);
-        bool merged = false;
-        for (std::size_t x = 0; x < pile_contacts_.size(); ++x) {
-            ContactForce& keep = list[pile_contacts_[x]];
-            for (std::size_t y = x + 1; y < pile_contacts_.size(); ++y) {
-                ContactForce& twin = list[pile_contacts_[y]];
-                if (twin.a.kind != keep.a.kind || twin.a.index != keep.a.index || twin.b.kind != keep.b.kind ||
-                    twin.b.index != keep.b.index || (twin.point - keep.point).norm() > same_point)
-                    continue;
-                keep.normal_N += twin.normal_N;
-                keep.tangent_N += twin.tangent_N;
-                if (twin.a.face == Face::tip || twin.b.face == Face::tip) keep.a.face = keep.b.face = Face::tip;
-                twin.a.kind = twin.b.kind = BodyKind::wall;   // marked: dropped below
-                twin.a.index = twin.b.index = -1;
-                merged = true;
-            }
-        }
-        if (merged)
-            list.erase(std::remove_if(list.begin(), list.end(),
-                                           [](const ContactForce& c) { return c.a.index == -1 && c.b.index == -1; }),
-                            list.end());
+        add_to_summary(summary, particles, a, b, 0.0, 0.0, contact_normal(c, a, b), 0.0, load);
     }
 
     EngineSettings settings_;
@@ -414,7 +296,7 @@ private:
     mutable std::vector<ContactForce> contacts_;    // contacts(), built on demand
     mutable bool contacts_current_ = false;
     mutable std::vector<ContactForce> others_;      // scratch of summarize: contacts with walls and piles
-    mutable std::vector<std::size_t> pile_contacts_;   // scratch of merge_corner_contacts
+    mutable std::vector<std::size_t> pile_contacts_;   // scratch of merge_corner_contacts (box2d_contacts.hpp)
     std::vector<double> disc_kn_;                   // N/m, by slot: material.normal_stiffness (the load window's)
     std::array<double, 4> wall_kn_{};               // N/m, indexed by Wall
     std::vector<double> pile_kn_;                   // N/m, indexed by pile
