@@ -63,7 +63,7 @@ multirate-judged-at-step-end|src/physics/soft_multirate.cpp|if (critical_found_[
 multirate-levels-from-stiffest|src/physics/soft_solver.hpp|return settings_.stiffest_disc_contact > 0 ? settings_.stiffest_disc_contact : settings_.stiffest_contact;|return settings_.stiffest_contact;|^multi-rate
 multirate-packed-not-copied-back|src/physics/soft_multirate.cpp|            contacts_[k] = packed_contacts_[p];|            (void)k;|^multi-rate
 pile-crushing-ignores-strength|src/physics/pile_crushing.cpp|        if (!(sigma_t > sigma_max)) continue;\n||^pile crushing
-fragments-kept-inside-pile|src/physics/breakage_pass.cpp|            if (in_pile) {|            if (false && in_pile) {|^breakage pass
+fragments-kept-inside-pile|src/physics/breakage_pass.cpp|            if (in_pile) {|            if (false && in_pile) {|^breakage pass|^brazilian
 study-takes-other-settings|src/sweep/study.cpp|        if (!why.empty()) {|        if (false) {|^study:
 study-keeps-other-settings|src/sweep/study.cpp|        if (recorded_finished(kept) && settings_difference(settings_of_run(kept), settings_of_run(here)).empty()) continue;|        if (recorded_finished(kept)) continue;|^study:
 EOF

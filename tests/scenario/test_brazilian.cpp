@@ -128,3 +128,31 @@ TEST_CASE("brazilian: the series row of the step a disc breaks keeps the platen'
         CHECK(found);
     }
 }
+
+TEST_CASE("brazilian: a disc pressed past 2R/3 into a pile's wall keeps 5 fragments, the 3 inside the steel go to the fines (soft)")
+{
+    // tests/scenario/files/pressed_into_wall.yaml: a 0.5 mm disc under an open pile's 1 mm wall, the
+    // pile soft enough that it presses 0.41 mm into the disc before the crushing force (docs/breakage.md,
+    // "Pressed into a pile"); the split orientation puts the R/3 pair and the R/6 quartet's ends on the
+    // load axis (breakage_geometry.hpp), so the upper R/3 and two R/6 would be born inside the wall
+    const double R = 5e-4;
+    const std::string out = fresh_dir("pressed_into_wall");
+    const Result r = run_crushbox("run " + source("tests/scenario/files/pressed_into_wall.yaml") + " --quiet --out " + out);
+    INFO(r.output);
+    REQUIRE(r.status == 0);   // without the rule: exit 3, a fragment inside the pile
+    const Table events = read_csv(out + "/crush_events.csv");
+    REQUIRE(events.size() == 1);
+    CHECK(events.num(0, "coordination") == 2);
+    CHECK(std::abs(events.num(0, "max_force_N") / crushing_force_N - 1) <= 0.005);
+    // the pile's overlap at the break, from the parent's centre: R - (tip face - centre) past 2R/3
+    const double tip_face = 2 * R + 2e-5 - events.num(0, "depth_m");   // start: disc top + start_gap
+    CHECK(R - (tip_face - events.num(0, "y_m")) > 2 * R / 3);
+    CHECK(events.num(0, "fragments") == 5);
+    CHECK(events.rows[0][events.col("cause")] == "brazilian");
+    // fines: the paper's 1/6 plus one R/3 (1/9) and two R/6 (2/36) of the parent = 1/3 of its mass
+    CHECK(events.num(0, "fines_kg") == doctest::Approx(pi * R * R * areal_density / 3).epsilon(1e-12));
+    const std::vector<double> radii = sorted_radii(read_csv(out + "/particles_final.csv"));
+    REQUIRE(radii.size() == 5);
+    const std::vector<double> expected{R / 6, R / 6, R / 3, R / 2, R / 2};
+    for (std::size_t i = 0; i < radii.size(); ++i) CHECK(radii[i] == doctest::Approx(expected[i]).epsilon(1e-12));
+}
