@@ -268,3 +268,28 @@ TEST_CASE("multi-rate: with judge_sub_steps a fragment is judged on its most loa
     CHECK(sub == doctest::Approx(fine).epsilon(0.02));
     CHECK(end < 0.9 * fine);
 }
+
+TEST_CASE("multi-rate: two fragments that close their gap within a step meet at the sub-step they touch")
+{
+    // two 0.2 mm fragments at 1 m/s head on, 4 um apart, close the gap half-way through a paper disc's
+    // step and are mid-collision at its end. Both are on level 4 (dt / 16), so the multi-rate step is
+    // the one-rate step at dt / 16, and the collision must have begun at the same sub-step: a contact
+    // apart at the step's start is taken at every sub-step of its level (a scheme that left such
+    // contacts out for the step would change nothing here, and fail)
+    const double dt = stable_step(kRadius), v = 1.0, gap = 4e-6;
+    REQUIRE(2 * v * dt > gap);
+    REQUIRE(stable_step(kFragment) >= dt / 16);
+    const std::vector<Disc> discs{disc_at(0, 0, 0.01, kFragment, v, 0), disc_at(1, 2 * kFragment + gap, 0.01, kFragment, -v, 0)};
+    auto multi = make_soft_engine(multirate(dt, 0.0, 4, 0.0));
+    auto fine = make_soft_engine(soft(dt / 16, 0.0, 0.0));
+    for (const Disc& d : discs) multi->add_disc(d, disc_material(0.0)), fine->add_disc(d, disc_material(0.0));
+    multi->step();
+    for (int i = 0; i < 16; ++i) fine->step();
+    const Particles m = read(*multi, discs), f = read(*fine, discs);
+    REQUIRE(f.vx[0] < 0.9 * v);   // the collision has begun: the fragments slowed
+    for (std::size_t i = 0; i < 2; ++i) {
+        CAPTURE(i);
+        CHECK(m.vx[i] == doctest::Approx(f.vx[i]).epsilon(1e-9));
+        CHECK(m.x[i] == doctest::Approx(f.x[i]).epsilon(1e-12));
+    }
+}
