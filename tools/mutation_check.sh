@@ -61,7 +61,7 @@ multirate-damping-per-impulse|src/physics/soft_multirate.cpp|d.vy += j.fy * d.in
 load-window-off|third_party_adapters/box2d/box2d_engine.cpp|        if (!(settings_.load_window > 0)) return f.normal_N;|        return f.normal_N;|^box2d: with the load|^load window
 multirate-judged-at-step-end|src/physics/soft_multirate.cpp|if (critical_found_[i]) summary_.load[i] = critical_load_[i];|if (critical_found_[i]) {}|^multi-rate
 multirate-levels-from-stiffest|src/physics/soft_solver.hpp|return settings_.stiffest_disc_contact > 0 ? settings_.stiffest_disc_contact : settings_.stiffest_contact;|return settings_.stiffest_contact;|^multi-rate
-multirate-packed-not-copied-back|src/physics/soft_multirate.cpp|            contacts_[k] = packed_contacts_[p];|            (void)k;|^multi-rate
+multirate-packed-not-copied-back|src/physics/soft_multirate.cpp|            contacts_[k].take_evaluation(packed_contacts_[p]);\n||^multi-rate
 pile-crushing-ignores-strength|src/physics/pile_crushing.cpp|        if (!(sigma_t > sigma_max)) continue;\n||^pile crushing
 fragments-kept-inside-pile|src/physics/breakage_pass.cpp|            if (in_pile) {|            if (false && in_pile) {|^breakage pass|^brazilian
 study-takes-other-settings|src/sweep/study.cpp|        if (!why.empty()) {|        if (false) {|^study:

@@ -42,6 +42,18 @@ struct SoftContact {
     double overlap_fraction = 0;               // two discs: overlap / the smaller radius
     double lever_a = 0;                        // m, a's centre to the contact point along normal (midway through the overlap)
     Eigen::Vector2d normal{0, 1};              // unit, a to b
+
+    // the fields an evaluation writes (SoftSolver::contact_force), from a copy that was evaluated
+    void take_evaluation(const SoftContact& c)
+    {
+        shear_N = c.shear_N;
+        touching = c.touching;
+        face = c.face;
+        normal_N = c.normal_N;
+        overlap_fraction = c.overlap_fraction;
+        lever_a = c.lever_a;
+        normal = c.normal;
+    }
 };
 
 // what one touching contact adds to its bodies, kept per contact when threads sum by disc (with

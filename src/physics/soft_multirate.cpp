@@ -54,15 +54,13 @@ void SoftSolver::step_multirate(int top)
     loads_.resize(contacts_.size());
     packed_begin_.assign(std::size_t(top) + 2, 0);
     packed_contacts_.clear();
-    packed_loads_.clear();
     for (int level = 1; level <= top; ++level) {
         packed_begin_[std::size_t(level)] = packed_contacts_.size();
-        for (std::uint32_t k : by_level_[std::size_t(level)]) {
-            packed_contacts_.push_back(contacts_[k]);
-            packed_loads_.push_back(loads_[k]);
-        }
+        for (std::uint32_t k : by_level_[std::size_t(level)]) packed_contacts_.push_back(contacts_[k]);
     }
     packed_begin_[std::size_t(top) + 1] = packed_contacts_.size();
+    // every contact is taken at the first sub-step, which writes its load (only `touching` when apart)
+    packed_loads_.resize(packed_contacts_.size());
     // the discs of each level above 0 (a disc without contacts finer than `top` moves at top's step)
     fine_discs_.resize(std::size_t(top) + 1);
     for (auto& discs : fine_discs_) discs.clear();
@@ -185,8 +183,11 @@ void SoftSolver::step_multirate(int top)
     for (int level = 1; level <= top; ++level) {
         std::size_t p = packed_begin_[std::size_t(level)];
         for (std::uint32_t k : by_level_[std::size_t(level)]) {
-            contacts_[k] = packed_contacts_[p];
-            loads_[k] = packed_loads_[p++];
+            contacts_[k].take_evaluation(packed_contacts_[p]);
+            const ContactLoad& o = packed_loads_[p++];
+            // an apart contact's load is read for `touching` alone
+            if (o.touching) loads_[k] = o;
+            else loads_[k].touching = false;
         }
     }
 

@@ -163,7 +163,8 @@ private:
     // multi-rate step: the contacts of each level in key order, each disc's sub-step, the discs to kick
     std::vector<std::vector<std::uint32_t>> by_level_;
     // the contacts of the levels above 0 copied in the order the sub-steps take them (level by level,
-    // key order), with their loads, so that the many sub-steps walk memory in order; copied back after
+    // key order), with room for their loads, so that the many sub-steps walk memory in order; what
+    // the sub-steps change copied back after
     std::vector<SoftContact> packed_contacts_;
     std::vector<ContactLoad> packed_loads_;
     std::vector<std::size_t> packed_begin_;         // by level: where its contacts start in packed_contacts_
