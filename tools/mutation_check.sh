@@ -65,7 +65,8 @@ multirate-packed-not-copied-back|src/physics/soft_multirate.cpp|            cont
 pile-crushing-ignores-strength|src/physics/pile_crushing.cpp|        if (!(sigma_t > sigma_max)) continue;\n||^pile crushing
 fragments-kept-inside-pile|src/physics/breakage_pass.cpp|            if (in_pile) {|            if (false && in_pile) {|^breakage pass|^brazilian
 study-takes-other-settings|src/sweep/study.cpp|        if (!why.empty()) {|        if (false) {|^study:
-study-keeps-other-settings|src/sweep/study.cpp|        if (recorded_finished(kept) && settings_difference(settings_of_run(kept), settings_of_run(here)).empty()) continue;|        if (recorded_finished(kept)) continue;|^study:
+study-keeps-other-settings|src/sweep/study.cpp|        if (recorded_finished(kept) && settings_difference(settings_of_run(kept), made).empty()) continue;|        if (recorded_finished(kept)) continue;|^study:
+study-adds-other-settings|src/sweep/study.cpp|settings_difference(made, settings_of_job(job)); !why.empty()) {|settings_difference(made, settings_of_job(job)); false) {|^study:
 EOF
 )
 

@@ -237,7 +237,7 @@ GatherResult gather(const std::string& dir)
 
     // a sweep that feeds a study: its finished runs added there, and the study's tables gathered anew
     if (!spec.study.empty()) {
-        result.added_to_study = add_to_study(spec.study, spec, table, dir);
+        result.added_to_study = add_to_study(spec.study, spec, table, dir, result.warnings);
         if (!fs::exists(fs::path(spec.study) / "runs.csv")) return result;   // no finished run yet
         const GatherResult study = gather(spec.study);
         result.warnings.insert(result.warnings.end(), study.warnings.begin(), study.warnings.end());

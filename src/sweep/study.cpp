@@ -8,6 +8,7 @@
 #include "files/atomic_file.hpp"
 #include "model/input_error.hpp"
 #include "sweep/run_settings.hpp"
+#include "sweep/sweep_grid.hpp"
 #include "sweep/sweep_run_state.hpp"
 #include "yaml/yaml_sweep.hpp"
 
@@ -97,7 +98,8 @@ SweepTable study_runs(const std::string& study_dir, const SweepTable& runs)
     return table;
 }
 
-int add_to_study(const std::string& study_dir, const SweepSpec& spec, const SweepTable& runs, const std::string& sweep_dir)
+int add_to_study(const std::string& study_dir, const SweepSpec& spec, const SweepTable& runs, const std::string& sweep_dir,
+                 std::vector<std::string>& warnings)
 {
     const fs::path study(study_dir);
     SweepTable table = study_runs(study_dir, runs);
@@ -117,10 +119,18 @@ int add_to_study(const std::string& study_dir, const SweepSpec& spec, const Swee
         table.rows.push_back(added);
     }
     int added = 0;
-    for (const TableRow& row : runs.rows) {
-        const fs::path here = fs::path(sweep_dir) / row.folder, kept = study / row.folder;
+    const SweepPaths paths{sweep_dir, spec.scenario, spec.bed_scenario};
+    for (const SweepJob& job : sweep_jobs(beds_table(expand_grid(spec), spec), runs, paths)) {
+        if (job.is_bed) continue;
+        const fs::path here = job.dir, kept = study / job.folder;
         if (!recorded_finished(here)) continue;
-        if (recorded_finished(kept) && settings_difference(settings_of_run(kept), settings_of_run(here)).empty()) continue;
+        const RunSettings made = settings_of_run(here);
+        if (const std::string why = settings_difference(made, settings_of_job(job)); !why.empty()) {
+            warnings.push_back(here.string() + " was made at other settings than this build's for " + spec.scenario + " (" +
+                               why + "): not added to the study " + study_dir);
+            continue;
+        }
+        if (recorded_finished(kept) && settings_difference(settings_of_run(kept), made).empty()) continue;
         copy_run(here, kept);
         ++added;
     }

@@ -5,6 +5,7 @@
 // machines add up. It is a sweep folder of its own: runs.csv (the union of the sweeps' rows),
 // sweep.yaml, one folder per finished run, and what `crushbox gather STUDY` writes.
 #include <string>
+#include <vector>
 
 #include "model/sweep_spec.hpp"
 #include "sweep/sweep_jobs.hpp"
@@ -26,12 +27,14 @@ int take_from_study(const std::string& study_dir, const SweepTable& beds, const 
 // made by a sweep with other grid keys, or its runs.csv is not such a table.
 SweepTable study_runs(const std::string& study_dir, const SweepTable& runs);
 
-// Each finished run of the sweep folder (exit status 0 recorded) that the study lacks or holds at other
-// settings (run_settings.hpp): its files
+// Each finished run of the sweep folder (exit status 0 recorded), made at this build's settings for
+// the sweep's scenario (run_settings.hpp; one made at others is left out, with a line in `warnings`),
+// that the study lacks or holds at other settings: its files
 // copied into the study, whose runs.csv becomes the union of its rows and the sweep's and whose
 // sweep.yaml the sweep's (scenario paths relative to the study, no `study` key). A study folder is
 // made with its first finished run. Returns how many runs were added. Throws InputError when the
 // study was made by a sweep with other grid keys.
-int add_to_study(const std::string& study_dir, const SweepSpec& spec, const SweepTable& runs, const std::string& sweep_dir);
+int add_to_study(const std::string& study_dir, const SweepSpec& spec, const SweepTable& runs, const std::string& sweep_dir,
+                 std::vector<std::string>& warnings);
 
 } // namespace crushbox

@@ -125,6 +125,16 @@ TEST_CASE("study: runs accumulate in the study across sweep folders, a held run 
     CHECK(read_text(study + "/" + flat1 + "/summary.yaml").find(" final_total_N: ") != std::string::npos);
     CHECK(number_after(read_text(study + "/" + flat1 + "/summary.yaml"), " final_total_N: ") == a);
 
+    // and a finished run of a sweep folder made at other settings is not added to the study
+    const std::string stale = root + "/day2b/" + flat1 + "/run.yaml";
+    write_file(stale, std::regex_replace(read_text(stale), std::regex("# physics revision [0-9]+"), "# physics revision 0"));
+    fs::remove_all(study + "/" + flat1);
+    const Result regather = run_crushbox("gather " + root + "/day2b");
+    INFO(regather.output);
+    REQUIRE(regather.status == 0);
+    CHECK(regather.output.find(flat1 + " was made at other settings than this build's") != std::string::npos);
+    CHECK_FALSE(fs::exists(study + "/" + flat1));
+
     // a sweep of another grid cannot feed this study
     const Result other = run_crushbox("sweep " + sweep_file(root, "3", "  piles.0.width: [0.016]\n") + " --jobs 2 --out " + root + "/day3");
     CHECK(other.status == 2);
