@@ -66,7 +66,7 @@ pile-crushing-ignores-strength|src/physics/pile_crushing.cpp|        if (!(sigma
 fragments-kept-inside-pile|src/physics/breakage_pass.cpp|            if (in_pile) {|            if (false && in_pile) {|^breakage pass|^brazilian
 study-takes-other-settings|src/sweep/study.cpp|        if (!why.empty()) {|        if (false) {|^study:
 study-keeps-other-settings|src/sweep/study.cpp|        if (recorded_finished(kept) && settings_difference(settings_of_run(kept), made).empty()) continue;|        if (recorded_finished(kept)) continue;|^study:
-study-adds-other-settings|src/sweep/study.cpp|settings_difference(made, settings_of_job(job)); !why.empty()) {|settings_difference(made, settings_of_job(job)); false) {|^study:
+study-adds-other-settings|src/sweep/study.cpp|settings_difference(made, wanted); !why.empty()) {|settings_difference(made, wanted); false) {|^study:
 EOF
 )
 

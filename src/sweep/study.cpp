@@ -125,7 +125,15 @@ int add_to_study(const std::string& study_dir, const SweepSpec& spec, const Swee
         const fs::path here = job.dir, kept = study / job.folder;
         if (!recorded_finished(here)) continue;
         const RunSettings made = settings_of_run(here);
-        if (const std::string why = settings_difference(made, settings_of_job(job)); !why.empty()) {
+        RunSettings wanted;
+        try {
+            wanted = settings_of_job(job);
+        } catch (const InputError& e) {
+            warnings.push_back("cannot read the sweep's scenario " + spec.scenario + " (" + e.what() + "): no run added to the study " +
+                               study_dir);
+            break;
+        }
+        if (const std::string why = settings_difference(made, wanted); !why.empty()) {
             warnings.push_back(here.string() + " was made at other settings than this build's for " + spec.scenario + " (" +
                                why + "): not added to the study " + study_dir);
             continue;

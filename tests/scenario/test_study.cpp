@@ -134,6 +134,16 @@ TEST_CASE("study: runs accumulate in the study across sweep folders, a held run 
     REQUIRE(regather.status == 0);
     CHECK(regather.output.find(flat1 + " was made at other settings than this build's") != std::string::npos);
     CHECK_FALSE(fs::exists(study + "/" + flat1));
+    // a sweep folder whose scenario is gone (another machine's paths) still gathers, adding nothing
+    const std::string day2b_yaml = root + "/day2b/sweep.yaml";
+    const std::string scenario_path = source("tests/scenario/files/tiny_from_bed.yaml");
+    std::string moved = read_text(day2b_yaml);
+    REQUIRE(moved.find(scenario_path) != std::string::npos);
+    write_file(day2b_yaml, moved.replace(moved.find(scenario_path), scenario_path.size(), root + "/gone.yaml"));
+    const Result orphan = run_crushbox("gather " + root + "/day2b");
+    INFO(orphan.output);
+    CHECK(orphan.status == 0);
+    CHECK(orphan.output.find("cannot read the sweep's scenario " + root + "/gone.yaml") != std::string::npos);
 
     // a sweep of another grid cannot feed this study
     const Result other = run_crushbox("sweep " + sweep_file(root, "3", "  piles.0.width: [0.016]\n") + " --jobs 2 --out " + root + "/day3");
