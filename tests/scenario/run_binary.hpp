@@ -21,10 +21,10 @@ struct Result {
     std::string output;   // stdout and stderr together
 };
 
-// `env`: VAR=VALUE assignments for the command
-inline Result run_crushbox(const std::string& args, const std::string& env = "")
+// a shell command's exit status and its stdout and stderr together
+inline Result run_command(const std::string& command_line)
 {
-    const std::string command = env + (env.empty() ? "" : " ") + std::string(CRUSHBOX_BIN) + " " + args + " 2>&1";
+    const std::string command = command_line + " 2>&1";
     Result r;
     std::FILE* pipe = popen(command.c_str(), "r");
     char buffer[4096];
@@ -32,6 +32,12 @@ inline Result run_crushbox(const std::string& args, const std::string& env = "")
     const int raw = pclose(pipe);
     r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;   // -1: killed by a signal
     return r;
+}
+
+// `env`: VAR=VALUE assignments for the command
+inline Result run_crushbox(const std::string& args, const std::string& env = "")
+{
+    return run_command(env + (env.empty() ? "" : " ") + std::string(CRUSHBOX_BIN) + " " + args);
 }
 
 inline std::string source(const std::string& relative) { return std::string(CRUSHBOX_SOURCE_DIR) + "/" + relative; }

@@ -34,3 +34,54 @@ TEST_CASE("study tables: gather on each committed study rebuilds its tables, and
     // none yet is not a failure of the tables, but say so in the test's output
     if (studies == 0) std::printf("study tables: no study in studies/paper has runs yet\n");
 }
+
+namespace {
+
+std::string paper_tables(const std::string& studies)
+{
+    const Result r = run_command("python3 " + source("tools/paper_tables.py") + " " + studies);
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    return r.output;
+}
+
+} // namespace
+
+// tests/scenario/files/paper_study: two beds per shape and two second-pile runs, numbers made by hand;
+// the third flat run failed (exit status 3) and must not count.
+TEST_CASE("paper tables: means, bed-to-bed standard errors and the claims' verdicts of a hand-made study")
+{
+    const std::string t = paper_tables(source("tests/scenario/files/paper_study"));
+    CAPTURE(t);
+    // flat totals 100 and 110 kN/m: mean 105, sample std 7.07, se 7.07 / sqrt(2) = 5.0; 105 / 52.5 = 2.00
+    CHECK(t.find("| flat | soft | 2 | 92.5 ± 2.5 (45) | 12.5 ± 2.5 (7.5) | 0.0 ± 0.0 (-) | 105.0 ± 5.0 (52.5) | 2.00 | 5,100 ± 100 |") != std::string::npos);
+    // flat - open = 40 kN/m over hypot(5, 5) = 7.07: +5.7 se
+    CHECK(t.find("| total resistance: flat > open | holds (+5.7 se, n = 2) | not run |") != std::string::npos);
+    // open - triangular = 65 - 70 = -5 over hypot(5, 6) = 7.81: -0.6 se
+    CHECK(t.find("| total resistance: open > triangular | not resolved (-0.6 se, n = 2) |") != std::string::npos);
+    // crushes open 1,700 +- 100 against triangular 4,200 +- 200: -2,500 / 223.6 = -11.2 se
+    CHECK(t.find("| crushing: open > triangular | reversed (-11.2 se, n = 2) |") != std::string::npos);
+    // second pile, bed by bed: tip 70 - 40 and 90 - 50 kN/m, mean 35, se 5: +7.0 se
+    CHECK(t.find("| second pile's tip resistance above the first's | holds (+7.0 se, n = 2) |") != std::string::npos);
+    // crushes 1,900 - 2,000 and 1,950 - 2,100: mean -125, se 25: -5.0 se
+    CHECK(t.find("| second pile crushes more than the first | reversed (-5.0 se, n = 2) |") != std::string::npos);
+    // tip ratios 1.7 and 1.9: 1.80 +- 0.10, 1.80 / 1.78 = 1.01; driven 50 and 54 cm: 52.0 +- 2.0, 52 / 52.4 = 0.99
+    CHECK(t.find("| soft | 2 | 1.80 ± 0.10 (x1.01 of the paper) | 1.00 ± 0.10 (x0.30 of the paper) | 1.63 ± 0.05 | "
+                 "52.0 ± 2.0 (x0.99 of the paper) |") != std::string::npos);
+    // one bed has no standard error: the claim is not resolved, with the difference
+    const std::string one = fresh_dir("paper_tables_one_bed_" + std::to_string(getpid()));
+    fs::create_directories(one + "/shapes_soft");
+    const std::string two = read_text(source("tests/scenario/files/paper_study/shapes_soft/sweep.csv"));
+    write_file(one + "/shapes_soft/sweep.csv", two.substr(0, two.find("\n3,") + 1));
+    const std::string t1 = paper_tables(one);
+    CAPTURE(t1);
+    CHECK(t1.find("| total resistance: flat > open | not resolved (1 bed: +40.0 kN/m) |") != std::string::npos);
+    CHECK(t1.find("| second pile: second | soft | 0 | not run |") != std::string::npos);
+}
+
+TEST_CASE("paper tables: docs/reproduction.md shows the comparison of the committed studies")
+{
+    const std::string doc = read_text(source("docs/reproduction.md"));
+    const std::string t = paper_tables(source("studies/paper"));
+    CHECK(doc.find("<!-- paper tables -->\n" + t + "<!-- end of paper tables -->\n") != std::string::npos);
+}

@@ -1,0 +1,253 @@
+#!/usr/bin/env python3
+"""docs/reproduction.md's comparison with the paper, from the studies in studies/paper/ (docs/sweeps.md,
+"Studies"): Table 1 per method and pile (mean +- bed-to-bed standard error, n beds, and the ratio to the
+paper), the paper's claims one by one at two standard errors, the second pile's ratios, the particle
+count against depth and the discs per generation. It reads what `crushbox gather` writes in each study
+folder (sweep.csv: one row per run; groups.csv: mean and standard error per group; depth_profiles.csv:
+the curves against depth) and prints Markdown. tools/study_tables.sh puts it between the markers
+<!-- paper tables --> and <!-- end of paper tables --> of docs/reproduction.md, and a test
+(tests/scenario/test_study_tables.cpp) checks that what is there is what this prints.
+
+    tools/paper_tables.py [STUDIES_DIR]       (default studies/paper)
+
+A claim "holds" when the difference of the two means is over two standard errors of the difference
+(the two groups' standard errors in quadrature; for the second pile, the standard error of the per-bed
+ratio or difference, the two piles being driven in the same bed), "reversed" when it is under minus two,
+"not resolved" otherwise, and "not resolved (1 bed)" when a group has a single bed and so no error.
+"""
+import csv
+import math
+import os
+import sys
+
+# Lobo-Guerrero & Vallejo (2007), Table 1: kN per m of thickness at 45 cm, and the maximum generation
+# of fragments (section 6); the second pile's values and its driven length from section 6.2.
+PAPER = {
+    "flat": {"tip": 45.0, "outer": 7.5, "inner": None, "total": 52.5, "generation": 5},
+    "open": {"tip": 8.0, "outer": 10.0, "inner": 19.0, "total": 37.0, "generation": 4},
+    "triangular": {"tip": 29.0, "outer": 6.0, "inner": None, "total": 35.0, "generation": 4},
+    "second": {"tip": 80.0, "outer": 25.0, "inner": None, "total": 105.0, "generation": 5},
+}
+PAPER_TIP_RATIO, PAPER_SHAFT_RATIO, PAPER_DRIVEN_CM = 1.78, 3.33, 52.4
+SHAPES = ["flat", "open", "triangular"]
+METHODS = ["soft", "box2d"]
+FORCES = [("tip", "final_tip_N"), ("outer", "final_outer_shaft_N"), ("inner", "final_inner_shaft_N"),
+          ("total", "final_total_N")]
+DEPTHS_CM = list(range(0, 50, 5))
+
+
+def statistics(values):
+    """mean, standard error (nan below two values) and count: as crushbox gather's (src/sweep/statistics.cpp)"""
+    n = len(values)
+    if n == 0:
+        return math.nan, math.nan, 0
+    mean = sum(values) / n
+    if n < 2:
+        return mean, math.nan, n
+    std = math.sqrt(sum((v - mean) ** 2 for v in values) / (n - 1))
+    return mean, std / math.sqrt(n), n
+
+
+def finished_runs(folder):
+    """the rows of sweep.csv whose run finished (exit status 0), or [] without a study there"""
+    path = os.path.join(folder, "sweep.csv")
+    if not os.path.exists(path):
+        return []
+    return [r for r in csv.DictReader(open(path)) if r["exit_status"] == "0"]
+
+
+def values(runs, column):
+    return [float(r[column]) for r in runs if r.get(column, "") != ""]
+
+
+def kn(mean_se_n, paper=None):
+    """'102.3 ± 4.1 (52.5)' in kN/m from N/m"""
+    mean, se, n = mean_se_n
+    if n == 0:
+        return "-"
+    text = f"{mean / 1000:.1f}" + (f" ± {se / 1000:.1f}" if math.isfinite(se) else "")
+    return text + (f" ({paper:g})" if paper is not None else " (-)")
+
+
+def count(mean_se_n):
+    mean, se, n = mean_se_n
+    if n == 0:
+        return "-"
+    return f"{mean:,.0f}" + (f" ± {se:,.0f}" if math.isfinite(se) else "")
+
+
+def difference(diff, column):
+    return f"{diff / 1000:+.1f} kN/m" if column.endswith("_N") else f"{diff:+,.0f}"
+
+
+def verdict(diff, se, n, column):
+    if n == 0:
+        return "not run"
+    beds = f"n = {n}"
+    if not math.isfinite(se) or se == 0:
+        return f"not resolved (1 bed: {difference(diff, column)})" if n == 1 else f"not resolved ({beds}, no spread)"
+    z = diff / se
+    if z > 2:
+        return f"holds ({z:+.1f} se, {beds})"
+    if z < -2:
+        return f"reversed ({z:+.1f} se, {beds})"
+    return f"not resolved ({z:+.1f} se, {beds})"
+
+
+def unpaired(a_runs, b_runs, column):
+    a, b = statistics(values(a_runs, column)), statistics(values(b_runs, column))
+    n = min(a[2], b[2])
+    if n == 0:
+        return verdict(0, math.nan, 0, column)
+    if a[2] < 2 or b[2] < 2:
+        return verdict(a[0] - b[0], math.nan, 1, column)
+    return verdict(a[0] - b[0], math.hypot(a[1], b[1]), n, column)
+
+
+def paired(runs, column_a, column_b):
+    """a claim on the second pile against the first, bed by bed"""
+    d = [float(r[column_a]) - float(r[column_b]) for r in runs if r.get(column_a, "") and r.get(column_b, "")]
+    mean, se, n = statistics(d)
+    return verdict(mean, se, n, column_b)
+
+
+def by_shape(runs):
+    return {s: [r for r in runs if r.get("piles.0.shape") == s] for s in SHAPES}
+
+
+def table1(studies):
+    out = ["| pile | method | n | tip (paper) | outer shaft (paper) | inner shaft (paper) | total (paper) | "
+           "total / paper | crushed | max generation (paper) | particles at the end | wall time s |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for method in METHODS:
+        shapes = by_shape(finished_runs(studies[("shapes", method)]))
+        second = finished_runs(studies[("second_pile", method)])
+        rows = [(f"{s}", s, shapes[s], "") for s in SHAPES]
+        rows += [("second pile: first", "flat", second, ""), ("second pile: second", "second", second, "second.")]
+        for label, paper_key, runs, prefix in rows:
+            paper = PAPER[paper_key]
+            if not runs:
+                out.append(f"| {label} | {method} | 0 | not run | | | | | | | | |")
+                continue
+            cells = [kn(statistics(values(runs, prefix + col)), paper[key]) for key, col in FORCES]
+            total = statistics(values(runs, prefix + "final_total_N"))
+            ratio = f"{total[0] / 1000 / paper['total']:.2f}"
+            gens = values(runs, prefix + "max_generation") or [math.nan]
+            generation = (f"{min(gens):.0f}" if min(gens) == max(gens) else f"{min(gens):.0f}-{max(gens):.0f}")
+            # a second pile's run drives both piles: its wall time is on the second's row
+            wall = "" if label == "second pile: first" else count(statistics(values(runs, "wall_s")))
+            out.append(f"| {label} | {method} | {len(runs)} | " + " | ".join(cells) + f" | {ratio} | "
+                       f"{count(statistics(values(runs, prefix + 'crushed')))} | {generation} ({paper['generation']}) | "
+                       f"{count(statistics(values(runs, prefix + 'particles_end')))} | {wall} |")
+    return out
+
+
+def claims(studies):
+    out = ["| claim | " + " | ".join(METHODS) + " |", "|---|" + "---|" * len(METHODS)]
+    rows = [("total resistance: flat > open", "shapes", ("flat", "open", "final_total_N")),
+            ("total resistance: open > triangular", "shapes", ("open", "triangular", "final_total_N")),
+            ("total resistance: flat > triangular", "shapes", ("flat", "triangular", "final_total_N")),
+            ("crushing: flat > open", "shapes", ("flat", "open", "crushed")),
+            ("crushing: open > triangular", "shapes", ("open", "triangular", "crushed")),
+            ("crushing: flat > triangular", "shapes", ("flat", "triangular", "crushed")),
+            ("second pile's tip resistance above the first's", "second_pile", ("second.final_tip_N", "final_tip_N")),
+            ("second pile's shaft resistance above the first's", "second_pile",
+             ("second.final_outer_shaft_N", "final_outer_shaft_N")),
+            ("second pile crushes more than the first", "second_pile", ("second.crushed", "crushed"))]
+    for text, kind, args in rows:
+        cells = []
+        for method in METHODS:
+            runs = finished_runs(studies[(kind, method)])
+            if kind == "shapes":
+                shapes = by_shape(runs)
+                cells.append(unpaired(shapes[args[0]], shapes[args[1]], args[2]))
+            else:
+                cells.append(paired(runs, *args))
+        out.append(f"| {text} | " + " | ".join(cells) + " |")
+    return out
+
+
+def second_pile(studies):
+    out = ["| method | n | tip ratio (paper 1.78) | shaft ratio (paper 3.33) | total ratio | "
+           "driven length cm (paper 52.4) | ground heave beside the second, mm |",
+           "|---|---|---|---|---|---|---|"]
+    for method in METHODS:
+        runs = finished_runs(studies[("second_pile", method)])
+        if not runs:
+            out.append(f"| {method} | 0 | not run | | | | |")
+            continue
+
+        def cell(column, scale=1.0, paper=None, digits=2):
+            mean, se, n = statistics([scale * v for v in values(runs, column)])
+            if n == 0:
+                return "-"
+            text = f"{mean:.{digits}f}" + (f" ± {se:.{digits}f}" if math.isfinite(se) else "")
+            return text + (f" (x{mean / paper:.2f} of the paper)" if paper else "")
+        out.append(f"| {method} | {len(runs)} | {cell('second.tip_ratio', paper=PAPER_TIP_RATIO)} | "
+                   f"{cell('second.outer_shaft_ratio', paper=PAPER_SHAFT_RATIO)} | {cell('second.total_ratio')} | "
+                   f"{cell('second.depth_m', 100, PAPER_DRIVEN_CM, 1)} | {cell('second.ground_heave_m', 1000, None, 1)} |")
+    return out
+
+
+def particles_against_depth(studies):
+    out = ["| method | pile | n | " + " | ".join(f"{d} cm" for d in DEPTHS_CM) + " |",
+           "|---|---|---|" + "---|" * len(DEPTHS_CM)]
+    for method in METHODS:
+        path = os.path.join(studies[("shapes", method)], "depth_profiles.csv")
+        if not os.path.exists(path):
+            continue
+        curve = {}
+        for r in csv.DictReader(open(path)):
+            if r["column"] == "particles":
+                curve[(r["group"], round(float(r["depth_m"]) * 100, 3))] = (float(r["mean"]), int(r["count"]))
+        for s in SHAPES:
+            # a depth's row is the first at or past it (series rows are 1 mm apart)
+            cells, n = [], 0
+            for d in DEPTHS_CM:
+                at = sorted(k[1] for k in curve if k[0] == s and k[1] >= d - 1e-3)
+                if not at:
+                    cells.append("")
+                    continue
+                mean, c = curve[(s, at[0])]
+                n = max(n, c)
+                cells.append(f"{mean:,.0f}")
+            if n:
+                out.append(f"| {method} | {s} | {n} | " + " | ".join(cells) + " |")
+    return out
+
+
+def generations(studies):
+    out = ["| method | pile | n | discs per generation at the end (0, 1, 2, ...) | fines kg/m |", "|---|---|---|---|---|"]
+    for method in METHODS:
+        shapes = by_shape(finished_runs(studies[("shapes", method)]))
+        for s in SHAPES:
+            runs = shapes[s]
+            if not runs:
+                continue
+            columns = sorted((c for c in runs[0] if c.startswith("generation_counts.")), key=lambda c: int(c.split(".")[1]))
+            per = [statistics(values(runs, c))[0] for c in columns]
+            fines = statistics(values(runs, "fines_kg"))
+            out.append(f"| {method} | {s} | {len(runs)} | " + ", ".join(f"{v:,.0f}" for v in per) +
+                       f" | {fines[0]:.2f}" + (f" ± {fines[1]:.2f}" if math.isfinite(fines[1]) else "") + " |")
+    return out
+
+
+def main():
+    root = sys.argv[1] if len(sys.argv) > 1 else "studies/paper"
+    studies = {(kind, method): os.path.join(root, f"{kind}_{method}") for kind in ["shapes", "second_pile"] for method in METHODS}
+    lines = ["Forces in kN per m of thickness, each run's mean over its last 3 cm of drive (`output.final_average`); "
+             "each cell the mean over the beds ± the bed-to-bed standard error (none with one bed), n beds; "
+             "the paper's value in brackets; wall time: seconds per run on one core of the machine that ran it.",
+             "", "### Table 1", ""]
+    lines += table1(studies)
+    lines += ["", "### The paper's claims at two standard errors", ""] + claims(studies)
+    lines += ["", "### The second pile against the first, bed by bed", ""] + second_pile(studies)
+    lines += ["", "### Particles against depth (the paper's Figs. 5 and 12)", "",
+              "Mean over the beds of the particle count when the tip reached each depth (series.csv).", ""]
+    lines += particles_against_depth(studies)
+    lines += ["", "### Discs per generation at the end, and the fines", "",
+              "Means over the beds; generation 0 are the bed's discs (summary.yaml).", ""] + generations(studies)
+    print("\n".join(lines))
+
+
+main()
