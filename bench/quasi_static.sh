@@ -12,8 +12,8 @@
 #
 # dampings: localX is PFC's local damping X (solver.damping, soft only); dashpot is local damping 0
 # with a normal dashpot of 0.2 of critical (solver.viscous_damping, the law the LAMMPS bench
-# matches). box2d has neither: its rows say "box2d". Scenarios: scenarios/flat_tip.yaml (box2d, its
-# fixed 1.25e-5 s step) and scenarios/soft/flat_tip.yaml (soft, its fixed 2e-6 s step), the pile at
+# matches). box2d has neither: its rows say "box2d". Scenarios: scenarios/flat_tip.yaml (box2d, at a
+# fixed 1.25e-5 s step and 8/3 iterations) and scenarios/soft/flat_tip.yaml (soft, its fixed 2e-6 s step), the pile at
 # piles.0.speed; soft's fragments pinned at 0.9 mm and up (below). Run from the repository root after
 # `make build`.
 set -euo pipefail
@@ -46,7 +46,8 @@ for bed in $beds; do
       case "$method/$damping" in
         soft/local*) extra=(--set solver.damping="${damping#local}" --set solver.viscous_damping=0) ;;
         soft/dashpot) extra=(--set solver.damping=0 --set solver.viscous_damping=0.2) ;;
-        box2d/*) damping=box2d ;;
+        # box2d: the chart's rows' step and iterations, whatever the scenario file says now
+        box2d/*) damping=box2d; extra=(--set solver.time_step=1.25e-5 --set solver.velocity_iterations=8 --set solver.position_iterations=3) ;;
       esac
       # soft: the fragments of the chart's rows, whatever the scenario file says now (0.9 mm and up, each
       # with its own inertia; the paper scenarios have since kept them to the fifth generation)

@@ -1,10 +1,11 @@
 # Paper section 5: a flat closed-tip pile, 3 cm wide, driven 45 cm into the compacted bed.
 # Make the bed first: crushbox run scenarios/paper_bed.yaml
 name: flat_tip
-# dt 1.25e-5 s, not the default 1e-4: Box2D's rigid contacts stiffen as m / dt^2, and at 1e-4 the
-# light fragments under this pile overlap past solver.max_overlap before 45 cm (README, limitations).
-solver: {method: box2d, time_step: 1.25e-5}
+# dt 1.5625e-6 s and 30/10 iterations: where box2d's crush count and resistance stop changing with
+# the step (docs/speed-accuracy.md: halving it moves them 3.3 % and 3.7 %); at coarser steps a rigid
+# contact's force, and so the crushing, depends on the step. About 3 minutes per cm on one core.
+solver: {method: box2d, time_step: 1.5625e-6, velocity_iterations: 30, position_iterations: 10}
 sample: {bed: beds/paper.bed}
-# the pile: 1e-5 m per step at 1.25e-5 s, 0.8 m/s, a dynamic drive (docs/pile-speed.md)
+# the pile: 1.25e-6 m per step at 1.5625e-6 s, 0.8 m/s, a dynamic drive (docs/pile-speed.md)
 piles:
-  - {name: flat, shape: flat, width: 0.03, x: 0.20, depth: 0.45, advance_per_step: 1.0e-5}
+  - {name: flat, shape: flat, width: 0.03, x: 0.20, depth: 0.45, advance_per_step: 1.25e-6}

@@ -65,8 +65,11 @@ multirate-packed-not-copied-back|src/physics/soft_multirate.cpp|            cont
 pile-crushing-ignores-strength|src/physics/pile_crushing.cpp|        if (!(sigma_t > sigma_max)) continue;\n||^pile crushing
 fragments-kept-inside-pile|src/physics/breakage_pass.cpp|            if (in_pile) {|            if (false && in_pile) {|^breakage pass|^brazilian
 study-takes-other-settings|src/sweep/study.cpp|        if (!why.empty()) {|        if (false) {|^study:
-study-keeps-other-settings|src/sweep/study.cpp|        if (recorded_finished(kept) && settings_difference(settings_of_run(kept), made).empty()) continue;|        if (recorded_finished(kept)) continue;|^study:
+study-keeps-other-settings|src/sweep/study.cpp|        if (recorded_finished(kept) && settings_difference(settings_of_run_folder(kept.string()), made).empty()) continue;|        if (recorded_finished(kept)) continue;|^study:
 study-adds-other-settings|src/sweep/study.cpp|settings_difference(made, wanted); !why.empty()) {|settings_difference(made, wanted); false) {|^study:
+sweep-keeps-stale-runs|src/sweep/stale_runs.cpp|        if (why.empty()) continue;|        continue;|^study:
+paper-tables-half-threshold|tools/paper_tables.py|    if z < -2:|    if z < -0.5:|^paper tables
+paper-tables-summed-errors|tools/paper_tables.py|math.hypot(a[1], b[1])|a[1] + b[1]|^paper tables
 EOF
 )
 

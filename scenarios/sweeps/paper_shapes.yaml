@@ -2,7 +2,8 @@
 # resistance than the open one, the open more than the triangular. One bed answers nothing (on two
 # beds flat and open swap places), so: 8 beds (seeds) x the three shapes = 24 drives, each bed made
 # once by paper_bed.yaml and driven into by the three piles of flat_tip.yaml's settings.
-# Hours on one machine (8 beds of 6,500 discs, 24 drives of 45 cm); minutes on a cluster:
+# Days on one machine (8 beds of 6,500 discs, 24 drives of 45 cm at box2d's converged step, hours
+# each); hours on a cluster:
 #   crushbox sweep scenarios/sweeps/paper_shapes.yaml --slurm --slurm-option=--time=12:00:00
 # or locally (one run per core): crushbox sweep scenarios/sweeps/paper_shapes.yaml
 # Then runs/paper_shapes/groups.csv and sweep.md hold mean ± standard error per shape.

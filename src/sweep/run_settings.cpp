@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 #include <vector>
 
@@ -44,6 +45,14 @@ RunSettings settings_of_run_yaml(const std::string& text)
         if (line.rfind(physics_revision_prefix, 0) == 0) s.physics_revision = std::atoi(line.c_str() + std::string(physics_revision_prefix).size());
     s.scenario = scenario_lines(text);
     return s;
+}
+
+RunSettings settings_of_run_folder(const std::string& dir)
+{
+    std::ifstream in(dir + "/run.yaml", std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return settings_of_run_yaml(text.str());
 }
 
 RunSettings settings_of_job(const SweepJob& job)

@@ -17,6 +17,10 @@ struct RunSettings {
 // the settings of a run.yaml's text
 RunSettings settings_of_run_yaml(const std::string& text);
 
+// the settings of the run in folder `dir`, from its run.yaml (none there: revision 0 and no lines,
+// which match no build)
+RunSettings settings_of_run_folder(const std::string& dir);
+
 // the settings `job` would run at with this build: its scenario and --set values resolved
 RunSettings settings_of_job(const SweepJob& job);
 

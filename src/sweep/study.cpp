@@ -2,8 +2,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "files/atomic_file.hpp"
 #include "model/input_error.hpp"
@@ -37,15 +35,6 @@ bool recorded_finished(const fs::path& dir)
     return fs::is_directory(dir) && run_state(dir.string()) == RunState::finished && read_exit_status(dir.string()) == "0";
 }
 
-// a run folder's settings (none without its run.yaml: revision 0, no lines, which match no build)
-RunSettings settings_of_run(const fs::path& dir)
-{
-    std::ifstream in(dir / "run.yaml", std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return settings_of_run_yaml(text.str());
-}
-
 std::string relative_to(const std::string& path, const fs::path& folder)
 {
     return path.empty() ? path : fs::relative(fs::absolute(path), fs::absolute(folder)).lexically_normal().string();
@@ -62,7 +51,7 @@ int take_from_study(const std::string& study_dir, const SweepTable& beds, const 
         const fs::path kept = fs::path(study_dir) / job.folder, here = job.dir;
         if (!recorded_finished(kept)) continue;
         if (fs::is_directory(here) && run_state(here.string()) != RunState::fresh) continue;   // its own, finished or to resume
-        const std::string why = settings_difference(settings_of_run(kept), settings_of_job(job));
+        const std::string why = settings_difference(settings_of_run_folder(kept.string()), settings_of_job(job));
         if (!why.empty()) {
             if (!quiet)
                 std::fprintf(stderr, "crushbox: sweep: the study's %s was made at other settings (%s): it runs again, and replaces the study's\n",
@@ -124,7 +113,7 @@ int add_to_study(const std::string& study_dir, const SweepSpec& spec, const Swee
         if (job.is_bed) continue;
         const fs::path here = job.dir, kept = study / job.folder;
         if (!recorded_finished(here)) continue;
-        const RunSettings made = settings_of_run(here);
+        const RunSettings made = settings_of_run_folder(here.string());
         RunSettings wanted;
         try {
             wanted = settings_of_job(job);
@@ -138,7 +127,7 @@ int add_to_study(const std::string& study_dir, const SweepSpec& spec, const Swee
                                why + "): not added to the study " + study_dir);
             continue;
         }
-        if (recorded_finished(kept) && settings_difference(settings_of_run(kept), made).empty()) continue;
+        if (recorded_finished(kept) && settings_difference(settings_of_run_folder(kept.string()), made).empty()) continue;
         copy_run(here, kept);
         ++added;
     }

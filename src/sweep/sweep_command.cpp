@@ -7,6 +7,7 @@
 #include "files/atomic_file.hpp"
 #include "model/input_error.hpp"
 #include "sweep/gather.hpp"
+#include "sweep/stale_runs.hpp"
 #include "sweep/sweep_grid.hpp"
 #include "sweep/sweep_jobs.hpp"
 #include "sweep/sweep_local.hpp"
@@ -121,7 +122,9 @@ int sweep_command(const SweepOptions& options)
     write_file_atomically((dir / "sweep.yaml").string(), "# written by crushbox sweep " + options.file +
                                                              "; crushbox gather reads it\n" + sweep_to_yaml(copy));
 
-    // runs a study already holds are not run again (their beds neither, unless another run needs one)
+    // the folder's own runs made at other settings run again; runs a study already holds are not run
+    // again (their beds neither, unless another run needs one)
+    (void)set_aside_stale_runs(beds, runs, paths, options.quiet);
     if (!copy.study.empty()) (void)study_runs(copy.study, runs);   // a study of this grid, or none yet
     const int from_study = copy.study.empty() ? 0 : take_from_study(copy.study, beds, runs, paths, options.quiet);
     if (from_study > 0 && !options.quiet)

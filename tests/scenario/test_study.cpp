@@ -145,6 +145,21 @@ TEST_CASE("study: runs accumulate in the study across sweep folders, a held run 
     CHECK(orphan.status == 0);
     CHECK(orphan.output.find("cannot read the sweep's scenario " + root + "/gone.yaml") != std::string::npos);
 
+    // a sweep folder's own finished run made at other settings is not counted done: the sweep sets it
+    // aside in stale/ and runs it again, and the study gets the new run
+    const Result rerun = run_crushbox("sweep " + sweep_file(root, "1, 2") + " --jobs 2 --out " + root + "/day2b");
+    INFO(rerun.output);
+    REQUIRE(rerun.status == 0);
+    CHECK(rerun.output.find(root + "/day2b/" + flat1 + " was made at other settings (physics revision 0, this build's") !=
+          std::string::npos);
+    CHECK(read_text(root + "/day2b/stale/" + flat1 + "/run.yaml").find("# physics revision 0") != std::string::npos);
+    CHECK(read_text(root + "/day2b/" + flat1 + "/run.yaml").find("# physics revision 0") == std::string::npos);
+    CHECK(fs::exists(root + "/day2b/" + flat1 + "/particles_final.csv"));   // run again, not taken
+    CHECK(rerun.output.find("study " + study + ": 1 runs added, 4 of 4 finished") != std::string::npos);
+    CHECK(number_after(read_text(study + "/" + flat1 + "/summary.yaml"), " final_total_N: ") == a);
+    // the runs at the sweep's settings stay where they are
+    CHECK_FALSE(fs::exists(root + "/day2b/stale/" + tri1));
+
     // a sweep of another grid cannot feed this study
     const Result other = run_crushbox("sweep " + sweep_file(root, "3", "  piles.0.width: [0.016]\n") + " --jobs 2 --out " + root + "/day3");
     CHECK(other.status == 2);

@@ -1,0 +1,33 @@
+#include "sweep/stale_runs.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "sweep/run_settings.hpp"
+#include "sweep/sweep_run_state.hpp"
+
+namespace crushbox {
+
+namespace fs = std::filesystem;
+
+int set_aside_stale_runs(const SweepTable& beds, const SweepTable& runs, const SweepPaths& paths, bool quiet)
+{
+    int moved = 0;
+    for (const SweepJob& job : sweep_jobs(beds, runs, paths)) {
+        if (job.is_bed || !fs::is_directory(job.dir) || run_state(job.dir) == RunState::fresh) continue;
+        const std::string why = settings_difference(settings_of_run_folder(job.dir), settings_of_job(job));
+        if (why.empty()) continue;
+        const fs::path aside = fs::path(paths.sweep_dir) / stale_folder;
+        fs::create_directories(aside);
+        fs::path to = aside / job.folder;
+        for (int n = 2; fs::exists(to); ++n) to = aside / (job.folder + "." + std::to_string(n));
+        fs::rename(job.dir, to);
+        if (!quiet)
+            std::fprintf(stderr, "crushbox: sweep: %s was made at other settings (%s): set aside in %s; it runs again\n",
+                         job.dir.c_str(), why.c_str(), to.string().c_str());
+        ++moved;
+    }
+    return moved;
+}
+
+} // namespace crushbox

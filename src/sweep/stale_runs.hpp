@@ -1,0 +1,22 @@
+#pragma once
+// A sweep folder's own runs made at other settings than the sweep's with this build (run_settings.hpp:
+// a scenario file edited since, a --set changed in the sweep file, another physics revision): a
+// finished or half-done drive of that kind is not the sweep's answer, so it is set aside and run again.
+#include <string>
+
+#include "sweep/sweep_jobs.hpp"
+#include "sweep/sweep_table.hpp"
+
+namespace crushbox {
+
+// the folder inside a sweep folder that set-aside runs are moved to (stale/<run folder>, then
+// stale/<run folder>.2, ...)
+constexpr const char* stale_folder = "stale";
+
+// Moves each drive of the sweep whose folder holds a finished run or a checkpoint made at other
+// settings into the sweep folder's stale/, so that the sweep runs it afresh; a line on stderr names it
+// and the first difference unless `quiet`. Bed runs are left as they are (a drive's settings do not
+// include its bed's). Returns how many were moved.
+int set_aside_stale_runs(const SweepTable& beds, const SweepTable& runs, const SweepPaths& paths, bool quiet);
+
+} // namespace crushbox
