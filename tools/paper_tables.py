@@ -232,6 +232,20 @@ def generations(studies):
     return out
 
 
+def charts(root, studies):
+    """links, from docs/, to the charts against depth that `crushbox gather` drew in each study"""
+    out = []
+    names = [("depth_tip_N", "tip resistance"), ("depth_outer_shaft_N", "outer shaft resistance"),
+             ("depth_particles", "particles")]
+    for (kind, method), folder in studies.items():
+        for chart, what in names:
+            if os.path.exists(os.path.join(folder, "charts", chart + ".png")):
+                link = "/".join(["..", "studies", os.path.basename(os.path.abspath(root)), os.path.basename(folder), "charts",
+                                 chart + ".png"])
+                out += [f"![{os.path.basename(folder)}: {what} against depth]({link})", ""]
+    return out
+
+
 def main():
     root = sys.argv[1] if len(sys.argv) > 1 else "studies/paper"
     studies = {(kind, method): os.path.join(root, f"{kind}_{method}") for kind in ["shapes", "second_pile"] for method in METHODS}
@@ -247,6 +261,13 @@ def main():
     lines += particles_against_depth(studies)
     lines += ["", "### Discs per generation at the end, and the fines", "",
               "Means over the beds; generation 0 are the bed's discs (summary.yaml).", ""] + generations(studies)
+    drawn = charts(root, studies)
+    if drawn:
+        lines += ["", "### Against depth, across beds", "",
+                  "Each study's curves as `crushbox gather` draws them: the mean over the beds of each group (each shape; "
+                  "for the second pile, the first pile under the group's name and the second as \"/ second\"), with a band "
+                  "of two standard errors once a group has two beds: the paper's Figs. 7 and 8 (resistance) and 5 and 12 "
+                  "(particles).", ""] + drawn[:-1]
     print("\n".join(lines))
 
 

@@ -13,11 +13,11 @@ namespace crushbox {
 
 namespace {
 
-constexpr double depth_key_m = 1e-6;   // rows of different runs at the same depth to this
+constexpr double keys_per_m = 1e6;   // rows of different runs at the same depth to 1e-6 m
 
 } // namespace
 
-std::map<long long, std::vector<double>> first_pile_rows(const std::string& series_csv)
+std::vector<PileRows> pile_rows(const std::string& series_csv)
 {
     std::ifstream in(series_csv);
     if (!in) throw std::runtime_error("cannot read " + series_csv);
@@ -32,18 +32,16 @@ std::map<long long, std::vector<double>> first_pile_rows(const std::string& seri
     const std::size_t pile = column("pile"), depth = column("depth_m");
     std::vector<std::size_t> wanted;
     for (const std::string& c : profile_columns) wanted.push_back(column(c));
-    std::map<long long, std::vector<double>> rows;
-    std::string first;
+    std::vector<PileRows> piles;
     while (std::getline(in, line)) {
         const std::vector<std::string> cells = split_csv_line(line);
         if (cells.size() != header.size()) continue;   // a last line cut short
-        if (first.empty()) first = cells[pile];
-        if (cells[pile] != first) break;                // the first pile's rows only
+        if (piles.empty() || piles.back().pile != cells[pile]) piles.push_back({cells[pile], {}});
         std::vector<double> values;
         for (std::size_t c : wanted) values.push_back(std::atof(cells[c].c_str()));
-        rows[std::llround(std::atof(cells[depth].c_str()) / depth_key_m)] = values;
+        piles.back().rows[std::llround(std::atof(cells[depth].c_str()) * keys_per_m)] = values;
     }
-    return rows;
+    return piles;
 }
 
 DepthProfile depth_profile(const std::string& group, const std::vector<std::map<long long, std::vector<double>>>& runs)
@@ -55,7 +53,7 @@ DepthProfile depth_profile(const std::string& group, const std::vector<std::map<
     for (const auto& run : runs)
         for (const auto& [key, values] : run) depths.insert(key);
     for (long long key : depths) {
-        p.depth_m.push_back(double(key) * depth_key_m);
+        p.depth_m.push_back(double(key) / keys_per_m);   // 0.014, not 0.013999999999999999
         for (std::size_t c = 0; c < profile_columns.size(); ++c) {
             std::vector<double> values;
             for (const auto& run : runs)

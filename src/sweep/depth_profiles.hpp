@@ -1,7 +1,7 @@
 #pragma once
 // A sweep's or study's curves against depth, across beds (docs/sweeps.md, depth_profiles.csv): for
-// each group, at each depth of series.csv, the mean and standard error over the group's finished
-// runs of the first pile's tip, outer shaft and total resistance and of the particle count (the
+// each group and pile, at each depth of series.csv, the mean and standard error over the group's
+// finished runs of the pile's tip, outer shaft and total resistance and of the particle count (the
 // paper's Figs. 5, 7, 8 and 12, with their bed-to-bed uncertainty).
 //
 // A run's series rows fall at the same depths whatever the bed (every output.series_every of
@@ -19,16 +19,22 @@ namespace crushbox {
 inline const std::vector<std::string> profile_columns = {"tip_N", "outer_shaft_N", "total_N", "particles"};
 
 struct DepthProfile {
-    std::string group;                                  // the group's label ("flat", "all runs")
+    std::string group;                                  // the group's label ("flat", "all runs", "all runs / second")
     std::vector<double> depth_m;                        // increasing
     std::map<std::string, std::vector<Statistics>> at;  // column -> statistics at each depth
 };
 
-// One run's first-pile rows: depth -> column values (profile_columns order). Throws
-// std::runtime_error when series.csv cannot be read or lacks a column.
-std::map<long long, std::vector<double>> first_pile_rows(const std::string& series_csv);
+// one pile's rows of a run: depth -> column values (profile_columns order)
+struct PileRows {
+    std::string pile;
+    std::map<long long, std::vector<double>> rows;
+};
 
-// The group's profile over its runs' rows (first_pile_rows of each).
+// One run's rows, pile by pile in the order series.csv has them (each pile's rows follow the one
+// before's). Throws std::runtime_error when series.csv cannot be read or lacks a column.
+std::vector<PileRows> pile_rows(const std::string& series_csv);
+
+// The profile of a group (or of one of its piles) over its runs' rows (pile_rows of each).
 DepthProfile depth_profile(const std::string& group, const std::vector<std::map<long long, std::vector<double>>>& runs);
 
 // depth_profiles.csv: group,depth_m,column,count,mean,stderr (stderr empty below 2 runs)

@@ -99,16 +99,29 @@ void write_depth_profiles(const fs::path& root, const std::vector<Group>& groups
 {
     std::vector<DepthProfile> profiles;
     for (const Group& g : groups) {
-        std::vector<std::map<long long, std::vector<double>>> runs;
+        // the piles in the order the runs drove them: the first under the group's label, each
+        // further one (the paper's second pile) as "<label> / <pile name>"
+        std::vector<std::string> names;
+        std::vector<std::vector<PileRows>> runs;
         for (const RunRecord* r : g.runs) {
             if (!r->finished) continue;
             try {
-                runs.push_back(first_pile_rows((root / r->row->folder / "series.csv").string()));
+                runs.push_back(pile_rows((root / r->row->folder / "series.csv").string()));
             } catch (const std::runtime_error& e) {
                 result.warnings.push_back(e.what());
+                continue;
             }
+            for (const PileRows& p : runs.back())
+                if (std::find(names.begin(), names.end(), p.pile) == names.end()) names.push_back(p.pile);
         }
-        profiles.push_back(depth_profile(g.label(), runs));
+        if (names.empty()) profiles.push_back(depth_profile(g.label(), {}));   // every column, no depth
+        for (std::size_t k = 0; k < names.size(); ++k) {
+            std::vector<std::map<long long, std::vector<double>>> rows;
+            for (const std::vector<PileRows>& run : runs)
+                for (const PileRows& p : run)
+                    if (p.pile == names[k]) rows.push_back(p.rows);
+            profiles.push_back(depth_profile(k == 0 ? g.label() : g.label() + " / " + names[k], rows));
+        }
     }
     write_file_atomically((root / "depth_profiles.csv").string(), depth_profiles_csv(profiles));
     const std::map<std::string, std::pair<std::string, std::string>> labels = {

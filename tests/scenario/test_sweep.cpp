@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "cairo/cairo_pictures.hpp"
+#include "model/number_format.hpp"
 #include "run/checkpoint.hpp"
 #include "run_binary.hpp"
 
@@ -318,4 +319,42 @@ TEST_CASE("sweep: SIGTERM stops the sweep and its runs (exit 143), and the same 
     CHECK(again.status == 0);
     CHECK(fs::exists(first + "/summary.yaml"));
     CHECK(fs::exists(out + "/piles.0.depth=0.025/summary.yaml"));
+}
+
+TEST_CASE("gather: a two-pile sweep's depth profiles hold each pile's curves, the second under its own label")
+{
+    const std::string dir = fresh_dir("sweep_two_piles_" + std::to_string(getpid()));
+    const std::string file = write_file(dir + "/two.yaml",
+                                        "sweep: two_piles\n"
+                                        "scenario: " + source("tests/scenario/files/state_two_piles.yaml") + "\n"
+                                        "grid:\n"
+                                        "  seed: [1, 2]\n"
+                                        "figures: [final_total_N, second.final_total_N]\n");
+    const Result r = run_crushbox("sweep " + file + " --jobs 2 --quiet --out " + dir + "/out");
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    const std::string profiles = read_text(dir + "/out/depth_profiles.csv");
+    // each pile's total at its deepest regular row that both runs reached (a pile's last row is where
+    // it stopped, which differs by bed): the mean of the two runs' series rows of that pile there
+    for (const std::string pile : {"first", "second"}) {
+        CAPTURE(pile);
+        std::vector<std::pair<double, double>> rows[2];   // depth, total_N of the pile's rows, per seed
+        for (int seed = 1; seed <= 2; ++seed) {
+            const Table s = read_csv(dir + "/out/seed=" + std::to_string(seed) + "/series.csv");
+            for (std::size_t k = 0; k < s.size(); ++k)
+                if (s.rows[k][0] == pile) rows[seed - 1].push_back({s.num(k, "depth_m"), s.num(k, "total_N")});
+        }
+        REQUIRE(rows[0].size() > 3);
+        REQUIRE(rows[1].size() > 3);
+        const std::size_t k = std::min(rows[0].size(), rows[1].size()) - 2;
+        REQUIRE(std::abs(rows[0][k].first - rows[1][k].first) < 1e-9);
+        const std::string label = pile == "first" ? "all runs" : "all runs / second";
+        const std::string key = "\n" + label + "," + crushbox::format_number(rows[0][k].first) + ",total_N,2,";
+        CAPTURE(key);
+        const std::size_t at = profiles.find(key);
+        REQUIRE(at != std::string::npos);
+        CHECK(std::atof(profiles.c_str() + at + key.size()) ==
+              doctest::Approx((rows[0][k].second + rows[1][k].second) / 2).epsilon(1e-12));
+    }
+    CHECK(crushbox::inspect_png(dir + "/out/charts/depth_tip_N.png").ok);
 }

@@ -1,5 +1,5 @@
 // A group's curves against depth across its runs (sweep/depth_profiles.hpp): series rows matched by
-// depth, the first pile's only, mean and standard error by hand.
+// depth, pile by pile, mean and standard error by hand.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -23,18 +23,25 @@ std::string series(const TempDir& dir, const std::string& name, const std::strin
 
 } // namespace
 
-TEST_CASE("depth profiles: rows matched by depth, the first pile's only, mean and standard error over the runs")
+TEST_CASE("depth profiles: rows matched by depth, each pile's apart, mean and standard error over the runs")
 {
     TempDir dir;
     // run a reaches 3 mm, run b 2 mm; b's second pile is not the profile's
-    const auto a = first_pile_rows(series(dir, "a.csv",
-                                          "p,1,0.1,0.001,0.5,10,1,0,11,100,0\n"
-                                          "p,2,0.2,0.002,0.5,20,2,0,22,110,1\n"
-                                          "p,3,0.3,0.003,0.5,30,3,0,33,120,2\n"));
-    const auto b = first_pile_rows(series(dir, "b.csv",
-                                          "p,1,0.1,0.0009999999999994458,0.5,14,1,0,15,104,0\n"
-                                          "p,2,0.2,0.002,0.5,26,2,0,28,116,1\n"
-                                          "q,9,0.9,0.003,0.4,999,9,0,999,999,9\n"));
+    const std::vector<PileRows> run_a = pile_rows(series(dir, "a.csv",
+                                                         "p,1,0.1,0.001,0.5,10,1,0,11,100,0\n"
+                                                         "p,2,0.2,0.002,0.5,20,2,0,22,110,1\n"
+                                                         "p,3,0.3,0.003,0.5,30,3,0,33,120,2\n"));
+    const std::vector<PileRows> run_b = pile_rows(series(dir, "b.csv",
+                                                         "p,1,0.1,0.0009999999999994458,0.5,14,1,0,15,104,0\n"
+                                                         "p,2,0.2,0.002,0.5,26,2,0,28,116,1\n"
+                                                         "q,9,0.9,0.003,0.4,999,9,0,999,999,9\n"));
+    REQUIRE(run_a.size() == 1);
+    REQUIRE(run_b.size() == 2);
+    CHECK(run_b[1].pile == "q");   // b's second pile, its own rows
+    CHECK(run_b[1].rows.size() == 1);
+    CHECK(run_b[1].rows.begin()->second[0] == 999);
+    const auto& a = run_a[0].rows;
+    const auto& b = run_b[0].rows;
     CHECK(a.size() == 3);
     CHECK(b.size() == 2);
     const DepthProfile p = depth_profile("flat", {a, b});
