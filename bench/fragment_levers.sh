@@ -18,6 +18,8 @@
 #   gen5_multirate_judged  the same, each finer disc judged at its own sub-steps (breakage.judge_sub_steps)
 #   gen5_multirate_by_contact  the same, each disc-disc contact at the level two discs' stiffness needs
 #                   (solver.multirate_by_contact), not the stiffest contact any disc makes (a wall's)
+#   gen5_multirate_safety_0.4  the same with solver.safety 0.4 (the soft paper set: 0.2): each disc's
+#                   level from twice the step, so every fragment one level coarser
 #
 # One row per (bed, lever) in results.csv: the mean tip and total resistance over the last WINDOW,
 # crushes, the highest generation, the particles at the end, the fines, the most deep overlaps in a
@@ -28,7 +30,7 @@
 #   bench/fragment_levers.sh --beds "A.bed B.bed" [--levers "..."] [--depth 0.05] [--window 0.01]
 #                            [--out runs/bench_fragment_levers] [--bin BINARY]
 set -euo pipefail
-beds="" levers="cutoff0.9 gen5_scaled comminution gen5_reference gen5_multirate gen5_multirate_2e-6 gen5_multirate_judged gen5_multirate_by_contact" depth=0.05 window=0.01
+beds="" levers="cutoff0.9 gen5_scaled comminution gen5_reference gen5_multirate gen5_multirate_2e-6 gen5_multirate_judged gen5_multirate_by_contact gen5_multirate_safety_0.4" depth=0.05 window=0.01
 out=runs/bench_fragment_levers bin=./build/crushbox
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -45,7 +47,7 @@ done
 mkdir -p "$out"
 results=$out/results.csv
 [ -f "$results" ] || echo "bed,lever,depth_m,window_m,tip_N,total_N,crushed,max_generation,particles_end,fines_kg,deep_overlaps_max,steps,wall_s,s_per_cm,machine" > "$results"
-machine="$(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
+machine="$(nproc --all) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
 
 for bed in $beds; do
   for lever in $levers; do
@@ -65,6 +67,8 @@ for bed in $beds; do
       gen5_multirate_2e-6) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=false) ;;
       gen5_multirate_judged) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=true) ;;
       gen5_multirate_by_contact) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=true --set solver.multirate_by_contact=true) ;;
+      gen5_multirate_safety_0.4) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=true --set solver.multirate_by_contact=true
+                                        --set solver.safety=0.4) ;;
       *) echo "fragment_levers: unknown lever $lever" >&2; exit 2 ;;
     esac
     key="$(basename "$bed"),$lever,"

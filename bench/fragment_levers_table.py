@@ -18,6 +18,7 @@ LEVERS = {
     "gen5_multirate_2e-6": "fifth generation, own inertia, multi-rate, 2e-6 s",
     "gen5_multirate_judged": "the same, finer discs judged at their own sub-steps",
     "gen5_multirate_by_contact": "the same, each disc-disc contact at its own stiffness's level (multirate_by_contact)",
+    "gen5_multirate_safety_0.4": "the same as by contact, levels from 0.4 of each disc's critical step (solver.safety 0.4)",
     "gen5_reference": "fifth generation, own inertia, one rate, 0.2 of the lightest critical step",
 }
 

@@ -36,7 +36,7 @@ done
 mkdir -p "$out"
 results=$out/results.csv
 [ -f "$results" ] || echo "bed,method,damping,speed_m_s,depth_m,window_m,tip_N,tip_se_N,total_N,total_se_N,crushed,inertial_number,steps,wall_s,machine" > "$results"
-machine="$(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
+machine="$(nproc --all) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
 
 for bed in $beds; do
   for method in $methods; do
