@@ -70,6 +70,7 @@ study-adds-other-settings|src/sweep/study.cpp|settings_difference(made, wanted);
 sweep-keeps-stale-runs|src/sweep/stale_runs.cpp|        if (why.empty()) continue;|        continue;|^study:
 paper-tables-half-threshold|tools/paper_tables.py|    if z < -2:|    if z < -0.5:|^paper tables
 paper-tables-summed-errors|tools/paper_tables.py|math.hypot(a[1], b[1])|a[1] + b[1]|^paper tables
+health-misses-over-the-top|src/physics/health.cpp|) && p.y[i] > limits.container_height)|) && p.y[i] > 1e9 * limits.container_height)|^health
 depth-profiles-piles-mixed|src/sweep/gather.cpp|                    if (p.pile == names[k]) rows.push_back(p.rows);|                    rows.push_back(p.rows);|^gather|^sweep
 EOF
 )
