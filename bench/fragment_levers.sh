@@ -18,7 +18,7 @@
 #   gen5_multirate_judged  the same, each finer disc judged at its own sub-steps (breakage.judge_sub_steps)
 #   gen5_multirate_by_contact  the same, each disc-disc contact at the level two discs' stiffness needs
 #                   (solver.multirate_by_contact), not the stiffest contact any disc makes (a wall's)
-#   gen5_multirate_safety_0.4  the same with solver.safety 0.4 (the soft paper set: 0.2): each disc's
+#   gen5_multirate_safety_0.4  the same with solver.safety 0.4 (the others: 0.2): each disc's
 #                   level from twice the step, so every fragment one level coarser
 #
 # One row per (bed, lever) in results.csv: the mean tip and total resistance over the last WINDOW,
@@ -51,7 +51,9 @@ machine="$(nproc --all) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -
 
 for bed in $beds; do
   for lever in $levers; do
-    # every lever sets each of these keys, whatever the scenario file says
+    # every lever sets each of these keys, whatever the scenario file says (its safety, 0.4, too: the
+    # levers before the last were measured at 0.2)
+    safety=0.2
     one_rate=(--set solver.multirate_levels=0 --set breakage.judge_sub_steps=false)
     multi_rate=(--set solver.multirate_levels=6 --set solver.min_inertial_radius=0 --set breakage.min_fragment_radius=9e-5
                 --set solver.multirate_by_contact=false)
@@ -67,10 +69,11 @@ for bed in $beds; do
       gen5_multirate_2e-6) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=false) ;;
       gen5_multirate_judged) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=true) ;;
       gen5_multirate_by_contact) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=true --set solver.multirate_by_contact=true) ;;
-      gen5_multirate_safety_0.4) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=true --set solver.multirate_by_contact=true
-                                        --set solver.safety=0.4) ;;
+      gen5_multirate_safety_0.4) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=true --set solver.multirate_by_contact=true)
+                                 safety=0.4 ;;
       *) echo "fragment_levers: unknown lever $lever" >&2; exit 2 ;;
     esac
+    extra+=(--set solver.safety=$safety)
     key="$(basename "$bed"),$lever,"
     if grep -q "^$key" "$results"; then continue; fi
     run=$out/$(basename "$bed" .bed)_$lever

@@ -49,10 +49,12 @@ for bed in $beds; do
         # box2d: the chart's rows' step and iterations, whatever the scenario file says now
         box2d/*) damping=box2d; extra=(--set solver.time_step=1.25e-5 --set solver.velocity_iterations=8 --set solver.position_iterations=3) ;;
       esac
-      # soft: the fragments of the chart's rows, whatever the scenario file says now (0.9 mm and up, each
-      # with its own inertia; the paper scenarios have since kept them to the fifth generation)
+      # soft: the fragments and stepping of the chart's rows, whatever the scenario file says now (0.9 mm
+      # and up, each with its own inertia, one rate; the paper scenarios have since kept them to the fifth
+      # generation, in multi-rate levels)
       case "$method" in
-        soft) extra+=(--set breakage.min_fragment_radius=9e-4 --set solver.min_inertial_radius=0) ;;
+        soft) extra+=(--set breakage.min_fragment_radius=9e-4 --set solver.min_inertial_radius=0
+                      --set solver.multirate_levels=0 --set breakage.judge_sub_steps=false --set solver.safety=0.2) ;;
       esac
       for speed in $speeds; do
         key="$(basename "$bed"),$method,$damping,$speed,"

@@ -70,7 +70,8 @@ study-adds-other-settings|src/sweep/study.cpp|settings_difference(made, wanted);
 sweep-keeps-stale-runs|src/sweep/stale_runs.cpp|        if (why.empty()) continue;|        continue;|^study:
 paper-tables-half-threshold|tools/paper_tables.py|    if z < -2:|    if z < -0.5:|^paper tables
 paper-tables-summed-errors|tools/paper_tables.py|math.hypot(a[1], b[1])|a[1] + b[1]|^paper tables
-health-misses-over-the-top|src/physics/health.cpp|) && p.y[i] > limits.container_height)|) && p.y[i] > 1e9 * limits.container_height)|^health
+escapes-kept|src/physics/escapes.hpp|) && y > height;|) && y > 1e9 * height;|^escapes
+escapes-mass-of-diameter|src/physics/escapes.cpp|areal_density * disc_area(particles.radius[i])|areal_density * disc_area(2 * particles.radius[i])|^escapes
 depth-profiles-piles-mixed|src/sweep/gather.cpp|                    if (p.pile == names[k]) rows.push_back(p.rows);|                    rows.push_back(p.rows);|^gather|^sweep
 EOF
 )

@@ -108,6 +108,9 @@ const std::vector<OutputFile>& output_files()
           {"wall_s", "s", "wall-clock time of the run"},
           {"steps_per_s", "1/s", "steps per second of wall-clock time"},
           {"fines_kg", "kg", "mass lost to fines, for discs material.thickness thick (1 m by default: kg per metre)"},
+          {"escaped_discs", "", "discs removed after going over the top of a side wall (thrown out by a crush near the "
+                                "surface, docs/health.md)"},
+          {"escaped_kg", "kg", "their mass, for discs material.thickness thick"},
           {"max_overlap_fraction", "", "deepest disc-disc overlap seen, fraction of the smaller radius"},
           {"deep_overlaps_max", "", "the most disc-disc contacts deeper than the smaller radius at any one step"},
           {"force_balance_error_mean", "",

@@ -12,8 +12,8 @@ constexpr std::array<const char*, 16> pile_figures = {
     "final_tip_N", "final_outer_shaft_N", "final_inner_shaft_N", "final_total_N", "depth_m", "steps",
     "particles_start", "particles_end", "crushed", "max_generation", "ground_heave_m", "speed_m_s", "inertial_number",
     "tip_ratio", "outer_shaft_ratio", "total_ratio"};
-constexpr std::array<const char*, 11> run_figures = {
-    "wall_s", "steps_per_s", "fines_kg", "run.steps", "max_overlap_fraction", "deep_overlaps_max", "force_balance_error_mean",
+constexpr std::array<const char*, 13> run_figures = {
+    "wall_s", "steps_per_s", "fines_kg", "escaped_discs", "escaped_kg", "run.steps", "max_overlap_fraction", "deep_overlaps_max", "force_balance_error_mean",
     "force_balance_error_max", "profile_s.solve", "profile_s.gather", "profile_s.break"};
 constexpr const char* run_steps_name = "run.steps";
 

@@ -41,15 +41,10 @@ void check_health(long long step, const Particles& p, const ContactSummary& cont
             fail(step, p.id_of(i), "has a NaN or infinite position or velocity",
                  hint(limits, "lower solver.time_step or raise solver.velocity_iterations",
                       "lower solver.time_step (with time_step: auto, solver.safety)"));
-        // outside the container: over the top of a side wall, or wholly through a wall (its centre more
-        // than its radius past the wall's inner face: the walls push back a centre pressed in less deep)
+        // outside the container: wholly through a wall (its centre more than its radius past the wall's
+        // inner face: the walls push back a centre pressed in less deep). A disc over the top of a side
+        // wall was removed before this check (physics/escapes.hpp).
         const double r = p.radius[i];
-        if ((p.x[i] < 0 || p.x[i] > limits.container_width) && p.y[i] > limits.container_height)
-            fail(step, p.id_of(i),
-                 "went over the top of a side wall (centre at " + format_number(p.x[i]) + ", " + format_number(p.y[i]) +
-                     " m, moving at " + format_number(p.vx[i]) + ", " + format_number(p.vy[i]) + " m/s)",
-                 "make container.height larger than the heaved ground, or than the height a disc thrown up by a crush "
-                 "near the surface reaches");
         if (p.x[i] < -r || p.x[i] > limits.container_width + r || p.y[i] < -r || p.y[i] > limits.ceiling)
             fail(step, p.id_of(i),
                  "left the container (centre at " + format_number(p.x[i]) + ", " + format_number(p.y[i]) + " m)",

@@ -14,7 +14,7 @@
 namespace crushbox {
 namespace {
 
-constexpr int format_version = 8;
+constexpr int format_version = 9;
 constexpr long long max_next_id = 100000000;   // ids a checkpoint may hold (memory for the id tables)
 
 // The file's records, in order: the one list that the writer and the reader both walk. `io.line`
@@ -24,7 +24,7 @@ constexpr long long max_next_id = 100000000;   // ids a checkpoint may hold (mem
 // version and the scenario's fingerprint (a full 64-bit number) come before, the end line after.
 template <class Io, class C> void records(Io& io, C& c)
 {
-    io.line("run", c.step, c.time_s, c.crushes, c.fines_kg, c.wall_s, c.frames_written);
+    io.line("run", c.step, c.time_s, c.crushes, c.fines_kg, c.wall_s, c.frames_written, c.escaped, c.escaped_kg);
     io.line("files", c.series_bytes, c.crush_bytes, c.preparation_bytes);
     auto& g = c.diagnostics;
     auto& t = c.profile;

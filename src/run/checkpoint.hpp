@@ -6,7 +6,7 @@
 // (doubles as format_number writes them: they read back to the same bits):
 //   crushbox-checkpoint 8
 //   scenario <fingerprint of the resolved scenario>     resuming another scenario is refused
-//   run <step> <time_s> <crushes> <fines_kg> <wall_s> <frames written>
+//   run <step> <time_s> <crushes> <fines_kg> <wall_s> <frames written> <escaped discs> <escaped_kg>
 //   files <bytes of series.csv> <bytes of crush_events.csv> <bytes of preparation.csv>   cut back to these
 //   diagnostics <max overlap> <most deep overlaps in a step> <balance window walls, load> <balance sum, max, rows> <solve_s gather_s break_s rebuild_s threaded_steps>
 //   preparation <stage> <next_row_s> <settle_end_s> <judge_from_s> <target_N> <top_wall_face_m>
@@ -42,6 +42,8 @@ struct Checkpoint {
     double time_s = 0;
     long long crushes = 0;
     double fines_kg = 0;
+    long long escaped = 0;
+    double escaped_kg = 0;
     double wall_s = 0;                       // wall time of the run so far
     int frames_written = 0;                  // frames/NNNN so far
     RunDiagnostics diagnostics;              // for summary.yaml

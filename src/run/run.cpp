@@ -100,6 +100,8 @@ void write_summary(const RunContext& ctx, const PreparationState& prep, const st
     const long long steps = ctx.step - ctx.first_step;   // this run's (a run from a final.bed starts at its step)
     s += "steps_per_s: " + format_number(double(steps) / std::max(wall, 1e-9)) + "\n";
     s += "fines_kg: " + format_number(ctx.fines_kg) + "\n";
+    s += "escaped_discs: " + std::to_string(ctx.escaped) + "\n";
+    s += "escaped_kg: " + format_number(ctx.escaped_kg) + "\n";
     s += "steps: " + std::to_string(steps) + "\n";
     s += "time_step_s: " + format_number(ctx.engine->settings().time_step) + "\n";
     s += "max_overlap_fraction: " + format_number(ctx.diagnostics.max_overlap_fraction) + "\n";

@@ -84,6 +84,8 @@ struct RunContext {
     int frames_written = 0;                   // frames/NNNN so far
     long long frame_step = -1;                // the step of the last frame saved (-1: none in this process)
     double fines_kg = 0;
+    long long escaped = 0;                    // discs removed over a side wall's top (physics/escapes.hpp)
+    double escaped_kg = 0;
     CsvWriter crush_log;
     StageProfile profile;
     RunDiagnostics diagnostics;

@@ -33,6 +33,8 @@ Checkpoint capture_run_state(const RunContext& ctx, const PreparationState& prep
     c.time_s = ctx.time_s;
     c.crushes = ctx.crushes;
     c.fines_kg = ctx.fines_kg;
+    c.escaped = ctx.escaped;
+    c.escaped_kg = ctx.escaped_kg;
     c.wall_s = ctx.wall_s();
     c.frames_written = ctx.frames_written;
     c.diagnostics = ctx.diagnostics;
@@ -78,6 +80,8 @@ void restore_run_state(RunContext& ctx, const Checkpoint& c)
     ctx.time_s = c.time_s;
     ctx.crushes = c.crushes;
     ctx.fines_kg = c.fines_kg;
+    ctx.escaped = c.escaped;
+    ctx.escaped_kg = c.escaped_kg;
     ctx.frames_written = c.frames_written;
     ctx.diagnostics = c.diagnostics;
     ctx.profile = c.profile;

@@ -1,12 +1,14 @@
-// The step pipeline: solve contacts -> gather contact forces -> crush discs pressed into piles -> check
-// health -> break particles.
+// The step pipeline: solve contacts -> gather contact forces -> crush discs pressed into piles -> remove
+// discs thrown out of the box -> check health -> break particles.
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "model/constants.hpp"
 #include "model/number_format.hpp"
+#include "physics/escapes.hpp"
 #include "physics/pile_crushing.hpp"
 #include "run/physics_parameters.hpp"
 #include "run/run_context.hpp"
@@ -31,6 +33,23 @@ void log_crushes(RunContext& ctx, const std::vector<CrushEvent>& events)
         ctx.fines_kg += e.fines_kg;
     }
     ctx.crushes += (long long)events.size();
+}
+
+// a disc thrown over a side wall's top is removed and counted (escapes.hpp); each is named on stderr
+void log_escapes(RunContext& ctx, const std::vector<Escape>& gone)
+{
+    for (const Escape& e : gone) {
+        ctx.escaped += 1;
+        ctx.escaped_kg += e.mass_kg;
+        if (ctx.quiet) continue;
+        const Disc& d = e.disc;
+        std::fprintf(stderr,
+                     "crushbox: warning: step %lld: disc %lld (radius %s m, generation %d) went over the top of a side "
+                     "wall (centre at %s, %s m, moving at %s, %s m/s) and was removed (summary.yaml escaped_discs; "
+                     "docs/health.md)\n",
+                     ctx.step, (long long)d.id, format_number(d.radius).c_str(), d.generation, format_number(d.x).c_str(),
+                     format_number(d.y).c_str(), format_number(d.vx).c_str(), format_number(d.vy).c_str());
+    }
 }
 
 // the deepest overlap, and while a pile is driven the container's vertical force balance:
@@ -109,6 +128,12 @@ void advance_step(RunContext& ctx)
             log_crushes(ctx, pressed);
             summarize_after_removal(ctx, pile_count);
         }
+    }
+    const std::vector<Escape> gone = remove_escaped(ctx.particles, *ctx.engine, ctx.health.container_width,
+                                                    ctx.health.container_height, ctx.breakage.areal_density);
+    if (!gone.empty()) {
+        log_escapes(ctx, gone);
+        summarize_after_removal(ctx, pile_count);
     }
     check_health(ctx.step, ctx.particles, ctx.contacts, ctx.placed, ctx.health);
     if (const EnergyBalance* energy = ctx.engine->energy()) check_energy(ctx.step, *energy, ctx.health);

@@ -157,23 +157,14 @@ TEST_CASE("health: a centre pressed into a pile face or a wall by less than its 
     CHECK_THROWS_WITH_AS(check_health(12, p, summary, {}, HealthLimits{}), doctest::Contains("left the container"), HealthError);
 }
 
-TEST_CASE("health: a disc over the top of a side wall stops the run, with where it is and how fast it moves")
+TEST_CASE("health: below the side walls' top a disc pressed into a wall passes, one through it stops the run")
 {
-    // HealthLimits{}: a 0.4 m wide box whose side walls are 0.8 m high. A 0.5 mm fragment thrown up
-    // by a crush, above the wall's top: inside the box's width it is only flying; past the wall it is out
+    // HealthLimits{}: a 0.4 m wide box whose side walls are 0.8 m high; a 0.5 mm fragment at 0.5 m
     Particles p;
-    p.add(test_support::disc_at(7, 0.399, 0.95, 0.0005));
-    p.vx[0] = 2.0;
-    p.vy[0] = 4.25;
+    p.add(test_support::disc_at(7, 0.4001, 0.5, 0.0005));
     ContactSummary summary;
     summary.load.resize(1);
-    CHECK_NOTHROW(check_health(12, p, summary, {}, HealthLimits{}));
-    p.x[0] = 0.4001;
-    CHECK_THROWS_WITH_AS(check_health(12, p, summary, {}, HealthLimits{}),
-                         doctest::Contains("went over the top of a side wall (centre at 0.4001, 0.95 m, moving at 2, 4.25 m/s)"),
-                         HealthError);
-    // below the walls' top, a centre 0.1 mm into the wall is pressed against it; 0.6 mm, through it
-    p.y[0] = 0.5;
+    // a centre 0.1 mm into the wall is pressed against it; 0.6 mm, through it
     CHECK_NOTHROW(check_health(12, p, summary, {}, HealthLimits{}));
     p.x[0] = 0.4006;
     CHECK_THROWS_WITH_AS(check_health(12, p, summary, {}, HealthLimits{}), doctest::Contains("left the container"), HealthError);
