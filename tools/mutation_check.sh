@@ -70,6 +70,8 @@ study-adds-other-settings|src/sweep/study.cpp|settings_difference(made, wanted);
 sweep-keeps-stale-runs|src/sweep/stale_runs.cpp|        if (why.empty()) continue;|        continue;|^study:
 paper-tables-half-threshold|tools/paper_tables.py|    if z < -2:|    if z < -0.5:|^paper tables
 paper-tables-summed-errors|tools/paper_tables.py|math.hypot(a[1], b[1])|a[1] + b[1]|^paper tables
+study-ignores-bed-settings|src/sweep/run_settings.cpp|    if (const std::string d = first_difference(made.bed, wanted.bed); !d.empty()) return "the bed's run.yaml " + d;\n||^study
+stale-keeps-beds|src/sweep/stale_runs.cpp|    for (const SweepJob& job : jobs) {\n        if (!fs::is_directory(job.dir)|    for (const SweepJob& job : jobs) {\n        if (job.is_bed) continue;\n        if (!fs::is_directory(job.dir)|^study
 escapes-kept|src/physics/escapes.hpp|) && y > height;|) && y > 1e9 * height;|^escapes
 escapes-mass-of-diameter|src/physics/escapes.cpp|areal_density * disc_area(particles.radius[i])|areal_density * disc_area(2 * particles.radius[i])|^escapes
 depth-profiles-piles-mixed|src/sweep/gather.cpp|                    if (p.pile == names[k]) rows.push_back(p.rows);|                    rows.push_back(p.rows);|^gather|^sweep

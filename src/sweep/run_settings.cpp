@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -10,6 +11,8 @@
 #include "yaml/yaml_scenario.hpp"
 
 namespace crushbox {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -21,19 +24,54 @@ std::vector<std::string> lines_of(const std::string& text)
     return lines;
 }
 
-// the scenario's lines: comments out, the sample's `bed:` path replaced by a mark
+std::string read_all(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+// an indented `bed: ` (sample.bed) or `save_bed: ` (preparation.save_bed) line's key, or "" for any other line
+std::string bed_key_of(const std::string& line)
+{
+    const std::size_t indent = line.find_first_not_of(' ');
+    if (indent == std::string::npos || indent == 0) return "";
+    for (const char* key : {"bed: ", "save_bed: "})
+        if (line.compare(indent, std::string(key).size(), key) == 0) return key;
+    return "";
+}
+
+// the scenario's lines: comments out, the bed paths replaced by a mark
 std::string scenario_lines(const std::string& text)
 {
     std::string kept;
     for (const std::string& line : lines_of(text)) {
         if (line.rfind("#", 0) == 0) continue;
-        const std::size_t indent = line.find_first_not_of(' ');
-        if (indent != std::string::npos && indent > 0 && line.compare(indent, 5, "bed: ") == 0)
-            kept += line.substr(0, indent) + "bed: (the sweep's bed)\n";
+        const std::string key = bed_key_of(line);
+        if (!key.empty())
+            kept += line.substr(0, line.find_first_not_of(' ')) + key + "(the sweep's bed)\n";
         else
             kept += line + "\n";
     }
     return kept;
+}
+
+// a bed run's settings as one text: its revision, then its scenario lines
+std::string bed_text(const RunSettings& bed)
+{
+    return "physics revision " + std::to_string(bed.physics_revision) + "\n" + bed.scenario;
+}
+
+// the path in a run.yaml's sample `bed: "PATH"` line ("" when there is none or it is not quoted)
+std::string sample_bed_path(const std::string& run_yaml)
+{
+    for (const std::string& line : lines_of(run_yaml)) {
+        if (bed_key_of(line) != "bed: ") continue;
+        const std::size_t open = line.find('"'), close = line.rfind('"');
+        if (open != std::string::npos && close > open) return line.substr(open + 1, close - open - 1);
+    }
+    return "";
 }
 
 } // namespace
@@ -47,15 +85,30 @@ RunSettings settings_of_run_yaml(const std::string& text)
     return s;
 }
 
-RunSettings settings_of_run_folder(const std::string& dir)
+std::string bed_run_yaml_of(const std::string& dir)
 {
-    std::ifstream in(dir + "/run.yaml", std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return settings_of_run_yaml(text.str());
+    const std::string bed = sample_bed_path(read_all((fs::path(dir) / "run.yaml").string()));
+    if (bed.empty()) return "";
+    const fs::path beside = fs::path(bed).parent_path() / "run.yaml";
+    return fs::exists(beside) ? beside.string() : "";
 }
 
-RunSettings settings_of_job(const SweepJob& job)
+RunSettings settings_of_run_folder(const std::string& dir)
+{
+    RunSettings s = settings_of_run_yaml(read_all(dir + "/run.yaml"));
+    if (const std::string bed = bed_run_yaml_of(dir); !bed.empty()) s.bed = bed_text(settings_of_run_yaml(read_all(bed)));
+    return s;
+}
+
+RunSettings settings_of_study_run(const std::string& dir)
+{
+    RunSettings s = settings_of_run_yaml(read_all(dir + "/run.yaml"));
+    const fs::path bed = fs::path(dir) / bed_run_file;
+    if (fs::exists(bed)) s.bed = bed_text(settings_of_run_yaml(read_all(bed.string())));
+    return s;
+}
+
+RunSettings settings_of_job(const SweepJob& job, const std::vector<SweepJob>& jobs)
 {
     // arguments: run SCENARIO --out DIR --quiet --set KEY=VALUE ... (sweep_jobs.hpp)
     std::vector<std::string> sets;
@@ -66,6 +119,7 @@ RunSettings settings_of_job(const SweepJob& job)
     RunSettings s;
     s.physics_revision = physics_revision;
     s.scenario = scenario_lines(scenario_to_yaml(load_scenario(job.arguments.at(1), sets, where, problems)));
+    if (!job.is_bed && job.depends_on >= 0) s.bed = bed_text(settings_of_job(jobs.at(std::size_t(job.depends_on)), jobs));
     return s;
 }
 
@@ -74,11 +128,18 @@ std::string settings_difference(const RunSettings& made, const RunSettings& want
     if (made.physics_revision != wanted.physics_revision)
         return "physics revision " + std::to_string(made.physics_revision) + ", this build's " +
                std::to_string(wanted.physics_revision);
-    const std::vector<std::string> a = lines_of(made.scenario), b = lines_of(wanted.scenario);
-    for (std::size_t k = 0; k < std::max(a.size(), b.size()); ++k) {
-        const std::string x = k < a.size() ? a[k] : "(none)", y = k < b.size() ? b[k] : "(none)";
-        if (x != y) return "run.yaml line '" + x + "' against '" + y + "'";
-    }
+    auto first_difference = [](const std::string& x, const std::string& y) -> std::string {
+        const std::vector<std::string> a = lines_of(x), b = lines_of(y);
+        for (std::size_t k = 0; k < std::max(a.size(), b.size()); ++k) {
+            const std::string p = k < a.size() ? a[k] : "(none)", q = k < b.size() ? b[k] : "(none)";
+            if (p != q) return "line '" + p + "' against '" + q + "'";
+        }
+        return "";
+    };
+    if (const std::string d = first_difference(made.scenario, wanted.scenario); !d.empty()) return "run.yaml " + d;
+    if (made.bed.empty() != wanted.bed.empty())
+        return made.bed.empty() ? "no record of the bed's settings" : "a bed's settings where the sweep has no bed";
+    if (const std::string d = first_difference(made.bed, wanted.bed); !d.empty()) return "the bed's run.yaml " + d;
     return "";
 }
 

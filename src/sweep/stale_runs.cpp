@@ -13,14 +13,16 @@ namespace fs = std::filesystem;
 int set_aside_stale_runs(const SweepTable& beds, const SweepTable& runs, const SweepPaths& paths, bool quiet)
 {
     int moved = 0;
-    for (const SweepJob& job : sweep_jobs(beds, runs, paths)) {
-        if (job.is_bed || !fs::is_directory(job.dir) || run_state(job.dir) == RunState::fresh) continue;
-        const std::string why = settings_difference(settings_of_run_folder(job.dir), settings_of_job(job));
+    // the beds first (sweep_jobs' order): a drive into a bed set aside has no record of its bed, and follows
+    const std::vector<SweepJob> jobs = sweep_jobs(beds, runs, paths);
+    for (const SweepJob& job : jobs) {
+        if (!fs::is_directory(job.dir) || run_state(job.dir) == RunState::fresh) continue;
+        const std::string why = settings_difference(settings_of_run_folder(job.dir), settings_of_job(job, jobs));
         if (why.empty()) continue;
         const fs::path aside = fs::path(paths.sweep_dir) / stale_folder;
-        fs::create_directories(aside);
         fs::path to = aside / job.folder;
         for (int n = 2; fs::exists(to); ++n) to = aside / (job.folder + "." + std::to_string(n));
+        fs::create_directories(to.parent_path());   // a bed's: stale/beds/
         fs::rename(job.dir, to);
         if (!quiet)
             std::fprintf(stderr, "crushbox: sweep: %s was made at other settings (%s): set aside in %s; it runs again\n",

@@ -13,10 +13,10 @@ namespace crushbox {
 // stale/<run folder>.2, ...)
 constexpr const char* stale_folder = "stale";
 
-// Moves each drive of the sweep whose folder holds a finished run or a checkpoint made at other
+// Moves each bed and drive of the sweep whose folder holds a finished run or a checkpoint made at other
 // settings into the sweep folder's stale/, so that the sweep runs it afresh; a line on stderr names it
-// and the first difference unless `quiet`. Bed runs are left as they are (a drive's settings do not
-// include its bed's). Returns how many were moved.
+// and the first difference unless `quiet`. A drive's settings include its bed's, so the drives into a
+// bed set aside follow it. Returns how many were moved.
 int set_aside_stale_runs(const SweepTable& beds, const SweepTable& runs, const SweepPaths& paths, bool quiet);
 
 } // namespace crushbox

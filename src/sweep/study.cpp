@@ -16,16 +16,23 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// the study's files of one run from `from` to `to` (a run folder each), written atomically
+void copy_file_atomically(const fs::path& from, const fs::path& to)
+{
+    const fs::path tmp = to.parent_path() / ("." + to.filename().string() + ".partial");
+    fs::copy_file(from, tmp, fs::copy_options::overwrite_existing);
+    fs::rename(tmp, to);
+}
+
+// the study's files of one run from `from` to `to` (a run folder each), written atomically, with the
+// run.yaml of the bed it was driven into as bed_run.yaml (run_settings.hpp)
 void copy_run(const fs::path& from, const fs::path& to)
 {
     fs::create_directories(to);
-    for (const char* name : study_files) {
-        if (!fs::exists(from / name)) continue;
-        const std::string tmp = (to / (std::string(".") + name + ".partial")).string();
-        fs::copy_file(from / name, tmp, fs::copy_options::overwrite_existing);
-        fs::rename(tmp, to / name);
-    }
+    for (const char* name : study_files)
+        if (fs::exists(from / name)) copy_file_atomically(from / name, to / name);
+    const std::string bed = bed_run_yaml_of(from.string());
+    if (!bed.empty()) copy_file_atomically(bed, to / bed_run_file);
+    else fs::remove(to / bed_run_file);
 }
 
 // finished, and its exit status 0 recorded: a run whose summary.yaml is written while its process
@@ -46,12 +53,13 @@ int take_from_study(const std::string& study_dir, const SweepTable& beds, const 
                     bool quiet)
 {
     int taken = 0;
-    for (const SweepJob& job : sweep_jobs(beds, runs, paths)) {
+    const std::vector<SweepJob> jobs = sweep_jobs(beds, runs, paths);
+    for (const SweepJob& job : jobs) {
         if (job.is_bed) continue;
         const fs::path kept = fs::path(study_dir) / job.folder, here = job.dir;
         if (!recorded_finished(kept)) continue;
         if (fs::is_directory(here) && run_state(here.string()) != RunState::fresh) continue;   // its own, finished or to resume
-        const std::string why = settings_difference(settings_of_run_folder(kept.string()), settings_of_job(job));
+        const std::string why = settings_difference(settings_of_study_run(kept.string()), settings_of_job(job, jobs));
         if (!why.empty()) {
             if (!quiet)
                 std::fprintf(stderr, "crushbox: sweep: the study's %s was made at other settings (%s): it runs again, and replaces the study's\n",
@@ -109,14 +117,15 @@ int add_to_study(const std::string& study_dir, const SweepSpec& spec, const Swee
     }
     int added = 0;
     const SweepPaths paths{sweep_dir, spec.scenario, spec.bed_scenario};
-    for (const SweepJob& job : sweep_jobs(beds_table(expand_grid(spec), spec), runs, paths)) {
+    const std::vector<SweepJob> jobs = sweep_jobs(beds_table(expand_grid(spec), spec), runs, paths);
+    for (const SweepJob& job : jobs) {
         if (job.is_bed) continue;
         const fs::path here = job.dir, kept = study / job.folder;
         if (!recorded_finished(here)) continue;
         const RunSettings made = settings_of_run_folder(here.string());
         RunSettings wanted;
         try {
-            wanted = settings_of_job(job);
+            wanted = settings_of_job(job, jobs);
         } catch (const InputError& e) {
             warnings.push_back("cannot read the sweep's scenario " + spec.scenario + " (" + e.what() + "): no run added to the study " +
                                study_dir);
@@ -127,7 +136,7 @@ int add_to_study(const std::string& study_dir, const SweepSpec& spec, const Swee
                                why + "): not added to the study " + study_dir);
             continue;
         }
-        if (recorded_finished(kept) && settings_difference(settings_of_run_folder(kept.string()), made).empty()) continue;
+        if (recorded_finished(kept) && settings_difference(settings_of_study_run(kept.string()), made).empty()) continue;
         copy_run(here, kept);
         ++added;
     }

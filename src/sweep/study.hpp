@@ -13,7 +13,7 @@
 
 namespace crushbox {
 
-// the files a study keeps of each finished run
+// the files a study keeps of each finished run (and bed_run.yaml, its bed's run.yaml: run_settings.hpp)
 inline constexpr const char* study_files[] = {"summary.yaml", "series.csv", "run.yaml", "exit_status"};
 
 // The runs the study holds finished, at this build's settings (run_settings.hpp), that the sweep folder

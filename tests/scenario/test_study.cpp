@@ -53,8 +53,10 @@ TEST_CASE("study: runs accumulate in the study across sweep folders, a held run 
     REQUIRE(first.status == 0);
     CHECK(first.output.find("study " + study + ": 2 runs added, 2 of 2 finished") != std::string::npos);
     const std::string flat1 = "seed=1,piles.0.shape=flat";
-    // only the small files of each run: no frames, particles, bed or checkpoint
-    CHECK(names_in(study + "/" + flat1) == std::vector<std::string>{"exit_status", "run.yaml", "series.csv", "summary.yaml"});
+    // only the small files of each run: no frames, particles, bed or checkpoint; the bed's run.yaml
+    CHECK(names_in(study + "/" + flat1) ==
+          std::vector<std::string>{"bed_run.yaml", "exit_status", "run.yaml", "series.csv", "summary.yaml"});
+    CHECK(read_text(study + "/" + flat1 + "/bed_run.yaml") == read_text(root + "/day1/beds/seed=1/run.yaml"));
     CHECK(read_text(study + "/" + flat1 + "/summary.yaml") == read_text(root + "/day1/" + flat1 + "/summary.yaml"));
     CHECK_FALSE(fs::exists(study + "/beds"));
     const std::string study_yaml = read_text(study + "/sweep.yaml");
@@ -164,4 +166,54 @@ TEST_CASE("study: runs accumulate in the study across sweep folders, a held run 
     const Result other = run_crushbox("sweep " + sweep_file(root, "3", "  piles.0.width: [0.016]\n") + " --jobs 2 --out " + root + "/day3");
     CHECK(other.status == 2);
     CHECK(other.output.find("a study keeps the runs of one grid") != std::string::npos);
+}
+
+TEST_CASE("study: a run into a bed made at other settings is run again, and a sweep folder's stale bed is set aside with its drives")
+{
+    const std::string root = fresh_dir("study_beds_" + std::to_string(getpid()));
+    const std::string study = root + "/study";
+    const Result first = run_crushbox("sweep " + sweep_file(root, "1") + " --jobs 2 --out " + root + "/day1");
+    INFO(first.output);
+    REQUIRE(first.status == 0);
+    const std::string flat1 = "seed=1,piles.0.shape=flat", tri1 = "seed=1,piles.0.shape=triangular";
+
+    // the study's flat run was driven into a bed whose run.yaml says friction 0.6: not taken, run again
+    // into a bed made anew; the triangular one is taken
+    const std::string kept = study + "/" + flat1 + "/bed_run.yaml";
+    const std::string bed_yaml = read_text(kept);
+    const std::size_t friction = bed_yaml.find("friction: 0.7");
+    REQUIRE(friction != std::string::npos);
+    write_file(kept, std::string(bed_yaml).replace(friction, 13, "friction: 0.6"));
+    const Result second = run_crushbox("sweep " + sweep_file(root, "1") + " --jobs 2 --out " + root + "/day2");
+    INFO(second.output);
+    REQUIRE(second.status == 0);
+    CHECK(second.output.find("the study's " + flat1 + " was made at other settings (the bed's run.yaml line '") != std::string::npos);
+    CHECK(second.output.find("1 runs taken from the study") != std::string::npos);
+    CHECK(fs::exists(root + "/day2/beds/seed=1/bed.bed"));
+    CHECK(fs::exists(root + "/day2/" + flat1 + "/particles_final.csv"));   // run, not taken
+    CHECK(read_text(kept) == read_text(root + "/day2/beds/seed=1/run.yaml"));   // replaced
+    // a study run without its bed's record is not taken either
+    fs::remove(kept);
+    const Result third = run_crushbox("sweep " + sweep_file(root, "1") + " --jobs 2 --out " + root + "/day3");
+    INFO(third.output);
+    CHECK(third.output.find("the study's " + flat1 + " was made at other settings (no record of the bed's settings)") !=
+          std::string::npos);
+
+    // day 1's folder again, its bed's run.yaml edited: the bed is set aside, and the two drives into it
+    // follow, since their bed's record is gone with it
+    const std::string day1_bed = root + "/day1/beds/seed=1/run.yaml";
+    write_file(day1_bed, std::string(read_text(day1_bed)).replace(friction, 13, "friction: 0.6"));
+    const Result again = run_crushbox("sweep " + sweep_file(root, "1") + " --jobs 2 --out " + root + "/day1");
+    INFO(again.output);
+    REQUIRE(again.status == 0);
+    CHECK(again.output.find(root + "/day1/beds/seed=1 was made at other settings (run.yaml line '") != std::string::npos);
+    CHECK(again.output.find(root + "/day1/" + tri1 + " was made at other settings (no record of the bed's settings)") !=
+          std::string::npos);
+    CHECK(read_text(root + "/day1/stale/beds/seed=1/run.yaml").find("friction: 0.6") != std::string::npos);
+    CHECK(fs::exists(root + "/day1/stale/" + flat1 + "/summary.yaml"));
+    // the study holds both at the sweep's settings (day 2 and 3 made the flat one again): taken, so the
+    // bed is not made again
+    CHECK(again.output.find("2 runs taken from the study") != std::string::npos);
+    CHECK_FALSE(fs::exists(root + "/day1/beds/seed=1/bed.bed"));
+    CHECK(read_text(root + "/day1/" + tri1 + "/summary.yaml") == read_text(study + "/" + tri1 + "/summary.yaml"));
 }
