@@ -2,7 +2,7 @@
 # A dynamic drive: the paper's 1e-6 m a step at 2e-6 s (0.5 m/s) under PFC's local damping 0.7, where
 # the resistance depends on the speed (docs/pile-speed.md); fragments kept to the paper's fifth generation.
 name: triangular_tip_soft
-solver: {method: soft, time_step: 2.0e-6, damping: 0.7, viscous_damping: 0, multirate_levels: 6}
+solver: {method: soft, time_step: 2.0e-6, damping: 0.7, viscous_damping: 0, multirate_levels: 6, safety: 0.4}
 breakage: {min_fragment_radius: 9.0e-5, judge_sub_steps: true}
 sample: {bed: ../beds/paper_soft.bed}
 piles:

@@ -1,0 +1,52 @@
+#!/usr/bin/env python3
+"""Two sweep tables side by side, run by run (docs/multirate.md, "safety 0.4 at 45 cm"): for each run
+folder finished in both (exit status 0), a figure's value in A, in B, and B / A. The tables are
+sweep.csv files of `crushbox gather` (a sweep folder's or a study's, e.g. one from `git show
+COMMIT:studies/paper/shapes_soft/sweep.csv`).
+
+    bench/compare_sweeps.py A.csv B.csv [--figures final_total_N,crushed,...] [--labels A,B]
+"""
+import csv
+import sys
+
+FIGURES = ["final_total_N", "final_tip_N", "crushed", "particles_end", "max_generation", "wall_s"]
+
+
+def finished(path):
+    with open(path) as f:
+        return {r["folder"]: r for r in csv.DictReader(f) if r.get("exit_status") == "0"}
+
+
+def cell(v):
+    x = float(v)
+    return f"{x / 1000:.1f}k" if abs(x) >= 10000 else f"{x:g}"
+
+
+def main(argv):
+    args, figures, labels = [], FIGURES, ["A", "B"]
+    k = 0
+    while k < len(argv):
+        if argv[k] == "--figures":
+            figures = argv[k + 1].split(",")
+            k += 2
+        elif argv[k] == "--labels":
+            labels = argv[k + 1].split(",")
+            k += 2
+        else:
+            args.append(argv[k])
+            k += 1
+    if len(args) != 2:
+        sys.exit(__doc__)
+    a, b = finished(args[0]), finished(args[1])
+    both = [f for f in a if f in b]
+    print("| run | " + " | ".join(f"{f}: {labels[0]}, {labels[1]}, ratio" for f in figures) + " |")
+    print("|---|" + "---|" * len(figures))
+    for folder in both:
+        cells = []
+        for f in figures:
+            x, y = float(a[folder][f]), float(b[folder][f])
+            cells.append(f"{cell(x)}, {cell(y)}, {y / x:.2f}" if x else f"{cell(x)}, {cell(y)}, -")
+        print(f"| {folder} | " + " | ".join(cells) + " |")
+
+
+main(sys.argv[1:])
