@@ -1,28 +1,30 @@
 piles:
   - name: "flat"
-    final_tip_N: 85590.02355276926
-    final_outer_shaft_N: 16694.303517003544
+    final_tip_N: 83331.41900212798
+    final_outer_shaft_N: 12753.718328586883
     final_inner_shaft_N: 0
-    final_total_N: 102284.3270697728
+    final_total_N: 96085.13733071486
     depth_m: 0.45
     steps: 452001
     particles_start: 6500
-    particles_end: 20092
-    crushed: 5067
+    particles_end: 19698
+    crushed: 4901
     max_generation: 5
-    generation_counts: [5947, 3116, 6767, 3669, 571, 22]
-    ground_heave_m: 0.056859330927037766
+    generation_counts: [5959, 3083, 6535, 3561, 529, 31]
+    ground_heave_m: 0.05639418639298899
     speed_m_s: 0.5
-    inertial_number: 0.0011411691434238945
-wall_s: 3705.625270232
-steps_per_s: 123.32628549119008
-fines_kg: 9.067635985592917
+    inertial_number: 0.0011751643522886312
+wall_s: 1937.646536211
+steps_per_s: 235.85364588406793
+fines_kg: 8.847694861817883
+escaped_discs: 0
+escaped_kg: 0
 steps: 457001
 time_step_s: 2e-06
-max_overlap_fraction: 3.466263028384444
-deep_overlaps_max: 29
-force_balance_error_mean: 0.26102771295710403
+max_overlap_fraction: 3.436291387330475
+deep_overlaps_max: 27
+force_balance_error_mean: 0.2528575863961783
 force_balance_error_max: 0.8989762958889226
-profile_s: {solve: 3504.6451355820495, gather: 113.49210464499976, break: 44.07134731399902, rebuild: 0}
+profile_s: {solve: 1790.4103943589976, gather: 89.3706923910012, break: 37.44332574299921, rebuild: 0}
 threaded_steps: 0
 unsettled_stages: []
