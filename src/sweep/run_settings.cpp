@@ -93,19 +93,24 @@ std::string bed_run_yaml_of(const std::string& dir)
     return fs::exists(beside) ? beside.string() : "";
 }
 
-RunSettings settings_of_run_folder(const std::string& dir)
+namespace {
+
+// the settings of `dir`/run.yaml, with the bed's from `bed_run_yaml` ("": none)
+RunSettings settings_with_bed(const std::string& dir, const std::string& bed_run_yaml)
 {
     RunSettings s = settings_of_run_yaml(read_all(dir + "/run.yaml"));
-    if (const std::string bed = bed_run_yaml_of(dir); !bed.empty()) s.bed = bed_text(settings_of_run_yaml(read_all(bed)));
+    if (!bed_run_yaml.empty()) s.bed = bed_text(settings_of_run_yaml(read_all(bed_run_yaml)));
     return s;
 }
 
+} // namespace
+
+RunSettings settings_of_run_folder(const std::string& dir) { return settings_with_bed(dir, bed_run_yaml_of(dir)); }
+
 RunSettings settings_of_study_run(const std::string& dir)
 {
-    RunSettings s = settings_of_run_yaml(read_all(dir + "/run.yaml"));
     const fs::path bed = fs::path(dir) / bed_run_file;
-    if (fs::exists(bed)) s.bed = bed_text(settings_of_run_yaml(read_all(bed.string())));
-    return s;
+    return settings_with_bed(dir, fs::exists(bed) ? bed.string() : "");
 }
 
 RunSettings settings_of_job(const SweepJob& job, const std::vector<SweepJob>& jobs)
