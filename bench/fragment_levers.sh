@@ -20,7 +20,10 @@
 #                   (solver.multirate_by_contact), not the stiffest contact any disc makes (a wall's)
 #   gen5_multirate_safety_0.4  the same with solver.safety 0.4 (the others: 0.2): each disc's
 #                   level from twice the step, so every fragment one level coarser
-#
+#   gen5_multirate_auto_0.4  the same at time_step auto (the heaviest disc's stable step at safety 0.4)
+#                   and the pile at 0.5 m/s: the 3 mm discs at their own step, not the fixed 2e-6 s
+#   gen5_multirate_4e-6_0.4  the same at a fixed 4e-6 s (0.2 of a 3 mm disc's critical step), 0.5 m/s
+
 # One row per (bed, lever) in results.csv: the mean tip and total resistance over the last WINDOW,
 # crushes, the highest generation, the particles at the end, the fines, the most deep overlaps in a
 # step, steps, wall time and the time per cm of drive. Runs already there are skipped.
@@ -30,7 +33,7 @@
 #   bench/fragment_levers.sh --beds "A.bed B.bed" [--levers "..."] [--depth 0.05] [--window 0.01]
 #                            [--out runs/bench_fragment_levers] [--bin BINARY]
 set -euo pipefail
-beds="" levers="cutoff0.9 gen5_scaled comminution gen5_reference gen5_multirate gen5_multirate_2e-6 gen5_multirate_judged gen5_multirate_by_contact gen5_multirate_safety_0.4" depth=0.05 window=0.01
+beds="" levers="cutoff0.9 gen5_scaled comminution gen5_reference gen5_multirate gen5_multirate_2e-6 gen5_multirate_judged gen5_multirate_by_contact gen5_multirate_safety_0.4 gen5_multirate_auto_0.4 gen5_multirate_4e-6_0.4" depth=0.05 window=0.01
 out=runs/bench_fragment_levers bin=./build/crushbox
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -71,6 +74,12 @@ for bed in $beds; do
       gen5_multirate_by_contact) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=true --set solver.multirate_by_contact=true) ;;
       gen5_multirate_safety_0.4) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=true --set solver.multirate_by_contact=true)
                                  safety=0.4 ;;
+      gen5_multirate_4e-6_0.4) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=true --set solver.multirate_by_contact=true
+                                      --set solver.time_step=4e-6 --set piles.0.advance_per_step=0 --set piles.0.speed=0.5)
+                               safety=0.4 ;;
+      gen5_multirate_auto_0.4) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=true --set solver.multirate_by_contact=true
+                                      --set solver.time_step=auto --set piles.0.advance_per_step=0 --set piles.0.speed=0.5)
+                               safety=0.4 ;;
       *) echo "fragment_levers: unknown lever $lever" >&2; exit 2 ;;
     esac
     extra+=(--set solver.safety=$safety)

@@ -4,7 +4,7 @@
 # `flat` where it stopped; that pile stays in place here and the second one goes down 9 cm from its
 # axis to its tip (docs/beds-and-resume.md). The settings are those of scenarios/soft/flat_tip.yaml.
 name: second_pile_from_state
-solver: {method: soft, time_step: 2.0e-6, damping: 0.7, viscous_damping: 0, multirate_levels: 6}
+solver: {method: soft, time_step: 2.0e-6, damping: 0.7, viscous_damping: 0, multirate_levels: 6, safety: 0.4}
 breakage: {min_fragment_radius: 9.0e-5, judge_sub_steps: true}
 sample: {bed: ../runs/flat_tip_soft/final.bed}
 piles:
