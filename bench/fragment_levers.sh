@@ -33,7 +33,7 @@
 #   bench/fragment_levers.sh --beds "A.bed B.bed" [--levers "..."] [--depth 0.05] [--window 0.01]
 #                            [--out runs/bench_fragment_levers] [--bin BINARY]
 set -euo pipefail
-beds="" levers="cutoff0.9 gen5_scaled comminution gen5_reference gen5_multirate gen5_multirate_2e-6 gen5_multirate_judged gen5_multirate_by_contact gen5_multirate_safety_0.4 gen5_multirate_auto_0.4 gen5_multirate_4e-6_0.4" depth=0.05 window=0.01
+beds="" levers="cutoff0.9 gen5_scaled comminution gen5_reference gen5_multirate gen5_multirate_2e-6 gen5_multirate_judged gen5_multirate_by_contact gen5_multirate_safety_0.4 gen5_multirate_auto_0.4 gen5_multirate_4e-6_0.4 gen5_multirate_4e-6_0.2 gen5_multirate_4e-6_0.1" depth=0.05 window=0.01
 out=runs/bench_fragment_levers bin=./build/crushbox
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -77,6 +77,11 @@ for bed in $beds; do
       gen5_multirate_4e-6_0.4) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=true --set solver.multirate_by_contact=true
                                       --set solver.time_step=4e-6 --set piles.0.advance_per_step=0 --set piles.0.speed=0.5)
                                safety=0.4 ;;
+      gen5_multirate_4e-6_0.2) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=true --set solver.multirate_by_contact=true
+                                      --set solver.time_step=4e-6 --set piles.0.advance_per_step=0 --set piles.0.speed=0.5) ;;
+      gen5_multirate_4e-6_0.1) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=true --set solver.multirate_by_contact=true
+                                      --set solver.time_step=4e-6 --set piles.0.advance_per_step=0 --set piles.0.speed=0.5)
+                               safety=0.1 ;;
       gen5_multirate_auto_0.4) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=true --set solver.multirate_by_contact=true
                                       --set solver.time_step=auto --set piles.0.advance_per_step=0 --set piles.0.speed=0.5)
                                safety=0.4 ;;

@@ -13,7 +13,7 @@ src = sys.argv[1] if len(sys.argv) > 1 else "bench/results/fragment_levers.csv"
 dst = sys.argv[2] if len(sys.argv) > 2 else "docs/fragment-levers.svg"
 REFERENCE = "gen5_reference"
 COLOURS = {"cutoff0.9": "#7f8c8d", "gen5_scaled": "#e67e22", "comminution": "#8e44ad", "gen5_multirate": "#5dade2",
-           "gen5_multirate_2e-6": "#2471a3", "gen5_multirate_judged": "#1e8449", "gen5_multirate_by_contact": "#7d3c98", "gen5_multirate_safety_0.4": "#d68910", "gen5_multirate_4e-6_0.4": "#7f8c8d", "gen5_multirate_auto_0.4": "#17202a", "gen5_reference": "#c0392b"}
+           "gen5_multirate_2e-6": "#2471a3", "gen5_multirate_judged": "#1e8449", "gen5_multirate_by_contact": "#7d3c98", "gen5_multirate_safety_0.4": "#d68910", "gen5_multirate_4e-6_0.4": "#7f8c8d", "gen5_multirate_4e-6_0.2": "#a04000", "gen5_multirate_4e-6_0.1": "#148f77", "gen5_multirate_auto_0.4": "#17202a", "gen5_reference": "#c0392b"}
 
 rows = list(csv.DictReader(open(src)))
 by = {(r["bed"], r["lever"]): r for r in rows}

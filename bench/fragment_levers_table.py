@@ -20,6 +20,8 @@ LEVERS = {
     "gen5_multirate_by_contact": "the same, each disc-disc contact at its own stiffness's level (multirate_by_contact)",
     "gen5_multirate_safety_0.4": "the same as by contact, levels from 0.4 of each disc's critical step (solver.safety 0.4)",
     "gen5_multirate_4e-6_0.4": "safety 0.4 at 4e-6 s (0.2 of a 3 mm disc's critical step)",
+    "gen5_multirate_4e-6_0.2": "4e-6 s at safety 0.2 (the 3 mm discs' pile contacts on level 1, 2e-6 s)",
+    "gen5_multirate_4e-6_0.1": "4e-6 s at safety 0.1 (the 3 mm discs on level 1, 2e-6 s; breakage pass and contact search every 4e-6 s)",
     "gen5_multirate_auto_0.4": "safety 0.4 at the automatic step (7.9e-6 s: 0.4 of a 3 mm disc's critical step)",
     "gen5_reference": "fifth generation, own inertia, one rate, 0.2 of the lightest critical step",
 }
