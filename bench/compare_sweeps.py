@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Two sweep tables side by side, run by run (docs/multirate.md, "safety 0.4 at 45 cm"): for each run
+"""Two sweep tables side by side, run by run (docs/reproduction.md, "Settings"): for each run
 folder finished in both (exit status 0), a figure's value in A, in B, and B / A. The tables are
 sweep.csv files of `crushbox gather` (a sweep folder's or a study's, e.g. one from `git show
 COMMIT:studies/paper/shapes_soft/sweep.csv`).
@@ -26,11 +26,16 @@ def main(argv):
     args, figures, labels = [], FIGURES, ["A", "B"]
     k = 0
     while k < len(argv):
-        if argv[k] == "--figures":
-            figures = argv[k + 1].split(",")
-            k += 2
-        elif argv[k] == "--labels":
-            labels = argv[k + 1].split(",")
+        if argv[k] in ("--figures", "--labels"):
+            if k + 1 == len(argv):
+                sys.exit(f"compare_sweeps: {argv[k]} needs a comma-separated list\n{__doc__}")
+            values = argv[k + 1].split(",")
+            if argv[k] == "--labels" and len(values) != 2:
+                sys.exit(f"compare_sweeps: --labels needs two names, A,B (got {argv[k + 1]})")
+            if argv[k] == "--figures":
+                figures = values
+            else:
+                labels = values
             k += 2
         else:
             args.append(argv[k])
@@ -39,6 +44,9 @@ def main(argv):
         sys.exit(__doc__)
     a, b = finished(args[0]), finished(args[1])
     both = [f for f in a if f in b]
+    unknown = [f for f in figures if both and f not in a[both[0]]]
+    if unknown:
+        sys.exit(f"compare_sweeps: no column {', '.join(unknown)} in {args[0]} (columns: {', '.join(a[both[0]])})")
     print("| run | " + " | ".join(f"{f}: {labels[0]}, {labels[1]}, ratio" for f in figures) + " |")
     print("|---|" + "---|" * len(figures))
     for folder in both:
