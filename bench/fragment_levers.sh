@@ -23,7 +23,12 @@
 #   gen5_multirate_auto_0.4  the same at time_step auto (the heaviest disc's stable step at safety 0.4)
 #                   and the pile at 0.5 m/s: the 3 mm discs at their own step, not the fixed 2e-6 s
 #   gen5_multirate_4e-6_0.4  the same at a fixed 4e-6 s (0.2 of a 3 mm disc's critical step), 0.5 m/s
-
+#   gen5_multirate_4e-6_0.2  4e-6 s at safety 0.2: the 3 mm discs' contacts with the pile on level 1
+#                   (2e-6 s), their contacts with other discs at 4e-6 s
+#   gen5_multirate_4e-6_0.1  4e-6 s at safety 0.1: the 3 mm discs on level 1 (2e-6 s), every disc at
+#                   least as fine as at 2e-6 s and safety 0.2, the breakage pass and contact search
+#                   every 4e-6 s
+#
 # One row per (bed, lever) in results.csv: the mean tip and total resistance over the last WINDOW,
 # crushes, the highest generation, the particles at the end, the fines, the most deep overlaps in a
 # step, steps, wall time and the time per cm of drive. Runs already there are skipped.
