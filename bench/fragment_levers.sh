@@ -65,31 +65,26 @@ for bed in $beds; do
     one_rate=(--set solver.multirate_levels=0 --set breakage.judge_sub_steps=false)
     multi_rate=(--set solver.multirate_levels=6 --set solver.min_inertial_radius=0 --set breakage.min_fragment_radius=9e-5
                 --set solver.multirate_by_contact=false)
+    # the soft paper set's levers: multi-rate, judged at sub-steps, each contact at its own level
+    by_contact=("${multi_rate[@]}" --set breakage.judge_sub_steps=true --set solver.multirate_by_contact=true)
+    # the pile at the paper's 0.5 m/s whatever the step (for a step other than 2e-6 s)
+    at_paper_speed=(--set piles.0.advance_per_step=0 --set piles.0.speed=0.5)
     case "$lever" in
       cutoff0.9) extra=("${one_rate[@]}" --set breakage.min_fragment_radius=9e-4 --set solver.min_inertial_radius=0) ;;
       gen5_reference) extra=("${one_rate[@]}" --set breakage.min_fragment_radius=9e-5 --set solver.min_inertial_radius=0
-                             --set solver.time_step=auto --set piles.0.advance_per_step=0 --set piles.0.speed=0.5) ;;
+                             --set solver.time_step=auto "${at_paper_speed[@]}") ;;
       gen5_scaled) extra=("${one_rate[@]}" --set breakage.min_fragment_radius=9e-5 --set solver.min_inertial_radius=9e-4) ;;
       comminution) extra=("${one_rate[@]}" --set breakage.min_fragment_radius=0 --set breakage.min_crush_radius=5.4e-4
                           --set solver.min_inertial_radius=9e-4) ;;
-      gen5_multirate) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=false
-                             --set solver.time_step=auto --set piles.0.advance_per_step=0 --set piles.0.speed=0.5) ;;
+      gen5_multirate) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=false --set solver.time_step=auto "${at_paper_speed[@]}") ;;
       gen5_multirate_2e-6) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=false) ;;
       gen5_multirate_judged) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=true) ;;
-      gen5_multirate_by_contact) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=true --set solver.multirate_by_contact=true) ;;
-      gen5_multirate_safety_0.4) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=true --set solver.multirate_by_contact=true)
-                                 safety=0.4 ;;
-      gen5_multirate_4e-6_0.4) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=true --set solver.multirate_by_contact=true
-                                      --set solver.time_step=4e-6 --set piles.0.advance_per_step=0 --set piles.0.speed=0.5)
-                               safety=0.4 ;;
-      gen5_multirate_4e-6_0.2) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=true --set solver.multirate_by_contact=true
-                                      --set solver.time_step=4e-6 --set piles.0.advance_per_step=0 --set piles.0.speed=0.5) ;;
-      gen5_multirate_4e-6_0.1) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=true --set solver.multirate_by_contact=true
-                                      --set solver.time_step=4e-6 --set piles.0.advance_per_step=0 --set piles.0.speed=0.5)
-                               safety=0.1 ;;
-      gen5_multirate_auto_0.4) extra=("${multi_rate[@]}" --set breakage.judge_sub_steps=true --set solver.multirate_by_contact=true
-                                      --set solver.time_step=auto --set piles.0.advance_per_step=0 --set piles.0.speed=0.5)
-                               safety=0.4 ;;
+      gen5_multirate_by_contact) extra=("${by_contact[@]}") ;;
+      gen5_multirate_safety_0.4) extra=("${by_contact[@]}") safety=0.4 ;;
+      gen5_multirate_4e-6_0.4) extra=("${by_contact[@]}" --set solver.time_step=4e-6 "${at_paper_speed[@]}") safety=0.4 ;;
+      gen5_multirate_4e-6_0.2) extra=("${by_contact[@]}" --set solver.time_step=4e-6 "${at_paper_speed[@]}") ;;
+      gen5_multirate_4e-6_0.1) extra=("${by_contact[@]}" --set solver.time_step=4e-6 "${at_paper_speed[@]}") safety=0.1 ;;
+      gen5_multirate_auto_0.4) extra=("${by_contact[@]}" --set solver.time_step=auto "${at_paper_speed[@]}") safety=0.4 ;;
       *) echo "fragment_levers: unknown lever $lever" >&2; exit 2 ;;
     esac
     extra+=(--set solver.safety=$safety)

@@ -19,14 +19,14 @@ for seed in 1 2 3; do
     bed=$root/bench/results/beds/box2d_seed$seed.bed
     [ -f "$bed" ] || { echo "no $bed: run build/speed_accuracy first (it makes the beds)" >&2; exit 2; }
     for case in 1.5625e-06 7.8125e-07 1.5625e-06_shifted; do
-        dt=${case%_shifted} shift=()
-        [ "$case" = "$dt" ] || shift=(--set piles.0.x="$x_shifted")
+        dt=${case%_shifted} moved=()
+        [ "$case" = "$dt" ] || moved=(--set piles.0.x="$x_shifted")
         run=$out/dt${case}_seed$seed
         [ -f "$run/summary.yaml" ] && continue
         "$bin" run "$root/bench/reference.yaml" --out "$run" --quiet --set solver.method=box2d --set solver.time_step=$dt \
             --set piles.0.advance_per_step=$dt --set breakage.every=1 --set breakage.load_window=$lw \
             --set solver.velocity_iterations=30 --set solver.position_iterations=10 --set solver.continuous=false \
-            --set sample.bed="$bed" "${shift[@]}"
+            --set sample.bed="$bed" "${moved[@]}"
     done
 done
 python3 - "$out" "$lw" <<'PY'
