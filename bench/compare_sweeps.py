@@ -6,15 +6,17 @@ COMMIT:studies/paper/shapes_soft/sweep.csv`).
 
     bench/compare_sweeps.py A.csv B.csv [--figures final_total_N,crushed,...] [--labels A,B]
 """
-import csv
+import os
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+from paper_tables import finished_rows  # noqa: E402  (one home for "a run finished")
 
 FIGURES = ["final_total_N", "final_tip_N", "crushed", "particles_end", "max_generation", "wall_s"]
 
 
 def finished(path):
-    with open(path) as f:
-        return {r["folder"]: r for r in csv.DictReader(f) if r.get("exit_status") == "0"}
+    return {r["folder"]: r for r in finished_rows(path)}
 
 
 def cell(v):

@@ -48,12 +48,16 @@ def statistics(values):
     return mean, std / math.sqrt(n), n
 
 
+def finished_rows(sweep_csv):
+    """the rows of a sweep.csv (`crushbox gather`'s table) whose run finished: exit status 0"""
+    with open(sweep_csv) as f:
+        return [r for r in csv.DictReader(f) if r.get("exit_status") == "0"]
+
+
 def finished_runs(folder):
-    """the rows of sweep.csv whose run finished (exit status 0), or [] without a study there"""
+    """the finished rows of a study folder's sweep.csv, or [] without a study there"""
     path = os.path.join(folder, "sweep.csv")
-    if not os.path.exists(path):
-        return []
-    return [r for r in csv.DictReader(open(path)) if r["exit_status"] == "0"]
+    return finished_rows(path) if os.path.exists(path) else []
 
 
 def values(runs, column):
@@ -271,4 +275,5 @@ def main():
     print("\n".join(lines))
 
 
-main()
+if __name__ == "__main__":
+    main()
