@@ -56,7 +56,10 @@ state-step-not-kept|src/run/run.cpp|        ctx.step = start.state_step;\n||^fro
 depth-not-rounded|src/model/number_format.hpp|return std::round(depth_m * 1e9) / 1e9 + 0.0;|return depth_m;|^run: depths|^numbers
 sweep-makes-every-bed|src/sweep/sweep_jobs.cpp|        if (jobs[i].is_bed && !needed[i]) continue;\n||^sweep: 2 seeds|^study
 depth-along-x|third_party_adapters/cairo/cairo_charts.cpp|    forces.depth_down = true;|    forces.depth_down = false;|^charts
-multirate-one-level-not-one-rate|src/physics/soft_solver.cpp|if (last_step_levels_ > 0) {|if (true) {|multi-rate
+multirate-one-level-not-one-rate|src/physics/soft_solver.cpp|if (needs_sub_steps()) {|if (true) {|multi-rate
+multirate-switch-by-contacts|src/physics/soft_solver.cpp|if (needs_sub_steps()) {|if (last_step_levels_ > 0) {|^multi-rate
+multirate-top-from-contacts|src/physics/soft_multirate.cpp|    for (std::uint8_t level : levels_) top = std::max(top, int(level));\n||^multi-rate
+multirate-drift-split-by-contacts|src/physics/soft_multirate.cpp|        d.x = anchor_[i][0] + t * d.vx;\n        d.y = anchor_[i][1] + t * d.vy;\n|        d.x += t * d.vx;\n        d.y += t * d.vy;\n        anchor_[i] = {d.x, d.y};\n        sub_step_[i] = s;\n|^multi-rate|^resume
 multirate-damping-per-impulse|src/physics/soft_multirate.cpp|d.vy += j.fy * d.inv_mass;|d.vy += locally_damped(j.fy, d.vy, alpha) * d.inv_mass;|^multi-rate
 load-window-off|third_party_adapters/box2d/box2d_engine.cpp|        if (!(settings_.load_window > 0)) return f.normal_N;|        return f.normal_N;|^box2d: with the load|^load window
 multirate-judged-at-step-end|src/physics/soft_multirate.cpp|if (critical_found_[i]) summary_.load[i] = critical_load_[i];|if (critical_found_[i]) {}|^multi-rate

@@ -1,8 +1,12 @@
 #pragma once
-// The revision of crushbox's physics: raised by one with every change that moves a run's numbers
-// while its scenario keys stay the same (a new rule in the breakage pass, a changed contact law).
-// run.yaml names it, and a study takes a run made before only at the same revision and the same
-// resolved scenario (docs/sweeps.md, "Studies"), so that runs made by different builds do not mix.
+// The revision of crushbox's physics: raised by one with every change to the model that moves a
+// run's numbers while its scenario keys stay the same (a new rule in the breakage pass, a changed
+// contact law, another integration scheme). run.yaml names it, and a study takes a run made before
+// only at the same revision and the same resolved scenario (docs/sweeps.md, "Studies"), so that
+// runs of different models do not mix. A change of round-off alone (the same sums in another order)
+// leaves it: in a drive through crushing grains round-off grows within millimetres to the scatter
+// a micrometre's shift of the pile gives (docs/speed-accuracy.md), so two builds' runs are samples
+// of one model, not the same files; run.yaml names the build too.
 //   1: a fragment that would lie wholly inside a pile goes to the fines (docs/breakage.md)
 
 namespace crushbox {

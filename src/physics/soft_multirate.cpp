@@ -3,12 +3,21 @@
 // A disc whose stable step is shorter than the step has a level L (SoftSolver::level_of): it needs
 // time_step / 2^L. A contact is taken at the finer level of its two discs (a wall or pile: the
 // disc's on the stiffest wall or pile, solver.multirate_by_contact). With `top` the finest level of
-// the step's contacts, the step is 2^top sub-steps of h = time_step / 2^top; a contact of level L is
-// taken at every 2^(top - L)-th of them, at the positions then, and gives each of its discs the impulse force x time_step / 2^L at once. Between
-// impulses a disc drifts at its velocity, brought up to date only when one of its contacts is taken,
-// and at the end of the step. This is the asynchronous leapfrog of Lew, Marsden, Ortiz & West (2003,
-// "Asynchronous variational integrators"): each contact is a leapfrog at its own step, momentum is
-// conserved, and with one level it is the one-rate step.
+// the step's contacts and discs, the step is 2^top sub-steps of h = time_step / 2^top; a contact of
+// level L is taken at every 2^(top - L)-th of them, at the positions then, and gives each of its
+// discs the impulse force x time_step / 2^L at once. Between impulses a disc drifts at its
+// velocity: its position at an instant is its position at its last impulse plus its velocity times
+// the time since, worked out when one of its contacts is taken and at the end of the step. This is
+// the asynchronous leapfrog of Lew, Marsden, Ortiz & West (2003, "Asynchronous variational
+// integrators"): each contact is a leapfrog at its own step, momentum is conserved, and with one
+// level it is the one-rate step.
+//
+// A candidate pair that is apart changes no bit, as in the one-rate step: the broad phase may or may
+// not hold it (a resumed run's broad phase holds other such pairs than the run that was never
+// stopped). So a disc's position at an instant does not depend on how often its contacts asked for
+// it; `top` is never coarser than any disc's own level, and a finer `top` only adds sub-steps where
+// nothing touches; and whether a step is multi-rate at all is decided by the discs' levels, not by
+// the contacts' (SoftSolver::needs_sub_steps).
 //
 // Gravity and PFC's local damping act on a disc at its own level's instants, over its own step, where
 // every one of its contacts is taken (a contact's level is never coarser than its discs'): local
@@ -28,9 +37,18 @@
 
 namespace crushbox {
 
+bool SoftSolver::needs_sub_steps() const
+{
+    for (std::size_t i = 0; i < levels_.size(); ++i)
+        if (levels_[i] > 0 || body_levels_[i] > 0) return true;
+    return false;
+}
+
 int SoftSolver::assign_contact_levels()
 {
+    // never coarser than any disc's own level, whether or not it has a contact now
     int top = 0;
+    for (std::uint8_t level : levels_) top = std::max(top, int(level));
     for (SoftContact& c : contacts_) {
         int level = c.slot_b >= 0 ? std::max(levels_[std::size_t(c.slot_a)], levels_[std::size_t(c.slot_b)])
                                   : body_levels_[std::size_t(c.slot_a)];
@@ -61,7 +79,7 @@ void SoftSolver::step_multirate(int top)
     packed_begin_[std::size_t(top) + 1] = packed_contacts_.size();
     // every contact is taken at the first sub-step, which writes its load (only `touching` when apart)
     packed_loads_.resize(packed_contacts_.size());
-    // the discs of each level above 0 (a disc without contacts finer than `top` moves at top's step)
+    // the discs of each level above 0 (`top` is never coarser than a disc's level)
     fine_discs_.resize(std::size_t(top) + 1);
     for (auto& discs : fine_discs_) discs.clear();
     for (std::uint32_t i = 0; i < std::uint32_t(n); ++i)
@@ -79,15 +97,27 @@ void SoftSolver::step_multirate(int top)
     }
 
     double work = 0, gravity_work = 0;
-    // a disc's position at sub-step s: it drifted at its velocity since it was last brought up to date
+    // a disc's position at sub-step s: where it was at its last kick (sub_step_, anchor_) plus its
+    // velocity since, taken from the anchor every time, so that the position at an instant does not
+    // depend on how many contacts, touching or apart, asked for it in between
+    anchor_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) anchor_[i] = {discs_[i].x, discs_[i].y};
     auto drift = [&](std::size_t i, int s) {
         const int behind = s - sub_step_[i];
         if (behind == 0) return;
         DiscState& d = discs_[i];
         const double t = behind * h;
-        d.x += t * d.vx;
-        d.y += t * d.vy;
-        gravity_work += d.mass * (g.x() * d.vx + g.y() * d.vy) * t;
+        d.x = anchor_[i][0] + t * d.vx;
+        d.y = anchor_[i][1] + t * d.vy;
+    };
+    // before its velocity changes (a kick, and the end of the step): the disc at sub-step s becomes its anchor
+    auto settle = [&](std::size_t i, int s) {
+        const int behind = s - sub_step_[i];
+        if (behind == 0) return;
+        drift(i, s);
+        const DiscState& d = discs_[i];
+        gravity_work += d.mass * (g.x() * d.vx + g.y() * d.vy) * (behind * h);
+        anchor_[i] = {d.x, d.y};
         sub_step_[i] = s;
     };
     auto to_kick = [&](std::size_t i) {
@@ -147,6 +177,7 @@ void SoftSolver::step_multirate(int top)
             for (int level = coarsest; level <= top; ++level)
                 for (std::uint32_t i : fine_discs_[std::size_t(level)]) to_kick(i);
         for (std::uint32_t i : kicks_) {
+            settle(i, s);
             DiscState& d = discs_[i];
             DiscSum& j = sums_[i];
             // at the start of its own step, a disc has every contact's force: gravity and PFC's local
@@ -194,7 +225,7 @@ void SoftSolver::step_multirate(int top)
     // every disc to the end of the step; the energies, and the summary from each contact's last evaluation
     double kinetic = 0;
     for (std::size_t i = 0; i < n; ++i) {
-        drift(i, sub_steps);
+        settle(i, sub_steps);
         const DiscState& d = discs_[i];
         kinetic += 0.5 * d.inertial_mass * (d.vx * d.vx + d.vy * d.vy) + 0.5 * d.inertia * d.w * d.w;
     }

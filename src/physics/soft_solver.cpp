@@ -213,7 +213,7 @@ void SoftSolver::step()
     // multi-rate only where a contact needs a finer step (soft_multirate.cpp), on one thread
     if (settings_.multirate_levels > 0) {
         last_step_levels_ = assign_contact_levels();
-        if (last_step_levels_ > 0) {
+        if (needs_sub_steps()) {
             last_step_threaded_ = false;
             step_multirate(last_step_levels_);
             finish_step();

@@ -13,7 +13,7 @@
 // Multi-rate (solver.multirate_levels, docs/multirate.md; soft_multirate.cpp): a disc whose stable
 // step is shorter than the step moves at step / 2^L, and each contact is taken at the finer level of
 // its two discs, its impulse given to both at its own instants (an asynchronous leapfrog). A step
-// whose contacts are all at level 0 is the one-rate step above, bit for bit.
+// whose discs all need level 0, with each other and with walls and piles, is the one-rate step above.
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
@@ -123,8 +123,10 @@ private:
     void build_incidence();
     void integrate(bool parallel);
     void finish_step();
-    // multi-rate (soft_multirate.cpp): each contact's level; the finest one
+    // multi-rate (soft_multirate.cpp): each contact's level; the finest one, or any disc's own if finer
     int assign_contact_levels();
+    // whether a disc needs a finer step than time_step, on a contact with a disc, a wall or a pile
+    bool needs_sub_steps() const;
     void step_multirate(int top);
     void summarize_contact(const SoftContact& c, const ContactLoad& load);
 
@@ -168,7 +170,8 @@ private:
     std::vector<SoftContact> packed_contacts_;
     std::vector<ContactLoad> packed_loads_;
     std::vector<std::size_t> packed_begin_;         // by level: where its contacts start in packed_contacts_
-    std::vector<std::int32_t> sub_step_;            // by slot
+    std::vector<std::int32_t> sub_step_;            // by slot: the sub-step of its last kick
+    std::vector<std::array<double, 2>> anchor_;     // by slot: m, its position then
     std::vector<std::vector<std::uint32_t>> fine_discs_;   // the discs of each level above 0
     std::vector<DiscSum> forces_;                   // by slot: the forces of the contacts taken this sub-step, N and N m
     // breakage.judge_sub_steps: a finer disc's load at this sub-step, and its most critical one so far

@@ -227,6 +227,27 @@ TEST_CASE("resume: the soft method, killed while settling and just after a crush
     kill_and_resume(after_crush, "done", true, soft_scenario);
 }
 
+// the same scene at the soft paper scenarios' numerics: multi-rate sub-steps, breakage judged at them
+const std::string multirate_scenario = source("tests/scenario/files/soft_resume_multirate.yaml");
+
+TEST_CASE("resume: the soft method with multi-rate sub-steps resumes exactly, fragments on finer levels")
+{
+    // killed at step 29,000, after the third generation was born (step 27,616 in this scene) and
+    // before 30 more crushes: the fragments move on finer levels than the 2 mm discs, and the
+    // resumed run's broad phase holds other candidate pairs that are apart than the uninterrupted
+    // run's. A multi-rate step that let those pairs set its sub-steps, or split a disc's drift
+    // where they asked for its position, parted from the reference at the first row after the kill.
+    const long long at = kill_and_resume(29000, "done", true, multirate_scenario);
+    const Table events = read_csv(reference(multirate_scenario) + "/crush_events.csv");
+    std::size_t third_before = 0, after = 0;
+    for (std::size_t k = 0; k < events.size(); ++k) {
+        if (events.num(k, "step") < double(at) && events.num(k, "generation") == 3) ++third_before;
+        if (events.num(k, "step") > double(at)) ++after;
+    }
+    CHECK(third_before >= 1);
+    CHECK(after >= 10);
+}
+
 TEST_CASE("resume: the soft method's checkpoint steps change no bit, and its engine is never rebuilt at them")
 {
     // soft_resume settles, is driven into and crushes, its state captured every 1000 steps (the
