@@ -8,7 +8,7 @@ gravity: [0, -9.81]
 solver:
   method: "soft"
   time_step: 2.0e-06
-  safety: 0.2
+  safety: 0.4
   velocity_iterations: 8
   position_iterations: 3
   continuous: false

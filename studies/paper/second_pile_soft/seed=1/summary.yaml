@@ -1,46 +1,48 @@
 piles:
   - name: "first"
-    final_tip_N: 85590.02355276926
-    final_outer_shaft_N: 16694.303517003544
+    final_tip_N: 89911.41422324887
+    final_outer_shaft_N: 15354.803591719317
     final_inner_shaft_N: 0
-    final_total_N: 102284.3270697728
+    final_total_N: 105266.21781496819
     depth_m: 0.45
     steps: 452001
     particles_start: 6500
-    particles_end: 20092
-    crushed: 5067
+    particles_end: 19854
+    crushed: 4891
     max_generation: 5
-    generation_counts: [5947, 3116, 6767, 3669, 571, 22]
-    ground_heave_m: 0.056859330927037766
+    generation_counts: [5947, 3171, 6619, 3566, 524, 27]
+    ground_heave_m: 0.05578298898968215
     speed_m_s: 0.5
-    inertial_number: 0.0011411691434238945
+    inertial_number: 0.0011257159093931662
   - name: "second"
-    final_tip_N: 90748.4024976287
-    final_outer_shaft_N: 44530.96956396855
+    final_tip_N: 92574.52359074538
+    final_outer_shaft_N: 33684.14673528549
     final_inner_shaft_N: 0
-    final_total_N: 135279.37206159724
-    depth_m: 0.513231301
-    steps: 515232
-    particles_start: 20092
-    particles_end: 33528
-    crushed: 4858
+    final_total_N: 126258.67032603087
+    depth_m: 0.514086583
+    steps: 516087
+    particles_start: 19854
+    particles_end: 33819
+    crushed: 5073
     max_generation: 5
-    generation_counts: [5479, 5557, 13551, 7721, 1174, 46]
-    ground_heave_m: 0.05672891747836961
+    generation_counts: [5417, 6073, 13701, 7471, 1078, 79]
+    ground_heave_m: 0.0533571180071819
     speed_m_s: 0.5
-    tip_ratio: 1.0602684603968957
-    outer_shaft_ratio: 2.667435003719245
-    total_ratio: 1.3225816304126146
-    inertial_number: 0.0007643023230905767
-wall_s: 16587.275020054
-steps_per_s: 58.613183830651586
-fines_kg: 17.25397822980464
-steps: 972233
+    tip_ratio: 1.0296192579162868
+    outer_shaft_ratio: 2.193720455887237
+    total_ratio: 1.1994225017940912
+    inertial_number: 0.0007567922569748523
+wall_s: 11801.599226737
+steps_per_s: 82.45390995784959
+fines_kg: 17.919910632272988
+escaped_discs: 0
+escaped_kg: 0
+steps: 973088
 time_step_s: 2e-06
-max_overlap_fraction: 3.466263028384444
+max_overlap_fraction: 3.436291387330475
 deep_overlaps_max: 38
-force_balance_error_mean: 0.1942681654894788
-force_balance_error_max: 1.237057895040416
-profile_s: {solve: 15785.380760279055, gather: 436.0014703719855, break: 169.28195293900333, rebuild: 0.030797993}
+force_balance_error_mean: 0.17975684934758168
+force_balance_error_max: 0.8989762958889226
+profile_s: {solve: 11018.602243046918, gather: 451.08201518899506, break: 176.6394222150094, rebuild: 0.019472124}
 threaded_steps: 0
 unsettled_stages: []
