@@ -1,6 +1,8 @@
 #pragma once
 // What the soft engine's unit tests share: the paper's disc and wall, the engine settings, and
 // reading the discs back by id (test_soft_engine.cpp, test_soft_engine_state.cpp).
+#include <doctest/doctest.h>
+
 #include <cmath>
 #include <vector>
 
@@ -49,6 +51,20 @@ inline Particles read(const Engine& e, const std::vector<Disc>& discs)
     for (const Disc& d : discs) p.add(d);
     e.read_discs(p);
     return p;
+}
+
+// two runs' discs the same, bit for bit: places, velocities and spins
+inline void check_same_discs(const Particles& a, const Particles& b)
+{
+    REQUIRE(a.size() == b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        CAPTURE(i);
+        CHECK(a.x[i] == b.x[i]);
+        CHECK(a.y[i] == b.y[i]);
+        CHECK(a.vx[i] == b.vx[i]);
+        CHECK(a.vy[i] == b.vy[i]);
+        CHECK(a.omega[i] == b.omega[i]);
+    }
 }
 
 // 0.2 x sqrt(m / k) for a paper disc on a paper wall, shear included (critical_time_step.hpp)

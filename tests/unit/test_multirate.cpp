@@ -81,14 +81,7 @@ TEST_CASE("multi-rate: a scene whose discs all fit the step is the one-rate step
     discs[3].vx = 0.05;   // something moves: friction, rolling and the floor all take part
     const Particles one = run(soft(dt, 0.7), discs, 0.01);
     const Particles multi = run(multirate(dt, 0.7, 4), discs, 0.01);
-    for (std::size_t i = 0; i < discs.size(); ++i) {
-        CAPTURE(i);
-        CHECK(one.x[i] == multi.x[i]);
-        CHECK(one.y[i] == multi.y[i]);
-        CHECK(one.vx[i] == multi.vx[i]);
-        CHECK(one.vy[i] == multi.vy[i]);
-        CHECK(one.omega[i] == multi.omega[i]);
-    }
+    check_same_discs(one, multi);
 }
 
 TEST_CASE("multi-rate: a heavy disc landing on light fragments agrees with one rate at the finest step")

@@ -95,14 +95,7 @@ std::array<int, 2> check_same_on_every_pair(const EngineSettings& s, const std::
     const Particles box2d = run(make_soft_engine(s), discs, steps, finest[0]);
     const Particles every = run(make_soft_engine_on(s, [](SoftSolver& solver) { return std::make_unique<EveryPair>(solver); }),
                                 discs, steps, finest[1]);
-    for (std::size_t i = 0; i < discs.size(); ++i) {
-        CAPTURE(i);
-        CHECK(box2d.x[i] == every.x[i]);
-        CHECK(box2d.y[i] == every.y[i]);
-        CHECK(box2d.vx[i] == every.vx[i]);
-        CHECK(box2d.vy[i] == every.vy[i]);
-        CHECK(box2d.omega[i] == every.omega[i]);
-    }
+    check_same_discs(box2d, every);
     return finest;
 }
 
