@@ -14,7 +14,6 @@
 namespace crushbox {
 namespace {
 
-constexpr int format_version = 9;
 constexpr long long max_next_id = 100000000;   // ids a checkpoint may hold (memory for the id tables)
 
 // The file's records, in order: the one list that the writer and the reader both walk. `io.line`
@@ -236,13 +235,22 @@ std::string checkpoint_path(const std::string& out_dir) { return out_dir + "/sta
 void write_checkpoint(const std::string& out_dir, const Checkpoint& c)
 {
     Writer w;
-    w.line("crushbox-checkpoint", format_version);
+    w.line("crushbox-checkpoint", checkpoint_format_version);
     w.line("scenario", c.scenario_fingerprint);
     records(w, c);
     w.line("end");
     const std::filesystem::path path = checkpoint_path(out_dir);
     std::filesystem::create_directories(path.parent_path());
     write_file_atomically(path.string(), w.text());
+}
+
+int checkpoint_file_version(const std::string& out_dir)
+{
+    std::ifstream in(checkpoint_path(out_dir));
+    std::string tag;
+    int version = 0;
+    if (!(in >> tag >> version) || tag != "crushbox-checkpoint") return 0;
+    return version;
 }
 
 Checkpoint read_checkpoint(const std::string& out_dir)
@@ -259,7 +267,7 @@ Checkpoint parse_checkpoint(std::istream& in, const std::string& path)
     Checkpoint c;
     int version = 0;
     r.line("crushbox-checkpoint", version);
-    if (version != format_version) r.fail("checkpoint version " + std::to_string(version) + " is not supported");
+    if (version != checkpoint_format_version) r.fail("checkpoint version " + std::to_string(version) + " is not supported");
     r.expect("scenario");
     r.read_fingerprint(c.scenario_fingerprint);
     records(r, c);

@@ -215,6 +215,34 @@ TEST_CASE("sweep: a run killed mid-drive is resumed from its checkpoint")
     CHECK(series.num(series.size() - 1, "depth_m") == doctest::Approx(0.03).epsilon(0.02));
 }
 
+TEST_CASE("sweep: a run whose checkpoint is of another build's format is set aside and run afresh")
+{
+    const std::string dir = fresh_dir("sweep_old_checkpoint");
+    REQUIRE(run_crushbox("sweep " + tiny_sweep() + " --jobs 2 --quiet --out " + dir).status == 0);
+    const std::string run_dir = dir + "/" + folders[0];
+    const std::string summary = read_text(run_dir + "/summary.yaml");
+    // what an older build leaves when it is stopped mid-drive: a checkpoint of its own format version
+    const std::string old = "crushbox-checkpoint " + std::to_string(crushbox::checkpoint_format_version - 1) + "\n";
+    fs::create_directories(fs::path(crushbox::checkpoint_path(run_dir)).parent_path());
+    write_file(crushbox::checkpoint_path(run_dir), old);
+    REQUIRE(crushbox::checkpoint_file_version(run_dir) == crushbox::checkpoint_format_version - 1);
+
+    const Result r = run_crushbox("sweep " + tiny_sweep() + " --jobs 2 --out " + dir);
+    INFO(r.output);
+    REQUIRE(r.status == 0);   // not "checkpoint version N is not supported" from a --resume
+    CHECK(r.output.find(run_dir + " was made by another build (its checkpoint is of format version " +
+                        std::to_string(crushbox::checkpoint_format_version - 1) + ", this build resumes version " +
+                        std::to_string(crushbox::checkpoint_format_version) + "): set aside in " + dir + "/stale/" + folders[0]) !=
+          std::string::npos);
+    CHECK(read_text(crushbox::checkpoint_path(dir + "/stale/" + folders[0])) == old);
+    // run again from its bed: finished, no checkpoint, the same numbers as the first time
+    CHECK_FALSE(fs::exists(crushbox::checkpoint_path(run_dir)));
+    CHECK(read_text(run_dir + "/exit_status") == "0\n");
+    CHECK(summary_figure(run_dir + "/summary.yaml", "final_total_N") == number_after(summary, " final_total_N: "));
+    // the others were finished and stay where they were
+    CHECK_FALSE(fs::exists(dir + "/stale/" + std::string(folders[1])));
+}
+
 TEST_CASE("sweep: bad sweep files and options are errors at FILE:LINE:COLUMN, exit 2, nothing run")
 {
     const std::string dir = fresh_dir("sweep_bad");
