@@ -30,7 +30,11 @@ PAPER = {
 }
 PAPER_TIP_RATIO, PAPER_SHAFT_RATIO, PAPER_DRIVEN_CM = 1.78, 3.33, 52.4
 SHAPES = ["flat", "open", "triangular"]
-METHODS = ["soft", "box2d"]
+# each method's study folders (shapes_<key>, second_pile_<key>) and its name in the tables: the soft method
+# quasi-statically (crushbox's default drive, scenarios/quasi_static/), the soft method at the paper's
+# 0.5 m/s under local damping (scenarios/soft/), box2d at its converged step (scenarios/)
+METHODS = ["quasi_static", "soft", "box2d"]
+LABELS = {"quasi_static": "soft, quasi-static", "soft": "soft, 0.5 m/s", "box2d": "box2d, 0.8 m/s"}
 FORCES = [("tip", "final_tip_N"), ("outer", "final_outer_shaft_N"), ("inner", "final_inner_shaft_N"),
           ("total", "final_total_N")]
 DEPTHS_CM = list(range(0, 50, 5))
@@ -131,7 +135,7 @@ def table1(studies):
         for label, paper_key, runs, prefix in rows:
             paper = PAPER[paper_key]
             if not runs:
-                out.append(f"| {label} | {method} | 0 | not run | | | | | | | | |")
+                out.append(f"| {label} | {LABELS[method]} | 0 | not run | | | | | | | | |")
                 continue
             cells = [kn(statistics(values(runs, prefix + col)), paper[key]) for key, col in FORCES]
             total = statistics(values(runs, prefix + "final_total_N"))
@@ -140,14 +144,14 @@ def table1(studies):
             generation = (f"{min(gens):.0f}" if min(gens) == max(gens) else f"{min(gens):.0f}-{max(gens):.0f}")
             # a second pile's run drives both piles: its wall time is on the second's row
             wall = "" if label == "second pile: first" else count(statistics(values(runs, "wall_s")))
-            out.append(f"| {label} | {method} | {len(runs)} | " + " | ".join(cells) + f" | {ratio} | "
+            out.append(f"| {label} | {LABELS[method]} | {len(runs)} | " + " | ".join(cells) + f" | {ratio} | "
                        f"{count(statistics(values(runs, prefix + 'crushed')))} | {generation} ({paper['generation']}) | "
                        f"{count(statistics(values(runs, prefix + 'particles_end')))} | {wall} |")
     return out
 
 
 def claims(studies):
-    out = ["| claim | " + " | ".join(METHODS) + " |", "|---|" + "---|" * len(METHODS)]
+    out = ["| claim | " + " | ".join(LABELS[m] for m in METHODS) + " |", "|---|" + "---|" * len(METHODS)]
     rows = [("total resistance: flat > open", "shapes", ("flat", "open", "final_total_N")),
             ("total resistance: open > triangular", "shapes", ("open", "triangular", "final_total_N")),
             ("total resistance: flat > triangular", "shapes", ("flat", "triangular", "final_total_N")),
@@ -178,7 +182,7 @@ def second_pile(studies):
     for method in METHODS:
         runs = finished_runs(studies[("second_pile", method)])
         if not runs:
-            out.append(f"| {method} | 0 | not run | | | | |")
+            out.append(f"| {LABELS[method]} | 0 | not run | | | | |")
             continue
 
         def cell(column, scale=1.0, paper=None, digits=2):
@@ -187,7 +191,7 @@ def second_pile(studies):
                 return "-"
             text = f"{mean:.{digits}f}" + (f" ± {se:.{digits}f}" if math.isfinite(se) else "")
             return text + (f" (x{mean / paper:.2f} of the paper)" if paper else "")
-        out.append(f"| {method} | {len(runs)} | {cell('second.tip_ratio', paper=PAPER_TIP_RATIO)} | "
+        out.append(f"| {LABELS[method]} | {len(runs)} | {cell('second.tip_ratio', paper=PAPER_TIP_RATIO)} | "
                    f"{cell('second.outer_shaft_ratio', paper=PAPER_SHAFT_RATIO)} | {cell('second.total_ratio')} | "
                    f"{cell('second.depth_m', 100, PAPER_DRIVEN_CM, 1)} | {cell('second.ground_heave_m', 1000, None, 1)} |")
     return out
@@ -216,7 +220,7 @@ def particles_against_depth(studies):
                 n = max(n, c)
                 cells.append(f"{mean:,.0f}")
             if n:
-                out.append(f"| {method} | {s} | {n} | " + " | ".join(cells) + " |")
+                out.append(f"| {LABELS[method]} | {s} | {n} | " + " | ".join(cells) + " |")
     return out
 
 
@@ -231,7 +235,7 @@ def generations(studies):
             columns = sorted((c for c in runs[0] if c.startswith("generation_counts.")), key=lambda c: int(c.split(".")[1]))
             per = [statistics(values(runs, c))[0] for c in columns]
             fines = statistics(values(runs, "fines_kg"))
-            out.append(f"| {method} | {s} | {len(runs)} | " + ", ".join(f"{v:,.0f}" for v in per) +
+            out.append(f"| {LABELS[method]} | {s} | {len(runs)} | " + ", ".join(f"{v:,.0f}" for v in per) +
                        f" | {fines[0]:.2f}" + (f" ± {fines[1]:.2f}" if math.isfinite(fines[1]) else "") + " |")
     return out
 

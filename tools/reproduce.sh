@@ -2,13 +2,15 @@
 # `make reproduce`: grows the paper study (studies/paper/, docs/sweeps.md "Studies") by running its
 # sweeps, each skipping the runs the study already holds, one run per core, then writes
 # docs/reproduction.md's tables from the study (tools/study_tables.sh). Many hours for the whole
-# grid (8 beds x 3 shapes and the second pile, both methods); stopped, it resumes where it was.
+# grid (8 beds x 3 shapes and the second pile, each method); stopped, it resumes where it was.
 # Commit studies/paper/ and docs/reproduction.md afterwards. Run from the repository root after
 # `make build`.
-#   tools/reproduce.sh [--table-only] [--methods "soft box2d"]
+# Methods: quasi_static (the soft method at crushbox's quasi-static default drive), soft (the soft
+# method at the paper's 0.5 m/s under local damping), box2d.
+#   tools/reproduce.sh [--table-only] [--methods "quasi_static soft box2d"]
 set -euo pipefail
 bin=./build/crushbox
-table_only=0 methods="soft box2d"
+table_only=0 methods="quasi_static soft box2d"
 while [ $# -gt 0 ]; do
   case "$1" in
     --table-only) table_only=1; shift ;;
@@ -19,9 +21,10 @@ done
 if [ $table_only = 0 ]; then
   for m in $methods; do
     case $m in
+      quasi_static) sweeps="paper_shapes_quasi_static second_pile_quasi_static" ;;
       soft) sweeps="paper_shapes_soft second_pile_soft" ;;
       box2d) sweeps="paper_shapes second_pile_box2d" ;;
-      *) echo "reproduce: unknown method $m (soft, box2d)" >&2; exit 2 ;;
+      *) echo "reproduce: unknown method $m (quasi_static, soft, box2d)" >&2; exit 2 ;;
     esac
     for s in $sweeps; do
       echo "reproduce: sweep scenarios/sweeps/$s.yaml"

@@ -54,19 +54,19 @@ TEST_CASE("paper tables: means, bed-to-bed standard errors and the claims' verdi
     const std::string t = paper_tables(source("tests/scenario/files/paper_study"));
     CAPTURE(t);
     // flat totals 100 and 110 kN/m: mean 105, sample std 7.07, se 7.07 / sqrt(2) = 5.0; 105 / 52.5 = 2.00
-    CHECK(t.find("| flat | soft | 2 | 92.5 ± 2.5 (45) | 12.5 ± 2.5 (7.5) | 0.0 ± 0.0 (-) | 105.0 ± 5.0 (52.5) | 2.00 | 5,100 ± 100 |") != std::string::npos);
+    CHECK(t.find("| flat | soft, 0.5 m/s | 2 | 92.5 ± 2.5 (45) | 12.5 ± 2.5 (7.5) | 0.0 ± 0.0 (-) | 105.0 ± 5.0 (52.5) | 2.00 | 5,100 ± 100 |") != std::string::npos);
     // flat - open = 40 kN/m over hypot(5, 5) = 7.07: +5.7 se
-    CHECK(t.find("| total resistance: flat > open | holds (+5.7 se, n = 2) | not run |") != std::string::npos);
+    CHECK(t.find("| total resistance: flat > open | not run | holds (+5.7 se, n = 2) | not run |") != std::string::npos);
     // open - triangular = 65 - 70 = -5 over hypot(5, 6) = 7.81: -0.6 se
-    CHECK(t.find("| total resistance: open > triangular | not resolved (-0.6 se, n = 2) |") != std::string::npos);
+    CHECK(t.find("| total resistance: open > triangular | not run | not resolved (-0.6 se, n = 2) |") != std::string::npos);
     // crushes open 1,700 +- 100 against triangular 4,200 +- 200: -2,500 / 223.6 = -11.2 se
-    CHECK(t.find("| crushing: open > triangular | reversed (-11.2 se, n = 2) |") != std::string::npos);
+    CHECK(t.find("| crushing: open > triangular | not run | reversed (-11.2 se, n = 2) |") != std::string::npos);
     // second pile, bed by bed: tip 70 - 40 and 90 - 50 kN/m, mean 35, se 5: +7.0 se
-    CHECK(t.find("| second pile's tip resistance above the first's | holds (+7.0 se, n = 2) |") != std::string::npos);
+    CHECK(t.find("| second pile's tip resistance above the first's | not run | holds (+7.0 se, n = 2) |") != std::string::npos);
     // crushes 1,900 - 2,000 and 1,950 - 2,100: mean -125, se 25: -5.0 se
-    CHECK(t.find("| second pile crushes more than the first | reversed (-5.0 se, n = 2) |") != std::string::npos);
+    CHECK(t.find("| second pile crushes more than the first | not run | reversed (-5.0 se, n = 2) |") != std::string::npos);
     // tip ratios 1.7 and 1.9: 1.80 +- 0.10, 1.80 / 1.78 = 1.01; driven 50 and 54 cm: 52.0 +- 2.0, 52 / 52.4 = 0.99
-    CHECK(t.find("| soft | 2 | 1.80 ± 0.10 (x1.01 of the paper) | 1.00 ± 0.10 (x0.30 of the paper) | 1.63 ± 0.05 | "
+    CHECK(t.find("| soft, 0.5 m/s | 2 | 1.80 ± 0.10 (x1.01 of the paper) | 1.00 ± 0.10 (x0.30 of the paper) | 1.63 ± 0.05 | "
                  "52.0 ± 2.0 (x0.99 of the paper) |") != std::string::npos);
     // one bed has no standard error: the claim is not resolved, with the difference
     const std::string one = fresh_dir("paper_tables_one_bed_" + std::to_string(getpid()));
@@ -75,8 +75,16 @@ TEST_CASE("paper tables: means, bed-to-bed standard errors and the claims' verdi
     write_file(one + "/shapes_soft/sweep.csv", two.substr(0, two.find("\n3,") + 1));
     const std::string t1 = paper_tables(one);
     CAPTURE(t1);
-    CHECK(t1.find("| total resistance: flat > open | not resolved (1 bed: +40.0 kN/m) |") != std::string::npos);
-    CHECK(t1.find("| second pile: second | soft | 0 | not run |") != std::string::npos);
+    CHECK(t1.find("| total resistance: flat > open | not run | not resolved (1 bed: +40.0 kN/m) | not run |") != std::string::npos);
+    // each method's column and rows from its own folders: the quasi-static study from shapes_quasi_static
+    fs::create_directories(one + "/shapes_quasi_static");
+    write_file(one + "/shapes_quasi_static/sweep.csv", two);
+    const std::string t2 = paper_tables(one);
+    CAPTURE(t2);
+    CHECK(t2.find("| flat | soft, quasi-static | 2 | 92.5 ± 2.5 (45) |") != std::string::npos);
+    CHECK(t2.find("| total resistance: flat > open | holds (+5.7 se, n = 2) | not resolved (1 bed: +40.0 kN/m) | not run |") !=
+          std::string::npos);
+    CHECK(t1.find("| second pile: second | soft, 0.5 m/s | 0 | not run |") != std::string::npos);
 }
 
 TEST_CASE("paper tables: docs/reproduction.md shows the comparison of the committed studies")

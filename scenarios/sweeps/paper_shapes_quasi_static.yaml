@@ -1,0 +1,18 @@
+# The paper's central claim (Table 1: the flat pile meets more resistance and crushes more than the
+# open one, the open more than the triangular) with the soft method driven quasi-statically at
+# crushbox's defaults (scenarios/quasi_static/flat_tip.yaml: a dashpot and no local damping, 0.2 m/s,
+# where the resistance no longer depends on the speed; docs/pile-speed.md), on the same 8 soft beds
+# as paper_shapes_soft.yaml (paper_bed_soft.yaml, one per seed), so that each bed's quasi-static and
+# dynamic drives can be set side by side. About 15 minutes a drive on one core.
+#   crushbox sweep scenarios/sweeps/paper_shapes_quasi_static.yaml --jobs 1
+sweep: paper_shapes_quasi_static
+scenario: ../quasi_static/flat_tip.yaml
+bed:
+  scenario: ../paper_bed_soft.yaml
+  per: [seed]
+grid:
+  seed: [1, 2, 3, 4, 5, 6, 7, 8]
+  piles.0.shape: [flat, open, triangular]
+group_by: [piles.0.shape]
+figures: [final_total_N, final_tip_N, final_outer_shaft_N, final_inner_shaft_N, crushed]
+study: ../../studies/paper/shapes_quasi_static
