@@ -42,7 +42,7 @@ const char* usage =
     "usage: crushbox run FILE.yaml [--out DIR] [--set KEY=VALUE]... [--quiet] [--resume]\n"
     "       crushbox check FILE.yaml [--set KEY=VALUE]...\n"
     "       crushbox render DIR [--movie]\n"
-    "       crushbox sweep FILE.yaml [--jobs N] [--out DIR] [--quiet] [--slurm [--slurm-option=OPT]...]\n"
+    "       crushbox sweep FILE.yaml [--jobs N] [--out DIR] [--beds-from DIR] [--quiet] [--slurm [--slurm-option=OPT]...]\n"
     "       crushbox gather DIR\n"
     "       crushbox keys [output]\n"
     "       crushbox --help | COMMAND --help | --version\n";
@@ -78,7 +78,7 @@ const char* help_render =
     "  DIR/drive.mp4, 10 frames a second (needs Debian's ffmpeg).\n";
 
 const char* help_sweep =
-    "crushbox sweep FILE.yaml [--jobs N] [--out DIR] [--quiet] [--slurm [--slurm-option=OPT]...]\n"
+    "crushbox sweep FILE.yaml [--jobs N] [--out DIR] [--beds-from DIR] [--quiet] [--slurm [--slurm-option=OPT]...]\n"
     "  Runs every combination of the sweep file's grid as one ordinary run of its base scenario with\n"
     "  --set KEY=VALUE overrides, in DIR/<key=value,...>/ (DIR: --out, else runs/<sweep>); the bed runs\n"
     "  first, in DIR/beds/. Writes DIR/runs.csv (the list of runs), beds.csv, sweep.yaml, then the tables\n"
@@ -86,6 +86,8 @@ const char* help_sweep =
     "  Each run's exit status is in its folder's exit_status, its error messages in log.txt.\n"
     "  --jobs N           local workers, each run on one thread (default: the number of cores)\n"
     "  --out DIR          the sweep folder\n"
+    "  --beds-from DIR    copy each bed it needs from another sweep folder DIR, where DIR made it finished\n"
+    "                     at the same settings (the same bed scenario and keys, physics revision)\n"
     "  --quiet            no progress line; failed runs are still reported\n"
     "  --slurm            write bed.sbatch, runs.sbatch and gather.sbatch (job arrays) into DIR and submit\n"
     "                     them with sbatch instead of running locally; prints the job ids\n"
@@ -110,6 +112,7 @@ struct Arguments {
     int jobs = 0;                              // sweep
     bool slurm = false;                        // sweep
     std::vector<std::string> slurm_options;    // sweep
+    std::string beds_from;                     // sweep
 };
 
 int bad_usage(const std::string& message)
@@ -147,7 +150,10 @@ int parse(int argc, char** argv, Arguments& a)
             if (n.empty() || n.find_first_not_of("0123456789") != std::string::npos || std::stoi(n) < 1)
                 return bad_usage("--jobs needs a whole number of workers, 1 or more (not '" + n + "')");
             a.jobs = std::stoi(n);
-        } else if (arg == "--slurm") a.slurm = true;
+        } else if (arg == "--beds-from") {
+            if (!value(a.beds_from)) return bad_usage("--beds-from needs a sweep folder");
+        } else if (arg.rfind("--beds-from=", 0) == 0) a.beds_from = arg.substr(12);
+        else if (arg == "--slurm") a.slurm = true;
         else if (arg == "--slurm-option" || arg.rfind("--slurm-option=", 0) == 0) {
             std::string o = arg.size() > 14 ? arg.substr(15) : "";
             if (o.empty() && !value(o)) return bad_usage("--slurm-option needs an sbatch option such as --time=01:00:00");
@@ -214,7 +220,7 @@ int dispatch(const Arguments& a, int argc, char** argv)
     }
     if (a.command == "sweep") {
         if (!a.slurm_options.empty() && !a.slurm) throw InputError(Problem{"--slurm-option", 0, 0, "", "needs --slurm"});
-        return sweep_command(SweepOptions{a.file, a.out, a.jobs, a.quiet, a.slurm, a.slurm_options});
+        return sweep_command(SweepOptions{a.file, a.out, a.jobs, a.quiet, a.slurm, a.slurm_options, a.beds_from});
     }
     if (a.command == "gather") {
         const GatherResult g = gather(a.file);
@@ -276,8 +282,8 @@ int main(int argc, char** argv)
                    stdout);
         return exit_done;
     }
-    if ((a.jobs > 0 || a.slurm || !a.slurm_options.empty()) && a.command != "sweep")
-        return bad_usage("--jobs, --slurm and --slurm-option belong to crushbox sweep");
+    if ((a.jobs > 0 || a.slurm || !a.slurm_options.empty() || !a.beds_from.empty()) && a.command != "sweep")
+        return bad_usage("--jobs, --beds-from, --slurm and --slurm-option belong to crushbox sweep");
     if (a.movie && a.command != "render") return bad_usage("--movie belongs to crushbox render");
     if ((!a.sets.empty() || a.resume) && a.command != "run" && a.command != "check")
         return bad_usage("--set and --resume belong to crushbox run (a sweep sets its values in the sweep file's grid)");

@@ -19,6 +19,15 @@ while [ $# -gt 0 ]; do
   esac
 done
 if [ $table_only = 0 ]; then
+  # the sweeps of the soft beds (scenarios/paper_bed_soft.yaml) take them from the first that made
+  # them, the box2d second pile from the box2d shapes sweep (sweep --beds-from, docs/sweeps.md)
+  bed_source() {
+    case $1 in
+      paper_shapes_quasi_static) echo "" ;;
+      paper_shapes_soft|second_pile_quasi_static|second_pile_soft) echo runs/paper_shapes_quasi_static ;;
+      second_pile_box2d) echo runs/paper_shapes ;;
+    esac
+  }
   for m in $methods; do
     case $m in
       quasi_static) sweeps="paper_shapes_quasi_static second_pile_quasi_static" ;;
@@ -29,7 +38,10 @@ if [ $table_only = 0 ]; then
     for s in $sweeps; do
       echo "reproduce: sweep scenarios/sweeps/$s.yaml"
       # a run that became unhealthy (3) or failed (1) is in the sweep's table; the others go on
-      $bin sweep scenarios/sweeps/$s.yaml --jobs "$(nproc)" --out "runs/$s" || echo "reproduce: $s exit $?"
+      from=$(bed_source "$s")
+      beds=()
+      if [ -n "$from" ] && [ -d "$from" ]; then beds=(--beds-from "$from"); fi
+      $bin sweep scenarios/sweeps/$s.yaml --jobs "$(nproc)" --out "runs/$s" "${beds[@]}" || echo "reproduce: $s exit $?"
     done
   done
 fi

@@ -7,6 +7,7 @@
 #include "files/atomic_file.hpp"
 #include "model/input_error.hpp"
 #include "sweep/gather.hpp"
+#include "sweep/shared_beds.hpp"
 #include "sweep/stale_runs.hpp"
 #include "sweep/sweep_grid.hpp"
 #include "sweep/sweep_jobs.hpp"
@@ -104,6 +105,8 @@ int sweep_command(const SweepOptions& options)
                                                    " must read its sample from a bed (sample: {bed: ...}); the sweep "
                                                    "sets sample.bed to each bed it makes"));
     }
+    if (!options.beds_from.empty() && !fs::is_directory(options.beds_from))
+        problems.push_back(Problem{options.beds_from, 0, 0, "--beds-from", "not a folder (the sweep folder whose beds/ to take beds from)"});
     if (!problems.empty()) throw InputError(problems);
 
     // the sweep folder and its tables
@@ -129,6 +132,10 @@ int sweep_command(const SweepOptions& options)
     const int from_study = copy.study.empty() ? 0 : take_from_study(copy.study, beds, runs, paths, options.quiet);
     if (from_study > 0 && !options.quiet)
         std::fprintf(stderr, "crushbox: sweep %s: %d runs taken from the study %s\n", spec.name.c_str(), from_study, copy.study.c_str());
+    // beds another sweep folder made at the same settings, for the drives still to run
+    if (!options.beds_from.empty())
+        (void)take_beds_from(fs::absolute(options.beds_from).lexically_normal().string(),
+                             without_unneeded_beds(sweep_jobs(beds, runs, paths)), options.quiet);
 
     if (options.slurm) {
         for (const std::string& p : {paths.sweep_dir, paths.scenario, paths.bed_scenario})

@@ -243,6 +243,46 @@ TEST_CASE("sweep: a run whose checkpoint is of another build's format is set asi
     CHECK_FALSE(fs::exists(dir + "/stale/" + std::string(folders[1])));
 }
 
+TEST_CASE("sweep --beds-from: a bed another sweep made at the same settings is copied, one made otherwise is made again")
+{
+    const std::string dir = fresh_dir("sweep_beds_from");
+    const std::string first = dir + "/first", second = dir + "/second";
+    REQUIRE(run_crushbox("sweep " + tiny_sweep() + " --jobs 2 --quiet --out " + first).status == 0);
+    // seed 2's bed as another build's physics would have made it
+    const std::string bed2 = first + "/beds/seed=2/run.yaml";
+    std::string text = read_text(bed2);
+    const std::size_t at = text.find("# physics revision ");
+    REQUIRE(at != std::string::npos);
+    write_file(bed2, text.replace(at, text.find('\n', at) - at, "# physics revision 0"));
+
+    // another sweep of the same bed scenario per seed: flat drives on seeds 1 to 3
+    const std::string file = write_file(dir + "/other.yaml", "sweep: other\nscenario: " + source("tests/scenario/files/tiny_from_bed.yaml") +
+                                                                 "\nbed: {scenario: " + source("tests/scenario/files/tiny_bed.yaml") +
+                                                                 ", per: [seed]}\ngrid:\n  seed: [1, 2, 3]\n  piles.0.shape: [flat]\n");
+    const Result r = run_crushbox("sweep " + file + " --jobs 2 --out " + second + " --beds-from " + first);
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    // seed 1's bed copied, not made: its run.yaml is the first sweep's, command line and all
+    CHECK(r.output.find("the bed beds/seed=1 taken from " + first + "/beds/seed=1") != std::string::npos);
+    CHECK(read_text(second + "/beds/seed=1/run.yaml") == read_text(first + "/beds/seed=1/run.yaml"));
+    CHECK(read_text(second + "/beds/seed=1/bed.bed") == read_text(first + "/beds/seed=1/bed.bed"));
+    // seed 2's was made at another revision, seed 3's is not there: both made here
+    CHECK(r.output.find("the bed " + first + "/beds/seed=2 was made at other settings (physics revision 0") != std::string::npos);
+    CHECK(read_text(second + "/beds/seed=2/run.yaml").find("--out " + second + "/beds/seed=2") != std::string::npos);
+    CHECK(read_text(second + "/beds/seed=3/run.yaml").find("--out " + second + "/beds/seed=3") != std::string::npos);
+    // a drive into the copied bed is the drive into the first sweep's
+    CHECK(summary_figure(second + "/seed=1,piles.0.shape=flat/summary.yaml", "final_total_N") ==
+          summary_figure(first + "/seed=1,piles.0.shape=flat/summary.yaml", "final_total_N"));
+
+    // not a folder: exit 2, nothing run
+    const Result bad = run_crushbox("sweep " + file + " --out " + dir + "/third --beds-from " + dir + "/nothing");
+    CHECK(bad.status == 2);
+    CHECK(bad.output.find(dir + "/nothing: --beds-from: not a folder") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir + "/third"));
+    // and the option belongs to sweep
+    CHECK(run_crushbox("gather " + first + " --beds-from " + first).status == 2);
+}
+
 TEST_CASE("sweep: bad sweep files and options are errors at FILE:LINE:COLUMN, exit 2, nothing run")
 {
     const std::string dir = fresh_dir("sweep_bad");
