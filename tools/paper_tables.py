@@ -197,6 +197,29 @@ def second_pile(studies):
     return out
 
 
+def rate_effect(studies):
+    """the 0.5 m/s soft drive against the quasi-static one on the same beds (seeds), shape by shape"""
+    out = ["| pile | n | total ratio | tip ratio | outer shaft ratio | crushes ratio |", "|---|---|---|---|---|---|"]
+    slow = by_shape(finished_runs(studies[("shapes", "quasi_static")]))
+    fast = by_shape(finished_runs(studies[("shapes", "soft")]))
+    for s in SHAPES:
+        quasi = {r["seed"]: r for r in slow[s]}
+        pairs = [(r, quasi[r["seed"]]) for r in fast[s] if r["seed"] in quasi]
+        if not pairs:
+            out.append(f"| {s} | 0 | no bed with both | | | |")
+            continue
+
+        def cell(column):
+            ratios = [float(f[column]) / float(q[column]) for f, q in pairs if float(q[column]) > 0]
+            mean, se, n = statistics(ratios)
+            if n == 0:
+                return "-"
+            return f"{mean:.2f}" + (f" ± {se:.2f}" if math.isfinite(se) else "")
+        out.append(f"| {s} | {len(pairs)} | {cell('final_total_N')} | {cell('final_tip_N')} | {cell('final_outer_shaft_N')} | "
+                   f"{cell('crushed')} |")
+    return out
+
+
 def particles_against_depth(studies):
     out = ["| method | pile | n | " + " | ".join(f"{d} cm" for d in DEPTHS_CM) + " |",
            "|---|---|---|" + "---|" * len(DEPTHS_CM)]
@@ -264,6 +287,10 @@ def main():
     lines += table1(studies)
     lines += ["", "### The paper's claims at two standard errors", ""] + claims(studies)
     lines += ["", "### The second pile against the first, bed by bed", ""] + second_pile(studies)
+    lines += ["", "### The drive's speed: 0.5 m/s against quasi-static on the same beds", "",
+              "Each bed's soft drive at the paper's 0.5 m/s under local damping 0.7 over its quasi-static drive "
+              "(0.2 m/s, a dashpot, no local damping) into the same bed: mean ± standard error of the per-bed "
+              "ratios, n beds with both.", ""] + rate_effect(studies)
     lines += ["", "### Particles against depth (the paper's Figs. 5 and 12)", "",
               "Mean over the beds of the particle count when the tip reached each depth (series.csv).", ""]
     lines += particles_against_depth(studies)

@@ -84,6 +84,24 @@ TEST_CASE("paper tables: means, bed-to-bed standard errors and the claims' verdi
     CHECK(t2.find("| flat | soft, quasi-static | 2 | 92.5 ± 2.5 (45) |") != std::string::npos);
     CHECK(t2.find("| total resistance: flat > open | holds (+5.7 se, n = 2) | not resolved (1 bed: +40.0 kN/m) | not run |") !=
           std::string::npos);
+
+    // the 0.5 m/s drive over the quasi-static one, bed by bed: the hand-made quasi-static flat totals
+    // 25 and 22 kN/m against 100 and 110 give ratios 4 and 5 (4.50 ± 0.50), tips 18 and 19 against 90
+    // and 95 give 5 and 5, crushes 500 and 260 against 5,000 and 5,200 give 10 and 20 (15.00 ± 5.00);
+    // the open pile only on seed 1 (60 over 30); no triangular bed with both
+    const std::string slow = fresh_dir("paper_tables_rate_" + std::to_string(getpid()));
+    fs::copy(source("tests/scenario/files/paper_study"), slow, fs::copy_options::recursive);
+    fs::create_directories(slow + "/shapes_quasi_static");
+    write_file(slow + "/shapes_quasi_static/sweep.csv",
+               "index,folder,seed,piles.0.shape,exit_status,final_tip_N,final_outer_shaft_N,final_inner_shaft_N,final_total_N,crushed\n"
+               "0,\"seed=1,piles.0.shape=flat\",1,flat,0,18000,7000,0,25000,500\n"
+               "1,\"seed=1,piles.0.shape=open\",1,open,0,10000,10000,10000,30000,900\n"
+               "2,\"seed=2,piles.0.shape=flat\",2,flat,0,19000,3000,0,22000,260\n");
+    const std::string t3 = paper_tables(slow);
+    CAPTURE(t3);
+    CHECK(t3.find("| flat | 2 | 4.50 ± 0.50 | 5.00 ± 0.00 |") != std::string::npos);
+    CHECK(t3.find(" | 15.00 ± 5.00 |\n| open | 1 | 2.00 | 2.00 | 2.00 | 2.00 |\n| triangular | 0 | no bed with both |") !=
+          std::string::npos);
     CHECK(t1.find("| second pile: second | soft, 0.5 m/s | 0 | not run |") != std::string::npos);
 }
 
