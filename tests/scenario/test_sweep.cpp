@@ -354,6 +354,26 @@ TEST_CASE("sweep --slurm: the shipped paper_shapes sweep, submitted to a stand-i
     CHECK(lines[2] == "--parsable --dependency=afterany:4242 " + dir + "/out/gather.sbatch");
 }
 
+TEST_CASE("sweep --slurm: every shipped sweep file of scenarios/sweeps/ plans and submits (its keys are its scenarios')")
+{
+    const std::string dir = fresh_dir("sweep_shipped");
+    write_file(dir + "/bin/sbatch", "#!/bin/sh\necho 4242\n");
+    fs::permissions(dir + "/bin/sbatch", fs::perms::owner_all);
+    int checked = 0;
+    for (const auto& entry : fs::directory_iterator(source("scenarios/sweeps"))) {
+        if (entry.path().extension() != ".yaml") continue;
+        const std::string name = entry.path().stem().string(), out = dir + "/" + name;
+        CAPTURE(name);
+        const Result r = run_command("env PATH=" + dir + "/bin:$PATH " + std::string(CRUSHBOX_BIN) + " sweep " + entry.path().string() +
+                                     " --out " + out + " --slurm");
+        INFO(r.output);
+        CHECK(r.status == 0);
+        CHECK(read_csv(out + "/runs.csv").size() >= 4);   // the fewest: the box2d second pile on 4 beds
+        ++checked;
+    }
+    CHECK(checked >= 7);
+}
+
 TEST_CASE("sweep: SIGTERM stops the sweep and its runs (exit 143), and the same command again finishes it")
 {
     const std::string dir = fresh_dir("sweep_stop");
