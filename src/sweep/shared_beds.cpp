@@ -5,6 +5,7 @@
 
 #include "model/input_error.hpp"
 #include "sweep/run_settings.hpp"
+#include "sweep/sweep_grid.hpp"
 #include "sweep/sweep_run_state.hpp"
 
 namespace crushbox {
@@ -20,7 +21,7 @@ int take_beds_from(const std::string& from_dir, const std::vector<SweepJob>& job
         const fs::path here = job.dir, there = fs::path(from_dir) / job.folder;
         if (fs::exists(here) && run_state(here.string()) != RunState::fresh) continue;   // made here, or to resume
         if (!fs::is_directory(there) || run_state(there.string()) != RunState::finished || read_exit_status(there.string()) != "0" ||
-            !fs::exists(there / "bed.bed"))
+            !fs::exists(there / bed_file_name))
             continue;
         const std::string why = settings_difference(settings_of_run_folder(there.string()), settings_of_job(job, jobs));
         if (!why.empty()) {

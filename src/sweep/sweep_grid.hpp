@@ -13,11 +13,14 @@
 
 namespace crushbox {
 
+// the bed file's name in a bed run's folder
+inline constexpr const char* bed_file_name = "bed.bed";
+
 struct BedRun {
     int index = 0;
     std::vector<Setting> settings;   // the `per` keys' values, in grid order
     std::string folder;              // relative to the sweep folder: beds/seed=1
-    std::string bed_file() const { return folder + "/bed.bed"; }   // where its save_bed is redirected
+    std::string bed_file() const { return folder + "/" + bed_file_name; }   // where its save_bed is redirected
 };
 
 struct DriveRun {
