@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "model/input_error.hpp"
 #include "sweep/run_settings.hpp"
 #include "sweep/sweep_grid.hpp"
 #include "sweep/sweep_run_state.hpp"
@@ -14,7 +13,6 @@ namespace fs = std::filesystem;
 
 int take_beds_from(const std::string& from_dir, const std::vector<SweepJob>& jobs, bool quiet)
 {
-    if (!fs::is_directory(from_dir)) throw InputError(Problem{from_dir, 0, 0, "--beds-from", "not a folder"});
     int taken = 0;
     for (const SweepJob& job : jobs) {
         if (!job.is_bed) continue;

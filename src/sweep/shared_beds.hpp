@@ -15,7 +15,7 @@ namespace crushbox {
 // checkpoint in its folder) and that `from_dir` holds finished (exit status 0) at the same settings,
 // the whole bed folder (bed.bed, run.yaml, its other files). A bed there at other settings is left
 // with a line on stderr saying why (unless `quiet`); one not there is made as usual. Returns how many
-// were copied. Throws InputError when `from_dir` is not a folder.
+// were copied. `from_dir` is a folder (sweep_command checks it before the sweep folder is written).
 int take_beds_from(const std::string& from_dir, const std::vector<SweepJob>& jobs, bool quiet);
 
 } // namespace crushbox
