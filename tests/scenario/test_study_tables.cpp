@@ -105,9 +105,36 @@ TEST_CASE("paper tables: means, bed-to-bed standard errors and the claims' verdi
     CHECK(t1.find("| second pile: second | soft, 0.5 m/s | 0 | not run |") != std::string::npos);
 }
 
-TEST_CASE("paper tables: docs/reproduction.md shows the comparison of the committed studies")
+// on a copy of the committed study, gathered afresh: the study commits its runs and tables but not
+// what gather derives besides (depth_profiles.csv, the charts the page does not show: its .gitignore)
+TEST_CASE("paper tables: docs/reproduction.md shows the comparison of the committed studies, gathered again")
 {
     const std::string doc = read_text(source("docs/reproduction.md"));
-    const std::string t = paper_tables(source("studies/paper"));
+    const std::string copy = fresh_dir("paper_tables_committed_" + std::to_string(getpid())) + "/paper";
+    fs::create_directories(copy);
+    fs::copy(source("studies/paper"), copy, fs::copy_options::recursive);
+    for (const auto& entry : fs::directory_iterator(copy)) {
+        if (!entry.is_directory() || !fs::exists(entry.path() / "runs.csv")) continue;
+        fs::remove(entry.path() / "depth_profiles.csv");
+        fs::remove_all(entry.path() / "charts");
+        const Result r = run_crushbox("gather " + entry.path().string() + " --quiet");
+        INFO(r.output);
+        REQUIRE(r.status == 0);
+    }
+    const std::string t = paper_tables(copy);
     CHECK(doc.find("<!-- paper tables -->\n" + t + "<!-- end of paper tables -->\n") != std::string::npos);
+}
+
+// The study's files in git (a clone's studies/paper) stay under 10 MB; at its full grid (8 beds of
+// three shapes and of the second pile per drive) they are about 9.3 MB (docs/sweeps.md, "Studies").
+TEST_CASE("study tables: the committed study is under 10 MB")
+{
+    const Result r = run_command("cd " + source("") + " && git ls-files -z studies/paper 2>/dev/null | xargs -0 -r du -cb | tail -n 1");
+    const long long bytes = std::atoll(r.output.c_str());
+    if (r.status != 0 || bytes == 0) {
+        std::printf("study size: not a git checkout, not checked\n");
+        return;
+    }
+    CAPTURE(bytes);
+    CHECK(bytes < 10'000'000);
 }
