@@ -10,10 +10,13 @@ the curves against depth) and prints Markdown. tools/study_tables.sh puts it bet
 
     tools/paper_tables.py [STUDIES_DIR]       (default studies/paper)
 
-A claim "holds" when the difference of the two means is over two standard errors of the difference
-(the two groups' standard errors in quadrature; for the second pile, the standard error of the per-bed
-ratio or difference, the two piles being driven in the same bed), "reversed" when it is under minus two,
-"not resolved" otherwise, and "not resolved (1 bed)" when a group has a single bed and so no error.
+A claim is judged bed by bed, as the study drives every pile of a claim into the same beds (the three
+shapes into each seed's bed; the second pile beside the first): the per-bed difference of the two piles,
+its mean and standard error over the n beds where both finished. A bed stiffer than the others is so for
+every pile driven into it; the per-bed difference leaves that spread out, where the two groups' standard
+errors in quadrature would count it twice. The claim "holds" when the mean difference is over two
+standard errors, "reversed" when it is under minus two, "not resolved" otherwise, and "not resolved
+(1 bed)" with one bed and so no error.
 """
 import csv
 import math
@@ -102,14 +105,13 @@ def verdict(diff, se, n, column):
     return f"not resolved ({z:+.1f} se, {beds})"
 
 
-def unpaired(a_runs, b_runs, column):
-    a, b = statistics(values(a_runs, column)), statistics(values(b_runs, column))
-    n = min(a[2], b[2])
-    if n == 0:
-        return verdict(0, math.nan, 0, column)
-    if a[2] < 2 or b[2] < 2:
-        return verdict(a[0] - b[0], math.nan, 1, column)
-    return verdict(a[0] - b[0], math.hypot(a[1], b[1]), n, column)
+def same_beds(a_runs, b_runs, column):
+    """a claim on two shapes, bed by bed: the difference of the two piles driven into the same bed (seed),
+    over the beds where both finished"""
+    b = {r["seed"]: float(r[column]) for r in b_runs if r.get(column, "") != ""}
+    d = [float(r[column]) - b[r["seed"]] for r in a_runs if r.get(column, "") != "" and r["seed"] in b]
+    mean, se, n = statistics(d)
+    return verdict(mean, se, n, column)
 
 
 def paired(runs, column_a, column_b):
@@ -168,7 +170,7 @@ def claims(studies):
             runs = finished_runs(studies[(kind, method)])
             if kind == "shapes":
                 shapes = by_shape(runs)
-                cells.append(unpaired(shapes[args[0]], shapes[args[1]], args[2]))
+                cells.append(same_beds(shapes[args[0]], shapes[args[1]], args[2]))
             else:
                 cells.append(paired(runs, *args))
         out.append(f"| {text} | " + " | ".join(cells) + " |")
@@ -285,7 +287,10 @@ def main():
              "the paper's value in brackets; wall time: seconds per run on one core of the machine that ran it.",
              "", "### Table 1", ""]
     lines += table1(studies)
-    lines += ["", "### The paper's claims at two standard errors", ""] + claims(studies)
+    lines += ["", "### The paper's claims at two standard errors", "",
+              "Bed by bed: each claim's two piles are driven into the same beds, and a claim is judged on their "
+              "difference in each bed, its mean over the n beds with both against its standard error (se), so "
+              "that a bed stiffer or softer for every pile does not count against the claim.", ""] + claims(studies)
     lines += ["", "### The second pile against the first, bed by bed", ""] + second_pile(studies)
     lines += ["", "### The drive's speed: 0.5 m/s against quasi-static on the same beds", "",
               "Each bed's soft drive at the paper's 0.5 m/s under local damping 0.7 over its quasi-static drive "

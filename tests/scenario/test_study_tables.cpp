@@ -55,12 +55,14 @@ TEST_CASE("paper tables: means, bed-to-bed standard errors and the claims' verdi
     CAPTURE(t);
     // flat totals 100 and 110 kN/m: mean 105, sample std 7.07, se 7.07 / sqrt(2) = 5.0; 105 / 52.5 = 2.00
     CHECK(t.find("| flat | soft, 0.5 m/s | 2 | 92.5 ± 2.5 (45) | 12.5 ± 2.5 (7.5) | 0.0 ± 0.0 (-) | 105.0 ± 5.0 (52.5) | 2.00 | 5,100 ± 100 |") != std::string::npos);
-    // flat - open = 40 kN/m over hypot(5, 5) = 7.07: +5.7 se
-    CHECK(t.find("| total resistance: flat > open | not run | holds (+5.7 se, n = 2) | not run |") != std::string::npos);
-    // open - triangular = 65 - 70 = -5 over hypot(5, 6) = 7.81: -0.6 se
-    CHECK(t.find("| total resistance: open > triangular | not run | not resolved (-0.6 se, n = 2) |") != std::string::npos);
-    // crushes open 1,700 +- 100 against triangular 4,200 +- 200: -2,500 / 223.6 = -11.2 se
-    CHECK(t.find("| crushing: open > triangular | not run | reversed (-11.2 se, n = 2) |") != std::string::npos);
+    // claims bed by bed: flat - open = 100 - 60 and 110 - 66 = 40 and 44 kN/m, mean 42, sample std 2.83,
+    // se 2.0: +21.0 se
+    CHECK(t.find("| total resistance: flat > open | not run | holds (+21.0 se, n = 2) | not run |") != std::string::npos);
+    // open - triangular = 60 - 64 and 66 - 76 = -4 and -10, mean -7, se 3.0: -2.3 se (the groups' means
+    // 63 +- 3 and 70 +- 6 in quadrature would give -7 / 6.7 = -1.0: the beds' shared spread counted twice)
+    CHECK(t.find("| total resistance: open > triangular | not run | reversed (-2.3 se, n = 2) |") != std::string::npos);
+    // crushes open - triangular = 1,800 - 4,000 and 1,600 - 4,400 = -2,200 and -2,800, mean -2,500, se 300: -8.3 se
+    CHECK(t.find("| crushing: open > triangular | not run | reversed (-8.3 se, n = 2) |") != std::string::npos);
     // second pile, bed by bed: tip 70 - 40 and 90 - 50 kN/m, mean 35, se 5: +7.0 se
     CHECK(t.find("| second pile's tip resistance above the first's | not run | holds (+7.0 se, n = 2) |") != std::string::npos);
     // crushes 1,900 - 2,000 and 1,950 - 2,100: mean -125, se 25: -5.0 se
@@ -82,7 +84,7 @@ TEST_CASE("paper tables: means, bed-to-bed standard errors and the claims' verdi
     const std::string t2 = paper_tables(one);
     CAPTURE(t2);
     CHECK(t2.find("| flat | soft, quasi-static | 2 | 92.5 ± 2.5 (45) |") != std::string::npos);
-    CHECK(t2.find("| total resistance: flat > open | holds (+5.7 se, n = 2) | not resolved (1 bed: +40.0 kN/m) | not run |") !=
+    CHECK(t2.find("| total resistance: flat > open | holds (+21.0 se, n = 2) | not resolved (1 bed: +40.0 kN/m) | not run |") !=
           std::string::npos);
 
     // the 0.5 m/s drive over the quasi-static one, bed by bed: the hand-made quasi-static flat totals
