@@ -290,7 +290,9 @@ def main():
     lines += ["", "### The paper's claims at two standard errors", "",
               "Bed by bed: each claim's two piles are driven into the same beds, and a claim is judged on their "
               "difference in each bed, its mean over the n beds with both against its standard error (se), so "
-              "that a bed stiffer or softer for every pile does not count against the claim.", ""] + claims(studies)
+              "that a bed stiffer or softer for every pile does not count against the claim. With n = 2 the standard "
+              "error rests on one degree of freedom (a difference of two beds), so a verdict there is a first "
+              "reading; the eight beds are what settle it.", ""] + claims(studies)
     lines += ["", "### The second pile against the first, bed by bed", ""] + second_pile(studies)
     lines += ["", "### The drive's speed: 0.5 m/s against quasi-static on the same beds", "",
               "Each bed's soft drive at the paper's 0.5 m/s under local damping 0.7 over its quasi-static drive "
