@@ -66,8 +66,9 @@ test: build test-deps
 test-slurm: build
 	bash tests/slurm/test_slurm.sh build/crushbox
 
+# make reproduce [METHODS="quasi_static soft box2d"] [SEEDS=3,4]: the whole study, or some beds of it
 reproduce: build
-	bash tools/reproduce.sh
+	bash tools/reproduce.sh $(if $(METHODS),--methods "$(METHODS)") $(if $(SEEDS),--seeds $(SEEDS))
 
 # docs/scenario-keys.md and docs/output-files.md, from the program itself
 docs: build

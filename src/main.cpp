@@ -42,7 +42,7 @@ const char* usage =
     "usage: crushbox run FILE.yaml [--out DIR] [--set KEY=VALUE]... [--quiet] [--resume]\n"
     "       crushbox check FILE.yaml [--set KEY=VALUE]...\n"
     "       crushbox render DIR [--movie]\n"
-    "       crushbox sweep FILE.yaml [--jobs N] [--out DIR] [--beds-from DIR] [--quiet] [--slurm [--slurm-option=OPT]...]\n"
+    "       crushbox sweep FILE.yaml [--jobs N] [--out DIR] [--beds-from DIR] [--only KEY=VALUES] [--quiet] [--slurm [--slurm-option=OPT]...]\n"
     "       crushbox gather DIR\n"
     "       crushbox keys [output]\n"
     "       crushbox --help | COMMAND --help | --version\n";
@@ -78,7 +78,7 @@ const char* help_render =
     "  DIR/drive.mp4, 10 frames a second (needs Debian's ffmpeg).\n";
 
 const char* help_sweep =
-    "crushbox sweep FILE.yaml [--jobs N] [--out DIR] [--beds-from DIR] [--quiet] [--slurm [--slurm-option=OPT]...]\n"
+    "crushbox sweep FILE.yaml [--jobs N] [--out DIR] [--beds-from DIR] [--only KEY=VALUES] [--quiet] [--slurm [--slurm-option=OPT]...]\n"
     "  Runs every combination of the sweep file's grid as one ordinary run of its base scenario with\n"
     "  --set KEY=VALUE overrides, in DIR/<key=value,...>/ (DIR: --out, else runs/<sweep>); the bed runs\n"
     "  first, in DIR/beds/. Writes DIR/runs.csv (the list of runs), beds.csv, sweep.yaml, then the tables\n"
@@ -88,6 +88,9 @@ const char* help_sweep =
     "  --out DIR          the sweep folder\n"
     "  --beds-from DIR    copy each bed it needs from another sweep folder DIR, where DIR made it finished\n"
     "                     at the same settings (the same bed scenario and keys, physics revision)\n"
+    "  --only KEY=V1,V2   run only the grid's combinations whose KEY is one of the values, and their beds\n"
+    "                     (repeatable: each must hold), e.g. --only seed=3,4 to add two beds to a study;\n"
+    "                     the tables still show the whole grid. Local sweeps only\n"
     "  --quiet            no progress line; failed runs are still reported\n"
     "  --slurm            write bed.sbatch, runs.sbatch and gather.sbatch (job arrays) into DIR and submit\n"
     "                     them with sbatch instead of running locally; prints the job ids\n"
@@ -113,6 +116,7 @@ struct Arguments {
     bool slurm = false;                        // sweep
     std::vector<std::string> slurm_options;    // sweep
     std::string beds_from;                     // sweep
+    std::vector<std::string> only;             // sweep: KEY=VALUE[,VALUE...]
 };
 
 int bad_usage(const std::string& message)
@@ -153,6 +157,11 @@ int parse(int argc, char** argv, Arguments& a)
         } else if (arg == "--beds-from") {
             if (!value(a.beds_from)) return bad_usage("--beds-from needs a sweep folder");
         } else if (arg.rfind("--beds-from=", 0) == 0) a.beds_from = arg.substr(12);
+        else if (arg == "--only" || arg.rfind("--only=", 0) == 0) {
+            std::string o = arg.size() > 6 ? arg.substr(7) : "";
+            if (o.empty() && !value(o)) return bad_usage("--only needs a grid key and its values, KEY=VALUE[,VALUE...]");
+            a.only.push_back(o);
+        }
         else if (arg == "--slurm") a.slurm = true;
         else if (arg == "--slurm-option" || arg.rfind("--slurm-option=", 0) == 0) {
             std::string o = arg.size() > 14 ? arg.substr(15) : "";
@@ -220,7 +229,7 @@ int dispatch(const Arguments& a, int argc, char** argv)
     }
     if (a.command == "sweep") {
         if (!a.slurm_options.empty() && !a.slurm) throw InputError(Problem{"--slurm-option", 0, 0, "", "needs --slurm"});
-        return sweep_command(SweepOptions{a.file, a.out, a.jobs, a.quiet, a.slurm, a.slurm_options, a.beds_from});
+        return sweep_command(SweepOptions{a.file, a.out, a.jobs, a.quiet, a.slurm, a.slurm_options, a.beds_from, a.only});
     }
     if (a.command == "gather") {
         const GatherResult g = gather(a.file);
@@ -282,8 +291,8 @@ int main(int argc, char** argv)
                    stdout);
         return exit_done;
     }
-    if ((a.jobs > 0 || a.slurm || !a.slurm_options.empty() || !a.beds_from.empty()) && a.command != "sweep")
-        return bad_usage("--jobs, --beds-from, --slurm and --slurm-option belong to crushbox sweep");
+    if ((a.jobs > 0 || a.slurm || !a.slurm_options.empty() || !a.beds_from.empty() || !a.only.empty()) && a.command != "sweep")
+        return bad_usage("--jobs, --beds-from, --only, --slurm and --slurm-option belong to crushbox sweep");
     if (a.movie && a.command != "render") return bad_usage("--movie belongs to crushbox render");
     if ((!a.sets.empty() || a.resume) && a.command != "run" && a.command != "check")
         return bad_usage("--set and --resume belong to crushbox run (a sweep sets its values in the sweep file's grid)");

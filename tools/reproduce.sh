@@ -6,15 +6,17 @@
 # Commit studies/paper/ and docs/reproduction.md afterwards. Run from the repository root after
 # `make build`.
 # Methods: quasi_static (the soft method at crushbox's quasi-static default drive), soft (the soft
-# method at the paper's 0.5 m/s under local damping), box2d.
-#   tools/reproduce.sh [--table-only] [--methods "quasi_static soft box2d"]
+# method at the paper's 0.5 m/s under local damping), box2d. --seeds 3,4 runs only those beds of each
+# sweep (sweep --only seed=3,4), a batch that fits a sitting: each method's shapes, then its second pile.
+#   tools/reproduce.sh [--table-only] [--methods "quasi_static soft box2d"] [--seeds 3,4]
 set -euo pipefail
 bin=./build/crushbox
-table_only=0 methods="quasi_static soft box2d"
+table_only=0 methods="quasi_static soft box2d" only=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --table-only) table_only=1; shift ;;
     --methods) methods=$2; shift 2 ;;
+    --seeds) only=(--only "seed=$2"); shift 2 ;;
     *) echo "reproduce: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -41,7 +43,7 @@ if [ $table_only = 0 ]; then
       from=$(bed_source "$s")
       beds=()
       if [ -n "$from" ] && [ -d "$from" ]; then beds=(--beds-from "$from"); fi
-      $bin sweep scenarios/sweeps/$s.yaml --jobs "$(nproc)" --out "runs/$s" "${beds[@]}" || echo "reproduce: $s exit $?"
+      $bin sweep scenarios/sweeps/$s.yaml --jobs "$(nproc)" --out "runs/$s" "${beds[@]}" "${only[@]}" || echo "reproduce: $s exit $?"
     done
   done
 fi

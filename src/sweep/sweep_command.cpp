@@ -7,6 +7,7 @@
 #include "files/atomic_file.hpp"
 #include "model/input_error.hpp"
 #include "sweep/gather.hpp"
+#include "sweep/grid_filter.hpp"
 #include "sweep/shared_beds.hpp"
 #include "sweep/stale_runs.hpp"
 #include "sweep/sweep_grid.hpp"
@@ -105,6 +106,9 @@ int sweep_command(const SweepOptions& options)
                                                    " must read its sample from a bed (sample: {bed: ...}); the sweep "
                                                    "sets sample.bed to each bed it makes"));
     }
+    const GridFilter only = parse_grid_filter(options.only, spec.grid, problems);
+    if (!only.empty() && options.slurm)
+        problems.push_back(Problem{"--only", 0, 0, "", "is for local sweeps (--slurm submits the whole grid as one job array)"});
     if (!options.beds_from.empty() && !fs::is_directory(options.beds_from))
         problems.push_back(Problem{options.beds_from, 0, 0, "--beds-from", "not a folder (the sweep folder whose beds/ to take beds from)"});
     if (!problems.empty()) throw InputError(problems);
@@ -116,6 +120,8 @@ int sweep_command(const SweepOptions& options)
         throw InputError(Problem{dir.string(), 0, 0, "", "cannot create or write the sweep folder (a writable folder is needed)"});
     const SweepPlan plan = expand_grid(spec);
     const SweepTable beds = beds_table(plan, spec), runs = runs_table(plan, spec);
+    // what this invocation runs: the whole grid, or the part --only keeps
+    const SweepTable beds_here = filtered(beds, only), runs_here = filtered(runs, only);
     write_file_atomically((dir / "runs.csv").string(), table_to_csv(runs));
     if (spec.has_bed) write_file_atomically((dir / "beds.csv").string(), table_to_csv(beds));
     SweepSpec copy = spec;
@@ -135,7 +141,7 @@ int sweep_command(const SweepOptions& options)
     // beds another sweep folder made at the same settings, for the drives still to run
     if (!options.beds_from.empty())
         (void)take_beds_from(fs::absolute(options.beds_from).lexically_normal().string(),
-                             without_unneeded_beds(sweep_jobs(beds, runs, paths)), options.quiet);
+                             without_unneeded_beds(sweep_jobs(beds_here, runs_here, paths)), options.quiet);
 
     if (options.slurm) {
         for (const std::string& p : {paths.sweep_dir, paths.scenario, paths.bed_scenario})
@@ -167,7 +173,7 @@ int sweep_command(const SweepOptions& options)
                 std::fprintf(stderr, "crushbox: warning: sweep %s: gathering into the study failed: %s\n", spec.name.c_str(), e.what());
             }
         };
-    const LocalOutcome outcome = run_local(without_unneeded_beds(sweep_jobs(beds, runs, paths)), local);
+    const LocalOutcome outcome = run_local(without_unneeded_beds(sweep_jobs(beds_here, runs_here, paths)), local);
     if (outcome.stopped_by) {
         std::fprintf(stderr, "crushbox: sweep %s stopped; run the same command again to continue\n", spec.name.c_str());
         return 128 + outcome.stopped_by;

@@ -1,5 +1,5 @@
 #pragma once
-// crushbox sweep FILE.yaml [--jobs N] [--out DIR] [--beds-from DIR] [--slurm [--slurm-option=OPT]...] (docs/command-line.md, docs/sweeps.md):
+// crushbox sweep FILE.yaml [--jobs N] [--out DIR] [--beds-from DIR] [--only KEY=VALUES] [--slurm [--slurm-option=OPT]...] (docs/command-line.md, docs/sweeps.md):
 // reads and checks the sweep file (and that its grid keys are keys of the scenarios), writes the sweep
 // folder's runs.csv, beds.csv and sweep.yaml, then runs everything on local workers and gathers, or
 // submits Slurm job arrays.
@@ -16,6 +16,7 @@ struct SweepOptions {
     bool slurm = false;
     std::vector<std::string> slurm_options;   // #SBATCH lines
     std::string beds_from;                    // another sweep folder to copy finished beds from ("" none)
+    std::vector<std::string> only;            // KEY=VALUE[,VALUE...]: run only the combinations with those values
 };
 
 // Exit status of a local sweep: 0 all runs succeeded; 3 some run became unhealthy (exit 3); else 1

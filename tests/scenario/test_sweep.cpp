@@ -283,6 +283,55 @@ TEST_CASE("sweep --beds-from: a bed another sweep made at the same settings is c
     CHECK(run_crushbox("gather " + first + " --beds-from " + first).status == 2);
 }
 
+TEST_CASE("sweep --only: a part of the grid and the beds it needs, then the rest by the same command without it")
+{
+    const std::string dir = fresh_dir("sweep_only");
+    // seed 2's drives: its bed made, seed 1's not, seed 1's runs not run
+    const Result part = run_crushbox("sweep " + tiny_sweep() + " --jobs 2 --quiet --out " + dir + " --only seed=2");
+    INFO(part.output);
+    REQUIRE(part.status == 0);
+    CHECK(fs::exists(dir + "/beds/seed=2/bed.bed"));
+    CHECK_FALSE(fs::exists(dir + "/beds/seed=1/run.yaml"));
+    for (const char* f : folders) {
+        CAPTURE(f);
+        CHECK(fs::exists(dir + "/" + f + "/exit_status") == (std::string(f).rfind("seed=2", 0) == 0));
+    }
+    // the tables cover the whole grid: four runs, two finished
+    CHECK(read_text(dir + "/sweep.md").find("4 runs: 2 finished, 0 failed, 2 not run") != std::string::npos);
+    // the filter on a key the beds do not vary by, and two values of one key: seed 1's flat drive only
+    const Result flat = run_crushbox("sweep " + tiny_sweep() + " --jobs 2 --quiet --out " + dir + " --only seed=1,2 --only piles.0.shape=flat");
+    INFO(flat.output);
+    REQUIRE(flat.status == 0);
+    CHECK(fs::exists(dir + "/" + folders[0] + "/summary.yaml"));
+    CHECK_FALSE(fs::exists(dir + "/" + folders[1] + "/run.yaml"));
+    // the same command without --only: the rest, the same answers as a whole sweep's
+    REQUIRE(run_crushbox("sweep " + tiny_sweep() + " --jobs 2 --quiet --out " + dir).status == 0);
+    const std::string whole = fresh_dir("sweep_only_whole");
+    REQUIRE(run_crushbox("sweep " + tiny_sweep() + " --jobs 2 --quiet --out " + whole).status == 0);
+    for (const char* f : folders) {
+        CAPTURE(f);
+        CHECK(summary_figure(dir + "/" + f + "/summary.yaml", "final_total_N") ==
+              summary_figure(whole + "/" + f + "/summary.yaml", "final_total_N"));
+    }
+    // bad --only: exit 2 naming what is allowed, nothing run
+    struct Case {
+        const char* only;
+        const char* fragment;
+    } cases[] = {{"sed=1", "--only: 'sed=1' is not KEY=VALUE[,VALUE...] with KEY a grid key (the grid's keys: seed, piles.0.shape)"},
+                 {"seed", "--only: 'seed' is not KEY=VALUE"},
+                 {"seed=1,7", "--only: seed: '7' is not one of the grid's values (1, 2)"}};
+    for (const Case& c : cases) {
+        CAPTURE(c.only);
+        const Result r = run_crushbox("sweep " + tiny_sweep() + " --out " + dir + "/bad --only " + c.only);
+        CAPTURE(r.output);
+        CHECK(r.status == 2);
+        CHECK(r.output.find(c.fragment) != std::string::npos);
+        CHECK_FALSE(fs::exists(dir + "/bad"));
+    }
+    CHECK(run_crushbox("sweep " + tiny_sweep() + " --out " + dir + "/bad --only seed=1 --slurm").status == 2);
+    CHECK(run_crushbox("gather " + dir + " --only seed=1").status == 2);
+}
+
 TEST_CASE("sweep: bad sweep files and options are errors at FILE:LINE:COLUMN, exit 2, nothing run")
 {
     const std::string dir = fresh_dir("sweep_bad");
