@@ -13,18 +13,6 @@ std::string joined(const std::vector<std::string>& items)
     return s;
 }
 
-std::vector<std::string> split_values(const std::string& text)
-{
-    std::vector<std::string> values;
-    std::size_t start = 0;
-    while (true) {
-        const std::size_t comma = text.find(',', start);
-        values.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-        if (comma == std::string::npos) return values;
-        start = comma + 1;
-    }
-}
-
 } // namespace
 
 GridFilter parse_grid_filter(const std::vector<std::string>& only, const std::vector<GridAxis>& grid,
@@ -42,7 +30,8 @@ GridFilter parse_grid_filter(const std::vector<std::string>& only, const std::ve
                                                                joined(keys) + ")"});
             continue;
         }
-        std::vector<std::string> values = split_values(option.substr(eq + 1));
+        // grid values hold no commas or quotes (docs/sweeps.md), so a CSV line's cells are the values
+        std::vector<std::string> values = split_csv_line(option.substr(eq + 1));
         for (const std::string& v : values)
             if (std::find(axis->values.begin(), axis->values.end(), v) == axis->values.end())
                 problems.push_back(Problem{"--only", 0, 0, key, "'" + v + "' is not one of the grid's values (" + joined(axis->values) + ")"});
