@@ -10,6 +10,7 @@
 
 #include "files/atomic_file.hpp"
 #include "model/number_format.hpp"
+#include "model/text_join.hpp"
 
 namespace crushbox {
 
@@ -23,9 +24,7 @@ public:
         file_ = std::fopen(path.c_str(), append ? "a" : "w");
         if (!file_) fail();
         if (!append) {
-            std::string header;
-            for (const std::string& c : columns) header += (header.empty() ? "" : ",") + c;
-            put(header);
+            put(join_text(columns, ","));
         }
     }
     CsvWriter(const CsvWriter&) = delete;
@@ -58,9 +57,7 @@ public:
     void row(const std::vector<Cell>& cells)
     {
         if (cells.size() != columns_) throw std::logic_error("csv row with the wrong number of cells");
-        std::string line;
-        for (const Cell& c : cells) line += (line.empty() ? "" : ",") + c.text;
-        put(line);
+        put(join_text(cells, ",", [](const Cell& c) { return c.text; }));
     }
 
 private:

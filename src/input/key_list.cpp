@@ -1,11 +1,10 @@
 #include "input/key_list.hpp"
 
 #include "model/number_format.hpp"
+#include "model/text_join.hpp"
 
 namespace crushbox {
 namespace {
-
-std::string join_path(const std::string& parent, const std::string& key) { return parent.empty() ? key : parent + "." + key; }
 
 // values as YAML text, as the writer of `crushbox check` puts them (strings bare, "" when empty)
 std::string text(double v) { return format_yaml_number(v); }
@@ -18,15 +17,11 @@ template <class E, class = std::enable_if_t<is_choice_v<E>>> std::string text(E 
 template <class T> std::string text(const std::vector<T>& v);
 template <std::size_t N> std::string text(const std::array<double, N>& v)
 {
-    std::string s;
-    for (double x : v) s += (s.empty() ? "" : ", ") + text(x);
-    return "[" + s + "]";
+    return "[" + join_text(v, ", ", [](double x) { return text(x); }) + "]";
 }
 template <class T> std::string text(const std::vector<T>& v)
 {
-    std::string s;
-    for (const T& x : v) s += (s.empty() ? "" : ", ") + text(x);
-    return "[" + s + "]";
+    return "[" + join_text(v, ", ", [](const T& x) { return text(x); }) + "]";
 }
 
 // walks a `describe` list into a KeyList
@@ -39,20 +34,20 @@ public:
 
     template <class T> void operator()(const char* key, const T& value, const KeyDoc& doc)
     {
-        out_.keys.push_back(KeyEntry{join_path(path_, key), path_, doc, text(value)});
+        out_.keys.push_back(KeyEntry{key_path(path_, key), path_, doc, text(value)});
     }
     template <class S> void section(const char* key, S& s, const char* meaning)
     {
-        const std::string path = join_path(path_, key);
+        const std::string path = key_path(path_, key);
         out_.sections.push_back(SectionEntry{path, meaning});
         Lister sub(out_, path, item_label_);
         s.describe(sub);
     }
     template <class S> void list(const char* key, std::vector<S>& items, const char* meaning)
     {
-        const std::string path = join_path(path_, key);
+        const std::string path = key_path(path_, key);
         for (std::size_t i = 0; i < items.size(); ++i) {
-            const std::string item = join_path(path, item_label_.empty() ? std::to_string(i) : item_label_);
+            const std::string item = key_path(path, item_label_.empty() ? std::to_string(i) : item_label_);
             out_.sections.push_back(SectionEntry{item, meaning});
             Lister sub(out_, item, item_label_);
             items[i].describe(sub);

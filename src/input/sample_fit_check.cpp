@@ -11,6 +11,7 @@
 #include "model/ground_surface.hpp"
 #include "model/number_format.hpp"
 #include "model/sample_generation.hpp"
+#include "model/text_join.hpp"
 
 namespace crushbox {
 namespace {
@@ -34,11 +35,8 @@ static std::vector<Problem> check_held_piles(const Scenario& s, const Bed& bed, 
 {
     std::vector<Problem> problems;
     std::set<std::string> held, earlier;
-    std::string held_list;
-    for (const HeldPile& h : bed.piles) {
-        held.insert(h.spec.name);
-        held_list += (held_list.empty() ? "" : ", ") + h.spec.name;
-    }
+    for (const HeldPile& h : bed.piles) held.insert(h.spec.name);
+    const std::string held_list = join_text(bed.piles, ", ", [](const HeldPile& h) { return h.spec.name; });
     for (std::size_t i = 0; i < s.piles.size(); ++i) {
         const PileSpec& p = s.piles[i];
         const std::string at = "piles." + std::to_string(i) + ".";

@@ -9,6 +9,8 @@
 #include <type_traits>
 #include <utility>
 
+#include "model/text_join.hpp"
+
 namespace crushbox {
 
 // specialised per enum: `static constexpr std::array<std::pair<E, const char*>, N> table`, the
@@ -42,9 +44,7 @@ template <class E> bool parse_word(const std::string& word, E& value)
 template <class E> const char* choice_list()
 {
     static const std::string list = [] {
-        std::string s;
-        for (const auto& entry : ChoiceWords<E>::table) s += (s.empty() ? "" : "|") + std::string(entry.second);
-        return s;
+        return join_text(ChoiceWords<E>::table, "|", [](const auto& entry) { return std::string(entry.second); });
     }();
     return list.c_str();
 }

@@ -1,4 +1,5 @@
 #include "model/input_error.hpp"
+#include "model/text_join.hpp"
 
 namespace crushbox {
 
@@ -31,15 +32,8 @@ void add_new_keys(std::vector<Problem>& problems, const std::vector<Problem>& la
     }
 }
 
-static std::string join(const std::vector<Problem>& problems)
-{
-    std::string s;
-    for (const Problem& p : problems) s += (s.empty() ? "" : "\n") + format_problem(p);
-    return s;
-}
-
 InputError::InputError(std::vector<Problem> problems)
-    : std::runtime_error(join(problems)), problems_(std::move(problems))
+    : std::runtime_error(join_text(problems, "\n", format_problem)), problems_(std::move(problems))
 {
 }
 

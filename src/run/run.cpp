@@ -10,6 +10,7 @@
 #include "files/output_columns.hpp"
 #include "model/number_format.hpp"
 #include "model/pile_spec.hpp"
+#include "model/text_join.hpp"
 #include "run/checkpoint.hpp"
 #include "run/frame_capture.hpp"
 #include "run/physics_parameters.hpp"
@@ -70,9 +71,7 @@ void write_summary(const RunContext& ctx, const PreparationState& prep, const st
         s += "    particles_end: " + std::to_string(r.particles_end) + "\n";
         s += "    crushed: " + std::to_string(r.crushed) + "\n";
         s += "    max_generation: " + std::to_string(r.max_generation) + "\n";
-        std::string counts;
-        for (long long c : r.generation_counts) counts += (counts.empty() ? "" : ", ") + std::to_string(c);
-        s += "    generation_counts: [" + counts + "]\n";
+        s += "    generation_counts: [" + join_text(r.generation_counts, ", ", [](long long c) { return std::to_string(c); }) + "]\n";
         s += "    ground_heave_m: " + format_number(r.ground_heave_m) + "\n";
         const PileSpec& spec = ctx.scenario.piles[k];
         const double speed = pile_speed(spec, ctx.scenario.solver);

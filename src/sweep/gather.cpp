@@ -11,6 +11,7 @@
 #include "files/atomic_file.hpp"
 #include "model/input_error.hpp"
 #include "model/number_format.hpp"
+#include "model/text_join.hpp"
 #include "sweep/axis_labels.hpp"
 #include "sweep/depth_profiles.hpp"
 #include "sweep/statistics.hpp"
@@ -39,8 +40,7 @@ struct Group {
     std::vector<const RunRecord*> runs;
     std::string label() const
     {
-        std::string s;
-        for (const std::string& v : values) s += (s.empty() ? "" : ", ") + v;
+        const std::string s = join_text(values, ", ");
         return s.empty() ? "all runs" : s;
     }
 };
@@ -232,8 +232,7 @@ GatherResult gather(const std::string& dir)
 
     // the charts of the named figures
     fs::create_directories(root / "charts");
-    std::string x_label;
-    for (const std::string& k : spec.group_by) x_label += (x_label.empty() ? "" : ", ") + key_axis_label(k);
+    const std::string x_label = join_text(spec.group_by, ", ", key_axis_label);
     for (const std::string& f : spec.figures) {
         if (std::find(figure_names.begin(), figure_names.end(), f) == figure_names.end())
             result.warnings.push_back(dir + "/sweep.yaml: figures: '" + f + "' is in no finished run's summary.yaml");

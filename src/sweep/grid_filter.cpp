@@ -2,18 +2,9 @@
 
 #include <algorithm>
 
+#include "model/text_join.hpp"
+
 namespace crushbox {
-
-namespace {
-
-std::string joined(const std::vector<std::string>& items)
-{
-    std::string s;
-    for (const std::string& item : items) s += (s.empty() ? "" : ", ") + item;
-    return s;
-}
-
-} // namespace
 
 GridFilter parse_grid_filter(const std::vector<std::string>& only, const std::vector<GridAxis>& grid,
                              std::vector<Problem>& problems)
@@ -27,14 +18,14 @@ GridFilter parse_grid_filter(const std::vector<std::string>& only, const std::ve
         const auto axis = std::find_if(grid.begin(), grid.end(), [&](const GridAxis& a) { return a.key == key; });
         if (eq == std::string::npos || key.empty() || axis == grid.end()) {
             problems.push_back(Problem{"--only", 0, 0, "", "'" + option + "' is not KEY=VALUE[,VALUE...] with KEY a grid key (the grid's keys: " +
-                                                               joined(keys) + ")"});
+                                                               join_text(keys, ", ") + ")"});
             continue;
         }
         // grid values hold no commas or quotes (docs/sweeps.md), so a CSV line's cells are the values
         std::vector<std::string> values = split_csv_line(option.substr(eq + 1));
         for (const std::string& v : values)
             if (std::find(axis->values.begin(), axis->values.end(), v) == axis->values.end())
-                problems.push_back(Problem{"--only", 0, 0, key, "'" + v + "' is not one of the grid's values (" + joined(axis->values) + ")"});
+                problems.push_back(Problem{"--only", 0, 0, key, "'" + v + "' is not one of the grid's values (" + join_text(axis->values, ", ") + ")"});
         filter.keep.emplace_back(key, std::move(values));
     }
     return filter;

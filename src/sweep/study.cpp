@@ -5,6 +5,7 @@
 
 #include "files/atomic_file.hpp"
 #include "model/input_error.hpp"
+#include "model/text_join.hpp"
 #include "sweep/run_settings.hpp"
 #include "sweep/sweep_grid.hpp"
 #include "sweep/sweep_run_state.hpp"
@@ -83,11 +84,9 @@ SweepTable study_runs(const std::string& study_dir, const SweepTable& runs)
             throw InputError(Problem{runs_csv, 0, 0, "study", e.what()});
         }
         if (table.keys != runs.keys) {
-            std::string theirs, ours;
-            for (const std::string& k : table.keys) theirs += (theirs.empty() ? "" : ", ") + k;
-            for (const std::string& k : runs.keys) ours += (ours.empty() ? "" : ", ") + k;
-            throw InputError(Problem{runs_csv, 1, 0, "study", "this study's runs have the grid keys [" + theirs + "], the sweep's [" +
-                                                                  ours + "] (a study keeps the runs of one grid: another study folder)"});
+            throw InputError(Problem{runs_csv, 1, 0, "study", "this study's runs have the grid keys [" + join_text(table.keys, ", ") +
+                                                                  "], the sweep's [" + join_text(runs.keys, ", ") +
+                                                                  "] (a study keeps the runs of one grid: another study folder)"});
         }
     } else {
         table.keys = runs.keys;

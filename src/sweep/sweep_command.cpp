@@ -138,10 +138,12 @@ int sweep_command(const SweepOptions& options)
     const int from_study = copy.study.empty() ? 0 : take_from_study(copy.study, beds, runs, paths, options.quiet);
     if (from_study > 0 && !options.quiet)
         std::fprintf(stderr, "crushbox: sweep %s: %d runs taken from the study %s\n", spec.name.c_str(), from_study, copy.study.c_str());
+    // this invocation's jobs: its drives still to run and the beds they need (taking beds from another
+    // folder below changes no drive's state, so the list holds after it)
+    const std::vector<SweepJob> jobs_here = without_unneeded_beds(sweep_jobs(beds_here, runs_here, paths));
     // beds another sweep folder made at the same settings, for the drives still to run
     if (!options.beds_from.empty())
-        (void)take_beds_from(fs::absolute(options.beds_from).lexically_normal().string(),
-                             without_unneeded_beds(sweep_jobs(beds_here, runs_here, paths)), options.quiet);
+        (void)take_beds_from(fs::absolute(options.beds_from).lexically_normal().string(), jobs_here, options.quiet);
 
     if (options.slurm) {
         for (const std::string& p : {paths.sweep_dir, paths.scenario, paths.bed_scenario})
@@ -173,7 +175,7 @@ int sweep_command(const SweepOptions& options)
                 std::fprintf(stderr, "crushbox: warning: sweep %s: gathering into the study failed: %s\n", spec.name.c_str(), e.what());
             }
         };
-    const LocalOutcome outcome = run_local(without_unneeded_beds(sweep_jobs(beds_here, runs_here, paths)), local);
+    const LocalOutcome outcome = run_local(jobs_here, local);
     if (outcome.stopped_by) {
         std::fprintf(stderr, "crushbox: sweep %s stopped; run the same command again to continue\n", spec.name.c_str());
         return 128 + outcome.stopped_by;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "model/text_join.hpp"
+
 namespace crushbox {
 
 std::string encode_folder_part(const std::string& text)
@@ -24,9 +26,7 @@ std::string encode_folder_part(const std::string& text)
 
 std::string folder_name(const std::vector<Setting>& settings)
 {
-    std::string s;
-    for (const Setting& x : settings) s += (s.empty() ? "" : ",") + encode_folder_part(x.key) + "=" + encode_folder_part(x.value);
-    return s;
+    return join_text(settings, ",", [](const Setting& x) { return encode_folder_part(x.key) + "=" + encode_folder_part(x.value); });
 }
 
 SweepPlan expand_grid(const SweepSpec& spec)

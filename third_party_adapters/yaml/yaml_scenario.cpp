@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "input/did_you_mean.hpp"
+#include "model/text_join.hpp"
 
 
 namespace crushbox {
@@ -25,11 +26,6 @@ struct ReadContext {
 
     void fail(const std::string& path, const std::string& message) { problems.push_back(where.at(path, message)); }
 };
-
-std::string join_path(const std::string& parent, const std::string& key)
-{
-    return parent.empty() ? key : parent + "." + key;
-}
 
 std::string describe_node(const YAML::Node& n)
 {
@@ -108,7 +104,7 @@ public:
 
     template <class T> void operator()(const char* key, T& value, const KeyDoc& /*doc*/)
     {
-        const std::string path = join_path(path_, key);
+        const std::string path = key_path(path_, key);
         YAML::Node child;
         if (!find(key, path, child)) return;
         // a key with choices is an enum (model/choice.hpp): its words are checked as it is read
@@ -118,7 +114,7 @@ public:
 
     template <class S> void section(const char* key, S& s, const char* /*meaning*/)
     {
-        const std::string path = join_path(path_, key);
+        const std::string path = key_path(path_, key);
         YAML::Node child;
         if (!find(key, path, child)) return;
         if (child.IsNull()) return;
@@ -130,14 +126,14 @@ public:
 
     template <class S> void list(const char* key, std::vector<S>& items, const char* /*meaning*/)
     {
-        const std::string path = join_path(path_, key);
+        const std::string path = key_path(path_, key);
         YAML::Node child;
         if (!find(key, path, child)) return;
         items.clear();
         if (child.IsNull()) return;
         if (!child.IsSequence()) return ctx_.fail(path, "expected a list, found " + describe_node(child));
         for (std::size_t i = 0; i < child.size(); ++i) {
-            const std::string item_path = join_path(path, std::to_string(i));
+            const std::string item_path = key_path(path, std::to_string(i));
             mark(item_path, child[i]);
             S item;
             if (!child[i].IsMap()) {
@@ -161,7 +157,7 @@ public:
             const std::string key = it->first.Scalar();
             const YAML::Mark m = it->first.Mark();
             if (auto [seen, fresh] = first_at.emplace(key, m); !fresh && m.line >= 0) {
-                ctx_.problems.push_back(Problem{ctx_.where.file, m.line + 1, m.column + 1, join_path(path_, key),
+                ctx_.problems.push_back(Problem{ctx_.where.file, m.line + 1, m.column + 1, key_path(path_, key),
                                                 "written twice in the same mapping (first at line " +
                                                     std::to_string(seen->second.line + 1) + ", column " +
                                                     std::to_string(seen->second.column + 1) +
@@ -169,13 +165,11 @@ public:
                 continue;
             }
             if (known_.count(key)) continue;
-            const std::string path = join_path(path_, key);
+            const std::string path = key_path(path_, key);
             mark(path, it->first);
             const std::string best = closest_word(key, order_);
-            std::string allowed;
-            for (const std::string& k : order_) allowed += (allowed.empty() ? "" : ", ") + k;
             ctx_.fail(path, "unknown key" + (best.empty() ? std::string() : " (did you mean '" + best + "'?)") +
-                                " (allowed here: " + allowed + ")");
+                                " (allowed here: " + join_text(order_, ", ") + ")");
         }
     }
 
@@ -231,7 +225,7 @@ private:
         std::vector<T> parsed(n.size());
         for (std::size_t i = 0; i < n.size(); ++i) {
             const std::size_t before = ctx_.problems.size();
-            read_value(n[i], parsed[i], join_path(path, std::to_string(i)));
+            read_value(n[i], parsed[i], key_path(path, std::to_string(i)));
             if (ctx_.problems.size() != before) return;
         }
         value = parsed;
@@ -286,7 +280,7 @@ void apply_override(YAML::Node& root, const std::string& text, ReadContext& ctx)
     for (std::size_t i = 0; i < parts.size(); ++i) {
         const std::string& part = parts[i];
         const bool last = i + 1 == parts.size();
-        walked = join_path(walked, part);
+        walked = key_path(walked, part);
         if (node.IsSequence()) {
             const bool numeric = !part.empty() && std::all_of(part.begin(), part.end(), ::isdigit);
             const std::size_t index = numeric ? std::stoul(part) : 0;
@@ -319,7 +313,7 @@ void apply_override(YAML::Node& root, const std::string& text, ReadContext& ctx)
                 node[part] = fresh;
                 // a problem found in what this --set made (a misspelt section) names the --set
                 ctx.where.overrides[walked] = label;
-                if (index_next) ctx.where.overrides[join_path(walked, "0")] = label;
+                if (index_next) ctx.where.overrides[key_path(walked, "0")] = label;
             }
             node.reset(node[part]);
         }

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "model/summary_figures.hpp"
+#include "model/text_join.hpp"
 
 namespace crushbox {
 
@@ -22,11 +23,10 @@ void flatten(const YAML::Node& n, const std::string& prefix, Figures& out)
         }
         return;
     }
-    auto join = [&](const std::string& key) { return prefix.empty() ? key : prefix + "." + key; };
     if (n.IsMap())
-        for (auto it = n.begin(); it != n.end(); ++it) flatten(it->second, join(it->first.Scalar()), out);
+        for (auto it = n.begin(); it != n.end(); ++it) flatten(it->second, key_path(prefix, it->first.Scalar()), out);
     if (n.IsSequence())
-        for (std::size_t i = 0; i < n.size(); ++i) flatten(n[i], join(std::to_string(i)), out);
+        for (std::size_t i = 0; i < n.size(); ++i) flatten(n[i], key_path(prefix, std::to_string(i)), out);
 }
 
 } // namespace

@@ -9,6 +9,7 @@
 
 #include "input/did_you_mean.hpp"
 #include "model/summary_figures.hpp"
+#include "model/text_join.hpp"
 
 namespace crushbox {
 
@@ -37,13 +38,6 @@ std::string describe(const YAML::Node& n)
     return "'" + n.Scalar() + "'";
 }
 
-std::string join(const std::vector<std::string>& words)
-{
-    std::string s;
-    for (const std::string& w : words) s += (s.empty() ? "" : ", ") + w;
-    return s;
-}
-
 class SweepReader {
 public:
     SweepReader(const std::string& path, SourceMap& where) : path_(path), where_(where) {}
@@ -70,7 +64,7 @@ public:
             if (std::find(known.begin(), known.end(), key) == known.end()) {
                 const std::string best = closest_word(key, known);
                 fail(it->first, key_path, "unknown key" + (best.empty() ? "" : " (did you mean '" + best + "'?)") +
-                                              " (allowed here: " + join(known) + ")");
+                                              " (allowed here: " + join_text(known, ", ") + ")");
                 continue;
             }
             mark(key_path, it->second.IsNull() ? it->first : it->second);
@@ -103,7 +97,7 @@ public:
             std::string w;
             if (!text(n[i], item_path, w)) continue;
             if (allowed && std::find(allowed->begin(), allowed->end(), w) == allowed->end())
-                fail(n[i], item_path, "'" + w + "' is not " + allowed_what + " (one of: " + join(*allowed) + ")");
+                fail(n[i], item_path, "'" + w + "' is not " + allowed_what + " (one of: " + join_text(*allowed, ", ") + ")");
             else if (std::count(out.begin(), out.end(), w)) fail(n[i], item_path, "'" + w + "' is named twice");
             else out.push_back(w);
         }
@@ -160,7 +154,7 @@ public:
             const std::string best = closest_word(n[i].Scalar(), known);
             fail(n[i], "figures." + std::to_string(i),
                  "'" + n[i].Scalar() + "' is not a summary.yaml figure" + (best.empty() ? "" : " (did you mean '" + best + "'?)") +
-                     " (one of: " + join(known) + "; a further pile's as <pile name>.<figure>)");
+                     " (one of: " + join_text(known, ", ") + "; a further pile's as <pile name>.<figure>)");
         }
     }
 
