@@ -225,7 +225,7 @@ int main(int argc, char** argv)
     std::printf("  of which solve (engine step) %.3f s, contact read-out + summary + health %.3f s, breakage %.3f s\n",
                 p.solve_s, p.gather_s, p.break_s);
     std::printf("ratio crushbox / bare: %.3f (goal <= 1.10)\n", crushbox_s / bare_s);
-    // the overhead split as the README gives it, in % of bare Box2D's time
+    // the overhead split as docs/performance.md gives it, in % of bare Box2D's time
     std::printf("overhead over bare: engine step %.1f %%, contact read-out + summary + health %.1f %%, breakage %.1f %%\n",
                 100 * (p.solve_s - bare_s) / bare_s, 100 * p.gather_s / bare_s, 100 * p.break_s / bare_s);
     std::printf("crushed: %lld; largest disc position difference between the two: %.3g m\n", ctx->crushes, max_diff);

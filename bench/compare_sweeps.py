@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Two sweep tables side by side, run by run (docs/reproduction.md, "Settings"): for each run
+"""Two sweep tables side by side, run by run (e.g. the two drive speeds of docs/reproduction.md): for each run
 folder finished in both (exit status 0), a figure's value in A, in B, and B / A. The tables are
 sweep.csv files of `crushbox gather` (a sweep folder's or a study's, e.g. one from `git show
 COMMIT:studies/paper/shapes_soft/sweep.csv`).

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# bench/drive_speed.sh: the speed of a paper drive, both methods (issue: 45 cm in 3 minutes).
+# bench/drive_speed.sh: the speed of a paper drive, both methods (the goal: 45 cm in 3 minutes).
 #
 # Drives the flat paper pile (box2d: scenarios/flat_tip.yaml; soft: scenarios/soft/flat_tip.yaml, each
 # method's shipped settings) from the method's paper bed to TO m and times the

@@ -5,7 +5,7 @@ First, across beds: per method and damping setting, one row per speed with the m
 resistance over the beds that have it, its bed-to-bed standard error (the sample standard
 deviation / sqrt(n)), n, the mean crushes and the mean inertial number. Then, with --beds, the
 per-bed rows: total resistance +- the standard error of its window's series rows, and crushes.
-With --short, only a pivot of the means, one column per setting (the README's table).
+With --short, only a pivot of the means, one column per setting (the table of docs/scenario-guide.md).
 
     python3 bench/quasi_static_table.py [--beds | --short] [bench/results/quasi_static.csv]"""
 import csv

@@ -95,7 +95,7 @@ const char* help_sweep =
     "  --slurm            write bed.sbatch, runs.sbatch and gather.sbatch (job arrays) into DIR and submit\n"
     "                     them with sbatch instead of running locally; prints the job ids\n"
     "  --slurm-option=OPT an #SBATCH line for every script, e.g. --slurm-option=--time=04:00:00 (repeatable)\n"
-    "Sweep file keys: sweep, scenario, bed {scenario, per}, grid, group_by, figures (see the README).\n"
+    "Sweep file keys: sweep, scenario, bed {scenario, per}, grid, group_by, figures, study (docs/sweeps.md).\n"
     "Exit status: 0 every run succeeded (or the jobs were submitted), 2 bad sweep file or option,\n"
     "3 some run became unhealthy, 1 some other run failed or its bed did, 130 / 143 stopped by SIGINT /\n"
     "SIGTERM (passed on to the running runs; the same command again continues).\n";

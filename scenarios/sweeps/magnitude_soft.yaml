@@ -1,4 +1,4 @@
-# The magnitude question (docs/reproduction.md): the paper's 52.5 kN on the flat pile depends on
+# The magnitude question: the paper's 52.5 kN on the flat pile depends on
 # choices it does not state. Each is a key here, swept together with the soft method on the paper's
 # bed and flat pile (scenarios/soft/flat_tip.yaml):
 #   preparation.compact.restore_friction  friction back before the compaction wall is unloaded (the

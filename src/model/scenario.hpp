@@ -213,7 +213,7 @@ struct SampleSpec {
             v.section("generate", generate, "discs placed without overlap, then settled (one of generate / discs / bed)");
         if (v.include("discs", source == SampleSource::discs)) v("discs", discs, doc("m", "explicit discs [[x, y, r], ...]"));
         if (v.include("bed", source == SampleSource::bed))
-            v("bed", bed, doc("", "a saved prepared sample (path relative to the scenario; preparation is skipped), or a run's final.bed: goes on from its end, its piles held in place"));
+            v("bed", bed, doc("", "a saved prepared sample (path relative to the scenario; not prepared again, but the soft method settles it first: docs/preparation.md), or a run's final.bed: goes on from its end, its piles held in place"));
     }
 };
 
@@ -379,7 +379,7 @@ struct Scenario {
         v.section("breakage", breakage, "the Brazilian-test breakage of discs");
         v.section("container", container, "the open-topped box");
         v.section("sample", sample, "the discs to start from: exactly one of generate (the default) / discs / bed");
-        v.section("preparation", preparation, "settling and compaction (skipped when the sample is a bed)");
+        v.section("preparation", preparation, "settling and compaction (a bed is not prepared again; the soft method settles it first: docs/preparation.md)");
         v.list("piles", piles, "driven one after another; earlier piles stay where they stopped; an empty list prepares the sample only");
         v.section("output", output, "what is written, and when");
     }

@@ -12,9 +12,10 @@ constexpr std::array<const char*, 16> pile_figures = {
     "final_tip_N", "final_outer_shaft_N", "final_inner_shaft_N", "final_total_N", "depth_m", "steps",
     "particles_start", "particles_end", "crushed", "max_generation", "ground_heave_m", "speed_m_s", "inertial_number",
     "tip_ratio", "outer_shaft_ratio", "total_ratio"};
-constexpr std::array<const char*, 13> run_figures = {
-    "wall_s", "steps_per_s", "fines_kg", "escaped_discs", "escaped_kg", "run.steps", "max_overlap_fraction", "deep_overlaps_max", "force_balance_error_mean",
-    "force_balance_error_max", "profile_s.solve", "profile_s.gather", "profile_s.break"};
+constexpr std::array<const char*, 16> run_figures = {
+    "wall_s", "steps_per_s", "fines_kg", "escaped_discs", "escaped_kg", "run.steps", "time_step_s", "max_overlap_fraction",
+    "deep_overlaps_max", "force_balance_error_mean", "force_balance_error_max", "profile_s.solve", "profile_s.gather",
+    "profile_s.break", "profile_s.rebuild", "threaded_steps"};
 constexpr const char* run_steps_name = "run.steps";
 
 // true for a name the rule above can give (a pile prefix may be any pile name)

@@ -53,7 +53,7 @@ void log_escapes(RunContext& ctx, const std::vector<Escape>& gone)
 }
 
 // the deepest overlap, and while a pile is driven the container's vertical force balance:
-// walls carry the discs' weight plus what the piles push down (quasi-static, section 6 of the README)
+// walls carry the discs' weight plus what the piles push down (quasi-static; force_balance_error_mean in docs/output-files.md)
 void record_diagnostics(RunContext& ctx)
 {
     RunDiagnostics& d = ctx.diagnostics;

@@ -3,6 +3,9 @@
 #include <doctest/doctest.h>
 
 #include "files/output_columns.hpp"
+#include "model/summary_figures.hpp"
+#include "model/text_join.hpp"
+#include "yaml/yaml_summary.hpp"
 #include "run_binary.hpp"
 
 using namespace scenario_test;
@@ -62,5 +65,24 @@ TEST_CASE("keys: every column and summary figure a run writes is in the output r
         const std::string key = line.substr(start, colon - start);
         CAPTURE(key);
         CHECK((key == "piles" || reference.find("| `" + key + "` |") != std::string::npos));
+    }
+    // and a sweep file's `figures` may name each of its figures (the names gather gives them)
+    for (const auto& [name, value] : crushbox::read_summary_figures(out + "/summary.yaml")) {
+        CAPTURE(name);
+        CHECK(crushbox::is_summary_figure(name));
+    }
+}
+
+TEST_CASE("keys: docs/outputs.md lists each CSV file's columns as the program writes them")
+{
+    // the overview table gives each file's header in one backquoted run: `stage,time_s,...`
+    const std::string overview = read_text(source("docs/outputs.md"));
+    for (const char* file : {"preparation.csv", "series.csv", "crush_events.csv", "particles_final.csv"}) {
+        CAPTURE(file);
+        const std::string header = crushbox::join_text(crushbox::csv_columns(file), ",");
+        const std::size_t row = overview.find("| `" + std::string(file) + "` |");
+        REQUIRE(row != std::string::npos);
+        const std::size_t row_end = overview.find('\n', row);
+        CHECK(overview.substr(row, row_end - row).find("`" + header + "`") != std::string::npos);
     }
 }

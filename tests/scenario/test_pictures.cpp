@@ -1,4 +1,4 @@
-// The pictures of a real run (docs/output-files.md, issue 6): frames at the frames_at depths and at the
+// The pictures of a real run (docs/output-files.md): frames at the frames_at depths and at the
 // end, each PNG decodes, has its size and is not blank; `crushbox render DIR` redraws them.
 #include <doctest/doctest.h>
 
