@@ -4,7 +4,7 @@
 paper), the paper's claims one by one at two standard errors, the second pile's ratios, the particle
 count against depth and the discs per generation. It reads what `crushbox gather` writes in each study
 folder (sweep.csv: one row per run; groups.csv: mean and standard error per group; depth_profiles.csv:
-the curves against depth) and prints Markdown. tools/study_tables.sh puts it between the markers
+the curves against depth) and prints Markdown, with a table of each bed's runs. tools/study_tables.sh puts it between the markers
 <!-- paper tables --> and <!-- end of paper tables --> of docs/reproduction.md, and a test
 (tests/scenario/test_study_tables.cpp) checks that what is there is what this prints.
 
@@ -222,6 +222,35 @@ def rate_effect(studies):
     return out
 
 
+def per_bed(studies):
+    """each bed's runs: the three shapes' totals and crushes, the second pile's, and the drives' wall times"""
+    out = ["| method | bed | flat | open | triangular | shape drives' wall s | second pile: first | second pile: second | "
+           "second's driven cm | second pile's wall s |", "|---|---|---|---|---|---|---|---|---|---|"]
+
+    def number(r, column):   # None where the run or its figure is missing
+        return float(r[column]) if r and r.get(column, "") != "" else None
+
+    def cell(r, prefix=""):
+        total, crushed = number(r, prefix + "final_total_N"), number(r, prefix + "crushed")
+        if total is None:
+            return ""
+        return f"{total / 1000:.1f}" + (f" ({crushed:,.0f})" if crushed is not None else "")
+    for method in METHODS:
+        shapes = {s: {r["seed"]: r for r in runs} for s, runs in by_shape(finished_runs(studies[("shapes", method)])).items()}
+        second = {r["seed"]: r for r in finished_runs(studies[("second_pile", method)])}
+        seeds = set(second).union(*(set(s) for s in shapes.values()))
+        for seed in sorted(seeds, key=int):
+            drives = [shapes[s][seed] for s in SHAPES if seed in shapes[s]]
+            walls = sorted(w for w in (number(r, "wall_s") for r in drives) if w is not None)
+            wall = (f"{walls[0]:,.0f}" if walls[0] == walls[-1] else f"{walls[0]:,.0f}-{walls[-1]:,.0f}") if walls else ""
+            s2 = second.get(seed)
+            out.append(f"| {LABELS[method]} | {seed} | " + " | ".join(cell(shapes[s].get(seed)) for s in SHAPES) +
+                       f" | {wall} | {cell(s2)} | {cell(s2, 'second.')} | " +
+                       (f"{number(s2, 'second.depth_m') * 100:.1f}" if number(s2, "second.depth_m") is not None else "") + " | " +
+                       (f"{number(s2, 'wall_s'):,.0f}" if number(s2, "wall_s") is not None else "") + " |")
+    return out
+
+
 def particles_against_depth(studies):
     out = ["| method | pile | n | " + " | ".join(f"{d} cm" for d in DEPTHS_CM) + " |",
            "|---|---|---|" + "---|" * len(DEPTHS_CM)]
@@ -298,6 +327,10 @@ def main():
               "Each bed's soft drive at the paper's 0.5 m/s under local damping 0.7 over its quasi-static drive "
               "(0.2 m/s, a dashpot, no local damping) into the same bed: mean ± standard error of the per-bed "
               "ratios, n beds with both.", ""] + rate_effect(studies)
+    lines += ["", "### Bed by bed", "",
+              "Each bed's (seed's) runs: total resistance in kN/m with the crushes in brackets, the shape drives' "
+              "wall times (least to most), and the second pile's run (both piles in one run, so one wall time).",
+              ""] + per_bed(studies)
     lines += ["", "### Particles against depth (the paper's Figs. 5 and 12)", "",
               "Mean over the beds of the particle count when the tip reached each depth (series.csv).", ""]
     lines += particles_against_depth(studies)

@@ -70,6 +70,10 @@ TEST_CASE("paper tables: means, bed-to-bed standard errors and the claims' verdi
     // tip ratios 1.7 and 1.9: 1.80 +- 0.10, 1.80 / 1.78 = 1.01; driven 50 and 54 cm: 52.0 +- 2.0, 52 / 52.4 = 0.99
     CHECK(t.find("| soft, 0.5 m/s | 2 | 1.80 ± 0.10 (x1.01 of the paper) | 1.00 ± 0.10 (x0.30 of the paper) | 1.63 ± 0.05 | "
                  "52.0 ± 2.0 (x0.99 of the paper) |") != std::string::npos);
+    // each bed's runs as the hand-made sweep.csv files give them: bed 2's totals 110, 66, 76 kN/m with
+    // 5,200, 1,600, 4,400 crushes, its drives all 100 s, the second pile's run 60 and 101 kN/m, 54 cm, 200 s
+    CHECK(t.find("| soft, 0.5 m/s | 2 | 110.0 (5,200) | 66.0 (1,600) | 76.0 (4,400) | 100 | 60.0 (2,100) | 101.0 (1,950) | "
+                 "54.0 | 200 |") != std::string::npos);
     // one bed has no standard error: the claim is not resolved, with the difference
     const std::string one = fresh_dir("paper_tables_one_bed_" + std::to_string(getpid()));
     fs::create_directories(one + "/shapes_soft");
@@ -102,6 +106,8 @@ TEST_CASE("paper tables: means, bed-to-bed standard errors and the claims' verdi
     const std::string t3 = paper_tables(slow);
     CAPTURE(t3);
     CHECK(t3.find("| flat | 2 | 4.50 ± 0.50 | 5.00 ± 0.00 |") != std::string::npos);
+    // a bed with some shapes only, and a sweep.csv without wall_s: their cells are empty
+    CHECK(t3.find("| soft, quasi-static | 2 | 22.0 (260) |  |  |  |  |  |  |  |\n") != std::string::npos);
     CHECK(t3.find(" | 15.00 ± 5.00 |\n| open | 1 | 2.00 | 2.00 | 2.00 | 2.00 |\n| triangular | 0 | no bed with both |") !=
           std::string::npos);
     CHECK(t1.find("| second pile: second | soft, 0.5 m/s | 0 | not run |") != std::string::npos);
