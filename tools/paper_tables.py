@@ -4,8 +4,9 @@
 paper), the paper's claims one by one at two standard errors, the second pile's ratios, the particle
 count against depth and the discs per generation. It reads what `crushbox gather` writes in each study
 folder (sweep.csv: one row per run; groups.csv: mean and standard error per group; depth_profiles.csv:
-the curves against depth) and prints Markdown, with a table of each bed's runs. tools/study_tables.sh puts it between the markers
-<!-- paper tables --> and <!-- end of paper tables --> of docs/reproduction.md, and a test
+the curves against depth) and prints Markdown, with a table of each bed's runs. tools/study_tables.sh
+puts it between the markers <!-- paper tables --> and <!-- end of paper tables --> of
+docs/reproduction.md, and a test
 (tests/scenario/test_study_tables.cpp) checks that what is there is what this prints.
 
     tools/paper_tables.py [STUDIES_DIR]       (default studies/paper)
@@ -329,7 +330,9 @@ def main():
               "ratios, n beds with both.", ""] + rate_effect(studies)
     lines += ["", "### Bed by bed", "",
               "Each bed's (seed's) runs: total resistance in kN/m with the crushes in brackets, the shape drives' "
-              "wall times (least to most), and the second pile's run (both piles in one run, so one wall time).",
+              "wall times (least to most), and the second pile's run (both piles in one run, so one wall time; "
+              "its driven length is from the ground where it started, which a fragment in flight above it "
+              "raises: docs/limitations.md).",
               ""] + per_bed(studies)
     lines += ["", "### Particles against depth (the paper's Figs. 5 and 12)", "",
               "Mean over the beds of the particle count when the tip reached each depth (series.csv).", ""]
