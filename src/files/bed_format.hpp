@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "model/input_error.hpp"
+#include "model/text_join.hpp"
 
 namespace crushbox::bed_format {
 
@@ -136,9 +137,7 @@ public:
     // the tokens of a line joined by single spaces
     static std::string join(const std::vector<Token>& t)
     {
-        std::string s;
-        for (const Token& k : t) s += (s.empty() ? "" : " ") + std::string(k.text);
-        return s;
+        return join_text(t, " ", [](const Token& k) { return std::string(k.text); });
     }
     // the same, cut short for a message
     static std::string quote(const std::vector<Token>& t)

@@ -9,6 +9,7 @@
 
 #include "cairo/cairo_pictures.hpp"
 #include "cairo/cairo_plot.hpp"
+#include "model/text_join.hpp"
 
 namespace crushbox {
 
@@ -93,9 +94,7 @@ std::vector<PileSeries> read_series(const std::string& path)
 
 std::string pile_list(const std::vector<PileSeries>& series)
 {
-    std::string names;
-    for (const PileSeries& p : series) names += (names.empty() ? "" : ", ") + p.pile;
-    return names;
+    return join_text(series, ", ", [](const PileSeries& p) { return p.pile; });
 }
 
 void save(const LinePlot& plot, const std::string& path)
