@@ -8,10 +8,12 @@
 // a micrometre's shift of the pile gives (docs/speed-accuracy.md), so two builds' runs are samples
 // of one model, not the same files; run.yaml names the build too.
 //   1: a fragment that would lie wholly inside a pile goes to the fines (docs/breakage.md)
+//   2: a pile's ground (its start, depth and heave) counts only discs touching another disc or the
+//      floor, not grains in flight (docs/limitations.md)
 
 namespace crushbox {
 
-constexpr int physics_revision = 1;
+constexpr int physics_revision = 2;
 
 // the comment line of run.yaml that names it: this prefix, then the number
 constexpr const char* physics_revision_prefix = "# physics revision ";

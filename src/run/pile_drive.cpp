@@ -17,8 +17,8 @@ namespace {
 constexpr double heave_near_widths = 1.0;   // heave is measured from 1 ...
 constexpr double heave_far_widths = 3.0;    // ... to 3 pile widths either side of the axis
 
-// mean of the surface either side of the pile, away from its own footprint
-double side_surface(const RunContext& ctx, double axis, double width)
+// mean of the soil's surface either side of the pile, away from its own footprint
+double side_surface(const RunContext& ctx, double axis, double width, const std::vector<char>& soil)
 {
     const double W = ctx.scenario.container.width;
     double column = 0;
@@ -28,8 +28,8 @@ double side_surface(const RunContext& ctx, double axis, double width)
     const double right_lo = axis + heave_near_widths * width, right_hi = std::min(W, axis + heave_far_widths * width);
     double sum = 0;
     int bands = 0;
-    if (left_hi - left_lo >= column) sum += mean_surface(ctx.particles, left_lo, left_hi, column), ++bands;
-    if (right_hi - right_lo >= column) sum += mean_surface(ctx.particles, right_lo, right_hi, column), ++bands;
+    if (left_hi - left_lo >= column) sum += mean_surface(ctx.particles, left_lo, left_hi, column, &soil), ++bands;
+    if (right_hi - right_lo >= column) sum += mean_surface(ctx.particles, right_lo, right_hi, column, &soil), ++bands;
     return bands ? sum / bands : 0;
 }
 
@@ -79,8 +79,10 @@ DriveState start_drive(RunContext& ctx, int k)
     const double half = pile_half_width(spec);
     DriveState d;
     d.pile = k;
-    d.surface = ground_surface(ctx.particles, spec.x - half, spec.x + half);
-    d.side_before = side_surface(ctx, spec.x, 2 * half);
+    // the soil's surface: a grain in flight above the footprint is not the ground (docs/limitations.md)
+    const std::vector<char> soil = soil_discs(ctx.particles);
+    d.surface = ground_surface(ctx.particles, spec.x - half, spec.x + half, &soil);
+    d.side_before = side_surface(ctx, spec.x, 2 * half, soil);
     d.tip_start = d.tip = d.surface + spec.start_gap;
     d.tip_final = d.surface - spec.depth;
     if (!spec.to_tip_of.empty())
@@ -117,7 +119,7 @@ PileResult pile_result(const RunContext& ctx, const DriveState& d)
     r.max_generation = max_generation(ctx.particles);
     r.generation_counts.assign(r.max_generation + 1, 0);
     for (int g : ctx.particles.generation) ++r.generation_counts[g];
-    r.ground_heave_m = side_surface(ctx, spec.x, 2 * pile_half_width(spec)) - d.side_before;
+    r.ground_heave_m = side_surface(ctx, spec.x, 2 * pile_half_width(spec), soil_discs(ctx.particles)) - d.side_before;
     double diameters = 0;
     for (double radius : ctx.particles.radius) diameters += 2 * radius;
     r.mean_diameter_m = ctx.particles.size() ? diameters / double(ctx.particles.size()) : 0;
