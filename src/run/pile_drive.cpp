@@ -79,11 +79,13 @@ DriveState start_drive(RunContext& ctx, int k)
     const double half = pile_half_width(spec);
     DriveState d;
     d.pile = k;
-    // the soil's surface: a grain in flight above the footprint is not the ground (docs/limitations.md)
+    // the ground is the soil's surface: a grain in flight above the footprint is not the ground
+    // (docs/limitations.md); the pile starts above every disc there all the same, so that it is never
+    // placed around a grain, and its depth is negative until it reaches the soil
     const std::vector<char> soil = soil_discs(ctx.particles);
     d.surface = ground_surface(ctx.particles, spec.x - half, spec.x + half, &soil);
     d.side_before = side_surface(ctx, spec.x, 2 * half, soil);
-    d.tip_start = d.tip = d.surface + spec.start_gap;
+    d.tip_start = d.tip = std::max(d.surface, ground_surface(ctx.particles, spec.x - half, spec.x + half)) + spec.start_gap;
     d.tip_final = d.surface - spec.depth;
     if (!spec.to_tip_of.empty())
         for (const PileResult& r : ctx.results)

@@ -1,6 +1,6 @@
 // summary.yaml for value (docs/output-files.md), recomputed by hand from the files the same run wrote:
 // the means over final_average from series.csv, crushed and fines from crush_events.csv, the
-// generations from particles_final.csv, ground_heave_m from the bed and particles_final.csv.
+// generations from particles_final.csv, ground_heave_m from the bed and particles_final.csv (their soil).
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -71,6 +71,20 @@ double side_surface(const std::vector<Disc>& discs, double axis, double width, d
     return used ? sum / used : 0;
 }
 
+// the soil, by hand: the discs touching another (centres within 1.1 x the two radii) or the floor
+// (a bottom within 0.1 r of it); a grain in the air is no part of the surface (docs/outputs.md)
+std::vector<Disc> soil_only(const std::vector<Disc>& discs)
+{
+    std::vector<Disc> soil;
+    for (std::size_t a = 0; a < discs.size(); ++a) {
+        bool touches = discs[a].y - discs[a].r <= 0.1 * discs[a].r;
+        for (std::size_t b = 0; b < discs.size() && !touches; ++b)
+            touches = b != a && std::hypot(discs[a].x - discs[b].x, discs[a].y - discs[b].y) <= 1.1 * (discs[a].r + discs[b].r);
+        if (touches) soil.push_back(discs[a]);
+    }
+    return soil;
+}
+
 } // namespace
 
 TEST_CASE("summary: final forces, crushes, generations, fines and heave agree with the run's own files")
@@ -137,6 +151,7 @@ TEST_CASE("summary: final forces, crushes, generations, fines and heave agree wi
     std::vector<Disc> end_discs;
     for (std::size_t i = 0; i < final_discs.size(); ++i)
         end_discs.push_back(Disc{final_discs.num(i, "x_m"), final_discs.num(i, "y_m"), final_discs.num(i, "radius_m")});
-    const double heave = side_surface(end_discs, 0.04, 0.016, 0.08) - side_surface(bed_discs(dir + "/v.bed"), 0.04, 0.016, 0.08);
+    const double heave = side_surface(soil_only(end_discs), 0.04, 0.016, 0.08) -
+                         side_surface(soil_only(bed_discs(dir + "/v.bed")), 0.04, 0.016, 0.08);
     CHECK(figure(summary, "ground_heave_m") == doctest::Approx(heave).epsilon(1e-9));
 }
