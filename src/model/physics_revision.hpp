@@ -15,6 +15,15 @@ namespace crushbox {
 
 constexpr int physics_revision = 2;
 
+// the last revision that moved a bed's preparation (settling, compaction and their breakage): a bed
+// made at this revision or a later one is this build's bed, so that a sweep keeps it and makes only
+// the drives into it again. Revision 2 changed the piles alone.
+constexpr int bed_revision = 1;
+
+// the revision `made` as a bed's: bed_revision for any revision from bed_revision to this build's,
+// otherwise `made` itself (an older bed, or a newer build's, which this build cannot vouch for)
+constexpr int bed_revision_of(int made) { return made >= bed_revision && made <= physics_revision ? bed_revision : made; }
+
 // the comment line of run.yaml that names it: this prefix, then the number
 constexpr const char* physics_revision_prefix = "# physics revision ";
 

@@ -80,12 +80,16 @@ DriveState start_drive(RunContext& ctx, int k)
     DriveState d;
     d.pile = k;
     // the ground is the soil's surface: a grain in flight above the footprint is not the ground
-    // (docs/limitations.md); the pile starts above every disc there all the same, so that it is never
-    // placed around a grain, and its depth is negative until it reaches the soil
+    // (docs/limitations.md). The pile starts above every disc there all the same, so that it is never
+    // placed around a grain, and its depth is negative until it reaches the soil; raised by a whole
+    // number of series_every, so that its rows fall at the depths of every other run's rows (gather's
+    // depth profiles, docs/sweeps.md)
     const std::vector<char> soil = soil_discs(ctx.particles);
     d.surface = ground_surface(ctx.particles, spec.x - half, spec.x + half, &soil);
     d.side_before = side_surface(ctx, spec.x, 2 * half, soil);
-    d.tip_start = d.tip = std::max(d.surface, ground_surface(ctx.particles, spec.x - half, spec.x + half)) + spec.start_gap;
+    const double above_soil = ground_surface(ctx.particles, spec.x - half, spec.x + half) - d.surface;
+    const double every = ctx.scenario.output.series_every;
+    d.tip_start = d.tip = d.surface + spec.start_gap + (above_soil > 0 ? every * std::ceil(above_soil / every) : 0.0);
     d.tip_final = d.surface - spec.depth;
     if (!spec.to_tip_of.empty())
         for (const PileResult& r : ctx.results)

@@ -57,10 +57,10 @@ std::string scenario_lines(const std::string& text)
     return kept;
 }
 
-// a bed run's settings as one text: its revision, then its scenario lines
+// a bed run's settings as one text: its bed revision, then its scenario lines
 std::string bed_text(const RunSettings& bed)
 {
-    return "physics revision " + std::to_string(bed.physics_revision) + "\n" + bed.scenario;
+    return "bed physics revision " + std::to_string(bed_revision_of(bed.physics_revision)) + "\n" + bed.scenario;
 }
 
 // the path in a run.yaml's sample `bed: "PATH"` line ("" when there is none or it is not quoted)
@@ -122,7 +122,8 @@ RunSettings settings_of_job(const SweepJob& job, const std::vector<SweepJob>& jo
     SourceMap where;
     std::vector<Problem> problems;
     RunSettings s;
-    s.physics_revision = physics_revision;
+    s.physics_revision = job.is_bed ? bed_revision_of(physics_revision) : physics_revision;
+    s.bed_job = job.is_bed;
     s.scenario = scenario_lines(scenario_to_yaml(load_scenario(job.arguments.at(1), sets, where, problems)));
     if (!job.is_bed && job.depends_on >= 0) s.bed = bed_text(settings_of_job(jobs.at(std::size_t(job.depends_on)), jobs));
     return s;
@@ -130,7 +131,10 @@ RunSettings settings_of_job(const SweepJob& job, const std::vector<SweepJob>& jo
 
 std::string settings_difference(const RunSettings& made, const RunSettings& wanted)
 {
-    if (made.physics_revision != wanted.physics_revision)
+    if (wanted.bed_job && bed_revision_of(made.physics_revision) != wanted.physics_revision)
+        return "physics revision " + std::to_string(made.physics_revision) + ", this build's beds' " +
+               std::to_string(wanted.physics_revision);
+    if (!wanted.bed_job && made.physics_revision != wanted.physics_revision)
         return "physics revision " + std::to_string(made.physics_revision) + ", this build's " +
                std::to_string(wanted.physics_revision);
     auto first_difference = [](const std::string& x, const std::string& y) -> std::string {

@@ -13,7 +13,8 @@
 namespace crushbox {
 
 struct RunSettings {
-    int physics_revision = 0;
+    int physics_revision = 0;   // a bed job's: its bed revision (model/physics_revision.hpp)
+    bool bed_job = false;       // the settings a sweep's bed job would run at: a bed run's revision is compared as a bed's
     std::string scenario;   // one line per key, as run.yaml writes them
     std::string bed;        // the bed run's revision and scenario lines; "" for a drive not into a sweep's bed
 };

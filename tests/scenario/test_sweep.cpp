@@ -7,10 +7,13 @@
 
 #include <chrono>
 #include <cmath>
+#include <map>
+#include <regex>
 #include <thread>
 
 #include "cairo/cairo_pictures.hpp"
 #include "model/number_format.hpp"
+#include "model/physics_revision.hpp"
 #include "run/checkpoint.hpp"
 #include "run_binary.hpp"
 
@@ -243,6 +246,45 @@ TEST_CASE("sweep: a run whose checkpoint is of another build's format is set asi
     CHECK_FALSE(fs::exists(dir + "/stale/" + std::string(folders[1])));
 }
 
+TEST_CASE("sweep: a drive made at an older physics revision runs again, a bed made at the bed revision is kept")
+{
+    // model/physics_revision.hpp: revisions from bed_revision on moved only the piles, so a bed of
+    // bed_revision is this build's bed while a drive of any other revision is not
+    static_assert(crushbox::bed_revision < crushbox::physics_revision, "no revision since the beds' to test");
+    const std::string dir = fresh_dir("sweep_revisions");
+    REQUIRE(run_crushbox("sweep " + tiny_sweep() + " --jobs 2 --quiet --out " + dir).status == 0);
+    auto set_revision = [](const std::string& run_yaml, int revision) {
+        const std::string prefix = crushbox::physics_revision_prefix;
+        write_file(run_yaml, std::regex_replace(read_text(run_yaml), std::regex(prefix + "[0-9]+"), prefix + std::to_string(revision)));
+    };
+    const std::string old = std::to_string(crushbox::bed_revision), now = std::to_string(crushbox::physics_revision);
+    // seed 1's bed and one of its drives as the bed revision's build made them
+    set_revision(dir + "/beds/seed=1/run.yaml", crushbox::bed_revision);
+    set_revision(dir + "/" + folders[0] + "/run.yaml", crushbox::bed_revision);
+    const std::string bed = read_text(dir + "/beds/seed=1/bed.bed");
+
+    const Result r = run_crushbox("sweep " + tiny_sweep() + " --jobs 2 --out " + dir);
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    // the drive set aside and made again at this revision, into the same bed
+    CHECK(r.output.find(dir + "/" + folders[0] + " was made at other settings (physics revision " + old + ", this build's " + now +
+                        "): set aside in " + dir + "/stale/" + folders[0]) != std::string::npos);
+    CHECK(read_text(dir + "/" + folders[0] + "/run.yaml").find(crushbox::physics_revision_prefix + now + "\n") != std::string::npos);
+    // the bed kept: not set aside, not made again; its other drive kept too
+    CHECK_FALSE(fs::exists(dir + "/stale/beds"));
+    CHECK(read_text(dir + "/beds/seed=1/bed.bed") == bed);
+    CHECK(read_text(dir + "/beds/seed=1/run.yaml").find(crushbox::physics_revision_prefix + old + "\n") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir + "/stale/" + std::string(folders[1])));
+    // a bed of a revision before the beds' is not this build's bed: set aside with its drives
+    set_revision(dir + "/beds/seed=2/run.yaml", crushbox::bed_revision - 1);
+    const Result again = run_crushbox("sweep " + tiny_sweep() + " --jobs 2 --out " + dir);
+    INFO(again.output);
+    REQUIRE(again.status == 0);
+    CHECK(again.output.find(dir + "/beds/seed=2 was made at other settings (physics revision " + std::to_string(crushbox::bed_revision - 1) +
+                            ", this build's beds' " + old + ")") != std::string::npos);
+    CHECK(fs::exists(dir + "/stale/" + std::string(folders[2])));
+}
+
 TEST_CASE("sweep --beds-from: a bed another sweep made at the same settings is copied, one made otherwise is made again")
 {
     const std::string dir = fresh_dir("sweep_beds_from");
@@ -471,27 +513,32 @@ TEST_CASE("gather: a two-pile sweep's depth profiles hold each pile's curves, th
     INFO(r.output);
     REQUIRE(r.status == 0);
     const std::string profiles = read_text(dir + "/out/depth_profiles.csv");
-    // each pile's total at its deepest regular row that both runs reached (a pile's last row is where
-    // it stopped, which differs by bed): the mean of the two runs' series rows of that pile there
+    // each pile's total at the deepest regular row that both runs reached (a pile's last row is where
+    // it stopped, which differs by bed; a pile over grains in flight starts higher, by whole rows): the
+    // mean of the two runs' series rows of that pile at that depth
     for (const std::string pile : {"first", "second"}) {
         CAPTURE(pile);
-        std::vector<std::pair<double, double>> rows[2];   // depth, total_N of the pile's rows, per seed
+        std::map<std::string, double> rows[2];   // total_N by depth_m as series.csv writes it, per seed
         for (int seed = 1; seed <= 2; ++seed) {
             const Table s = read_csv(dir + "/out/seed=" + std::to_string(seed) + "/series.csv");
+            std::vector<std::size_t> own;
             for (std::size_t k = 0; k < s.size(); ++k)
-                if (s.rows[k][0] == pile) rows[seed - 1].push_back({s.num(k, "depth_m"), s.num(k, "total_N")});
+                if (s.rows[k][0] == pile) own.push_back(k);
+            REQUIRE(own.size() > 3);
+            own.pop_back();   // where it stopped
+            for (std::size_t k : own) rows[seed - 1][s.rows[k][s.col("depth_m")]] = s.num(k, "total_N");
         }
-        REQUIRE(rows[0].size() > 3);
-        REQUIRE(rows[1].size() > 3);
-        const std::size_t k = std::min(rows[0].size(), rows[1].size()) - 2;
-        REQUIRE(std::abs(rows[0][k].first - rows[1][k].first) < 1e-9);
+        std::string depth;
+        for (const auto& [d, total] : rows[0])
+            if (rows[1].count(d) && (depth.empty() || std::atof(d.c_str()) > std::atof(depth.c_str()))) depth = d;
+        REQUIRE_FALSE(depth.empty());
+        REQUIRE(std::atof(depth.c_str()) > 0);   // in the soil, where the pile meets resistance
         const std::string label = pile == "first" ? "all runs" : "all runs / second";
-        const std::string key = "\n" + label + "," + crushbox::format_number(rows[0][k].first) + ",total_N,2,";
+        const std::string key = "\n" + label + "," + depth + ",total_N,2,";
         CAPTURE(key);
         const std::size_t at = profiles.find(key);
         REQUIRE(at != std::string::npos);
-        CHECK(std::atof(profiles.c_str() + at + key.size()) ==
-              doctest::Approx((rows[0][k].second + rows[1][k].second) / 2).epsilon(1e-12));
+        CHECK(std::atof(profiles.c_str() + at + key.size()) == doctest::Approx((rows[0][depth] + rows[1][depth]) / 2).epsilon(1e-12));
     }
     CHECK(crushbox::inspect_png(dir + "/out/charts/depth_tip_N.png").ok);
 }

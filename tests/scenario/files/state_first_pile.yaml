@@ -1,7 +1,7 @@
 # The first pile of state_two_piles.yaml alone: its final.bed is where state_second_pile.yaml starts.
 name: state_first_pile
 gravity: [0.0, -100.0]
-solver: {method: soft, time_step: 2.0e-6}
+solver: {method: soft, time_step: 1.0e-6}
 breakage: {strength_at_1mm: 1.0e6}
 container: {width: 0.04, height: 0.05}
 sample:

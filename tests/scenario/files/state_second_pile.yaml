@@ -3,7 +3,7 @@
 # stopped; to_tip_of names it. No preparation: a run's end state goes on as it was.
 name: state_second_pile
 gravity: [0.0, -100.0]
-solver: {method: soft, time_step: 2.0e-6}
+solver: {method: soft, time_step: 1.0e-6}
 breakage: {strength_at_1mm: 1.0e6}
 container: {width: 0.04, height: 0.05}
 sample: {bed: not_given.bed}

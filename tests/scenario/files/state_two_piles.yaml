@@ -5,7 +5,7 @@
 # Gravity is ten times the Earth's so that the discs, placed apart, settle within a few thousand steps.
 name: state_two_piles
 gravity: [0.0, -100.0]
-solver: {method: soft, time_step: 2.0e-6}
+solver: {method: soft, time_step: 1.0e-6}
 breakage: {strength_at_1mm: 1.0e6}
 container: {width: 0.04, height: 0.05}
 sample:
