@@ -245,10 +245,11 @@ def per_bed(studies):
             walls = sorted(w for w in (number(r, "wall_s") for r in drives) if w is not None)
             wall = (f"{walls[0]:,.0f}" if walls[0] == walls[-1] else f"{walls[0]:,.0f}-{walls[-1]:,.0f}") if walls else ""
             s2 = second.get(seed)
+            driven, wall_s = number(s2, "second.depth_m"), number(s2, "wall_s")
             out.append(f"| {LABELS[method]} | {seed} | " + " | ".join(cell(shapes[s].get(seed)) for s in SHAPES) +
                        f" | {wall} | {cell(s2)} | {cell(s2, 'second.')} | " +
-                       (f"{number(s2, 'second.depth_m') * 100:.1f}" if number(s2, "second.depth_m") is not None else "") + " | " +
-                       (f"{number(s2, 'wall_s'):,.0f}" if number(s2, "wall_s") is not None else "") + " |")
+                       (f"{driven * 100:.1f}" if driven is not None else "") + " | " +
+                       (f"{wall_s:,.0f}" if wall_s is not None else "") + " |")
     return out
 
 
