@@ -44,7 +44,9 @@ const std::vector<OutputFile>& output_files()
           {"wall_s", "s", "wall-clock time since the start of the run"},
           {"speed_m_s", "m/s", "the pile's speed over the row: its move / the simulated time since the previous row, to 10 significant digits"},
           {"deep_overlaps", "", "loaded disc-disc contacts at the row's step overlapping more than the smaller radius "
-                                "(docs/health.md)"}}},
+                                "(docs/health.md)"},
+          {"kinetic_J", "J/m", "kinetic energy of the discs at the row's step (translation and rotation, their true masses), "
+                               "as in preparation.csv: how far the bed is from rest"}}},
         {"crush_events.csv",
          "one row per breakage; position, radius, coordination and forces are the parent's, generation that of the "
          "fragments made",

@@ -9,6 +9,7 @@
 #include "model/pile_spec.hpp"
 #include "run/frame_capture.hpp"
 #include "run/physics_parameters.hpp"
+#include "run/preparation.hpp"
 #include "run/stage_loop.hpp"
 
 namespace crushbox {
@@ -195,7 +196,7 @@ public:
         series_.row({spec_.name, ctx_.step, significant(ctx_.time_s, 10), reported_depth(d_.depth()), d_.tip, m.tip_N, m.outer_shaft_N, m.inner_shaft_N,
                      m.total_N(), ctx_.particles.size(), ctx_.crushes - d_.crushes_before, max_generation(ctx_.particles),
                      ctx_.wall_s(), d_.row.time_s > 0 ? significant(d_.row.moved_m / d_.row.time_s, 10) : 0.0,
-                     (long long)ctx_.contacts.deep_overlaps});
+                     (long long)ctx_.contacts.deep_overlaps, kinetic_energy(ctx_.particles, ctx_.breakage.areal_density)});
         d_.row = ForceSum{};
         ctx_.diagnostics.close_row();
     }

@@ -29,7 +29,7 @@ TEST_CASE("run: every output file of docs/output-files.md, with its columns")
     CHECK(columns_of(out + "/series.csv") ==
           std::vector<std::string>{"pile", "step", "time_s", "depth_m", "tip_elevation_m", "tip_N", "outer_shaft_N",
                                    "inner_shaft_N", "total_N", "particles", "crushed", "max_generation", "wall_s",
-                                   "speed_m_s", "deep_overlaps"});
+                                   "speed_m_s", "deep_overlaps", "kinetic_J"});
     CHECK(columns_of(out + "/preparation.csv") ==
           std::vector<std::string>{"stage", "time_s", "top_wall_y_m", "top_N", "bottom_N", "left_N", "right_N",
                                    "max_contact_N", "kinetic_J", "particles", "balance", "max_speed_m_s"});

@@ -147,6 +147,17 @@ TEST_CASE("summary: final forces, crushes, generations, fines and heave agree wi
     CHECK(figure(summary, "particles_end") == final_discs.size());
     CHECK(figure(summary, "particles_start") == bed_discs(dir + "/v.bed").size());
 
+    // kinetic energy: the last row's is that of the end state in particles_final.csv, by hand: 1/2 m v^2
+    // + 1/2 I w^2 with m = density x thickness x pi r^2 (2500 kg/m^3 x 1 m, the defaults) and I = m r^2 / 2
+    double kinetic = 0;
+    for (std::size_t i = 0; i < final_discs.size(); ++i) {
+        const double rad = final_discs.num(i, "radius_m"), m = 2500.0 * M_PI * rad * rad;
+        const double vx = final_discs.num(i, "vx_m_s"), vy = final_discs.num(i, "vy_m_s"), w = final_discs.num(i, "omega_rad_s");
+        kinetic += 0.5 * m * (vx * vx + vy * vy) + 0.25 * m * rad * rad * w * w;
+    }
+    REQUIRE(kinetic > 0);
+    CHECK(series.num(series.size() - 1, "kinetic_J") == doctest::Approx(kinetic).epsilon(1e-9));
+
     // heave: the side surface at the end (particles_final.csv) less the one at the start (the bed)
     std::vector<Disc> end_discs;
     for (std::size_t i = 0; i < final_discs.size(); ++i)

@@ -12,7 +12,7 @@ TEST_CASE("output columns: docs/output-files.md's headers, every force N/m, no c
     CHECK(csv_columns("series.csv") ==
           std::vector<std::string>{"pile", "step", "time_s", "depth_m", "tip_elevation_m", "tip_N", "outer_shaft_N",
                                    "inner_shaft_N", "total_N", "particles", "crushed", "max_generation", "wall_s",
-                                   "speed_m_s", "deep_overlaps"});
+                                   "speed_m_s", "deep_overlaps", "kinetic_J"});
     CHECK(csv_columns("particles_final.csv").size() == 10);
     CHECK_THROWS_AS(csv_columns("nothing.csv"), std::logic_error);
     for (const OutputFile& f : output_files()) {
