@@ -1,0 +1,91 @@
+#!/usr/bin/env python3
+"""Where a run's end state moves: the kinetic energy and speeds of particles_final.csv by distance
+from the first pile's axis, by height, and originals against fragments (docs/limitations.md, "The
+bed rings"), with the share of the energy that is bed-scale motion (the mean flow of 3 cm cells)
+rather than discs rattling about their neighbours.
+
+    python3 tools/bed_motion.py RUN_DIR [RUN_DIR ...]
+
+Masses are the discs' true masses (material.density x material.thickness x pi r^2), as kinetic_J in
+series.csv and preparation.csv; rotation is 1/2 I w^2 with I = m r^2 / 2.
+"""
+import csv
+import math
+import re
+import sys
+
+DISTANCE_BANDS_M = [(0.0, 0.03), (0.03, 0.06), (0.06, 0.10), (0.10, 1e9)]
+CELL_M = 0.03    # the cells whose mean flow counts as bed-scale motion
+FLOOR_M = 0.10   # discs below this height are "near the floor"
+
+
+def scenario_number(run_yaml, key, default):
+    """the first `key: number` of run.yaml (the resolved scenario), else default"""
+    match = re.search(r"^\s*-?\s*" + key + r":\s*([-0-9.e+]+)\s*$", run_yaml, re.M)
+    return float(match.group(1)) if match else default
+
+
+def discs_of(run_dir):
+    run_yaml = open(f"{run_dir}/run.yaml").read()
+    areal = scenario_number(run_yaml, "density", 2500.0) * scenario_number(run_yaml, "thickness", 1.0)
+    axis = scenario_number(run_yaml, "x", 0.0)   # the first pile's x (piles are the only list with x)
+    discs = []
+    with open(f"{run_dir}/particles_final.csv") as f:
+        for row in csv.DictReader(f):
+            r, vx, vy, w = (float(row[k]) for k in ("radius_m", "vx_m_s", "vy_m_s", "omega_rad_s"))
+            m = areal * math.pi * r * r
+            discs.append({"x": float(row["x_m"]), "y": float(row["y_m"]), "m": m, "vx": vx, "vy": vy,
+                          "speed": math.hypot(vx, vy), "fragment": int(row["generation"]) > 0,
+                          "free": int(row["coordination"]) == 0,
+                          "energy": 0.5 * m * (vx * vx + vy * vy) + 0.25 * m * r * r * w * w})
+    return discs, axis
+
+
+def percentile(values, q):
+    s = sorted(values)
+    return s[min(len(s) - 1, int(q * (len(s) - 1) + 0.5))] if s else float("nan")
+
+
+def mean_flow_share(discs):
+    """the kinetic energy of each cell's mass-weighted mean velocity over the discs' translational energy"""
+    cells = {}
+    for d in discs:
+        c = cells.setdefault((int(d["x"] / CELL_M), int(d["y"] / CELL_M)), [0.0, 0.0, 0.0])
+        c[0] += d["m"]
+        c[1] += d["m"] * d["vx"]
+        c[2] += d["m"] * d["vy"]
+    flow = sum(0.5 * (px * px + py * py) / m for m, px, py in cells.values() if m > 0)
+    translation = sum(0.5 * d["m"] * d["speed"] ** 2 for d in discs)
+    return flow / translation if translation > 0 else float("nan")
+
+
+def report(run_dir):
+    discs, axis = discs_of(run_dir)
+    total = sum(d["energy"] for d in discs)
+    print(f"{run_dir}: {len(discs)} discs, kinetic energy {total:.3g} J/m, median speed "
+          f"{100 * percentile([d['speed'] for d in discs], 0.5):.2g} cm/s; mean flow of {100 * CELL_M:.0f} cm cells: "
+          f"{100 * mean_flow_share(discs):.0f} % of the translational energy")
+    print("| discs | n | energy share | median cm/s | p90 cm/s | rms cm/s | no loaded contact |")
+    print("|---|---|---|---|---|---|---|")
+    groups = [("originals", lambda d: not d["fragment"]), ("fragments", lambda d: d["fragment"])]
+    for lo, hi in DISTANCE_BANDS_M:
+        label = f"{100 * lo:.0f}-{100 * hi:.0f} cm from the axis" if hi < 1 else f"over {100 * lo:.0f} cm from the axis"
+        groups.append((label, lambda d, lo=lo, hi=hi: lo <= abs(d["x"] - axis) < hi))
+    groups.append((f"over 6 cm from the axis, below {100 * FLOOR_M:.0f} cm",
+                   lambda d: abs(d["x"] - axis) >= 0.06 and d["y"] < FLOOR_M))
+    for label, keep in groups:
+        part = [d for d in discs if keep(d)]
+        if not part:
+            continue
+        speeds = [d["speed"] for d in part]
+        rms = math.sqrt(sum(s * s for s in speeds) / len(speeds))
+        print(f"| {label} | {len(part)} | {100 * sum(d['energy'] for d in part) / total:.0f} % | "
+              f"{100 * percentile(speeds, 0.5):.2g} | {100 * percentile(speeds, 0.9):.2g} | {100 * rms:.2g} | "
+              f"{100 * sum(d['free'] for d in part) / len(part):.0f} % |")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) < 2:
+        sys.exit(__doc__)
+    for run in sys.argv[1:]:
+        report(run.rstrip("/"))
