@@ -17,8 +17,9 @@ std::vector<char> soil_discs(const Particles& p)
     for (double r : p.radius) r_max = std::max(r_max, r);
     // cells as wide as the farthest two touching discs can be apart: each pair is in neighbouring cells
     const double cell = 2 * r_max * (1 + touch_gap);
-    auto key = [](std::int64_t i, std::int64_t j) { return (i << 32) ^ (j & 0xffffffff); };
-    std::unordered_map<std::int64_t, std::vector<std::size_t>> cells;
+    // the two cell indices packed into one number (unsigned: a negative index shifts without undefined behaviour)
+    auto key = [](std::int64_t i, std::int64_t j) { return (std::uint64_t(i) << 32) ^ (std::uint64_t(j) & 0xffffffffu); };
+    std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells;
     std::vector<std::int64_t> ci(n), cj(n);
     for (std::size_t k = 0; k < n; ++k) {
         ci[k] = std::int64_t(std::floor(p.x[k] / cell));

@@ -60,6 +60,13 @@ TEST_CASE("soil_discs: a disc touching another or the floor is soil, a grain in 
     CHECK(soil_discs(p)[3] == 1);
     p.y[3] = 0.0082 + 0.0035 * 1.11;
     CHECK(soil_discs(p)[3] == 0);
+
+    // left of x = 0 (cells of negative index) the same: two discs touching, one alone
+    Particles left;
+    left.add(disc_at(0, -0.010, 0.02, 0.003));
+    left.add(disc_at(1, -0.004, 0.02, 0.003));   // centres 0.006 = r + r apart
+    left.add(disc_at(2, -0.050, 0.02, 0.003));
+    CHECK(soil_discs(left) == std::vector<char>{1, 1, 0});
 }
 
 TEST_CASE("ground_surface and mean_surface with the soil only: a fragment in flight above is not the ground")
