@@ -332,8 +332,7 @@ def main():
     lines += ["", "### Bed by bed", "",
               "Each bed's (seed's) runs: total resistance in kN/m with the crushes in brackets, the shape drives' "
               "wall times (least to most), and the second pile's run (both piles in one run, so one wall time; "
-              "its driven length is from the ground where it started, which a fragment in flight above it "
-              "raises: docs/limitations.md).",
+              "its driven length, `second.depth_m`, from the soil's surface where it started: docs/outputs.md).",
               ""] + per_bed(studies)
     lines += ["", "### Particles against depth (the paper's Figs. 5 and 12)", "",
               "Mean over the beds of the particle count when the tip reached each depth (series.csv).", ""]

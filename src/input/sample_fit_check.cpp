@@ -103,6 +103,8 @@ std::vector<Problem> check_sample_fit(const Scenario& s, const SourceMap& where)
         const PileSpec& p = s.piles[i];
         if (!p.to_tip_of.empty() || (exact && i > 0)) continue;
         const double half = pile_half_width(p);
+        // every disc's top, grains in flight too: the run's ground (the soil's, once a soft bed has
+        // settled) is at most this, so only a pile that must fail is refused
         const double ground = exact ? ground_surface(discs, p.x - half, p.x + half) : ceiling;
         if (p.depth < ground) continue;
         problems.push_back(where.at("piles." + std::to_string(i) + ".depth",

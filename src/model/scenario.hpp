@@ -309,7 +309,7 @@ struct PileSpec {
         v.section("faces", faces, "which edges of a polygon are tip and inner shaft; without it, edges facing downward are tip");
         v("length", length, doc("m", "length of the pile (a polygon's comes from its vertices)").only("flat|open|triangular"));
         v("x", x, doc("m", "horizontal position of the axis"));
-        v("start_gap", start_gap, doc("m", "gap between the tip and the local ground surface at the start"));
+        v("start_gap", start_gap, doc("m", "gap between the tip and the local ground surface at the start (over a grain in flight, above it by whole series_every: docs/outputs.md)"));
         // with advance_per_step the speed follows from it (run.yaml leaves `speed` out, so it reads back)
         if (v.include("speed", advance_per_step == 0))
             v("speed", speed, doc("m/s", "pile speed, the same whatever the time step does (docs/pile-speed.md)"));

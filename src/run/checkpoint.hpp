@@ -61,7 +61,8 @@ std::uint64_t fingerprint(const std::string& text);   // FNV-1a, 64 bit
 
 // The format this build writes and resumes; a checkpoint of another version (another build's) is
 // refused by --resume, and a sweep sets its run aside and runs it afresh (sweep/stale_runs.hpp).
-constexpr int checkpoint_format_version = 9;
+// 10: series.csv has kinetic_J (a resumed run appends its rows under the header it began with)
+constexpr int checkpoint_format_version = 10;
 
 std::string checkpoint_path(const std::string& out_dir);
 // The version on the first line of DIR's checkpoint; 0 when there is none or it is not a checkpoint's.

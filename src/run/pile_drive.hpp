@@ -1,6 +1,6 @@
 #pragma once
 // Driving one pile (docs/scenario-keys.md `piles`, paper sections 4-6): it starts start_gap above the
-// local ground surface and moves down at its `speed` (advance_per_step each step, where given) until
+// local ground surface (the soil's; over a grain in flight, higher by whole rows) and moves down at its `speed` (advance_per_step each step, where given) until
 // `depth` below that surface or until its tip reaches the tip of the pile named by `to_tip_of`. It
 // then stays where it stopped.
 #include <deque>
@@ -45,7 +45,8 @@ PileOutline make_outline(const PileSpec& pile);
 // Puts pile k into the engine with its tip at `tip` (m).
 void place_pile(RunContext& ctx, int k, double tip);
 
-// Measures the ground, places pile k start_gap above it: the state of a drive about to begin.
+// Measures the ground, places pile k start_gap above it (above a grain in flight there, by whole
+// rows): the state of a drive about to begin.
 DriveState start_drive(RunContext& ctx, int k);
 
 // Drives until the pile stops, writing series.csv rows and frames; `run_hook` runs after every

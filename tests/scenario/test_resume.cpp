@@ -18,6 +18,7 @@
 #include <cmath>
 #include <thread>
 
+#include "model/physics_revision.hpp"
 #include "run/checkpoint.hpp"
 #include "run/run_state.hpp"
 #include "run_binary.hpp"
@@ -190,6 +191,33 @@ TEST_CASE("resume: SIGTERM and SIGINT write the last checkpoint, exit 143 / 130,
         REQUIRE(resumed.status == 0);
         check_same_files(reference(), out);
     }
+}
+
+TEST_CASE("resume: a run begun at another physics revision is refused, exit 2, its files left as they were")
+{
+    const std::string out = fresh_dir("resume_revision");
+    REQUIRE(signal_in_drive({"run", scenario, "--quiet", "--out", out}, out, SIGTERM, 10) == 128 + SIGTERM);
+    REQUIRE(fs::exists(crushbox::checkpoint_path(out)));
+    const std::string yaml = read_text(out + "/run.yaml"), series = read_text(out + "/series.csv");
+    const std::string now = crushbox::physics_revision_prefix + std::to_string(crushbox::physics_revision) + "\n";
+    const std::size_t at = yaml.find(now);
+    REQUIRE(at != std::string::npos);
+    std::string older = yaml;
+    older.replace(at, now.size(), crushbox::physics_revision_prefix + std::to_string(crushbox::physics_revision - 1) + "\n");
+    write_file(out + "/run.yaml", older);
+
+    const Result r = run_crushbox("run " + scenario + " --quiet --resume --out " + out);
+    INFO(r.output);
+    CHECK(r.status == 2);
+    CHECK(r.output.find(out + "/run.yaml: this run was begun at physics revision " + std::to_string(crushbox::physics_revision - 1) +
+                        ", this build's is " + std::to_string(crushbox::physics_revision)) != std::string::npos);
+    CHECK(read_text(out + "/run.yaml") == older);
+    CHECK(read_text(out + "/series.csv") == series);
+    CHECK(fs::exists(crushbox::checkpoint_path(out)));
+    // at this build's revision it goes on, to the run never stopped
+    write_file(out + "/run.yaml", yaml);
+    REQUIRE(run_crushbox("run " + scenario + " --quiet --resume --out " + out).status == 0);
+    check_same_files(reference(), out);
 }
 
 TEST_CASE("resume: another scenario's checkpoint is refused")

@@ -71,7 +71,7 @@ TEST_CASE("from state: the second pile driven from the first pile's final.bed is
     CHECK(end.discs.size() == std::size_t(first_series.num(last, "particles")));
     std::size_t pile_springs = 0;
     for (const crushbox::ShearSpring& s : end.springs) pile_springs += s.b.kind == crushbox::BodyKind::pile;
-    CHECK(end.springs.size() > 30);   // the bed's frictional state travels with it (41 springs among its 120-odd discs)
+    CHECK(end.springs.size() > 30);   // the bed's frictional state travels with it: its contacts' springs
     CHECK(pile_springs >= 1);         // and the discs' grip on the held pile
 
     run_ok("run " + second_pile + " --out " + second + " --set sample.bed=" + first + "/final.bed");

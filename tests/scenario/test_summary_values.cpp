@@ -166,3 +166,37 @@ TEST_CASE("summary: final forces, crushes, generations, fines and heave agree wi
                          side_surface(soil_only(bed_discs(dir + "/v.bed")), 0.04, 0.016, 0.08);
     CHECK(figure(summary, "ground_heave_m") == doctest::Approx(heave).epsilon(1e-9));
 }
+
+TEST_CASE("ground: a pile over a grain in flight starts above it by whole rows, its depth from the soil")
+{
+    // a row of 15 discs of 2 mm on the floor (the soil, top at 4 mm) and one 0.5 mm grain at rest in the
+    // air over the pile's footprint, top at 30.5 mm, thrown sideways at 0.2 m/s so that it lands 15 mm
+    // aside, out of the pile's way (docs/outputs.md, the local ground surface). box2d
+    // from a bed: no preparation, the drive starts at step 0. The pile starts start_gap (2 mm) above the
+    // grain's top, raised by whole rows (1 mm): above_soil = 26.5 mm, so 27 rows, the tip at
+    // 4 + 2 + 27 = 33 mm, and it is driven 2 mm into the soil: 31 mm of advance, 31 rows. The grain
+    // falls (0.07 s to the soil) faster than the pile (0.2 m/s) ever closes on it.
+    const std::string dir = fresh_dir("ground_in_flight");
+    fs::create_directories(dir);
+    std::string bed = "crushbox-bed 1\ncontainer 0.06 0.08\nnext_id 16\ndiscs 16\ncolumns id x_m y_m radius_m generation vx_m_s vy_m_s omega_rad_s\n";
+    for (int k = 0; k < 15; ++k) bed += std::to_string(k) + " " + std::to_string(0.002 + 0.004 * k) + " 0.002 0.002 0 0 0 0\n";
+    bed += "15 0.03 0.030 0.0005 0 0.2 0 0\nend 16\n";
+    write_file(dir + "/air.bed", bed);
+    write_file(dir + "/drive.yaml", "name: in_flight\nsolver: {method: box2d, time_step: 5.0e-5}\nbreakage: {enabled: false}\n"
+                                    "container: {width: 0.06, height: 0.08}\nsample: {bed: air.bed}\n"
+                                    "piles:\n  - {name: p, shape: flat, width: 0.008, x: 0.03, depth: 0.002, start_gap: 0.002, "
+                                    "advance_per_step: 1.0e-5}\n"
+                                    "output: {series_every: 0.001, final_average: 0.001, images: false, vtk: false}\n");
+    const Result r = run_crushbox("run " + dir + "/drive.yaml --quiet --out " + dir + "/out");
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    const Table series = read_csv(dir + "/out/series.csv");
+    REQUIRE(series.size() == 31);
+    // every row on the grid of a run without the grain (-start_gap + whole rows), the first 27 rows higher
+    CHECK(series.num(0, "depth_m") == doctest::Approx(-0.028).epsilon(1e-9));
+    CHECK(series.num(0, "tip_elevation_m") == doctest::Approx(0.032).epsilon(1e-9));
+    for (std::size_t k = 0; k < series.size(); ++k)
+        CHECK(series.num(k, "depth_m") == doctest::Approx(-0.028 + 0.001 * double(k)).epsilon(1e-9));
+    CHECK(series.num(series.size() - 1, "tip_elevation_m") == doctest::Approx(0.004 - 0.002).epsilon(1e-9));
+    CHECK(figure(read_text(dir + "/out/summary.yaml"), "depth_m") == doctest::Approx(0.002).epsilon(1e-9));
+}

@@ -250,7 +250,8 @@ TEST_CASE("sweep: a drive made at an older physics revision runs again, a bed ma
 {
     // model/physics_revision.hpp: revisions from bed_revision on moved only the piles, so a bed of
     // bed_revision is this build's bed while a drive of any other revision is not
-    static_assert(crushbox::bed_revision < crushbox::physics_revision, "no revision since the beds' to test");
+    REQUIRE_MESSAGE(crushbox::bed_revision < crushbox::physics_revision,
+                    "bed_revision is this build's revision: no older drive revision whose beds still hold (give this test another)");
     const std::string dir = fresh_dir("sweep_revisions");
     REQUIRE(run_crushbox("sweep " + tiny_sweep() + " --jobs 2 --quiet --out " + dir).status == 0);
     auto set_revision = [](const std::string& run_yaml, int revision) {

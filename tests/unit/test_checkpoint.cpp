@@ -115,7 +115,9 @@ TEST_CASE("checkpoint: broken files are refused, not half read")
     };
     CHECK_NOTHROW(parse(good));
     CHECK_THROWS_AS(parse(good.substr(0, good.size() / 2)), InputError);              // truncated
-    CHECK_THROWS_AS(parse(replaced("crushbox-checkpoint 9", "crushbox-checkpoint 8")), InputError);   // old format
+    const std::string version = "crushbox-checkpoint " + std::to_string(checkpoint_format_version);
+    CHECK_THROWS_AS(parse(replaced(version, "crushbox-checkpoint " + std::to_string(checkpoint_format_version - 1))),
+                    InputError);   // old format
     CHECK_THROWS_AS(parse(replaced("preparation compact", "preparation squash")), InputError);
     CHECK_THROWS_AS(parse(replaced("springs 1", "springs -1")), InputError);          // not a huge count
     CHECK_THROWS_AS(parse(replaced("discs 3 42", "discs 3 10")), InputError);         // ids must be below next_id

@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
-"""Where a run's end state moves: the kinetic energy and speeds of particles_final.csv by distance
-from the first pile's axis, by height, and originals against fragments (docs/limitations.md, "The
-bed rings"), with the share of the energy that is bed-scale motion (the mean flow of 3 cm cells)
-rather than discs rattling about their neighbours.
+"""How a drive leaves the bed moving (docs/limitations.md, "The bed rings"): the kinetic energy and
+speeds of a run's particles_final.csv by distance from the first pile's axis, near the floor, and
+originals against fragments, with the share of the energy that is bed-scale motion (the mean flow
+of 3 cm cells) rather than discs rattling about their neighbours; and from series.csv, the pile's
+stick-slip (drops of its total force between rows) and, where the run wrote it, kinetic_J.
+(bench/bed_motion.py measures a bed file's stillness for putting discs to sleep.)
 
-    python3 tools/bed_motion.py RUN_DIR [RUN_DIR ...]
+    python3 tools/drive_motion.py RUN_DIR [RUN_DIR ...]
 
 Masses are the discs' true masses (material.density x material.thickness x pi r^2), as kinetic_J in
 series.csv and preparation.csv; rotation is 1/2 I w^2 with I = m r^2 / 2.
@@ -15,6 +17,7 @@ import re
 import sys
 
 DISTANCE_BANDS_M = [(0.0, 0.03), (0.03, 0.06), (0.06, 0.10), (0.10, 1e9)]
+SLIP_N = 5000.0  # N/m: a drop of the total force between two rows counted as a slip
 CELL_M = 0.03    # the cells whose mean flow counts as bed-scale motion
 FLOOR_M = 0.10   # discs below this height are "near the floor"
 
@@ -59,9 +62,28 @@ def mean_flow_share(discs):
     return flow / translation if translation > 0 else float("nan")
 
 
+def series_report(run_dir):
+    """the first pile's slips and, where series.csv has it, its kinetic_J before the first crush and at the end"""
+    with open(f"{run_dir}/series.csv") as f:
+        rows = list(csv.DictReader(f))
+    first = [r for r in rows if r["pile"] == rows[0]["pile"]] if rows else []
+    totals = [float(r["total_N"]) for r in first]
+    slips = sum(1 for a, b in zip(totals, totals[1:]) if a - b > SLIP_N)
+    line = f"  pile {first[0]['pile'] if first else '-'}: {len(first)} rows, {slips} drops of over {SLIP_N / 1000:.0f} kN/m between rows"
+    if first and "kinetic_J" in first[0]:
+        energy = [float(r["kinetic_J"]) for r in first]
+        before = [e for r, e in zip(first, energy) if int(r["crushed"]) == 0]
+        line += (f"; kinetic_J before the first crush up to {max(before):.3g} J/m" if before else "") + \
+                f", at most {max(energy):.3g}, at the end {energy[-1]:.3g} J/m"
+    print(line)
+
+
 def report(run_dir):
     discs, axis = discs_of(run_dir)
     total = sum(d["energy"] for d in discs)
+    if total <= 0:
+        print(f"{run_dir}: {len(discs)} discs, at rest")
+        return
     print(f"{run_dir}: {len(discs)} discs, kinetic energy {total:.3g} J/m, median speed "
           f"{100 * percentile([d['speed'] for d in discs], 0.5):.2g} cm/s; mean flow of {100 * CELL_M:.0f} cm cells: "
           f"{100 * mean_flow_share(discs):.0f} % of the translational energy")
@@ -82,6 +104,7 @@ def report(run_dir):
         print(f"| {label} | {len(part)} | {100 * sum(d['energy'] for d in part) / total:.0f} % | "
               f"{100 * percentile(speeds, 0.5):.2g} | {100 * percentile(speeds, 0.9):.2g} | {100 * rms:.2g} | "
               f"{100 * sum(d['free'] for d in part) / len(part):.0f} % |")
+    series_report(run_dir)
 
 
 if __name__ == "__main__":
