@@ -13,6 +13,7 @@ series.csv and preparation.csv; rotation is 1/2 I w^2 with I = m r^2 / 2.
 """
 import csv
 import math
+import os
 import re
 import sys
 
@@ -73,12 +74,17 @@ def series_report(run_dir):
     if first and "kinetic_J" in first[0]:
         energy = [float(r["kinetic_J"]) for r in first]
         before = [e for r, e in zip(first, energy) if int(r["crushed"]) == 0]
-        line += (f"; kinetic_J before the first crush up to {max(before):.3g} J/m" if before else "") + \
+        line += f"; kinetic_J median {percentile(energy, 0.5):.2g} J/m" + \
+                (f", before the first crush up to {max(before):.3g}" if before else "") + \
                 f", at most {max(energy):.3g}, at the end {energy[-1]:.3g} J/m"
     print(line)
 
 
 def report(run_dir):
+    if not os.path.exists(f"{run_dir}/particles_final.csv"):   # a study's copy keeps series.csv only
+        print(f"{run_dir}: no particles_final.csv")
+        series_report(run_dir)
+        return
     discs, axis = discs_of(run_dir)
     total = sum(d["energy"] for d in discs)
     if total <= 0:
