@@ -157,6 +157,14 @@ TEST_CASE("summary: final forces, crushes, generations, fines and heave agree wi
     }
     REQUIRE(kinetic > 0);
     CHECK(series.num(series.size() - 1, "kinetic_J") == doctest::Approx(kinetic).epsilon(1e-9));
+    // tools/drive_motion.py, which docs/limitations.md's figures of a bed's motion come from, finds the
+    // same energy in particles_final.csv (it prints 3 significant digits)
+    const Result motion = run_command("python3 " + source("tools/drive_motion.py") + " " + out);
+    INFO(motion.output);
+    REQUIRE(motion.status == 0);
+    const std::size_t at = motion.output.find("kinetic energy ");
+    REQUIRE(at != std::string::npos);
+    CHECK(std::atof(motion.output.c_str() + at + 15) == doctest::Approx(kinetic).epsilon(5e-3));
 
     // heave: the side surface at the end (particles_final.csv) less the one at the start (the bed)
     std::vector<Disc> end_discs;
