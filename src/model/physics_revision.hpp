@@ -11,6 +11,10 @@
 //   2: a pile's ground (its start, depth and heave) counts only discs touching another disc or the
 //      floor, not grains in flight (docs/limitations.md)
 
+#include <cstdlib>
+#include <sstream>
+#include <string>
+
 namespace crushbox {
 
 constexpr int physics_revision = 2;
@@ -26,5 +30,15 @@ constexpr int bed_revision_of(int made) { return made >= bed_revision && made <=
 
 // the comment line of run.yaml that names it: this prefix, then the number
 constexpr const char* physics_revision_prefix = "# physics revision ";
+
+// the revision a run.yaml's text names on that line; 0 where it names none (run.yaml before revisions)
+inline int physics_revision_named(const std::string& run_yaml)
+{
+    const std::string prefix = physics_revision_prefix;
+    std::istringstream in(run_yaml);
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind(prefix, 0) == 0) return std::atoi(line.c_str() + prefix.size());
+    return 0;
+}
 
 } // namespace crushbox

@@ -2,9 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "files/atomic_file.hpp"
 #include "files/bed_file.hpp"
@@ -160,20 +160,6 @@ std::string resume_point(const Scenario& s, const Checkpoint& c)
     return where + "pile " + s.piles[c.drive.pile].name + " at depth " + format_number(reported_depth(c.drive.depth())) + " m";
 }
 
-namespace {
-
-// the revision named by run.yaml's "# physics revision N" line in `dir`; 0 without one
-int physics_revision_of_run(const std::string& dir)
-{
-    std::ifstream in(dir + "/run.yaml");
-    const std::string prefix = physics_revision_prefix;
-    for (std::string line; std::getline(in, line);)
-        if (line.rfind(prefix, 0) == 0) return std::atoi(line.c_str() + prefix.size());
-    return 0;
-}
-
-} // namespace
-
 RunStart read_run_start(const Scenario& s, const RunOptions& options, std::uint64_t scenario_id)
 {
     RunStart start;
@@ -185,7 +171,10 @@ RunStart read_run_start(const Scenario& s, const RunOptions& options, std::uint6
                                      "the checkpoint belongs to another scenario or other --set values (resume with "
                                      "the same ones, or run without --resume)"});
         // a run is one model's: another physics revision does not continue it
-        const int made_at = physics_revision_of_run(options.out_dir);
+        std::ifstream run_yaml(options.out_dir + "/run.yaml");
+        std::ostringstream text;
+        text << run_yaml.rdbuf();
+        const int made_at = physics_revision_named(text.str());
         if (made_at != physics_revision)
             throw InputError(Problem{options.out_dir + "/run.yaml", 0, 0, "",
                                      "this run was begun at physics revision " + std::to_string(made_at) + ", this build's is " +

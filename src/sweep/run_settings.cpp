@@ -1,7 +1,6 @@
 #include "sweep/run_settings.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -79,8 +78,7 @@ std::string sample_bed_path(const std::string& run_yaml)
 RunSettings settings_of_run_yaml(const std::string& text)
 {
     RunSettings s;
-    for (const std::string& line : lines_of(text))
-        if (line.rfind(physics_revision_prefix, 0) == 0) s.physics_revision = std::atoi(line.c_str() + std::string(physics_revision_prefix).size());
+    s.physics_revision = physics_revision_named(text);
     s.scenario = scenario_lines(text);
     return s;
 }
@@ -131,11 +129,10 @@ RunSettings settings_of_job(const SweepJob& job, const std::vector<SweepJob>& jo
 
 std::string settings_difference(const RunSettings& made, const RunSettings& wanted)
 {
-    if (wanted.bed_job && bed_revision_of(made.physics_revision) != wanted.physics_revision)
-        return "physics revision " + std::to_string(made.physics_revision) + ", this build's beds' " +
-               std::to_string(wanted.physics_revision);
-    if (!wanted.bed_job && made.physics_revision != wanted.physics_revision)
-        return "physics revision " + std::to_string(made.physics_revision) + ", this build's " +
+    // a bed job's wanted revision is its bed revision: the made one counts as a bed's too
+    const int made_revision = wanted.bed_job ? bed_revision_of(made.physics_revision) : made.physics_revision;
+    if (made_revision != wanted.physics_revision)
+        return "physics revision " + std::to_string(made.physics_revision) + ", this build's " + (wanted.bed_job ? "beds' " : "") +
                std::to_string(wanted.physics_revision);
     auto first_difference = [](const std::string& x, const std::string& y) -> std::string {
         const std::vector<std::string> a = lines_of(x), b = lines_of(y);
