@@ -342,7 +342,8 @@ def main():
     drawn = charts(root, studies)
     if drawn:
         lines += ["", "### Against depth, across beds", "",
-                  "Each study's curves as `crushbox gather` draws them: the mean over the beds of each group (each shape; "
+                  "Each study's curves as `crushbox gather` draws them (each run's rows averaged over 1 cm of depth, docs/sweeps.md): "
+                  "the mean over the beds of each group (each shape; "
                   "for the second pile, the first pile under the group's name and the second as \"/ second\"), with a band "
                   "of two standard errors once a group has two beds: the paper's Figs. 7 and 8 (resistance) and 5 and 12 "
                   "(particles).", ""] + drawn[:-1]

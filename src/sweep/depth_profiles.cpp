@@ -64,6 +64,26 @@ DepthProfile depth_profile(const std::string& group, const std::vector<std::map<
     return p;
 }
 
+std::map<long long, std::vector<double>> binned_rows(const std::map<long long, std::vector<double>>& rows, double bin_m)
+{
+    const long long bin = std::llround(bin_m * keys_per_m);
+    std::map<long long, std::pair<std::vector<double>, int>> sums;   // bin centre -> column sums, rows
+    for (const auto& [key, values] : rows) {
+        const long long k = key >= 0 ? key / bin : -((-key + bin - 1) / bin);   // floor(key / bin)
+        auto& [sum, n] = sums[k * bin + bin / 2];
+        if (sum.empty()) sum.assign(values.size(), 0.0);
+        for (std::size_t c = 0; c < values.size(); ++c) sum[c] += values[c];
+        ++n;
+    }
+    std::map<long long, std::vector<double>> binned;
+    for (auto& [centre, sum_n] : sums) {
+        auto& [sum, n] = sum_n;
+        for (double& v : sum) v /= n;
+        binned[centre] = sum;
+    }
+    return binned;
+}
+
 std::string depth_profiles_csv(const std::vector<DepthProfile>& profiles)
 {
     std::string s = "group,depth_m,column,count,mean,stderr\n";

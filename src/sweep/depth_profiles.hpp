@@ -37,6 +37,12 @@ std::vector<PileRows> pile_rows(const std::string& series_csv);
 // The profile of a group (or of one of its piles) over its runs' rows (pile_rows of each).
 DepthProfile depth_profile(const std::string& group, const std::vector<std::map<long long, std::vector<double>>>& runs);
 
+// One run's rows averaged over bins of bin_m of depth, each bin [k bin_m, (k + 1) bin_m) at its
+// centre: the charts draw these, so that each bed's stick-slip from row to row (a few kN/m in a
+// millimetre, docs/limitations.md) does not hide the trend and its band is the spread across beds.
+// A bin holds the rows the run reached in it.
+std::map<long long, std::vector<double>> binned_rows(const std::map<long long, std::vector<double>>& rows, double bin_m);
+
 // depth_profiles.csv: group,depth_m,column,count,mean,stderr (stderr empty below 2 runs)
 std::string depth_profiles_csv(const std::vector<DepthProfile>& profiles);
 

@@ -94,10 +94,14 @@ std::string markdown(const SweepSpec& spec, const std::vector<Group>& groups, co
     return s;
 }
 
+// the charts' bins of depth: 10 rows of the paper scenarios' output.series_every (1 mm)
+constexpr double chart_bin_m = 0.01;
+
 // depth_profiles.csv and charts/depth_<column>.png: each group's curves against depth over its beds
+// (the csv at every series row, the charts each run's rows averaged over chart_bin_m first)
 void write_depth_profiles(const fs::path& root, const std::vector<Group>& groups, GatherResult& result)
 {
-    std::vector<DepthProfile> profiles;
+    std::vector<DepthProfile> profiles, charted;   // every series row (the csv); bins of chart_bin_m (the charts)
     for (const Group& g : groups) {
         // the piles in the order the runs drove them: the first under the group's label, each
         // further one (the paper's second pile) as "<label> / <pile name>"
@@ -114,13 +118,21 @@ void write_depth_profiles(const fs::path& root, const std::vector<Group>& groups
             for (const PileRows& p : runs.back())
                 if (std::find(names.begin(), names.end(), p.pile) == names.end()) names.push_back(p.pile);
         }
-        if (names.empty()) profiles.push_back(depth_profile(g.label(), {}));   // every column, no depth
+        if (names.empty()) {   // every column, no depth
+            profiles.push_back(depth_profile(g.label(), {}));
+            charted.push_back(profiles.back());
+        }
         for (std::size_t k = 0; k < names.size(); ++k) {
-            std::vector<std::map<long long, std::vector<double>>> rows;
+            std::vector<std::map<long long, std::vector<double>>> rows, binned;
             for (const std::vector<PileRows>& run : runs)
                 for (const PileRows& p : run)
-                    if (p.pile == names[k]) rows.push_back(p.rows);
-            profiles.push_back(depth_profile(k == 0 ? g.label() : g.label() + " / " + names[k], rows));
+                    if (p.pile == names[k]) {
+                        rows.push_back(p.rows);
+                        binned.push_back(binned_rows(p.rows, chart_bin_m));
+                    }
+            const std::string label = k == 0 ? g.label() : g.label() + " / " + names[k];
+            profiles.push_back(depth_profile(label, rows));
+            charted.push_back(depth_profile(label, binned));
         }
     }
     write_file_atomically((root / "depth_profiles.csv").string(), depth_profiles_csv(profiles));
@@ -129,8 +141,8 @@ void write_depth_profiles(const fs::path& root, const std::vector<Group>& groups
         {"total_N", {"Total resistance", "N/m"}}, {"particles", {"Number of particles", ""}}};
     for (const std::string& column : profile_columns) {
         const auto& [label, unit] = labels.at(column);
-        DepthChart chart{label + " against depth: mean of each group, band ± 2 standard errors", label, unit, {}};
-        for (const DepthProfile& p : profiles) {
+        DepthChart chart{label + " against depth: mean per " + format_number(chart_bin_m * 100) + " cm, band ± 2 standard errors", label, unit, {}};
+        for (const DepthProfile& p : charted) {
             DepthBandLine line{p.group, p.depth_m, {}, {}, {}};
             for (const Statistics& st : p.at.at(column)) {
                 const double half = std::isfinite(st.standard_error) ? 2 * st.standard_error : 0.0;

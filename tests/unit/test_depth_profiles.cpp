@@ -75,3 +75,25 @@ TEST_CASE("depth profiles: a group without a finished run has every column and n
     for (const std::string& c : profile_columns) CHECK(p.at.at(c).empty());
     CHECK(depth_profiles_csv({p}) == "group,depth_m,column,count,mean,stderr\n");
 }
+
+TEST_CASE("depth profiles: a run's rows averaged over bins of depth, each at its bin's centre")
+{
+    // rows every 1 mm from -2 mm to 12 mm, tip_N = depth in mm, particles 100: bins of 5 mm are
+    // [-5, 0) with -2 and -1 (mean -1.5), [0, 5) with 0..4 (mean 2), [5, 10) 5..9 (7), [10, 15)
+    // with the 10, 11, 12 the run reached (11)
+    std::map<long long, std::vector<double>> rows;
+    for (int mm = -2; mm <= 12; ++mm) rows[mm * 1000] = {double(mm), 0.0, 2.0 * mm, 100.0};
+    const auto binned = binned_rows(rows, 0.005);
+    REQUIRE(binned.size() == 4);
+    const std::vector<std::pair<long long, double>> expected = {{-2500, -1.5}, {2500, 2.0}, {7500, 7.0}, {12500, 11.0}};
+    for (const auto& [centre, tip] : expected) {
+        REQUIRE(binned.count(centre) == 1);
+        CHECK(binned.at(centre)[0] == doctest::Approx(tip));
+        CHECK(binned.at(centre)[2] == doctest::Approx(2 * tip));
+        CHECK(binned.at(centre)[3] == 100.0);
+    }
+    // a stick-slip saw of 0 and 10 kN/m row by row averages to 5 in every bin of an even number of rows
+    std::map<long long, std::vector<double>> saw;
+    for (int mm = 0; mm < 20; ++mm) saw[mm * 1000] = {mm % 2 ? 1e4 : 0.0, 0.0, 0.0, 0.0};
+    for (const auto& [centre, values] : binned_rows(saw, 0.01)) CHECK(values[0] == doctest::Approx(5e3));
+}

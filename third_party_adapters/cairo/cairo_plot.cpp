@@ -232,7 +232,9 @@ void draw_line_plot(cairo_t* cr, const LinePlot& plot, double width, double heig
     else if (!plot.y_unit.empty()) y_label += " (" + plot.y_unit + ")";
     draw_text(cr, down ? y_label : plot.x_label, (left + right) / 2, height - 14, label_size, 0.5, 1);
     draw_text(cr, down ? plot.x_label : y_label, 22, (top + bottom) / 2, label_size, 0.5, 0, Weight::normal, -pi / 2);
-    draw_text(cr, plot.title, (left + right) / 2, top - 18, title_size, 0.5, 1, Weight::bold);
+    // over the plot area, or from the left edge where it is wider than that allows
+    const double title_x = std::max((left + right) / 2, 10 + text_width(cr, plot.title, title_size, Weight::bold) / 2);
+    draw_text(cr, plot.title, title_x, top - 18, title_size, 0.5, 1, Weight::bold);
 
     // the lines, clipped to the plot area
     cairo_save(cr);
