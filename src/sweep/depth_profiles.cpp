@@ -1,5 +1,6 @@
 #include "sweep/depth_profiles.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -10,12 +11,6 @@
 #include "sweep/sweep_table.hpp"
 
 namespace crushbox {
-
-namespace {
-
-constexpr double keys_per_m = 1e6;   // rows of different runs at the same depth to 1e-6 m
-
-} // namespace
 
 std::vector<PileRows> pile_rows(const std::string& series_csv)
 {
@@ -39,7 +34,7 @@ std::vector<PileRows> pile_rows(const std::string& series_csv)
         if (piles.empty() || piles.back().pile != cells[pile]) piles.push_back({cells[pile], {}});
         std::vector<double> values;
         for (std::size_t c : wanted) values.push_back(std::atof(cells[c].c_str()));
-        piles.back().rows[std::llround(std::atof(cells[depth].c_str()) * keys_per_m)] = values;
+        piles.back().rows[std::llround(std::atof(cells[depth].c_str()) * depth_keys_per_m)] = values;
     }
     return piles;
 }
@@ -53,7 +48,7 @@ DepthProfile depth_profile(const std::string& group, const std::vector<std::map<
     for (const auto& run : runs)
         for (const auto& [key, values] : run) depths.insert(key);
     for (long long key : depths) {
-        p.depth_m.push_back(double(key) / keys_per_m);   // 0.014, not 0.013999999999999999
+        p.depth_m.push_back(double(key) / depth_keys_per_m);   // 0.014, not 0.013999999999999999
         for (std::size_t c = 0; c < profile_columns.size(); ++c) {
             std::vector<double> values;
             for (const auto& run : runs)
@@ -66,7 +61,7 @@ DepthProfile depth_profile(const std::string& group, const std::vector<std::map<
 
 std::map<long long, std::vector<double>> binned_rows(const std::map<long long, std::vector<double>>& rows, double bin_m)
 {
-    const long long bin = std::llround(bin_m * keys_per_m);
+    const long long bin = std::max(1LL, std::llround(bin_m * depth_keys_per_m));
     std::map<long long, std::pair<std::vector<double>, int>> sums;   // bin centre -> column sums, rows
     for (const auto& [key, values] : rows) {
         const long long k = key >= 0 ? key / bin : -((-key + bin - 1) / bin);   // floor(key / bin)
@@ -82,6 +77,12 @@ std::map<long long, std::vector<double>> binned_rows(const std::map<long long, s
         binned[centre] = sum;
     }
     return binned;
+}
+
+double chart_bin_m(double max_depth_m)
+{
+    constexpr double widest = 0.01, fewest_bins = 45;
+    return max_depth_m > 0 ? std::min(widest, max_depth_m / fewest_bins) : widest;
 }
 
 std::string depth_profiles_csv(const std::vector<DepthProfile>& profiles)

@@ -37,11 +37,19 @@ std::vector<PileRows> pile_rows(const std::string& series_csv);
 // The profile of a group (or of one of its piles) over its runs' rows (pile_rows of each).
 DepthProfile depth_profile(const std::string& group, const std::vector<std::map<long long, std::vector<double>>>& runs);
 
+// rows' keys: depth in m times this (rows of different runs at the same depth to 1e-6 m)
+constexpr double depth_keys_per_m = 1e6;
+
 // One run's rows averaged over bins of bin_m of depth, each bin [k bin_m, (k + 1) bin_m) at its
 // centre: the charts draw these, so that each bed's stick-slip from row to row (a few kN/m in a
 // millimetre, docs/limitations.md) does not hide the trend and its band is the spread across beds.
-// A bin holds the rows the run reached in it.
+// A bin holds the rows the run reached in it; bins are at least 1e-6 m.
 std::map<long long, std::vector<double>> binned_rows(const std::map<long long, std::vector<double>>& rows, double bin_m);
+
+// The charts' bin for curves whose deepest row is at max_depth_m: 1 cm (10 rows of the paper
+// scenarios' 1 mm output.series_every), or max_depth_m / 45 where that is finer, so that a short
+// drive's chart keeps 45 points or more (with rows further apart, a bin holds one row or none).
+double chart_bin_m(double max_depth_m);
 
 // depth_profiles.csv: group,depth_m,column,count,mean,stderr (stderr empty below 2 runs)
 std::string depth_profiles_csv(const std::vector<DepthProfile>& profiles);

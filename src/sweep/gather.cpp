@@ -94,14 +94,13 @@ std::string markdown(const SweepSpec& spec, const std::vector<Group>& groups, co
     return s;
 }
 
-// the charts' bins of depth: 10 rows of the paper scenarios' output.series_every (1 mm)
-constexpr double chart_bin_m = 0.01;
-
 // depth_profiles.csv and charts/depth_<column>.png: each group's curves against depth over its beds
-// (the csv at every series row, the charts each run's rows averaged over chart_bin_m first)
+// (the csv at every series row, the charts each run's rows averaged over bins of chart_bin_m first)
 void write_depth_profiles(const fs::path& root, const std::vector<Group>& groups, GatherResult& result)
 {
-    std::vector<DepthProfile> profiles, charted;   // every series row (the csv); bins of chart_bin_m (the charts)
+    std::vector<DepthProfile> profiles;                                                  // every series row (the csv)
+    std::vector<std::pair<std::string, std::vector<std::map<long long, std::vector<double>>>>> curves;   // label, runs' rows
+    long long deepest = 0;
     for (const Group& g : groups) {
         // the piles in the order the runs drove them: the first under the group's label, each
         // further one (the paper's second pile) as "<label> / <pile name>"
@@ -118,30 +117,34 @@ void write_depth_profiles(const fs::path& root, const std::vector<Group>& groups
             for (const PileRows& p : runs.back())
                 if (std::find(names.begin(), names.end(), p.pile) == names.end()) names.push_back(p.pile);
         }
-        if (names.empty()) {   // every column, no depth
-            profiles.push_back(depth_profile(g.label(), {}));
-            charted.push_back(profiles.back());
-        }
+        if (names.empty()) curves.push_back({g.label(), {}});   // every column, no depth
         for (std::size_t k = 0; k < names.size(); ++k) {
-            std::vector<std::map<long long, std::vector<double>>> rows, binned;
+            curves.push_back({k == 0 ? g.label() : g.label() + " / " + names[k], {}});
             for (const std::vector<PileRows>& run : runs)
                 for (const PileRows& p : run)
                     if (p.pile == names[k]) {
-                        rows.push_back(p.rows);
-                        binned.push_back(binned_rows(p.rows, chart_bin_m));
+                        curves.back().second.push_back(p.rows);
+                        if (!p.rows.empty()) deepest = std::max(deepest, p.rows.rbegin()->first);
                     }
-            const std::string label = k == 0 ? g.label() : g.label() + " / " + names[k];
-            profiles.push_back(depth_profile(label, rows));
-            charted.push_back(depth_profile(label, binned));
         }
+    }
+    const double bin_m = chart_bin_m(deepest / depth_keys_per_m);
+    std::vector<DepthProfile> charted;   // each run's rows in bins of bin_m (the charts)
+    for (const auto& [label, runs] : curves) {
+        profiles.push_back(depth_profile(label, runs));
+        std::vector<std::map<long long, std::vector<double>>> binned;
+        for (const auto& rows : runs) binned.push_back(binned_rows(rows, bin_m));
+        charted.push_back(depth_profile(label, binned));
     }
     write_file_atomically((root / "depth_profiles.csv").string(), depth_profiles_csv(profiles));
     const std::map<std::string, std::pair<std::string, std::string>> labels = {
         {"tip_N", {"Tip resistance", "N/m"}}, {"outer_shaft_N", {"Outer shaft resistance", "N/m"}},
         {"total_N", {"Total resistance", "N/m"}}, {"particles", {"Number of particles", ""}}};
+    char bin_text[32];
+    std::snprintf(bin_text, sizeof bin_text, "%.2g mm", bin_m * 1000);   // "10 mm", "0.11 mm"
     for (const std::string& column : profile_columns) {
         const auto& [label, unit] = labels.at(column);
-        DepthChart chart{label + " against depth: mean per " + format_number(chart_bin_m * 100) + " cm, band ± 2 standard errors", label, unit, {}};
+        DepthChart chart{label + " against depth: mean per " + std::string(bin_text) + ", band ± 2 standard errors", label, unit, {}};
         for (const DepthProfile& p : charted) {
             DepthBandLine line{p.group, p.depth_m, {}, {}, {}};
             for (const Statistics& st : p.at.at(column)) {

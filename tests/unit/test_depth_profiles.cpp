@@ -97,3 +97,16 @@ TEST_CASE("depth profiles: a run's rows averaged over bins of depth, each at its
     for (int mm = 0; mm < 20; ++mm) saw[mm * 1000] = {mm % 2 ? 1e4 : 0.0, 0.0, 0.0, 0.0};
     for (const auto& [centre, values] : binned_rows(saw, 0.01)) CHECK(values[0] == doctest::Approx(5e3));
 }
+
+TEST_CASE("depth profiles: the charts' bin is 1 cm, finer for a drive under 45 cm")
+{
+    CHECK(chart_bin_m(0.45) == doctest::Approx(0.01));    // the paper's 45 cm: 45 bins of 1 cm
+    CHECK(chart_bin_m(0.90) == doctest::Approx(0.01));    // deeper: still 1 cm
+    CHECK(chart_bin_m(0.009) == doctest::Approx(2e-4));   // a 9 mm drive: 45 bins of 0.2 mm
+    CHECK(chart_bin_m(0.0) == doctest::Approx(0.01));     // no row below the ground
+    // a bin finer than the rows' 1e-6 m keys holds one row each: the rows as they are
+    std::map<long long, std::vector<double>> rows = {{1, {1.0}}, {2, {2.0}}};
+    const auto binned = binned_rows(rows, 1e-9);
+    REQUIRE(binned.size() == 2);
+    CHECK(binned.begin()->second[0] == 1.0);
+}
