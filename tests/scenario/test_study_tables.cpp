@@ -133,6 +133,48 @@ TEST_CASE("paper tables: docs/reproduction.md shows the comparison of the commit
     CHECK(doc.find("<!-- paper tables -->\n" + t + "<!-- end of paper tables -->\n") != std::string::npos);
 }
 
+namespace {
+
+// a series.csv's rows of its first pile, without the pile's name and wall_s
+std::vector<std::string> first_pile_rows(const std::string& series_csv)
+{
+    const Table t = read_csv(series_csv);
+    const std::size_t pile = t.col("pile"), wall = t.col("wall_s");
+    std::vector<std::string> rows;
+    for (const auto& row : t.rows) {
+        if (row.at(pile) != t.rows.front().at(pile)) break;
+        std::string s;
+        for (std::size_t i = 0; i < row.size(); ++i)
+            if (i != pile && i != wall) s += row[i] + ",";
+        rows.push_back(s);
+    }
+    return rows;
+}
+
+} // namespace
+
+// docs/reproduction.md compares the second pile with its run's own first pile, and says that first
+// pile is the shapes study's flat drive into the same bed: the same rows, bed by bed, in the study.
+TEST_CASE("study: each second-pile run's first pile is its method's flat drive into the same bed, row for row")
+{
+    int compared = 0;
+    for (const std::string method : {"quasi_static", "soft", "box2d"}) {
+        const fs::path shapes = source("studies/paper/shapes_" + method), second = source("studies/paper/second_pile_" + method);
+        if (!fs::exists(second)) continue;
+        for (const auto& entry : fs::directory_iterator(second)) {
+            const std::string name = entry.path().filename().string();   // seed=N
+            const fs::path flat = shapes / (name + ",piles.0.shape=flat") / "series.csv";
+            if (name.rfind("seed=", 0) != 0 || !fs::exists(entry.path() / "series.csv") || !fs::exists(flat)) continue;
+            CAPTURE(entry.path().string());
+            const std::vector<std::string> a = first_pile_rows(flat.string()), b = first_pile_rows((entry.path() / "series.csv").string());
+            CHECK(a.size() > 100);   // a 45 cm drive's 1 mm rows
+            CHECK(a == b);
+            ++compared;
+        }
+    }
+    std::printf("study: %d beds with both the flat drive and the second pile\n", compared);
+}
+
 // The study's files in git (a clone's studies/paper) stay under 10 MB; at its full grid (8 beds of
 // three shapes and of the second pile per drive) they are about 9.3 MB (docs/sweeps.md, "Studies").
 TEST_CASE("study tables: the committed study is under 10 MB")
