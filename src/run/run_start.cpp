@@ -3,11 +3,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "files/atomic_file.hpp"
 #include "files/bed_file.hpp"
+#include "files/text_file.hpp"
 #include "input/sample_fit_check.hpp"
 #include "model/input_error.hpp"
 #include "model/number_format.hpp"
@@ -171,10 +170,7 @@ RunStart read_run_start(const Scenario& s, const RunOptions& options, std::uint6
                                      "the checkpoint belongs to another scenario or other --set values (resume with "
                                      "the same ones, or run without --resume)"});
         // a run is one model's: another physics revision does not continue it
-        std::ifstream run_yaml(options.out_dir + "/run.yaml");
-        std::ostringstream text;
-        text << run_yaml.rdbuf();
-        const int made_at = physics_revision_named(text.str());
+        const int made_at = physics_revision_named(read_text_file(options.out_dir + "/run.yaml"));
         if (made_at != physics_revision)
             throw InputError(Problem{options.out_dir + "/run.yaml", 0, 0, "",
                                      "this run was begun at physics revision " + std::to_string(made_at) + ", this build's is " +

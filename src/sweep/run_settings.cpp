@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <vector>
 
+#include "files/text_file.hpp"
 #include "model/physics_revision.hpp"
 #include "yaml/yaml_scenario.hpp"
 
@@ -21,14 +21,6 @@ std::vector<std::string> lines_of(const std::string& text)
     std::istringstream in(text);
     for (std::string line; std::getline(in, line);) lines.push_back(line);
     return lines;
-}
-
-std::string read_all(const std::string& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
 }
 
 // an indented `bed: ` (sample.bed) or `save_bed: ` (preparation.save_bed) line's key, or "" for any other line
@@ -85,7 +77,7 @@ RunSettings settings_of_run_yaml(const std::string& text)
 
 std::string bed_run_yaml_of(const std::string& dir)
 {
-    const std::string bed = sample_bed_path(read_all((fs::path(dir) / "run.yaml").string()));
+    const std::string bed = sample_bed_path(read_text_file((fs::path(dir) / "run.yaml").string()));
     if (bed.empty()) return "";
     const fs::path beside = fs::path(bed).parent_path() / "run.yaml";
     return fs::exists(beside) ? beside.string() : "";
@@ -96,8 +88,8 @@ namespace {
 // the settings of `dir`/run.yaml, with the bed's from `bed_run_yaml` ("": none)
 RunSettings settings_with_bed(const std::string& dir, const std::string& bed_run_yaml)
 {
-    RunSettings s = settings_of_run_yaml(read_all(dir + "/run.yaml"));
-    if (!bed_run_yaml.empty()) s.bed = bed_text(settings_of_run_yaml(read_all(bed_run_yaml)));
+    RunSettings s = settings_of_run_yaml(read_text_file(dir + "/run.yaml"));
+    if (!bed_run_yaml.empty()) s.bed = bed_text(settings_of_run_yaml(read_text_file(bed_run_yaml)));
     return s;
 }
 
