@@ -17,7 +17,9 @@ its mean and standard error over the n beds where both finished. A bed stiffer t
 every pile driven into it; the per-bed difference leaves that spread out, where the two groups' standard
 errors in quadrature would count it twice. The claim "holds" when the mean difference is over two
 standard errors, "reversed" when it is under minus two, "not resolved" otherwise, and "not resolved
-(1 bed)" with one bed and so no error.
+(1 bed)" with one bed and so no error. An unresolved claim with a mean difference z standard errors
+from zero at n beds says how many beds, n (2 / z)^2, would put it at two if its mean difference and
+spread held (a projection, not a promise: both move as beds are added).
 """
 import csv
 import math
@@ -103,7 +105,16 @@ def verdict(diff, se, n, column):
         return f"holds ({z:+.1f} se, {beds})"
     if z < -2:
         return f"reversed ({z:+.1f} se, {beds})"
-    return f"not resolved ({z:+.1f} se, {beds})"
+    return f"not resolved ({z:+.1f} se, {beds}{beds_to_resolve(z, n)})"
+
+
+def beds_to_resolve(z, n):
+    """how many beds would put an unresolved claim at two standard errors if its mean difference and
+    bed-to-bed spread stayed as measured: the standard error falls as 1 / sqrt(n), so z grows as sqrt(n)
+    and reaches 2 at n (2 / z)^2 beds"""
+    if z == 0:
+        return ""
+    return f"; about {math.ceil(n * (2 / z) ** 2 - 1e-9):,} beds would resolve it if mean and spread held"
 
 
 def same_beds(a_runs, b_runs, column):
@@ -323,7 +334,8 @@ def main():
               "difference in each bed, its mean over the n beds with both against its standard error (se), so "
               "that a bed stiffer or softer for every pile does not count against the claim. With n = 2 the standard "
               "error rests on one degree of freedom (a difference of two beds), so a verdict there is a first "
-              "reading; the eight beds are what settle it.", ""] + claims(studies)
+              "reading. An unresolved claim says how many beds would resolve it if its mean difference and spread "
+              "held (n (2 / z)^2 for z standard errors at n beds).", ""] + claims(studies)
     lines += ["", "### The second pile against the first, bed by bed", ""] + second_pile(studies)
     lines += ["", "### The drive's speed: 0.5 m/s against quasi-static on the same beds", "",
               "Each bed's soft drive at the paper's 0.5 m/s under local damping 0.7 over its quasi-static drive "

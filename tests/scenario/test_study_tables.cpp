@@ -90,6 +90,20 @@ TEST_CASE("paper tables: means, bed-to-bed standard errors and the claims' verdi
     CHECK(t2.find("| flat | soft, quasi-static | 2 | 92.5 ± 2.5 (45) |") != std::string::npos);
     CHECK(t2.find("| total resistance: flat > open | holds (+21.0 se, n = 2) | not resolved (1 bed: +40.0 kN/m) | not run |") !=
           std::string::npos);
+    // an unresolved claim's beds to resolve it: flat - open = 10, -2 and 4 kN/m over three beds, mean 4,
+    // sample std 6, se 6 / sqrt(3) = 3.46: +1.15 se; 3 (2 / 1.15)^2 = 4 std^2 / mean^2 = 4 * 36 / 16 = 9 beds
+    write_file(one + "/shapes_quasi_static/sweep.csv",
+               "index,folder,seed,piles.0.shape,exit_status,final_tip_N,final_outer_shaft_N,final_inner_shaft_N,final_total_N,crushed\n"
+               "0,f1,1,flat,0,20000,10000,0,30000,100\n1,o1,1,open,0,10000,10000,0,20000,100\n"
+               "2,f2,2,flat,0,10000,10000,0,20000,100\n3,o2,2,open,0,12000,10000,0,22000,100\n"
+               "4,f3,3,flat,0,15000,10000,0,25000,100\n5,o3,3,open,0,11000,10000,0,21000,100\n");
+    const std::string t4 = paper_tables(one);
+    CAPTURE(t4);
+    CHECK(t4.find("| total resistance: flat > open | not resolved (+1.2 se, n = 3; about 9 beds would resolve it if mean and "
+                  "spread held) |") != std::string::npos);
+    // no mean difference at all (the second pile's shaft, 9 - 10 and 11 - 10 kN/m): no number of beds
+    CHECK(t.find("| second pile's shaft resistance above the first's | not run | not resolved (+0.0 se, n = 2) | not run |") !=
+          std::string::npos);
 
     // the 0.5 m/s drive over the quasi-static one, bed by bed: the hand-made quasi-static flat totals
     // 25 and 22 kN/m against 100 and 110 give ratios 4 and 5 (4.50 ± 0.50), tips 18 and 19 against 90
