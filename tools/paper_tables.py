@@ -154,8 +154,9 @@ def table1(studies):
             cells = [kn(statistics(values(runs, prefix + col)), paper[key]) for key, col in FORCES]
             total = statistics(values(runs, prefix + "final_total_N"))
             ratio = f"{total[0] / 1000 / paper['total']:.2f}"
-            gens = values(runs, prefix + "max_generation") or [math.nan]
-            generation = (f"{min(gens):.0f}" if min(gens) == max(gens) else f"{min(gens):.0f}-{max(gens):.0f}")
+            gens = values(runs, prefix + "max_generation")
+            generation = ("-" if not gens else f"{min(gens):.0f}" if min(gens) == max(gens) else
+                          f"{min(gens):.0f}-{max(gens):.0f}")
             # a second pile's run drives both piles: its wall time is on the second's row
             wall = "" if label == "second pile: first" else count(statistics(values(runs, "wall_s")))
             out.append(f"| {label} | {LABELS[method]} | {len(runs)} | " + " | ".join(cells) + f" | {ratio} | "
@@ -224,7 +225,9 @@ def rate_effect(studies):
             continue
 
         def cell(column):
-            ratios = [float(f[column]) / float(q[column]) for f, q in pairs if float(q[column]) > 0]
+            # a bed whose runs lack the figure (an older sweep.csv without the column) does not count
+            ratios = [float(f[column]) / float(q[column]) for f, q in pairs
+                      if f.get(column, "") != "" and q.get(column, "") != "" and float(q[column]) > 0]
             mean, se, n = statistics(ratios)
             if n == 0:
                 return "-"

@@ -3,7 +3,8 @@
 # crushbox's defaults (scenarios/quasi_static/flat_tip.yaml: a dashpot and no local damping, 0.2 m/s,
 # where the resistance no longer depends on the speed; docs/pile-speed.md), on the same 8 soft beds
 # as paper_shapes_soft.yaml (paper_bed_soft.yaml, one per seed), so that each bed's quasi-static and
-# dynamic drives can be set side by side. About 15 minutes a drive on one core.
+# dynamic drives can be set side by side. About 11 minutes a drive on one core (10 to 12.5: the
+# wall times in docs/reproduction.md).
 #   crushbox sweep scenarios/sweeps/paper_shapes_quasi_static.yaml --jobs 1
 sweep: paper_shapes_quasi_static
 scenario: ../quasi_static/flat_tip.yaml

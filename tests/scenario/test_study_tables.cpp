@@ -93,14 +93,19 @@ TEST_CASE("paper tables: means, bed-to-bed standard errors and the claims' verdi
     // an unresolved claim's beds to resolve it: flat - open = 10, -2 and 4 kN/m over three beds, mean 4,
     // sample std 6, se 6 / sqrt(3) = 3.46: +1.15 se; 3 (2 / 1.15)^2 = 4 std^2 / mean^2 = 4 * 36 / 16 = 9 beds
     write_file(one + "/shapes_quasi_static/sweep.csv",
-               "index,folder,seed,piles.0.shape,exit_status,final_tip_N,final_outer_shaft_N,final_inner_shaft_N,final_total_N,crushed\n"
-               "0,f1,1,flat,0,20000,10000,0,30000,100\n1,o1,1,open,0,10000,10000,0,20000,100\n"
-               "2,f2,2,flat,0,10000,10000,0,20000,100\n3,o2,2,open,0,12000,10000,0,22000,100\n"
-               "4,f3,3,flat,0,15000,10000,0,25000,100\n5,o3,3,open,0,11000,10000,0,21000,100\n");
+               "index,folder,seed,piles.0.shape,exit_status,final_total_N\n"
+               "0,f1,1,flat,0,30000\n1,o1,1,open,0,20000\n2,f2,2,flat,0,20000\n"
+               "3,o2,2,open,0,22000\n4,f3,3,flat,0,25000\n5,o3,3,open,0,21000\n");
     const std::string t4 = paper_tables(one);
     CAPTURE(t4);
     CHECK(t4.find("| total resistance: flat > open | not resolved (+1.2 se, n = 3; about 9 beds would resolve it if mean and "
                   "spread held) |") != std::string::npos);
+    // that sweep.csv has no other figure: those cells say "-"; flat 25 +- 2.9 kN/m (std 5 / sqrt(3)), 25 / 52.5 = 0.48
+    CHECK(t4.find("| flat | soft, quasi-static | 3 | - | - | - | 25.0 ± 2.9 (52.5) | 0.48 | - | - (5) | - | - |") !=
+          std::string::npos);
+    // and the 0.5 m/s drive over it (this folder's one 0.5 m/s bed: flat 100 kN/m over 30): 3.33; its other
+    // ratios "-"
+    CHECK(t4.find("| flat | 1 | 3.33 | - | - | - |") != std::string::npos);
     // no mean difference at all (the second pile's shaft, 9 - 10 and 11 - 10 kN/m): no number of beds
     CHECK(t.find("| second pile's shaft resistance above the first's | not run | not resolved (+0.0 se, n = 2) | not run |") !=
           std::string::npos);
