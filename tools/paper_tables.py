@@ -70,8 +70,13 @@ def finished_runs(folder):
     return finished_rows(path) if os.path.exists(path) else []
 
 
+def has(run, column):
+    """whether a sweep.csv row has a figure: the column is there and not empty"""
+    return run.get(column, "") != ""
+
+
 def values(runs, column):
-    return [float(r[column]) for r in runs if r.get(column, "") != ""]
+    return [float(r[column]) for r in runs if has(r, column)]
 
 
 def kn(mean_se_n, paper=None):
@@ -120,15 +125,15 @@ def beds_to_resolve(z, n):
 def same_beds(a_runs, b_runs, column):
     """a claim on two shapes, bed by bed: the difference of the two piles driven into the same bed (seed),
     over the beds where both finished"""
-    b = {r["seed"]: float(r[column]) for r in b_runs if r.get(column, "") != ""}
-    d = [float(r[column]) - b[r["seed"]] for r in a_runs if r.get(column, "") != "" and r["seed"] in b]
+    b = {r["seed"]: float(r[column]) for r in b_runs if has(r, column)}
+    d = [float(r[column]) - b[r["seed"]] for r in a_runs if has(r, column) and r["seed"] in b]
     mean, se, n = statistics(d)
     return verdict(mean, se, n, column)
 
 
 def paired(runs, column_a, column_b):
     """a claim on the second pile against the first, bed by bed"""
-    d = [float(r[column_a]) - float(r[column_b]) for r in runs if r.get(column_a, "") and r.get(column_b, "")]
+    d = [float(r[column_a]) - float(r[column_b]) for r in runs if has(r, column_a) and has(r, column_b)]
     mean, se, n = statistics(d)
     return verdict(mean, se, n, column_b)
 
@@ -227,7 +232,7 @@ def rate_effect(studies):
         def cell(column):
             # a bed whose runs lack the figure (an older sweep.csv without the column) does not count
             ratios = [float(f[column]) / float(q[column]) for f, q in pairs
-                      if f.get(column, "") != "" and q.get(column, "") != "" and float(q[column]) > 0]
+                      if has(f, column) and has(q, column) and float(q[column]) > 0]
             mean, se, n = statistics(ratios)
             if n == 0:
                 return "-"
@@ -243,7 +248,7 @@ def per_bed(studies):
            "second's driven cm | second pile's wall s |", "|---|---|---|---|---|---|---|---|---|---|"]
 
     def number(r, column):   # None where the run or its figure is missing
-        return float(r[column]) if r and r.get(column, "") != "" else None
+        return float(r[column]) if r and has(r, column) else None
 
     def cell(r, prefix=""):
         total, crushed = number(r, prefix + "final_total_N"), number(r, prefix + "crushed")
