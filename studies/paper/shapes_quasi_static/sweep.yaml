@@ -5,7 +5,7 @@ bed:
   scenario: ../../../scenarios/paper_bed_soft.yaml
   per: [seed]
 grid:
-  seed: [1, 2, 3, 4, 5, 6, 7, 8]
+  seed: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]
   piles.0.shape: [flat, open, triangular]
 group_by: [piles.0.shape]
 figures: [final_total_N, final_tip_N, final_outer_shaft_N, final_inner_shaft_N, crushed]
