@@ -4,9 +4,11 @@
 #include <filesystem>
 
 #include "files/atomic_file.hpp"
+#include "files/text_file.hpp"
 #include "model/input_error.hpp"
 #include "model/text_join.hpp"
 #include "sweep/run_settings.hpp"
+#include "sweep/study_series.hpp"
 #include "sweep/sweep_grid.hpp"
 #include "sweep/sweep_run_state.hpp"
 #include "yaml/yaml_sweep.hpp"
@@ -24,13 +26,17 @@ void copy_file_atomically(const fs::path& from, const fs::path& to)
     fs::rename(tmp, to);
 }
 
-// the study's files of one run from `from` to `to` (a run folder each), written atomically, with the
-// run.yaml of the bed it was driven into as bed_run.yaml (run_settings.hpp)
+// the study's files of one run from `from` to `to` (a run folder each), written atomically, series.csv
+// as a study keeps it (study_series.hpp), with the run.yaml of the bed it was driven into as
+// bed_run.yaml (run_settings.hpp)
 void copy_run(const fs::path& from, const fs::path& to)
 {
     fs::create_directories(to);
-    for (const char* name : study_files)
-        if (fs::exists(from / name)) copy_file_atomically(from / name, to / name);
+    for (const char* name : study_files) {
+        if (!fs::exists(from / name)) continue;
+        if (std::string(name) == "series.csv") write_file_atomically((to / name).string(), study_series_text(read_text_file((from / name).string())));
+        else copy_file_atomically(from / name, to / name);
+    }
     const std::string bed = bed_run_yaml_of(from.string());
     if (!bed.empty()) copy_file_atomically(bed, to / bed_run_file);
     else fs::remove(to / bed_run_file);

@@ -10,6 +10,7 @@
 #include <regex>
 
 #include "run_binary.hpp"
+#include "sweep/study_series.hpp"
 #include "sweep/sweep_table.hpp"
 
 using namespace scenario_test;
@@ -58,6 +59,12 @@ TEST_CASE("study: runs accumulate in the study across sweep folders, a held run 
           std::vector<std::string>{"bed_run.yaml", "exit_status", "run.yaml", "series.csv", "summary.yaml"});
     CHECK(read_text(study + "/" + flat1 + "/bed_run.yaml") == read_text(root + "/day1/beds/seed=1/run.yaml"));
     CHECK(read_text(study + "/" + flat1 + "/summary.yaml") == read_text(root + "/day1/" + flat1 + "/summary.yaml"));
+    // its series.csv with each decimal to 9 significant digits (sweep/study_series.hpp), row for row
+    const std::string run_series = read_text(root + "/day1/" + flat1 + "/series.csv");
+    const std::string kept_series = read_text(study + "/" + flat1 + "/series.csv");
+    CHECK(kept_series == crushbox::study_series_text(run_series));
+    CHECK(std::count(kept_series.begin(), kept_series.end(), '\n') == std::count(run_series.begin(), run_series.end(), '\n'));
+    CHECK(kept_series.size() < run_series.size());
     CHECK_FALSE(fs::exists(study + "/beds"));
     const std::string study_yaml = read_text(study + "/sweep.yaml");
     CHECK(study_yaml.find("study:") == std::string::npos);   // gathering the study does not feed another

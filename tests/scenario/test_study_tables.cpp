@@ -194,8 +194,9 @@ TEST_CASE("study: each second-pile run's first pile is its method's flat drive i
     std::printf("study: %d beds with both the flat drive and the second pile\n", compared);
 }
 
-// The study's files in git (a clone's studies/paper) stay under 10 MB; at its full grid (8 beds of
-// three shapes and of the second pile per drive) they are about 9.3 MB (docs/sweeps.md, "Studies").
+// The study's files in git (a clone's studies/paper) stay under 10 MB; at its full grid (84 drives of
+// about 55 kB and 20 second-pile runs of about 120 kB, the tables besides) about 8 MB
+// (studies/paper/README.md).
 TEST_CASE("study tables: the committed study is under 10 MB")
 {
     const Result r = run_command("cd " + source("") + " && git ls-files -z studies/paper 2>/dev/null | xargs -0 -r du -cb | tail -n 1");
