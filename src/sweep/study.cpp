@@ -34,8 +34,8 @@ void copy_run(const fs::path& from, const fs::path& to)
     fs::create_directories(to);
     for (const char* name : study_files) {
         if (!fs::exists(from / name)) continue;
-        if (std::string(name) == "series.csv") write_file_atomically((to / name).string(), study_series_text(read_text_file((from / name).string())));
-        else copy_file_atomically(from / name, to / name);
+        if (std::string(name) != "series.csv") copy_file_atomically(from / name, to / name);
+        else write_file_atomically((to / name).string(), study_series_text(read_text_file((from / name).string())));
     }
     const std::string bed = bed_run_yaml_of(from.string());
     if (!bed.empty()) copy_file_atomically(bed, to / bed_run_file);

@@ -3,8 +3,8 @@
 // number (a field with a '.' or an exponent that reads whole as a double) written to
 // study_series_digits significant digits in its shortest form, and every other field (pile names,
 // counts, steps, empty fields) as it was. A drive's 1 mm rows are most of a study's bytes and their
-// last digits are round-off (a force scatters by per cent from bed to bed); 9 digits keep a third
-// fewer bytes and every digit the tables and charts use. Applying it twice gives the same text.
+// last digits are round-off (a force scatters by per cent from bed to bed); 9 digits keep every digit
+// the tables and charts use, in about a quarter fewer bytes. Applying it twice gives the same text.
 #include <string>
 
 namespace crushbox {
