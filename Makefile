@@ -20,7 +20,7 @@ define install_missing
 	fi
 endef
 
-.PHONY: demo test test-deps test-slurm test-sanitize fuzz build bench deps fuzz-deps reproduce docs clean
+.PHONY: demo test test-deps test-slurm test-sanitize fuzz build bench deps fuzz-deps reproduce park docs clean
 
 deps:
 	$(call install_missing,$(PACKAGES))
@@ -69,6 +69,11 @@ test-slurm: build
 # make reproduce [METHODS="quasi_static soft box2d"] [SEEDS=3,4]: the whole study, or some beds of it
 reproduce: build
 	bash tools/reproduce.sh $(if $(METHODS),--methods "$(METHODS)") $(if $(SEEDS),--seeds $(SEEDS))
+
+# the study's runs stopped mid-way, with their beds, into studies/paper/*/parked.tar.xz (tools/park.sh):
+# commit them, and `make reproduce` on another machine goes on with them
+park:
+	bash tools/park.sh park
 
 # docs/scenario-keys.md and docs/output-files.md, from the program itself
 docs: build

@@ -217,6 +217,7 @@ int dispatch(const Arguments& a, int argc, char** argv)
         RunOptions o;
         o.out_dir = a.out.empty() ? default_out_dir(s) : a.out;
         o.resolved_yaml = scenario_to_yaml(s);
+        o.identity_yaml = scenario_to_yaml(checkpoint_identity(s));
         o.version = CRUSHBOX_VERSION;
         o.command_line = command_line(argc, argv);
         o.quiet = a.quiet;

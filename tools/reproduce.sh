@@ -3,8 +3,9 @@
 # sweeps, each skipping the runs the study already holds, one run per core, then writes
 # docs/reproduction.md's tables from the study (tools/study_tables.sh). Many hours for the whole
 # grid (8 beds x 3 shapes and the second pile, each method); stopped, it resumes where it was.
-# Commit studies/paper/ and docs/reproduction.md afterwards. Run from the repository root after
-# `make build`.
+# Commit studies/paper/ and docs/reproduction.md afterwards; a sitting that ends before its runs do
+# carries them in the study with `make park` (tools/park.sh), and reproduce goes on with them. Run
+# from the repository root after `make build`.
 # Methods: quasi_static (the soft method at crushbox's quasi-static default drive), soft (the soft
 # method at the paper's 0.5 m/s under local damping), box2d. --seeds 3,4 runs only those beds of each
 # sweep (sweep --only seed=3,4), a batch that fits a sitting: each method's shapes, then its second pile.
@@ -21,6 +22,8 @@ while [ $# -gt 0 ]; do
   esac
 done
 if [ $table_only = 0 ]; then
+  # runs stopped on another machine and carried in the study (`make park`) go on here
+  bash tools/park.sh unpark
   # the sweeps of the soft beds (scenarios/paper_bed_soft.yaml) take them from the first that made
   # them, the box2d second pile from the box2d shapes sweep (sweep --beds-from, docs/sweeps.md)
   bed_source() {

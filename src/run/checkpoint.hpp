@@ -5,7 +5,7 @@
 // Format `crushbox-checkpoint 9` (checkpoint_format_version), text, one record per line, numbers in their shortest exact form
 // (doubles as format_number writes them: they read back to the same bits):
 //   crushbox-checkpoint 9
-//   scenario <fingerprint of the resolved scenario>     resuming another scenario is refused
+//   scenario <fingerprint of checkpoint_identity>      resuming another scenario is refused
 //   run <step> <time_s> <crushes> <fines_kg> <wall_s> <frames written> <escaped discs> <escaped_kg>
 //   files <bytes of series.csv> <bytes of crush_events.csv> <bytes of preparation.csv>   cut back to these
 //   diagnostics <max overlap> <most deep overlaps in a step> <balance window walls, load> <balance sum, max, rows> <solve_s gather_s break_s rebuild_s threaded_steps>

@@ -219,7 +219,7 @@ void write_finish(RunContext& ctx, const PreparationState& prep)
 void run_scenario(const Scenario& scenario, const RunOptions& options)
 {
     // everything that can be bad input is looked at before the folder is touched
-    const std::uint64_t scenario_id = fingerprint(options.resolved_yaml);
+    const std::uint64_t scenario_id = fingerprint(options.identity_yaml);
     RunStart start = read_run_start(scenario, options, scenario_id);
     // the run's piles: a final.bed's ahead of the scenario's own
     const Scenario s = with_held_piles(scenario, start.held);

@@ -12,6 +12,7 @@ namespace crushbox {
 struct RunOptions {
     std::string out_dir;          // already resolved (--out, output.directory or runs/<name>)
     std::string resolved_yaml;    // the scenario with every default, for run.yaml
+    std::string identity_yaml;    // the same of checkpoint_identity (run_start.hpp): the checkpoint's fingerprint
     std::string version;          // crushbox version, for run.yaml
     std::string command_line;     // for run.yaml
     bool quiet = false;

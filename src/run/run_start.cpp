@@ -151,6 +151,19 @@ std::string scenario_relative(const Scenario& s, const std::string& path)
     return (fs::path(s.folder) / path).lexically_normal().string();
 }
 
+Scenario checkpoint_identity(const Scenario& s)
+{
+    Scenario k = s;
+    if (!k.sample.bed.empty()) {
+        const std::string path = scenario_relative(s, s.sample.bed);
+        // a bed that cannot be read keeps its path: the run reports it before anything is written
+        if (fs::is_regular_file(path)) k.sample.bed = "bytes " + std::to_string(fingerprint(read_text_file(path)));
+    }
+    if (!k.preparation.save_bed.empty()) k.preparation.save_bed = "written";
+    k.output.directory.clear();
+    return k;
+}
+
 std::string resume_point(const Scenario& s, const Checkpoint& c)
 {
     std::string where = "step " + std::to_string(c.step) + ", ";

@@ -48,6 +48,12 @@ std::vector<Problem> check_start(const Scenario& scenario, const SourceMap& wher
 // A path of the scenario (sample.bed, preparation.save_bed) from the current folder.
 std::string scenario_relative(const Scenario& scenario, const std::string& path);
 
+// The scenario as a checkpoint names it (its fingerprint, RunOptions::identity_yaml): the places of
+// its files left out, the bed known by its bytes instead of its path (where the bed and the output are
+// written count for nothing), so that a run folder moved with its bed to another folder or machine
+// resumes there, and one whose bed has changed does not.
+Scenario checkpoint_identity(const Scenario& scenario);
+
 // Where a resumed run goes on from, for the user: "step N, pile P at depth D m" or the stage.
 std::string resume_point(const Scenario& scenario, const Checkpoint& checkpoint);
 

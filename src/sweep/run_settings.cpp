@@ -80,7 +80,12 @@ std::string bed_run_yaml_of(const std::string& dir)
     const std::string bed = sample_bed_path(read_text_file((fs::path(dir) / "run.yaml").string()));
     if (bed.empty()) return "";
     const fs::path beside = fs::path(bed).parent_path() / "run.yaml";
-    return fs::exists(beside) ? beside.string() : "";
+    if (fs::exists(beside)) return beside.string();
+    // a sweep folder moved whole (another machine, another path; tools/park.sh): its own bed of that name
+    const fs::path made_in = fs::path(bed).parent_path();
+    if (made_in.parent_path().filename() != "beds") return "";
+    const fs::path here = fs::path(dir).parent_path() / "beds" / made_in.filename() / "run.yaml";
+    return fs::exists(here) ? here.string() : "";
 }
 
 namespace {

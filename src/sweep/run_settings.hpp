@@ -33,7 +33,9 @@ RunSettings settings_of_run_folder(const std::string& dir);
 // the same of a study's copy of a run: its bed's settings from `dir`/bed_run.yaml alone
 RunSettings settings_of_study_run(const std::string& dir);
 
-// the run.yaml beside the bed file that the run in `dir` names in its sample.bed, "" when there is none
+// the run.yaml beside the bed file that the run in `dir` names in its sample.bed or, that file gone
+// (a sweep folder moved to another path), beside the bed of that name in the run's own sweep folder's
+// beds/; "" when there is none
 std::string bed_run_yaml_of(const std::string& dir);
 
 // the settings `job` of `jobs` (sweep_jobs.hpp) would run at with this build: its scenario and --set

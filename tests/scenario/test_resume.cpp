@@ -230,6 +230,54 @@ TEST_CASE("resume: another scenario's checkpoint is refused")
     CHECK(r.output.find("checkpoint") != std::string::npos);
 }
 
+TEST_CASE("resume: a run moved with its bed to another folder resumes exactly there, and with another bed is refused")
+{
+    // a checkpoint names its scenario by checkpoint_identity (run_start.hpp): the bed by its bytes,
+    // not its path, so that a stopped run can go on on another machine (studies/paper/README.md)
+    const std::string dir = fresh_dir("resume_moved");
+    const std::string bed_scenario = source("tests/scenario/files/tiny_bed.yaml");
+    const std::string drive = source("tests/scenario/files/tiny_from_bed.yaml");
+    for (const std::string seed : {"1", "2"})
+        REQUIRE(run_crushbox("run " + bed_scenario + " --quiet --out " + dir + "/bed" + seed + " --set seed=" + seed +
+                             " --set preparation.save_bed=" + dir + "/here/bed" + seed + ".bed").status == 0);
+    REQUIRE(read_text(dir + "/here/bed1.bed") != read_text(dir + "/here/bed2.bed"));
+    // the drive from bed 1, killed after its checkpoint of step 1,000 (it runs 3,000 steps)
+    const std::vector<std::string> sets{"--set", "piles.0.depth=0.03", "--set", "output.checkpoint_every=1.0e-9"};
+    std::vector<std::string> args{"run", drive, "--quiet", "--out", dir + "/here/run", "--set", "sample.bed=" + dir + "/here/bed1.bed"};
+    args.insert(args.end(), sets.begin(), sets.end());
+    REQUIRE(kill_after_checkpoint(args, dir + "/here/run", 1000) >= 1000);
+    REQUIRE_FALSE(fs::exists(dir + "/here/run/summary.yaml"));
+
+    // the folder and the beds moved elsewhere, nothing left where they were
+    fs::create_directories(dir + "/there");
+    for (const std::string name : {"run", "bed1.bed", "bed2.bed"})
+        fs::copy(dir + "/here/" + name, dir + "/there/" + name, fs::copy_options::recursive);
+    fs::remove_all(dir + "/here");
+    const std::string moved = " --out " + dir + "/there/run --set piles.0.depth=0.03 --set output.checkpoint_every=1.0e-9";
+
+    // resumed with another bed at the bed's new path: refused, exit 2, the folder as it was
+    const std::string series_before = read_text(dir + "/there/run/series.csv");
+    const Result other = run_crushbox("run " + drive + " --quiet --resume" + moved + " --set sample.bed=" + dir + "/there/bed2.bed");
+    CHECK(other.status == 2);
+    CHECK(other.output.find("the checkpoint belongs to another scenario") != std::string::npos);
+    CHECK(read_text(dir + "/there/run/series.csv") == series_before);
+
+    // with its own bed there: resumed from the checkpoint, and the run that was never stopped
+    const Result resumed = run_crushbox("run " + drive + " --resume" + moved + " --set sample.bed=" + dir + "/there/bed1.bed");
+    INFO(resumed.output);
+    REQUIRE(resumed.status == 0);
+    CHECK(resumed.output.find("resumed " + dir + "/there/run at step ") != std::string::npos);
+    REQUIRE(run_crushbox("run " + drive + " --quiet --out " + dir + "/whole --set sample.bed=" + dir +
+                         "/there/bed1.bed --set piles.0.depth=0.03 --set output.checkpoint_every=1.0e-9").status == 0);
+    for (const std::string name : {"crush_events.csv", "particles_final.csv"}) {
+        CAPTURE(name);
+        CHECK(read_text(dir + "/there/run/" + name) == read_text(dir + "/whole/" + name));
+    }
+    CHECK(without_column(dir + "/there/run/series.csv", "wall_s") == without_column(dir + "/whole/series.csv", "wall_s"));
+    CHECK(summary_without_timings(dir + "/there/run/summary.yaml") == summary_without_timings(dir + "/whole/summary.yaml"));
+    CHECK(read_csv(dir + "/whole/series.csv").size() > 10);
+}
+
 TEST_CASE("resume: nothing to resume is said, a replaced finished run is said, no empty state/ is left")
 {
     const std::string tiny = source("tests/scenario/files/tiny_drive.yaml");

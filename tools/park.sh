@@ -1,0 +1,91 @@
+#!/usr/bin/env bash
+# Runs stopped mid-way, carried in the study to another sitting or machine (studies/paper/README.md):
+# a box2d drive takes hours and its second pile longer, and a sweep's folder under runs/ stays on
+# the machine that ran it.
+#
+#   bash tools/park.sh park   [--runs DIR] [--all-beds] [SWEEP_FILE...]   (`make park`)
+#   bash tools/park.sh unpark [--runs DIR] [SWEEP_FILE...]              (`make reproduce` does it first)
+#
+# park: for each sweep file (default: those of scenarios/sweeps/ that name a `study:`) whose folder
+# DIR/<sweep file's name>/ (DIR: runs) holds a run with a checkpoint, packs those runs and the beds
+# they were driven into (--all-beds: every bed there, also one no run has begun in), without frames,
+# pictures and particle files, into STUDY/parked.tar.xz; a study whose sweep folder holds nothing to
+# carry loses its parked.tar.xz. Commit the study folder.
+# unpark: unpacks each STUDY/parked.tar.xz into DIR/<sweep file's name>/, each bed's and run's
+# folder where that folder has none of its name and the study does not hold the run finished
+# already; the sweep then takes the beds as made and resumes the runs from their checkpoints (a
+# checkpoint knows its bed by the bed's bytes, not its path: docs/beds-and-resume.md).
+set -euo pipefail
+tmp=""
+trap 'rm -rf "$tmp"' EXIT
+root=$(cd "$(dirname "$0")/.." && pwd)
+action=${1:-}
+case "$action" in park|unpark) shift ;; *) echo "park: park or unpark, then [--runs DIR] [SWEEP_FILE...]" >&2; exit 2 ;; esac
+runs=runs all_beds=0
+while [ $# -gt 0 ]; do
+    case "$1" in
+        --runs) runs=$2; shift 2 ;;
+        --all-beds) all_beds=1; shift ;;
+        *) break ;;
+    esac
+done
+if [ $# -eq 0 ]; then set -- "$root"/scenarios/sweeps/*.yaml; fi
+
+# the study folder a sweep file names (`study: PATH`, relative to the sweep file), or nothing
+study_of() {
+    local path
+    path=$(sed -n 's/^study: *\([^ #]*\).*/\1/p' "$1" | head -1)
+    [ -n "$path" ] && (cd "$(dirname "$1")" && realpath -m "$path")
+}
+
+for sweep in "$@"; do
+    [ -f "$sweep" ] || { echo "park: $sweep: no such sweep file" >&2; exit 2; }
+    study=$(study_of "$sweep") || continue
+    name=$(basename "$sweep" .yaml)
+    dir=$runs/$name
+    archive=$study/parked.tar.xz
+    if [ "$action" = park ]; then
+        stopped=()
+        if [ -d "$dir" ]; then
+            while IFS= read -r c; do stopped+=("$(basename "$(dirname "$(dirname "$c")")")"); done \
+                < <(cd "$dir" && find . -mindepth 3 -maxdepth 3 -path "./*/state/checkpoint.txt" ! -path "./beds/*" | sort)
+        fi
+        if [ ${#stopped[@]} -eq 0 ] && { [ $all_beds = 0 ] || [ ! -d "$dir/beds" ]; }; then
+            if [ -f "$archive" ]; then rm "$archive"; echo "park: $name: nothing stopped, $archive removed"; fi
+            continue
+        fi
+        # the bed folders: those the stopped runs name as their sample.bed (run.yaml), or all
+        beds=()
+        if [ $all_beds = 1 ] && [ -d "$dir/beds" ]; then
+            while IFS= read -r b; do beds+=("$b"); done < <(cd "$dir" && find beds -mindepth 1 -maxdepth 1 -type d | sort)
+        fi
+        for run in "${stopped[@]}"; do
+            b=$(sed -n 's|^  bed: ".*/\(beds/[^/]*\)/[^/]*"$|\1|p' "$dir/$run/run.yaml")
+            if [ -n "$b" ] && [ -d "$dir/$b" ] && ! printf '%s\n' "${beds[@]}" | grep -qxF "$b"; then beds+=("$b"); fi
+        done
+        mkdir -p "$study"
+        tmp=$(mktemp "$archive.XXXXXX")
+        # the frames and the particles a bed or a run writes are for looking at, not for going on
+        tar -C "$dir" --sort=name --mtime=@0 --owner=0 --group=0 --numeric-owner --exclude=frames --exclude=charts --exclude='*.png' --exclude='*.vt[up]' \
+            --exclude=frames.pvd --exclude=particles_final.csv --exclude=final.bed -cJf "$tmp" "${beds[@]}" "${stopped[@]}"
+        mv "$tmp" "$archive"
+        tmp=""
+        echo "park: $name: ${stopped[*]:-(no stopped run)}, ${beds[*]:-(no bed)} into $archive ($(du -k "$archive" | cut -f1) kB)"
+    else
+        [ -f "$archive" ] || continue
+        mkdir -p "$dir"
+        tmp=$(mktemp -d)
+        tar -C "$tmp" -xJf "$archive"
+        # whole folders, a bed's or a run's, each only where the sweep folder has none of that name
+        for unit in $(cd "$tmp" && { find beds -mindepth 1 -maxdepth 1 2>/dev/null; find . -mindepth 1 -maxdepth 1 ! -name beds -printf '%f\n'; } | sort); do
+            if [ -e "$dir/$unit" ]; then echo "park: $name: $dir/$unit is there already, left as it is"; continue; fi
+            # a run the study holds finished is not taken back to resume
+            if [ "$(cat "$study/$unit/exit_status" 2>/dev/null)" = 0 ]; then continue; fi
+            mkdir -p "$(dirname "$dir/$unit")"
+            cp -rp "$tmp/$unit" "$dir/$unit"
+            echo "park: $name: $unit unpacked into $dir"
+        done
+        rm -rf "$tmp"
+        tmp=""
+    fi
+done
