@@ -2,9 +2,9 @@
 // Checkpoints for `crushbox run --resume` (docs/output-files.md, docs/beds-and-resume.md): the state of a pile drive,
 // written to DIR/state/checkpoint.txt atomically (temporary file, then rename).
 //
-// Format `crushbox-checkpoint 9` (checkpoint_format_version), text, one record per line, numbers in their shortest exact form
+// Format `crushbox-checkpoint 11` (checkpoint_format_version), text, one record per line, numbers in their shortest exact form
 // (doubles as format_number writes them: they read back to the same bits):
-//   crushbox-checkpoint 9
+//   crushbox-checkpoint 11
 //   scenario <fingerprint of checkpoint_identity>      resuming another scenario is refused
 //   run <step> <time_s> <crushes> <fines_kg> <wall_s> <frames written> <escaped discs> <escaped_kg>
 //   files <bytes of series.csv> <bytes of crush_events.csv> <bytes of preparation.csv>   cut back to these
@@ -62,7 +62,8 @@ std::uint64_t fingerprint(const std::string& text);   // FNV-1a, 64 bit
 // The format this build writes and resumes; a checkpoint of another version (another build's) is
 // refused by --resume, and a sweep sets its run aside and runs it afresh (sweep/stale_runs.hpp).
 // 10: series.csv has kinetic_J (a resumed run appends its rows under the header it began with)
-constexpr int checkpoint_format_version = 10;
+// 11: the scenario's fingerprint is of checkpoint_identity (run_start.hpp), the bed by its bytes
+constexpr int checkpoint_format_version = 11;
 
 std::string checkpoint_path(const std::string& out_dir);
 // The version on the first line of DIR's checkpoint; 0 when there is none or it is not a checkpoint's.
