@@ -68,6 +68,7 @@ for sweep in "$@"; do
         # the frames and the particles a bed or a run writes are for looking at, not for going on
         tar -C "$dir" --sort=name --mtime=@0 --owner=0 --group=0 --numeric-owner --exclude=frames --exclude=charts --exclude='*.png' --exclude='*.vt[up]' \
             --exclude=frames.pvd --exclude=particles_final.csv --exclude=final.bed -cJf "$tmp" "${beds[@]}" "${stopped[@]}"
+        chmod 644 "$tmp"
         mv "$tmp" "$archive"
         tmp=""
         echo "park: $name: ${stopped[*]:-(no stopped run)}, ${beds[*]:-(no bed)} into $archive ($(du -k "$archive" | cut -f1) kB)"
