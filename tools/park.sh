@@ -31,10 +31,12 @@ while [ $# -gt 0 ]; do
 done
 if [ $# -eq 0 ]; then set -- "$root"/scenarios/sweeps/*.yaml; fi
 
-# the study folder a sweep file names (`study: PATH`, relative to the sweep file), or nothing
+# the study folder a sweep file names (`study: PATH`, relative to the sweep file; PATH plain or in
+# quotes, a comment after it), or nothing
 study_of() {
     local path
-    path=$(sed -n 's/^study: *\([^ #]*\).*/\1/p' "$1" | head -1)
+    path=$(sed -n 's/^study:[[:space:]]*//p' "$1" | head -1 | sed -e 's/[[:space:]]\+#.*$//' -e 's/[[:space:]]*$//' \
+        -e 's/^"\(.*\)"$/\1/' -e "s/^'\\(.*\\)'\$/\\1/")
     [ -n "$path" ] && (cd "$(dirname "$1")" && realpath -m "$path")
 }
 

@@ -159,3 +159,25 @@ TEST_CASE("park: a bad action or a missing sweep file is refused, exit 2")
     CHECK(missing.status == 2);
     CHECK(missing.output.find("/nonexistent/sweep.yaml: no such sweep file") != std::string::npos);
 }
+
+TEST_CASE("park: the study a sweep file names, plain, in quotes or with a comment after it")
+{
+    // a sweep folder with nothing stopped: park takes away the archive of the study the sweep names,
+    // and only that one (a wrong reading of `study:` would leave it or name another folder)
+    const std::string root = fresh_dir("park_study_" + std::to_string(getpid()));
+    const std::vector<std::string> lines = {"study: plain", "study: \"double\"  # a comment", "study: 'single'",
+                                            "study: commented # a comment"};
+    for (const std::string& line : lines) {
+        CAPTURE(line);
+        const std::string name = line.substr(line.find_first_not_of(" \"'", 6));
+        const std::string study = root + "/" + name.substr(0, name.find_first_of(" \"'"));
+        fs::create_directories(study);
+        write_file(study + "/parked.tar.xz", "");
+        const std::string sweep = write_file(root + "/s.yaml", "sweep: s\nscenario: x.yaml\ngrid: {seed: [1]}\n" + line + "\n");
+        const Result parked = park("park", root + "/runs", sweep);
+        INFO(parked.output);
+        CHECK(parked.status == 0);
+        CHECK_FALSE(fs::exists(study + "/parked.tar.xz"));
+        CHECK(parked.output.find(study + "/parked.tar.xz removed") != std::string::npos);
+    }
+}
