@@ -1,7 +1,7 @@
 # The README's two commands: `make demo` and `make test`. Each installs what it needs on a fresh
 # Debian machine, configures and builds (Release) into build/, then runs.
 PACKAGES := cmake g++ make libbox2d-dev libeigen3-dev libyaml-cpp-dev doctest-dev libcairo2-dev pkg-config
-# what the tests read crushbox's files with: ffprobe (render --movie) and VTK's readers (frames.pvd); the
+# what the tests read crushbox's files with: ffprobe (render --movie) and VTK's readers (frames/frames.pvd); the
 # movie itself needs ffmpeg only when asked for
 TEST_PACKAGES := ffmpeg python3-vtk9
 JOBS ?= 2

@@ -75,7 +75,7 @@ const char* help_render =
     "crushbox render DIR [--movie]\n"
     "  Redraws the pictures of a run from its saved frames and CSV files. With --movie, also joins the\n"
     "  frames' pictures (frames/NNNN.png, at output.frames_at and every output.frames_every) into\n"
-    "  DIR/drive.mp4, 10 frames a second (needs Debian's ffmpeg).\n";
+    "  DIR/movie.mp4 (also named DIR/drive.mp4), 10 frames a second (needs Debian's ffmpeg).\n";
 
 const char* help_sweep =
     "crushbox sweep FILE.yaml [--jobs N] [--out DIR] [--beds-from DIR] [--only KEY=VALUES] [--quiet] [--slurm [--slurm-option=OPT]...]\n"
@@ -249,7 +249,7 @@ int dispatch(const Arguments& a, int argc, char** argv)
     if (a.movie) {
         const int frames = make_movie(a.file);
         if (!a.quiet)
-            std::fprintf(stderr, "crushbox: made %s/drive.mp4 (%d frames, %d a second)\n", a.file.c_str(), frames, movie_frames_per_s);
+            std::fprintf(stderr, "crushbox: made %s/movie.mp4 (%d frames, %d a second)\n", a.file.c_str(), frames, movie_frames_per_s);
     }
     return exit_done;
 }

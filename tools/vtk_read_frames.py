@@ -1,11 +1,12 @@
 #!/usr/bin/python3
 """Opens a run's frames with VTK's own readers, the classes ParaView uses (Debian's python3-vtk9).
 
-usage: /usr/bin/python3 tools/vtk_read_frames.py RUN_FOLDER
+usage: /usr/bin/python3 tools/vtk_read_frames.py RUN_FOLDER | COLLECTION.pvd
 
-Reads RUN_FOLDER/frames.pvd (the ParaView collection, as XML: VTK has no PVD reader of its own,
-ParaView's vtkPVDReader reads these same DataSet entries) and each frames/NNNN.vtp it lists with
-vtkXMLPolyDataReader. Prints one line per frame, tab-separated:
+Reads RUN_FOLDER/frames/frames.pvd, or the collection named (the run's frames.pvd is the same with
+its files named from the run's folder), as XML (VTK has no PVD reader of its own, ParaView's
+vtkPVDReader reads these same DataSet entries) and each NNNN.vtp it lists, from the collection's
+folder, with vtkXMLPolyDataReader. Prints one line per frame, tab-separated:
 
     timestep  file  points  discs  contacts  polylines  point_arrays  cell_arrays
 
@@ -24,10 +25,12 @@ def arrays(data):
     return ",".join(sorted(data.GetArrayName(i) for i in range(data.GetNumberOfArrays()))) or "-"
 
 
-def main(folder):
-    root = ET.parse(os.path.join(folder, "frames.pvd")).getroot()
+def main(path):
+    collection = path if path.endswith(".pvd") else os.path.join(path, "frames", "frames.pvd")
+    folder = os.path.dirname(collection)
+    root = ET.parse(collection).getroot()
     if root.get("type") != "Collection":
-        sys.exit(f"{folder}/frames.pvd: not a VTK Collection file")
+        sys.exit(f"{collection}: not a VTK Collection file")
     errors = []
     for entry in root.iter("DataSet"):
         reader = vtkXMLPolyDataReader()

@@ -131,17 +131,19 @@ const std::vector<OutputFile>& output_files()
          "generation, velocity [m/s], max_force_N [N/m], id), contacts as lines (normal_N [N/m]), piles and walls as "
          "polylines",
          {}},
-        {"frames.pvd",
-         "ParaView collection of the frames/NNNN.vtp, each at its simulated time (s): File > Open frames.pvd opens the "
-         "run as one time series",
+        {"frames/frames.pvd",
+         "ParaView collection of the frames/NNNN.vtp, each at its simulated time (s): File > Open frames/frames.pvd "
+         "opens the run as one time series",
          {}},
+        {"frames.pvd",
+         "the same collection at the run's top, each frame named frames/NNNN.vtp from there", {}},
         {"frames/NNNN.png, forces_NNNN.png, velocity_NNNN.png",
          "snapshots at the same moments: discs coloured by crushing generation, force chains (line width by force), "
          "velocity vectors, zoomed on the piles",
          {}},
-        {"drive.mp4",
+        {"movie.mp4",
          "crushbox render DIR --movie: the frames' generation pictures (frames/NNNN.png) as an H.264 film, 10 frames a "
-         "second; output.frames_every sets how many there are",
+         "second; output.frames_every sets how many there are; drive.mp4 is a second name of the same file",
          {}},
         {"charts/forces.png, charts/particles.png",
          "resistance (tip, shaft, total; N/m) and number of particles against depth", {}},

@@ -30,14 +30,17 @@ std::vector<PvdEntry> read_pvd(const std::string& path)
     for (std::string line; std::getline(in, line);) {
         if (line.find("<DataSet") == std::string::npos) continue;
         const std::string file = attribute(line, "file"), time = attribute(line, "timestep");
+        // NNNN.vtp, after the folder the collection names it from ("frames/" or none)
         int index = -1;
-        if (std::sscanf(file.c_str(), "frames/%d.vtp", &index) != 1 || time.empty()) continue;
+        const std::size_t slash = file.rfind('/');
+        const std::string name = slash == std::string::npos ? file : file.substr(slash + 1);
+        if (std::sscanf(name.c_str(), "%d.vtp", &index) != 1 || time.empty()) continue;
         entries.push_back(PvdEntry{index, std::strtod(time.c_str(), nullptr)});
     }
     return entries;
 }
 
-void write_pvd(const std::string& path, const std::vector<PvdEntry>& entries)
+void write_pvd(const std::string& path, const std::vector<PvdEntry>& entries, const std::string& folder)
 {
     std::ostringstream out;
     out << "<?xml version=\"1.0\"?>\n"
@@ -45,21 +48,21 @@ void write_pvd(const std::string& path, const std::vector<PvdEntry>& entries)
         << "  <Collection>\n";
     for (const PvdEntry& e : entries) {
         char file[32];
-        std::snprintf(file, sizeof file, "frames/%04d.vtp", e.index);
-        out << "    <DataSet timestep=\"" << format_number(e.time_s) << "\" part=\"0\" file=\"" << file << "\"/>\n";
+        std::snprintf(file, sizeof file, "%04d.vtp", e.index);
+        out << "    <DataSet timestep=\"" << format_number(e.time_s) << "\" part=\"0\" file=\"" << folder << file << "\"/>\n";
     }
     out << "  </Collection>\n"
         << "</VTKFile>\n";
     write_file_atomically(path, out.str());
 }
 
-void add_to_pvd(const std::string& path, int index, double time_s)
+void add_to_pvd(const std::string& path, int index, double time_s, const std::string& folder)
 {
     std::vector<PvdEntry> entries;
     for (const PvdEntry& e : read_pvd(path))
         if (e.index < index) entries.push_back(e);
     entries.push_back(PvdEntry{index, time_s});
-    write_pvd(path, entries);
+    write_pvd(path, entries, folder);
 }
 
 } // namespace crushbox

@@ -341,7 +341,7 @@ struct OutputSpec {
         v("series_every", series_every, doc("m", "pile advance between rows of series.csv"));
         v("frames_at", frames_at, doc("m", "depths at which frames and pictures are saved (increasing)"));
         v("frames_every", frames_every,
-          doc("m", "also a frame every this much advance of each pile, for a time series or a movie (frames.pvd); 0 = none"));
+          doc("m", "also a frame every this much advance of each pile, for a time series or a movie (frames/frames.pvd); 0 = none"));
         v("final_average", final_average, doc("m", "summary forces are the mean over the last this much advance"));
         v("images", images, doc("", "draw PNG pictures and charts"));
         v("vtk", vtk, doc("", "write ParaView frames (.vtp)"));

@@ -98,7 +98,9 @@ void save_frame(RunContext& ctx)
         char name[32];
         std::snprintf(name, sizeof name, "/frames/%04d.vtp", index);
         write_vtp(ctx.out_dir + name, frame);
-        add_to_pvd(ctx.out_dir + "/frames.pvd", index, frame.time_s);   // ParaView's time series of the frames
+        // ParaView's time series of the frames, in frames/ and (the same) at the run's top
+        add_to_pvd(ctx.out_dir + "/frames/frames.pvd", index, frame.time_s, "");
+        add_to_pvd(ctx.out_dir + "/frames.pvd", index, frame.time_s, "frames/");
     }
     if (out.images) draw_snapshots(frame, ctx.out_dir, index);
 }

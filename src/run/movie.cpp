@@ -96,9 +96,9 @@ int make_movie(const std::string& dir)
     if (ffmpeg.empty())
         throw std::runtime_error("render --movie needs ffmpeg, which is not installed (Debian: sudo apt-get install ffmpeg; "
                                  "other systems: their ffmpeg package, on PATH)");
-    const std::string out = (root / "drive.mp4").string();
-    const std::string partial = (root / ".drive.partial.mp4").string();
-    const std::string log = (root / ".drive.ffmpeg.log").string();
+    const std::string out = (root / "movie.mp4").string();
+    const std::string partial = (root / ".movie.partial.mp4").string();
+    const std::string log = (root / ".movie.ffmpeg.log").string();
     const std::string fps = std::to_string(movie_frames_per_s);
     // even width and height for yuv420p; one frame per picture
     const int status = run_program({ffmpeg, "-nostdin", "-hide_banner", "-loglevel", "error", "-y", "-framerate", fps,
@@ -114,6 +114,12 @@ int make_movie(const std::string& dir)
         throw std::runtime_error("ffmpeg failed (exit " + std::to_string(status) + ") making " + out + (said.empty() ? "" : ": " + said));
     }
     fs::rename(partial, out);
+    // the same film as drive.mp4, the name it also answers to: a second name of the file (a copy where
+    // the file system has no hard links)
+    const fs::path also = root / "drive.mp4";
+    fs::remove(also, ec);
+    fs::create_hard_link(out, also, ec);
+    if (ec) fs::copy_file(out, also, fs::copy_options::overwrite_existing);
     return int(numbers.size());
 }
 

@@ -1,6 +1,7 @@
 // A run seen by other programs (docs/outputs.md): `crushbox render DIR --movie` makes an MP4 that
 // ffprobe decodes frame by frame, and ParaView's own reader classes (VTK's vtkXMLPolyDataReader,
-// Debian's python3-vtk9, through tools/vtk_read_frames.py) open frames.pvd and every frame it lists
+// Debian's python3-vtk9, through tools/vtk_read_frames.py) open frames/frames.pvd (and the run's
+// frames.pvd) and every frame it lists
 // with the discs, contacts and arrays crushbox wrote. `make test` installs ffmpeg and python3-vtk9.
 #include <doctest/doctest.h>
 
@@ -54,7 +55,7 @@ std::vector<std::string> split(const std::string& line, char by)
 
 } // namespace
 
-TEST_CASE("movie: render --movie joins the frames' pictures into drive.mp4, one video frame per picture")
+TEST_CASE("movie: render --movie joins the frames' pictures into movie.mp4, one video frame per picture")
 {
     if (!installed("/usr/bin/ffprobe")) {
         std::printf("CRUSHBOX-SKIP: ffmpeg is not installed (make test installs it)\n");
@@ -66,20 +67,25 @@ TEST_CASE("movie: render --movie joins the frames' pictures into drive.mp4, one 
     const Result made = run_crushbox("render " + out + " --movie");
     INFO(made.output);
     REQUIRE(made.status == 0);
-    CHECK(made.output.find("drive.mp4 (6 frames, 10 a second)") != std::string::npos);
-    CHECK_FALSE(fs::exists(out + "/.drive.partial.mp4"));
+    CHECK(made.output.find("movie.mp4 (6 frames, 10 a second)") != std::string::npos);
+    CHECK_FALSE(fs::exists(out + "/.movie.partial.mp4"));
+    // drive.mp4: the same file under the name it also answers to
+    REQUIRE(fs::exists(out + "/drive.mp4"));
+    CHECK(fs::equivalent(out + "/drive.mp4", out + "/movie.mp4"));
     // decoded by ffprobe: H.264, the pictures' 900 x 900 pixels, 6 frames
     const std::vector<std::string> probe = lines_of("/usr/bin/ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                                                    "stream=codec_name,width,height,nb_read_frames -of csv=p=0 " + out + "/drive.mp4");
+                                                    "stream=codec_name,width,height,nb_read_frames -of csv=p=0 " + out + "/movie.mp4");
     REQUIRE(probe.size() == 1);
     CHECK(probe[0] == "h264,900,900,6");
 
     // without ffmpeg on PATH: exit 1, the message says how to install it, no movie left behind
+    fs::remove(out + "/movie.mp4");
     fs::remove(out + "/drive.mp4");
     const Result missing = run_crushbox("render " + out + " --movie", "PATH=/nonexistent");
     CHECK(missing.status == 1);
     CHECK(missing.output.find("render --movie needs ffmpeg, which is not installed (Debian: sudo apt-get install ffmpeg") !=
           std::string::npos);
+    CHECK_FALSE(fs::exists(out + "/movie.mp4"));
     CHECK_FALSE(fs::exists(out + "/drive.mp4"));
 }
 
@@ -95,31 +101,36 @@ TEST_CASE("movie: no pictures to join is an error that says how to get them, and
     CHECK(run_crushbox("run " + source("tests/scenario/files/tiny_drive.yaml") + " --movie").status == 2);
 }
 
-TEST_CASE("vtk: ParaView's reader classes open frames.pvd and each frame with the discs, contacts and arrays written")
+TEST_CASE("vtk: ParaView's reader classes open frames/frames.pvd, and frames.pvd, and each frame with the discs, contacts and arrays written")
 {
     if (!installed("/usr/bin/python3") || std::system("/usr/bin/python3 -c 'import vtkmodules.vtkIOXML' 2>/dev/null") != 0) {
         std::printf("CRUSHBOX-SKIP: python3-vtk9 is not installed (make test installs it)\n");
         return;
     }
     const std::string out = run_with_frames("vtk_reader", "--set output.vtk=true");
-    const std::vector<std::string> read = lines_of("/usr/bin/python3 " + source("tools/vtk_read_frames.py") + " " + out);
-    const std::vector<crushbox::PvdEntry> pvd = crushbox::read_pvd(out + "/frames.pvd");
+    const std::vector<crushbox::PvdEntry> pvd = crushbox::read_pvd(out + "/frames/frames.pvd");
     REQUIRE(pvd.size() == 6);
-    REQUIRE(read.size() == pvd.size());
-    for (std::size_t i = 0; i < read.size(); ++i) {
-        CAPTURE(read[i]);
-        const std::vector<std::string> f = split(read[i], '\t');
-        REQUIRE(f.size() == 8);
-        char name[32];
-        std::snprintf(name, sizeof name, "frames/%04d.vtp", int(i));
-        CHECK(f[1] == name);
-        const crushbox::Frame frame = crushbox::read_vtp(out + "/" + name);
-        CHECK(std::stod(f[0]) == frame.time_s);                       // the collection's time of the frame
-        CHECK(std::stoul(f[3]) == frame.discs.size());                // one vertex cell per disc
-        CHECK(std::stoul(f[4]) == frame.contacts.size());             // one line per contact
-        CHECK(std::stoul(f[5]) == frame.lines.size());                // container and pile outlines
-        CHECK(f[6] == "generation,id,max_force_N,radius,velocity");
-        CHECK(f[7] == "kind,normal_N");
+    // the run's folder reads frames/frames.pvd; each collection names its frames from its own folder
+    for (const auto& [collection, folder] : {std::pair<std::string, std::string>{out, ""}, {out + "/frames.pvd", "frames/"}}) {
+        CAPTURE(collection);
+        const std::vector<std::string> read = lines_of("/usr/bin/python3 " + source("tools/vtk_read_frames.py") + " " + collection);
+        REQUIRE(read.size() == pvd.size());
+        for (std::size_t i = 0; i < read.size(); ++i) {
+            CAPTURE(read[i]);
+            const std::vector<std::string> f = split(read[i], '\t');
+            REQUIRE(f.size() == 8);
+            char name[32];
+            std::snprintf(name, sizeof name, "%04d.vtp", int(i));
+            CHECK(f[1] == folder + name);
+            const crushbox::Frame frame = crushbox::read_vtp(out + "/frames/" + name);
+            CHECK(std::stod(f[0]) == frame.time_s);                       // the collection's time of the frame
+            CHECK(std::stoul(f[3]) == frame.discs.size());                // one vertex cell per disc
+            CHECK(std::stoul(f[4]) == frame.contacts.size());             // one line per contact
+            CHECK(std::stoul(f[5]) == frame.lines.size());                // container and pile outlines
+            CHECK(f[6] == "generation,id,max_force_N,radius,velocity");
+            CHECK(f[7] == "kind,normal_N");
+        }
     }
+    const std::vector<std::string> read = lines_of("/usr/bin/python3 " + source("tools/vtk_read_frames.py") + " " + out);
     CHECK(std::stoul(split(read[0], '\t')[3]) > 100);
 }

@@ -86,26 +86,33 @@ TEST_CASE("frames: one frame per frames_at depth passed, and the end when it is 
     const Table series = read_csv(out + "/series.csv");
     CHECK(end == series.num(series.size() - 1, "depth_m"));
 
-    // frames.pvd lists both frames in order, each at the simulated time its .vtp says (FieldData TimeValue)
-    const std::vector<crushbox::PvdEntry> pvd = crushbox::read_pvd(out + "/frames.pvd");
+    // frames/frames.pvd lists both frames in order, each at the simulated time its .vtp says (FieldData
+    // TimeValue), named from frames/; the run's frames.pvd the same, named from the run's folder
+    const std::vector<crushbox::PvdEntry> pvd = crushbox::read_pvd(out + "/frames/frames.pvd");
     REQUIRE(pvd.size() == 2);
+    const std::vector<crushbox::PvdEntry> top = crushbox::read_pvd(out + "/frames.pvd");
+    REQUIRE(top.size() == 2);
+    CHECK(read_text(out + "/frames/frames.pvd").find("file=\"0001.vtp\"") != std::string::npos);
+    CHECK(read_text(out + "/frames.pvd").find("file=\"frames/0001.vtp\"") != std::string::npos);
     for (int i = 0; i < 2; ++i) {
         CHECK(pvd[i].index == i);
+        CHECK(top[i].index == i);
+        CHECK(top[i].time_s == pvd[i].time_s);
         char name[32];
         std::snprintf(name, sizeof name, "/frames/%04d.vtp", i);
         CHECK(pvd[i].time_s == crushbox::read_vtp(out + name).time_s);
     }
     CHECK(pvd[1].time_s > pvd[0].time_s);
-    CHECK(read_text(out + "/frames.pvd").find("<VTKFile type=\"Collection\"") != std::string::npos);
+    CHECK(read_text(out + "/frames/frames.pvd").find("<VTKFile type=\"Collection\"") != std::string::npos);
 }
 
-TEST_CASE("frames: output.frames_every adds a frame every so much advance, each in frames.pvd, none twice")
+TEST_CASE("frames: output.frames_every adds a frame every so much advance, each in frames/frames.pvd, none twice")
 {
     // tiny_drive's pile advances 2.2 cm (1e-5 m a step) from 2 mm above the ground to 2 cm deep: a frame
     // every 0.5 cm of advance is 4 (depths 0.3, 0.8, 1.3, 1.8 cm), the frames_at depth 1 cm one more,
     // and the end (2 cm) the last
     const std::string out = run_tiny("frames_every", "--set output.vtk=true --set output.frames_at=[0.01] --set output.frames_every=0.005");
-    const std::vector<crushbox::PvdEntry> pvd = crushbox::read_pvd(out + "/frames.pvd");
+    const std::vector<crushbox::PvdEntry> pvd = crushbox::read_pvd(out + "/frames/frames.pvd");
     REQUIRE(pvd.size() == 6);
     CHECK_FALSE(fs::exists(out + "/frames/0006.vtp"));
     std::vector<double> depth;

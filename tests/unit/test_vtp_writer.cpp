@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -189,17 +190,25 @@ TEST_CASE("vtp: a file that is not a crushbox frame is refused with its name")
 
 TEST_CASE("frames.pvd: a frame saved again after a resume replaces those from its index on")
 {
-    const std::string path = (std::filesystem::temp_directory_path() / "crushbox_test_frames.pvd").string();
-    std::filesystem::remove(path);
-    crushbox::add_to_pvd(path, 0, 0.5);
-    crushbox::add_to_pvd(path, 1, 0.75);
-    crushbox::add_to_pvd(path, 2, 1.0);
-    crushbox::add_to_pvd(path, 1, 0.7);   // the run resumed from a checkpoint before frame 1
-    const std::vector<crushbox::PvdEntry> e = crushbox::read_pvd(path);
-    REQUIRE(e.size() == 2);
-    CHECK(e[0].index == 0);
-    CHECK(e[0].time_s == 0.5);
-    CHECK(e[1].index == 1);
-    CHECK(e[1].time_s == 0.7);
-    std::filesystem::remove(path);
+    // frames/frames.pvd names its frames from frames/, the run's frames.pvd from the run's folder
+    for (const std::string folder : {"", "frames/"}) {
+        CAPTURE(folder);
+        const std::string path = (std::filesystem::temp_directory_path() / "crushbox_test_frames.pvd").string();
+        std::filesystem::remove(path);
+        crushbox::add_to_pvd(path, 0, 0.5, folder);
+        crushbox::add_to_pvd(path, 1, 0.75, folder);
+        crushbox::add_to_pvd(path, 2, 1.0, folder);
+        crushbox::add_to_pvd(path, 1, 0.7, folder);   // the run resumed from a checkpoint before frame 1
+        const std::vector<crushbox::PvdEntry> e = crushbox::read_pvd(path);
+        REQUIRE(e.size() == 2);
+        CHECK(e[0].index == 0);
+        CHECK(e[0].time_s == 0.5);
+        CHECK(e[1].index == 1);
+        CHECK(e[1].time_s == 0.7);
+        std::ifstream in(path);
+        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        CHECK(text.find("file=\"" + folder + "0001.vtp\"") != std::string::npos);
+        CHECK(text.find("file=\"" + folder + "0002.vtp\"") == std::string::npos);
+        std::filesystem::remove(path);
+    }
 }
