@@ -188,8 +188,10 @@ void check_pile(const Scenario& s, std::size_t index, std::set<std::string>& ear
                "a fixed solver.time_step");
     else if (p.advance_per_step > 0 && c.where.has(at + "speed"))
         c.fail(at + "speed", "give speed or advance_per_step, not both (advance_per_step moves the pile per step)");
-    // Box2D moves no body more than 2 length units in a step
-    const double move = s.solver.time_step.automatic ? 0.0 : pile_move_per_step(p, s.solver.time_step.seconds);
+    // Box2D moves no body more than 2 length units in a step (the box2d method's world; the soft
+    // method moves its piles itself)
+    const double move = s.solver.time_step.automatic || s.solver.method != Method::box2d
+                            ? 0.0 : pile_move_per_step(p, s.solver.time_step.seconds);
     const std::string move_key = at + (p.advance_per_step > 0 ? "advance_per_step" : "speed");
     if (move > max_move_units * s.solver.length_unit)
         c.fail(move_key, "moves the pile " + format_number(move) + " m a step, which is not allowed (at most " +

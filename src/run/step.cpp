@@ -135,9 +135,10 @@ void advance_step(RunContext& ctx)
         log_escapes(ctx, gone);
         summarize_after_removal(ctx, pile_count);
     }
+    // the step's diagnostics first, so that a step the health check stops counts in summary.yaml
+    record_diagnostics(ctx);
     check_health(ctx.step, ctx.particles, ctx.contacts, ctx.placed, ctx.health);
     if (const EnergyBalance* energy = ctx.engine->energy()) check_energy(ctx.step, *energy, ctx.health);
-    record_diagnostics(ctx);
     ctx.profile.gather_s += seconds_since(t);
 
     // break particles

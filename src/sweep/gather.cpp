@@ -47,6 +47,16 @@ struct Group {
 
 std::string number_or_empty(double v) { return std::isfinite(v) ? format_number(v) : ""; }
 
+// `name` is item N of a list (PREFIX.N, summary.yaml's lists flattened: yaml_summary.hpp) of which
+// the run has item 0, so its list is only shorter
+bool is_list_item_beyond(const std::string& name, const std::map<std::string, double>& figures)
+{
+    const std::size_t dot = name.rfind('.');
+    if (dot == std::string::npos || dot + 1 == name.size()) return false;
+    if (name.find_first_not_of("0123456789", dot + 1) != std::string::npos) return false;
+    return figures.count(name.substr(0, dot) + ".0") > 0;
+}
+
 // 4 significant digits for the Markdown table
 std::string short_number(double v)
 {
@@ -195,6 +205,14 @@ GatherResult gather(const std::string& dir)
         result.finished += r.finished;
         result.failed += !r.finished && !r.exit_status.empty();
         records.push_back(std::move(r));
+    }
+
+    // a list's item beyond a finished run's list (generation_counts.4 of a run whose fragments reached
+    // generation 3) is 0 discs, not a missing figure: counted as 0 in its group's statistics
+    for (RunRecord& r : records) {
+        if (!r.finished) continue;
+        for (const std::string& f : figure_names)
+            if (!r.figures.count(f) && is_list_item_beyond(f, r.figures)) r.figures[f] = 0;
     }
 
     // sweep.csv

@@ -71,6 +71,17 @@ TEST_CASE("command line errors are bad input")
     const Result missing = run_crushbox("run /nonexistent/nothing.yaml");
     CHECK(missing.status == 2);
     CHECK(missing.output.find("/nonexistent/nothing.yaml") != std::string::npos);
+    // a folder is not an empty scenario (all defaults, the paper's whole scene) nor an empty sweep;
+    // a refused run writes nothing
+    const std::string folder = fresh_dir("folder_as_file");
+    fs::create_directories(folder + "/scenario.yaml");
+    for (const std::string command : {"check", "run", "sweep"}) {
+        CAPTURE(command);
+        const Result dir = run_crushbox(command + " " + folder + "/scenario.yaml" + (command == "check" ? "" : " --out " + folder + "/out"));
+        REQUIRE(dir.status == 2);   // check first: a folder read as an empty scenario would run the paper's scene
+        CHECK(dir.output.find(folder + "/scenario.yaml: a folder, not a") != std::string::npos);
+        CHECK_FALSE(fs::exists(folder + "/out"));
+    }
     const Result set = run_crushbox("check " + source("scenarios/quick.yaml") + " --set solver.time_stp=1e-4");
     CHECK(set.status == 2);
     CHECK(set.output.find("did you mean 'time_step'") != std::string::npos);

@@ -43,6 +43,10 @@ TEST_CASE("stops: an unhealthy run writes summary.yaml with stopped, a last fram
     CHECK(summary.find("reason: \"step " + std::to_string(step)) != std::string::npos);
     CHECK(summary.find("overlap") != std::string::npos);
     CHECK(summary.find("final_tip_N") != std::string::npos);   // the pile it stopped in, so far
+    // the deepest overlap seen counts the step that stopped the run: above the limit that stopped it
+    const std::size_t at = summary.find("max_overlap_fraction: ");
+    REQUIRE(at != std::string::npos);
+    CHECK(std::stod(summary.substr(at + 22)) > 0.12);
     // the last frame, at the failure
     CHECK(fs::exists(out + "/frames/0000.vtp"));
     // the checkpoint of the last checkpoint step before the failure

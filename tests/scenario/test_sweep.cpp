@@ -9,6 +9,7 @@
 #include <cmath>
 #include <map>
 #include <regex>
+#include <sstream>
 #include <thread>
 
 #include "cairo/cairo_pictures.hpp"
@@ -139,6 +140,26 @@ TEST_CASE("sweep: 2 seeds x 2 shapes, a bed per seed, gathered against the runs'
     const Result g = run_crushbox("gather " + dir + " --quiet");
     CHECK(g.status == 0);
     CHECK(read_text(dir + "/groups.csv") == before);
+
+    // a list shorter in one run than in another of its group: the items it lacks are 0 (no disc of
+    // that generation), counted in the mean: flat, generation 2 of [100, 7, 3] and [100] is 1.5, n 2
+    {
+        const auto set_generations = [&](const char* folder, const std::string& list) {
+            std::istringstream in(read_text(dir + "/" + folder + "/summary.yaml"));
+            std::string text;
+            for (std::string line; std::getline(in, line);)
+                text += (line.find("generation_counts: ") != std::string::npos ? "    generation_counts: " + list : line) + "\n";
+            write_file(dir + "/" + folder + "/summary.yaml", text);
+        };
+        set_generations(folders[0], "[100, 7, 3]");
+        set_generations(folders[2], "[100]");
+        REQUIRE(run_crushbox("gather " + dir + " --quiet").status == 0);
+        const std::string g = read_text(dir + "/groups.csv");
+        CHECK(g.find("\nflat,generation_counts.2,2,1.5,") != std::string::npos);
+        CHECK(g.find("\nflat,generation_counts.1,2,3.5,") != std::string::npos);
+        const Table swept = read_csv(dir + "/sweep.csv");
+        CHECK(swept.num(2, "generation_counts.2") == 0);   // row 2: folders[2]
+    }
 
     SUBCASE("a second invocation skips the finished runs and reruns only what is missing")
     {

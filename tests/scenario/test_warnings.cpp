@@ -44,6 +44,20 @@ TEST_CASE("warnings: Box2D's iterations and continuous collision under soft chan
     CHECK_FALSE(has(r, "solver.damping: solver.method"));   // soft reads it
 }
 
+TEST_CASE("warnings: solver.length_unit under soft changes nothing, not even which pile speeds are allowed")
+{
+    // 250 m/s at 1e-5 s is 2.5 mm a step: beyond Box2D's 2 length units of 1 mm, a limit of box2d's
+    // world only (tests/bad/37_box2d_pile_move.yaml); a soft scenario is the same with either length_unit
+    const std::string fast = quick + " --set solver.time_step=1e-5 --set piles.0.speed=250";
+    const Result plain = run_crushbox(fast);
+    const Result unit = run_crushbox(fast + " --set solver.length_unit=0.01");
+    CAPTURE(plain.output);
+    CHECK(plain.status == 0);
+    CHECK(unit.status == 0);
+    CHECK(has(unit, "solver.length_unit: solver.method is soft, which ignores this key"));
+    CHECK_FALSE(has(plain, "Box2D's largest move per step"));
+}
+
 TEST_CASE("warnings: the resolved scenario (every key at its default) reads back without one")
 {
     const std::string dir = fresh_dir("warn_resolved");

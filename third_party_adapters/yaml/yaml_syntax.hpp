@@ -4,6 +4,7 @@
 // only as "illegal block entry" or the like) the line of that tab.
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -31,6 +32,9 @@ inline int tab_indented_line(const std::string& text, int error_line)
 // parses `path` (`what` names the file's kind in the message: "scenario", "sweep"); throws InputError
 inline YAML::Node load_yaml_file(const std::string& path, const std::string& what)
 {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw InputError(Problem{path, 0, 0, "", "a folder, not a " + what + " file (a YAML file is needed)"});
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(Problem{path, 0, 0, "", "cannot read the " + what + " file (does it exist?)"});
     std::ostringstream buffer;
