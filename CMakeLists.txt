@@ -92,7 +92,8 @@ add_executable(crushbox_scenario_tests ${SCENARIO_TESTS})
 target_link_libraries(crushbox_scenario_tests PRIVATE crushbox_sweep doctest::doctest)
 target_compile_definitions(crushbox_scenario_tests PRIVATE
   CRUSHBOX_BIN="$<TARGET_FILE:crushbox>"
-  CRUSHBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  CRUSHBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  CRUSHBOX_TEST_DIR="${CMAKE_BINARY_DIR}/test_runs")
 add_dependencies(crushbox_scenario_tests crushbox)
 doctest_discover_tests(crushbox_scenario_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} PROPERTIES ${ONE_CASE_PROPERTIES})
 # the layers' order on every #include (tests/check_layers.cmake); a test name with spaces

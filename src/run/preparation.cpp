@@ -187,6 +187,9 @@ public:
             add_to_balance(ctx_, st_);
         }
         maybe_write_row(ctx_, csv_, st_, true);
+        // the time since the wall let go of the bed (0 while it carries some) against settle.max_time
+        show_progress(ctx_, "t", "s", "%.2f", st_.rest_from_s < 0 ? 0.0 : ctx_.time_s - st_.rest_from_s,
+                      ctx_.scenario.preparation.settle.max_time);
     }
     bool finished() const override { return (st_.rest_from_s >= 0 && at_rest(ctx_, st_)) || !more(); }
 };

@@ -42,10 +42,11 @@ inline Result run_crushbox(const std::string& args, const std::string& env = "")
 
 inline std::string source(const std::string& relative) { return std::string(CRUSHBOX_SOURCE_DIR) + "/" + relative; }
 
-// a fresh, empty folder for one test's output
+// a fresh, empty folder for one test's output, in the build folder (build/test_runs/), so that two
+// builds' suites running at once (a checkout's and a clone's, or the sanitizer build's) never share one
 inline std::string fresh_dir(const std::string& name)
 {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("crushbox_test_" + name);
+    const std::filesystem::path dir = std::filesystem::path(CRUSHBOX_TEST_DIR) / ("crushbox_test_" + name);
     std::filesystem::remove_all(dir);
     return dir.string();
 }

@@ -29,12 +29,17 @@ TEST_CASE("progress: without a terminal, plain lines that name each stage's quan
     REQUIRE(r.status == 0);
     CHECK(r.output.find('\r') == std::string::npos);   // no line redrawn in place
 
-    // tiny_drive.yaml: settle for at most 0.3 s, compact, then pile p 0.02 m down
+    // tiny_drive.yaml: settle for at most 0.3 s, compact, unload, then pile p 0.02 m down
     const auto settle = lines_starting(r.output, "crushbox: settle t ");
     const auto compact = lines_starting(r.output, "crushbox: compact force ");
+    const auto unload = lines_starting(r.output, "crushbox: unload t ");
     const auto drive = lines_starting(r.output, "crushbox: drive p depth ");
     REQUIRE(!settle.empty());
     REQUIRE(!compact.empty());
+    // unload: the time since the top wall let go of the bed, against settle.max_time
+    REQUIRE(!unload.empty());
+    CHECK(unload.front().rfind("crushbox: unload t 0.00 / 0.30 s  particles 200", 0) == 0);
+    CHECK(unload.size() <= 11);
     REQUIRE(!drive.empty());
     CHECK(settle.front().rfind("crushbox: settle t 0.00 / 0.30 s  particles 200", 0) == 0);
     CHECK(std::regex_search(compact.front(), std::regex(R"(^crushbox: compact force [0-9.e+]+ / [0-9.e+]+ N  particles)")));

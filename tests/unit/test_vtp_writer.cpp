@@ -193,8 +193,8 @@ TEST_CASE("frames.pvd: a frame saved again after a resume replaces those from it
     // frames/frames.pvd names its frames from frames/, the run's frames.pvd from the run's folder
     for (const std::string folder : {"", "frames/"}) {
         CAPTURE(folder);
-        const std::string path = (std::filesystem::temp_directory_path() / "crushbox_test_frames.pvd").string();
-        std::filesystem::remove(path);
+        const test_support::TempDir dir;
+        const std::string path = dir.file("frames.pvd");
         crushbox::add_to_pvd(path, 0, 0.5, folder);
         crushbox::add_to_pvd(path, 1, 0.75, folder);
         crushbox::add_to_pvd(path, 2, 1.0, folder);
@@ -209,6 +209,5 @@ TEST_CASE("frames.pvd: a frame saved again after a resume replaces those from it
         const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
         CHECK(text.find("file=\"" + folder + "0001.vtp\"") != std::string::npos);
         CHECK(text.find("file=\"" + folder + "0002.vtp\"") == std::string::npos);
-        std::filesystem::remove(path);
     }
 }
