@@ -76,7 +76,7 @@ void open_out_dir(const std::string& dir)
 // what a fresh run replaces: the files of an earlier run in the same folder
 void clear_earlier_run(const std::string& dir)
 {
-    for (const char* name : {"frames", "charts", "state", "summary.yaml", "particles_final.csv", "final.bed", "movie.mp4", "drive.mp4"})
+    for (const char* name : {"frames", "charts", "state", "summary.yaml", "particles_final.csv", "final.bed", "frames.pvd", "movie.mp4", "drive.mp4"})
         fs::remove_all(fs::path(dir) / name);
 }
 
