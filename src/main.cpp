@@ -186,10 +186,9 @@ std::string command_line(int argc, char** argv)
 }
 
 // read, apply --set, validate (then, when valid, the sample against the container and the piles):
-// prints the warnings unless quiet, throws InputError with every problem
-Scenario load_checked(const Arguments& a)
+// prints the warnings unless quiet, throws InputError with every problem; `where` is where each key was written
+Scenario load_checked(const Arguments& a, SourceMap& where)
 {
-    SourceMap where;
     std::vector<Problem> problems;
     Scenario scenario = load_scenario(a.file, a.sets, where, problems);
     add_new_keys(problems, check_scenario(scenario, where));
@@ -208,12 +207,14 @@ int dispatch(const Arguments& a, int argc, char** argv)
         return exit_done;
     }
     if (a.command == "check") {
-        const Scenario s = load_checked(a);
+        SourceMap where;
+        const Scenario s = load_checked(a, where);
         std::fputs((scenario_to_yaml(s) + polygon_face_report(s)).c_str(), stdout);
         return exit_done;
     }
     if (a.command == "run") {
-        const Scenario s = load_checked(a);
+        SourceMap where;
+        const Scenario s = load_checked(a, where);
         RunOptions o;
         o.out_dir = a.out.empty() ? default_out_dir(s) : a.out;
         o.resolved_yaml = scenario_to_yaml(s);
@@ -223,6 +224,9 @@ int dispatch(const Arguments& a, int argc, char** argv)
         o.quiet = a.quiet;
         o.resume = a.resume;
         if (!a.quiet) o.notice = [](const std::string& text) { std::fprintf(stderr, "crushbox: %s\n", text.c_str()); };
+        o.warn = [&where](const std::string& key_path, const std::string& text) {
+            std::fprintf(stderr, "%s\n", format_warning(where.at(key_path, text)).c_str());
+        };
         install_stop_handlers();
         run_scenario(s, o);
         if (!a.quiet) std::fprintf(stderr, "crushbox: done: %s\n", o.out_dir.c_str());

@@ -45,7 +45,8 @@ struct Checker {
 
 void check_solver(const SolverSettings& s, Checker& c)
 {
-    if (!s.time_step.automatic) c.positive("solver.time_step", s.time_step.seconds);
+    if (!s.time_step.automatic && !(s.time_step.seconds > 0))
+        c.fail("solver.time_step", format_number(s.time_step.seconds) + " is not allowed (a number of seconds > 0, or auto)");
     c.in_range("solver.safety", s.safety, 1e-6, 1.0, "a number in (0, 1]");
     c.at_least("solver.velocity_iterations", s.velocity_iterations, 1);
     c.at_least("solver.position_iterations", s.position_iterations, 0);

@@ -14,6 +14,16 @@ struct SourceMap {
 
     bool has(const std::string& path) const { return marks.count(path) || overrides.count(path); }
 
+    // the "--set KEY=VALUE" that wrote `path` or a parent of it (a --set whose value is a mapping or
+    // a list wrote every key inside it); nullptr when the file did
+    const std::string* set_by(const std::string& path) const
+    {
+        for (std::string p = path;; p = p.substr(0, p.rfind('.'))) {
+            if (auto o = overrides.find(p); o != overrides.end()) return &o->second;
+            if (p.find('.') == std::string::npos) return nullptr;
+        }
+    }
+
     // A problem located at `path`, or at its nearest written parent.
     Problem at(const std::string& path, const std::string& message) const
     {

@@ -21,6 +21,13 @@ std::string format_problem(const Problem& p);
 // "crushbox: warning: FILE:LINE:COLUMN: KEY.PATH: what is probably not meant"
 std::string format_warning(const Problem& p);
 
+// A value of the wrong kind, in the form of every message: "'fast' is not allowed (a number > 0,
+// or auto)", "a mapping is not allowed (a list)"; `found` as the readers describe a node.
+inline std::string not_allowed(const std::string& found, const std::string& allowed)
+{
+    return found + " is not allowed (" + allowed + ")";
+}
+
 // Appends the problems of `later` whose key has no problem in `problems` yet: a key that could not
 // be read keeps its default, and a check of that default would only add a made-up second error.
 void add_new_keys(std::vector<Problem>& problems, const std::vector<Problem>& later);

@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "model/input_error.hpp"
+
 extern char** environ;
 
 namespace crushbox {
@@ -86,12 +88,12 @@ int make_movie(const std::string& dir)
     const fs::path root(dir);
     const std::vector<int> numbers = picture_numbers(root / "frames");
     if (numbers.empty())
-        throw std::runtime_error(dir + ": no frames/NNNN.png to make a movie of (a run with output.images true saves "
-                                       "them at output.frames_at and every output.frames_every of drive)");
+        throw InputError(Problem{dir, 0, 0, "", "no frames/NNNN.png to make a movie of (a run with output.images true saves "
+                                                "them at output.frames_at and every output.frames_every of drive)"});
     for (std::size_t i = 0; i < numbers.size(); ++i)
         if (numbers[i] != int(i))
-            throw std::runtime_error(dir + ": frames/" + std::to_string(i) + " is missing (the pictures must be numbered 0 to " +
-                                     std::to_string(numbers.size() - 1) + ")");
+            throw InputError(Problem{dir, 0, 0, "", "frames/" + std::to_string(i) + " is missing (the pictures must be numbered 0 to " +
+                                                    std::to_string(numbers.size() - 1) + ")"});
     const std::string ffmpeg = on_path("ffmpeg");
     if (ffmpeg.empty())
         throw std::runtime_error("render --movie needs ffmpeg, which is not installed (Debian: sudo apt-get install ffmpeg; "

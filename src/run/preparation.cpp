@@ -70,18 +70,20 @@ bool at_rest(const RunContext& ctx, const PreparationState& st)
     return within(st.balance) && within(st.balance_before) && max_speed(ctx.particles) < s.speed_tolerance;
 }
 
-// a stage that ran out of time before the bed was at rest: a warning with the balance and the speed
+// a stage that ran out of time before the bed was at rest: a warning on preparation.settle.max_time
+// with the balance and the speed
 void warn_unsettled(const RunContext& ctx, const PreparationState& st, const char* stage, const char* limit)
 {
-    if (ctx.quiet) return;
     const SettleSettings& s = ctx.scenario.preparation.settle;
     char balance[32] = "(not yet measured)";
     if (st.balance >= 0) std::snprintf(balance, sizeof balance, "%.3g %%", 100 * st.balance);
-    std::fprintf(stderr,
-                 "crushbox: warning: %s ended on %s before the bed was at rest: the container carries %s of the discs' "
-                 "weight (preparation.settle.balance_tolerance %.3g %%), the fastest disc moves at %.3g m/s "
-                 "(speed_tolerance %.3g m/s); summary.yaml lists the stage under unsettled_stages\n",
-                 stage, limit, balance, 100 * s.balance_tolerance, max_speed(ctx.particles), s.speed_tolerance);
+    char text[512];
+    std::snprintf(text, sizeof text,
+                  "%s ended on %s before the bed was at rest: the container carries %s of the discs' weight "
+                  "(preparation.settle.balance_tolerance %.3g %%), the fastest disc moves at %.3g m/s (speed_tolerance "
+                  "%.3g m/s); summary.yaml lists the stage under unsettled_stages",
+                  stage, limit, balance, 100 * s.balance_tolerance, max_speed(ctx.particles), s.speed_tolerance);
+    ctx.warn("preparation.settle.max_time", text);
 }
 
 // one preparation.csv row every row_interval_s of simulated time
@@ -92,13 +94,16 @@ void maybe_write_row(RunContext& ctx, CsvWriter& csv, PreparationState& st, bool
     write_row(ctx, csv, top_wall, st.balance);
 }
 
-// the progress line: the stage's quantity (name, unit, printf format) against its target
-void show_progress(RunContext& ctx, const char* quantity, const char* unit, const char* format, double done, double target)
+// the progress line: the stage's quantity (name, unit, printf format) against its target; `left_s`
+// the wall time left at most (a stage that ends on a time limit or sooner), < 0 unknown
+void show_progress(RunContext& ctx, const char* quantity, const char* unit, const char* format, double done, double target,
+                   double left_s = -1)
 {
     const double wall = ctx.wall_s();
-    ctx.progress.show(ProgressInfo{ctx.stage, quantity, unit, format, done, target, ctx.particles.size(), ctx.crushes,
-                                   ctx.step / std::max(wall, 1e-9), wall, -1},
-                      wall);
+    ProgressInfo info{ctx.stage, quantity, unit, format, done, target, ctx.particles.size(), ctx.crushes,
+                      ctx.step / std::max(wall, 1e-9), wall, left_s};
+    info.left_is_bound = left_s >= 0;
+    ctx.progress.show(info, wall);
 }
 
 void start_settle(RunContext& ctx, PreparationState& st)
@@ -119,9 +124,15 @@ class PreparationStage : public Stage {
 protected:
     PreparationStage(RunContext& ctx, CsvWriter& csv, PreparationState& st, StageKind kind)
         : ctx_(ctx), csv_(csv), st_(st), kind_(kind), compact_(ctx.scenario.preparation.compact),
-          dt_(ctx.engine->settings().time_step)
+          dt_(ctx.engine->settings().time_step), sim_start_s_(ctx.time_s), wall_start_s_(ctx.wall_s())
     {
         ctx.stage = stage_name(kind);
+    }
+    // the wall time `sim_left_s` of simulated time takes at this stage's pace so far (< 0 before a step)
+    double wall_for(double sim_left_s) const
+    {
+        const double sim = ctx_.time_s - sim_start_s_;
+        return sim > 0 ? std::max(sim_left_s, 0.0) * (ctx_.wall_s() - wall_start_s_) / sim : -1;
     }
     StageKind kind() const override { return kind_; }
     // the top wall's bottom face moved by `dm` (m), the wall told to be there after the step
@@ -137,6 +148,7 @@ protected:
     StageKind kind_;
     const CompactSettings& compact_;
     double dt_;   // s, the step in force (no breakage while preparing, so it stays)
+    double sim_start_s_, wall_start_s_;   // s, simulated and wall time when the stage (or its resume) began
 };
 
 // settle: until the bed is at rest (judged once the highest disc could have landed), or max_time
@@ -149,7 +161,8 @@ public:
         add_to_balance(ctx_, st_);
         maybe_write_row(ctx_, csv_, st_, false);
         const double max_time = ctx_.scenario.preparation.settle.max_time;
-        show_progress(ctx_, "t", "s", "%.2f", ctx_.time_s - (st_.settle_end_s - max_time), max_time);
+        show_progress(ctx_, "t", "s", "%.2f", ctx_.time_s - (st_.settle_end_s - max_time), max_time,
+                      wall_for(st_.settle_end_s - ctx_.time_s));
     }
     bool finished() const override { return (ctx_.time_s >= st_.judge_from_s && at_rest(ctx_, st_)) || !more(); }
 };
@@ -188,8 +201,9 @@ public:
         }
         maybe_write_row(ctx_, csv_, st_, true);
         // the time since the wall let go of the bed (0 while it carries some) against settle.max_time
-        show_progress(ctx_, "t", "s", "%.2f", st_.rest_from_s < 0 ? 0.0 : ctx_.time_s - st_.rest_from_s,
-                      ctx_.scenario.preparation.settle.max_time);
+        const double max_time = ctx_.scenario.preparation.settle.max_time;
+        show_progress(ctx_, "t", "s", "%.2f", st_.rest_from_s < 0 ? 0.0 : ctx_.time_s - st_.rest_from_s, max_time,
+                      st_.rest_from_s < 0 ? -1 : wall_for(st_.rest_from_s + max_time - ctx_.time_s));
     }
     bool finished() const override { return (st_.rest_from_s >= 0 && at_rest(ctx_, st_)) || !more(); }
 };
@@ -243,7 +257,7 @@ void prepare_sample(RunContext& ctx, CsvWriter& csv, PreparationState& st, const
         run_stage(ctx, settle, after_step);
         if (ctx.scenario.preparation.settle.max_time > 0 && !at_rest(ctx, st)) {
             st.settle_unsettled = true;
-            warn_unsettled(ctx, st, "settling", "preparation.settle.max_time");
+            warn_unsettled(ctx, st, "settling", "it");
         }
         write_row(ctx, csv, false, st.balance);   // the bed as settling leaves it
         if (c.enabled && ctx.scenario.sample.source != SampleSource::bed) start_compact(ctx, st);
@@ -261,7 +275,7 @@ void prepare_sample(RunContext& ctx, CsvWriter& csv, PreparationState& st, const
         run_stage(ctx, unload, after_step);
         if (ctx.scenario.preparation.settle.max_time > 0 && !at_rest(ctx, st)) {
             st.unload_unsettled = true;
-            warn_unsettled(ctx, st, "unloading", "preparation.settle.max_time after the top wall let go");
+            warn_unsettled(ctx, st, "unloading", "it after the top wall let go");
         }
         // the last row: the forces the unloaded sample leaves on the walls, as the wall goes
         write_row(ctx, csv, true, st.balance);

@@ -134,6 +134,7 @@ void set_up(RunContext& ctx, const RunOptions& options, const TimeStepChoice& ti
     ctx.out_dir = options.out_dir;
     ctx.progress.enable(options.progress && !options.quiet);
     ctx.quiet = options.quiet;
+    ctx.warn_sink = options.warn;
     ctx.health = health_limits(s, time_step);
     ctx.breakage = breakage_model(s);
     for (const PileSpec& p : s.piles) ctx.outlines.push_back(make_outline(p));

@@ -20,6 +20,9 @@ struct RunOptions {
     bool progress = true;         // the progress line (only shown on a terminal)
     // what the user is told beside the progress line (where a run resumed, a finished run replaced)
     std::function<void(const std::string&)> notice;
+    // a warning found while running, on the scenario key it concerns (KEY.PATH): the caller prints it
+    // located at that key (FILE:LINE:COLUMN, docs/command-line.md); not called when quiet
+    std::function<void(const std::string& key_path, const std::string& text)> warn;
 };
 
 // The output folder a scenario writes to when --out is not given.

@@ -2,6 +2,7 @@
 // The state of one run that the stages (prepare -> drive piles -> record) pass along:
 // the constant scenario, the changing particles and engine, and the open output files.
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -70,6 +71,7 @@ struct RunContext {
     BreakageModel breakage;
     bool breakage_on = false;                 // off while preparing the sample
     bool quiet = false;                       // no warnings on stderr (--quiet)
+    std::function<void(const std::string&, const std::string&)> warn_sink;   // RunOptions::warn
     HealthLimits health;
     std::vector<PileOutline> outlines;        // per pile, pile frame
     std::vector<PlacedPile> placed;           // piles in the world so far
@@ -94,6 +96,8 @@ struct RunContext {
     std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 
     explicit RunContext(const Scenario& s) : scenario(s) {}
+    // a warning on the scenario key `key_path` (nothing when quiet)
+    void warn(const std::string& key_path, const std::string& text) const;
     double wall_s() const
     {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

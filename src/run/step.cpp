@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "model/constants.hpp"
 #include "model/number_format.hpp"
@@ -41,14 +42,12 @@ void log_escapes(RunContext& ctx, const std::vector<Escape>& gone)
     for (const Escape& e : gone) {
         ctx.escaped += 1;
         ctx.escaped_kg += e.mass_kg;
-        if (ctx.quiet) continue;
         const Disc& d = e.disc;
-        std::fprintf(stderr,
-                     "crushbox: warning: step %lld: disc %lld (radius %s m, generation %d) went over the top of a side "
-                     "wall (centre at %s, %s m, moving at %s, %s m/s) and was removed (summary.yaml escaped_discs; "
-                     "docs/health.md)\n",
-                     ctx.step, (long long)d.id, format_number(d.radius).c_str(), d.generation, format_number(d.x).c_str(),
-                     format_number(d.y).c_str(), format_number(d.vx).c_str(), format_number(d.vy).c_str());
+        ctx.warn("container.height",
+                 "step " + std::to_string(ctx.step) + ": disc " + std::to_string(d.id) + " (radius " + format_number(d.radius) +
+                     " m, generation " + std::to_string(d.generation) + ") went over the top of a side wall (centre at " +
+                     format_number(d.x) + ", " + format_number(d.y) + " m, moving at " + format_number(d.vx) + ", " +
+                     format_number(d.vy) + " m/s) and was removed (summary.yaml escaped_discs; docs/health.md)");
     }
 }
 
@@ -86,6 +85,13 @@ void summarize_after_removal(RunContext& ctx, int pile_count)
 }
 
 } // namespace
+
+void RunContext::warn(const std::string& key_path, const std::string& text) const
+{
+    if (quiet) return;
+    if (warn_sink) warn_sink(key_path, text);
+    else std::fprintf(stderr, "crushbox: warning: %s: %s\n", key_path.c_str(), text.c_str());
+}
 
 void RunDiagnostics::add_step(double walls_down_N, double weight_N, double piles_N)
 {

@@ -1,3 +1,3 @@
-# expect 2: piles.0: expected a mapping of keys
+# expect 2: piles.0: 'flat' is not allowed (a mapping of keys)
 piles:
   - flat

@@ -142,13 +142,26 @@ TEST_CASE("--set problems name the --set option, once, with the items that exist
     // an unreadable value keeps the default, and the default's own check says nothing more
     const Result abc = run_crushbox(check + " --set piles.0.depth=abc --set container.height=0.3");
     CHECK(abc.status == 2);
-    CHECK(abc.output.find("piles.0.depth: expected a finite number, found 'abc'") != std::string::npos);
+    CHECK(abc.output.find("piles.0.depth: 'abc' is not allowed (a finite number)") != std::string::npos);
     CHECK(abc.output.find("crushbox: error:") == abc.output.rfind("crushbox: error:"));   // one error only
 
     // a misspelt section that the --set made: the --set is named, not the file without a line
     const Result section = run_crushbox(check + " --set pile.0.depth=0.01");
     CHECK(section.status == 2);
     CHECK(section.output.find("crushbox: error: --set pile.0.depth=0.01: pile: unknown key (did you mean 'piles'?)") !=
+          std::string::npos);
+
+    // inside a --set whose value is a mapping: each problem names that --set, not a line of the file
+    // (the marks of the value's nodes are in the --set's text)
+    const Result map = run_crushbox(check + " --set 'container={widht: 0.4, height: abc}'");
+    CHECK(map.status == 2);
+    CHECK(map.output.find("crushbox: error: --set container={widht: 0.4, height: abc}: container.height: 'abc' is not allowed "
+                          "(a finite number)") != std::string::npos);
+    CHECK(map.output.find("crushbox: error: --set container={widht: 0.4, height: abc}: container.widht: unknown key") !=
+          std::string::npos);
+    CHECK(map.output.find("quick.yaml:") == std::string::npos);
+    const Result twice = run_crushbox(check + " --set 'container={width: 0.4, width: 0.5}'");
+    CHECK(twice.output.find("crushbox: error: --set container={width: 0.4, width: 0.5}: container.width: written twice") !=
           std::string::npos);
 
     // swapped letters and a key's beginning are near misses too (in --set as in the file)

@@ -37,7 +37,10 @@ TEST_CASE("escapes: a fragment thrown over a side wall is removed and counted, a
         const Result r = run_crushbox("run " + scenario + " --out " + dir + "/run --set solver.method=" + method);
         INFO(r.output);
         REQUIRE(r.status == 0);
-        CHECK(r.output.find("warning: step") != std::string::npos);
+        // located at the key whose wall the disc went over (docs/command-line.md's warning format):
+        // container.height, written on line 7 of the scenario
+        CHECK(r.output.find("crushbox: warning: " + scenario + ":7:") != std::string::npos);
+        CHECK(r.output.find(": container.height: step ") != std::string::npos);
         CHECK(r.output.find(": disc 1 (radius 0.001 m, generation 1) went over the top of a side wall") != std::string::npos);
         const std::string summary = read_text(dir + "/run/summary.yaml");
         CHECK(number_after(summary, "escaped_discs: ") == 1);

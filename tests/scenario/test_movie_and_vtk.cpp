@@ -96,7 +96,7 @@ TEST_CASE("movie: no pictures to join is an error that says how to get them, and
     if (installed("/usr/bin/ffprobe")) CHECK(run_crushbox("render " + out + " --movie --quiet").status == 0);
     fs::remove_all(out + "/frames");
     const Result none = run_crushbox("render " + out + " --movie");
-    CHECK(none.status == 1);
+    CHECK(none.status == 2);   // the folder lacks what --movie needs: bad input (docs/command-line.md)
     CHECK(none.output.find("no frames/NNNN.png to make a movie of") != std::string::npos);
     CHECK(run_crushbox("run " + source("tests/scenario/files/tiny_drive.yaml") + " --movie").status == 2);
 }

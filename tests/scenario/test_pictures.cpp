@@ -68,6 +68,17 @@ TEST_CASE("pictures: a small run draws its frames and charts, and render redraws
     check_all(out, 2);
 
     CHECK(run_crushbox("render " + out + "/nothing_here").status == 2);
+
+    // a damaged series.csv is bad input (exit 2), named with its line, not a crash (exit 1)
+    const std::string series = read_text(out + "/series.csv");
+    write_file(out + "/series.csv", series.substr(0, series.find('\n') + 1) + "1,2,x\n");
+    const Result damaged = run_crushbox("render " + out);
+    CHECK(damaged.status == 2);
+    CHECK(damaged.output.find("crushbox: error: " + out + "/series.csv:2:1: 3 cells, the header has ") != std::string::npos);
+    write_file(out + "/series.csv", "step,pile\n");
+    const Result renamed = run_crushbox("render " + out);
+    CHECK(renamed.status == 2);
+    CHECK(renamed.output.find("series.csv:1:1: no column 'depth_m' in the header") != std::string::npos);
 }
 
 TEST_CASE("frames: one frame per frames_at depth passed, and the end when it is not one of them")

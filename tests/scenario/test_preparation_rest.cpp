@@ -56,10 +56,12 @@ TEST_CASE("preparation: settling at the default tolerances ends with the floor c
 TEST_CASE("preparation: settling cut short by max_time warns with the balance and the speed and is recorded unsettled")
 {
     const Settled s = settle("rest_short", "soft_settle.yaml", "--set preparation.settle.max_time=0.2", 0.002);
-    CHECK(s.output.find("crushbox: warning: settling ended on preparation.settle.max_time before the bed was at rest") !=
-          std::string::npos);
-    CHECK(s.output.find("% of the discs' weight") != std::string::npos);
-    CHECK(s.output.find("the fastest disc moves at") != std::string::npos);
+    // located at the key that set the limit, here the --set that wrote it (docs/command-line.md)
+    CHECK(s.output.find("crushbox: warning: --set preparation.settle.max_time=0.2: preparation.settle.max_time: settling "
+                        "ended on it before the bed was at rest") != std::string::npos);
+    // the figures docs/preparation.md quotes for this run
+    CHECK(s.output.find("carries 74.6 % of the discs' weight") != std::string::npos);
+    CHECK(s.output.find("the fastest disc moves at 0.0259 m/s") != std::string::npos);
     CHECK(s.summary.find("unsettled_stages: [settle]") != std::string::npos);
     CHECK(std::abs(s.balance - 1) > 0.005);   // the reason: the floor does not carry the weight yet
 }

@@ -12,6 +12,10 @@ TEST_CASE("progress text: the stage's quantity, its target and unit, then the ru
     CHECK(progress_text(c) == "compact force 18.94 / 8482 N  particles 6500  crushes 2  900 steps/s  40 s elapsed, 12 s left");
     ProgressInfo d{"drive flat", "depth", "m", "%.3f", 0.12, 0.45, 6600, 31, 800, 100, 400};
     CHECK(progress_text(d).rfind("drive flat depth 0.120 / 0.450 m", 0) == 0);
+    // a stage that ends at rest or on its time limit: the time its limit would take is a bound
+    ProgressInfo bound{"settle", "t", "s", "%.2f", 0.5, 3, 600, 0, 21000, 3, 17};
+    bound.left_is_bound = true;
+    CHECK(progress_text(bound) == "settle t 0.50 / 3.00 s  particles 600  crushes 0  21000 steps/s  3 s elapsed, at most 17 s left");
 }
 
 TEST_CASE("time left: steps cost in proportion to the particles, which keep growing as they have")

@@ -99,7 +99,7 @@ TEST_CASE("sweep file: mistakes are reported together, each at its line and colu
     CHECK(p.find("scenario: missing") != std::string::npos);
     CHECK(p.find("s.yaml:4:16: grid.seed.2: '1' is in this list twice") != std::string::npos);
     CHECK(p.find("s.yaml:5:25: grid.piles.0.shape.1: 'a,b' holds a space, comma") != std::string::npos);
-    CHECK(p.find("s.yaml:6:21: grid.solver.time_step: expected a non-empty list") != std::string::npos);
+    CHECK(p.find("s.yaml:6:21: grid.solver.time_step: '1e-4' is not allowed (a non-empty list of values)") != std::string::npos);
     CHECK(p.find("s.yaml:7:12: group_by.0: 'shape' is not a grid key") != std::string::npos);
     CHECK(p.find("s.yaml:8:11: figures.0: 'final_totl_N' is not a summary.yaml figure (did you mean 'final_total_N'?)") !=
           std::string::npos);

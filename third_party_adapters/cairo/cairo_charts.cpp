@@ -9,6 +9,7 @@
 
 #include "cairo/cairo_pictures.hpp"
 #include "cairo/cairo_plot.hpp"
+#include "model/input_error.hpp"
 #include "model/text_join.hpp"
 
 namespace crushbox {
@@ -34,11 +35,11 @@ std::vector<std::string> split(const std::string& line)
 }
 
 // one series per pile, in the order the piles first appear; a last line cut short by a
-// running (or killed) run is left out
+// running (or killed) run is left out. A file that is not a series.csv is bad input (render's, exit 2).
 std::vector<PileSeries> read_series(const std::string& path)
 {
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw std::runtime_error("cannot read " + path);
+    if (!in) throw InputError(Problem{path, 0, 0, "", "cannot read the file"});
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     const bool ends_whole = !text.empty() && text.back() == '\n';
     std::vector<std::string> lines;
@@ -47,13 +48,13 @@ std::vector<PileSeries> read_series(const std::string& path)
         if (!line.empty() && line.back() == '\r') line.pop_back();
         lines.push_back(line);
     }
-    if (lines.empty()) throw std::runtime_error(path + ": empty (expected the series.csv header)");
+    if (lines.empty()) throw InputError(Problem{path, 0, 0, "", "empty (the series.csv header is expected)"});
 
     // column positions by header name
     const std::vector<std::string> header = split(lines[0]);
     auto column = [&](const std::string& name) {
         const auto it = std::find(header.begin(), header.end(), name);
-        if (it == header.end()) throw std::runtime_error(path + ": no column '" + name + "' in the header");
+        if (it == header.end()) throw InputError(Problem{path, 1, 1, "", "no column '" + name + "' in the header (docs/output-files.md)"});
         return static_cast<std::size_t>(it - header.begin());
     };
     const std::size_t pile = column("pile"), depth = column("depth_m"), tip = column("tip_N"),
@@ -68,15 +69,14 @@ std::vector<PileSeries> read_series(const std::string& path)
         const std::vector<std::string> cells = split(lines[i]);
         if (cells.size() != header.size()) {
             if (last && !ends_whole) break;
-            throw std::runtime_error(path + ":" + std::to_string(i + 1) + ": " + std::to_string(cells.size()) +
-                                     " cells, the header has " + std::to_string(header.size()));
+            throw InputError(Problem{path, int(i + 1), 1, "",
+                                     std::to_string(cells.size()) + " cells, the header has " + std::to_string(header.size())});
         }
         auto number = [&](std::size_t c) {
             char* end = nullptr;
             const double v = std::strtod(cells[c].c_str(), &end);
             if (cells[c].empty() || *end != '\0')
-                throw std::runtime_error(path + ":" + std::to_string(i + 1) + ": " + header[c] + " is not a number ('" +
-                                         cells[c] + "')");
+                throw InputError(Problem{path, int(i + 1), 1, "", header[c] + " is not a number ('" + cells[c] + "')"});
             return v;
         };
         const auto [it, is_new] = index_of.try_emplace(cells[pile], series.size());

@@ -118,7 +118,7 @@ public:
         YAML::Node child;
         if (!find(key, path, child)) return;
         if (child.IsNull()) return;
-        if (!child.IsMap()) return ctx_.fail(path, "expected a mapping of keys, found " + describe_node(child));
+        if (!child.IsMap()) return ctx_.fail(path, not_allowed(describe_node(child), "a mapping of keys"));
         Reader sub(child, path, ctx_);
         s.describe(sub);
         sub.finish();
@@ -131,13 +131,13 @@ public:
         if (!find(key, path, child)) return;
         items.clear();
         if (child.IsNull()) return;
-        if (!child.IsSequence()) return ctx_.fail(path, "expected a list, found " + describe_node(child));
+        if (!child.IsSequence()) return ctx_.fail(path, not_allowed(describe_node(child), "a list"));
         for (std::size_t i = 0; i < child.size(); ++i) {
             const std::string item_path = key_path(path, std::to_string(i));
             mark(item_path, child[i]);
             S item;
             if (!child[i].IsMap()) {
-                ctx_.fail(item_path, "expected a mapping of keys, found " + describe_node(child[i]));
+                ctx_.fail(item_path, not_allowed(describe_node(child[i]), "a mapping of keys"));
             } else {
                 Reader sub(child[i], item_path, ctx_);
                 item.describe(sub);
@@ -157,6 +157,11 @@ public:
             const std::string key = it->first.Scalar();
             const YAML::Mark m = it->first.Mark();
             if (auto [seen, fresh] = first_at.emplace(key, m); !fresh && m.line >= 0) {
+                if (const std::string* set = ctx_.where.set_by(key_path(path_, key))) {
+                    ctx_.problems.push_back(Problem{*set, 0, 0, key_path(path_, key),
+                                                    "written twice in the same mapping (only one is read: keep one of them)"});
+                    continue;
+                }
                 ctx_.problems.push_back(Problem{ctx_.where.file, m.line + 1, m.column + 1, key_path(path_, key),
                                                 "written twice in the same mapping (first at line " +
                                                     std::to_string(seen->second.line + 1) + ", column " +
@@ -187,8 +192,11 @@ private:
         return false;
     }
 
+    // where the file wrote `path`; a node a --set wrote has marks in that --set's text, not the file's:
+    // a problem in it names the --set (SourceMap::at)
     void mark(const std::string& path, const YAML::Node& n)
     {
+        if (ctx_.where.set_by(path)) return;
         const YAML::Mark m = n.Mark();
         if (m.line >= 0) ctx_.where.marks[path] = {m.line + 1, m.column + 1};
     }
@@ -197,14 +205,14 @@ private:
     {
         T parsed{};
         if (read_scalar(n, parsed)) value = parsed;
-        else ctx_.fail(path, "expected " + std::string(type_name(value)) + ", found " + describe_node(n));
+        else ctx_.fail(path, not_allowed(describe_node(n), type_name(value)));
     }
 
     // one of the enum's words (model/choice.hpp)
     template <class E> void read_choice(const YAML::Node& n, E& value, const std::string& path)
     {
         std::string word;
-        if (!read_scalar(n, word)) return ctx_.fail(path, "expected a string, found " + describe_node(n));
+        if (!read_scalar(n, word)) return ctx_.fail(path, not_allowed(describe_node(n), "a word"));
         if (!parse_word(word, value)) ctx_.fail(path, "'" + word + "' is not allowed (one of: " + spaced(choice_list<E>()) + ")");
     }
 
@@ -215,13 +223,13 @@ private:
             return;
         }
         double seconds = 0;
-        if (!read_scalar(n, seconds)) return ctx_.fail(path, "expected a number of seconds > 0 (or auto), found " + describe_node(n));
+        if (!read_scalar(n, seconds)) return ctx_.fail(path, not_allowed(describe_node(n), "a number of seconds > 0, or auto"));
         value = TimeStep{false, seconds};
     }
 
     template <class T> void read_value(const YAML::Node& n, std::vector<T>& value, const std::string& path)
     {
-        if (!n.IsSequence()) return ctx_.fail(path, "expected a list, found " + describe_node(n));
+        if (!n.IsSequence()) return ctx_.fail(path, not_allowed(describe_node(n), "a list"));
         std::vector<T> parsed(n.size());
         for (std::size_t i = 0; i < n.size(); ++i) {
             const std::size_t before = ctx_.problems.size();
@@ -237,7 +245,7 @@ private:
         bool ok = n.IsSequence() && n.size() == N;
         for (std::size_t i = 0; ok && i < N; ++i) ok = read_scalar(n[i], parsed[i]);
         if (ok) value = parsed;
-        else ctx_.fail(path, "expected a list of " + std::to_string(N) + " finite numbers, found " + describe_node(n));
+        else ctx_.fail(path, not_allowed(describe_node(n), "a list of " + std::to_string(N) + " finite numbers"));
     }
 
     static std::string spaced(const char* allowed)

@@ -76,7 +76,7 @@ public:
     bool text(const YAML::Node& n, const std::string& key_path, std::string& out)
     {
         if (!n.IsScalar() || n.Scalar().empty()) {
-            fail(n, key_path, "expected a text, found " + describe(n));
+            fail(n, key_path, not_allowed(describe(n), "a text"));
             return false;
         }
         out = n.Scalar();
@@ -89,7 +89,7 @@ public:
     {
         std::vector<std::string> out;
         if (!n.IsSequence()) {
-            fail(n, key_path, "expected a list, found " + describe(n));
+            fail(n, key_path, not_allowed(describe(n), "a list"));
             return out;
         }
         for (std::size_t i = 0; i < n.size(); ++i) {
@@ -106,7 +106,7 @@ public:
 
     void grid(const YAML::Node& n, SweepSpec& spec)
     {
-        if (!n.IsMap() || n.size() == 0) return fail(n, "grid", "expected a mapping of scenario keys to lists of values, found " + describe(n));
+        if (!n.IsMap() || n.size() == 0) return fail(n, "grid", not_allowed(describe(n), "a mapping of scenario keys to lists of values"));
         for (auto it = n.begin(); it != n.end(); ++it) {
             const std::string key = it->first.Scalar();
             const std::string key_path = "grid." + key;
@@ -121,14 +121,14 @@ public:
             }
             const YAML::Node values = it->second;
             if (!values.IsSequence() || values.size() == 0) {
-                fail(values.IsNull() ? it->first : values, key_path, "expected a non-empty list of values, found " + describe(values));
+                fail(values.IsNull() ? it->first : values, key_path, not_allowed(describe(values), "a non-empty list of values"));
                 continue;
             }
             GridAxis axis{key, {}};
             for (std::size_t i = 0; i < values.size(); ++i) {
                 const std::string item_path = key_path + "." + std::to_string(i);
                 if (!values[i].IsScalar() || values[i].Scalar().empty()) {
-                    fail(values[i], item_path, "expected a plain value (a number, a word, true or false), found " + describe(values[i]));
+                    fail(values[i], item_path, not_allowed(describe(values[i]), "a plain value: a number, a word, true or false"));
                     continue;
                 }
                 const std::string v = values[i].Scalar();
@@ -179,7 +179,7 @@ public:
             const YAML::Node bed = top["bed"];
             spec.has_bed = true;
             if (!bed.IsMap()) {
-                fail(bed, "bed", "expected a mapping {scenario: ..., per: [...]}, found " + describe(bed));
+                fail(bed, "bed", not_allowed(describe(bed), "a mapping {scenario: ..., per: [...]}"));
             } else {
                 auto b = keys(bed, "bed", {"scenario", "per"});
                 if (!b.count("scenario")) fail(bed, "bed.scenario", "missing: the scenario that prepares and saves the bed");
