@@ -1,8 +1,11 @@
 // The command line of docs/command-line.md: run, check, render, sweep, gather, --help, --version; exit statuses 0/1/2/3.
 #include <cstdio>
+#include <cstdlib>
 #ifdef __GLIBC__
 #include <malloc.h>
 #endif
+#include <unistd.h>
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -271,6 +274,20 @@ void keep_freed_memory()
 #endif
 }
 
+// The soft method's threads (solver.threads) wait for each other at every step. libgomp's default
+// is to spin for a while first, which is fastest on idle cores but stalls a step for a whole time
+// slice whenever another program has a core: the quick scenario on 2 threads (every step threaded)
+// beside one busy core did not finish preparing in 15 min with the default, and took 58 s waiting
+// passively (20 s on one thread; docs/performance.md). libgomp reads OMP_WAIT_POLICY as it loads,
+// before main, so a run started without it starts itself again with it set to passive; a user's
+// own OMP_WAIT_POLICY (active on cores of its own) is kept.
+void wait_passively(char** argv)
+{
+    if (std::getenv("OMP_WAIT_POLICY")) return;
+    if (setenv("OMP_WAIT_POLICY", "passive", 1) != 0) return;
+    execv("/proc/self/exe", argv);   // returns only when it fails: the run goes on with libgomp's default
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -278,6 +295,7 @@ int main(int argc, char** argv)
     keep_freed_memory();
     Arguments a;
     if (const int status = parse(argc, argv, a); status >= 0) return status;
+    if (a.command == "run" && !a.help) wait_passively(argv);
     if (a.version) return std::printf("crushbox %s\n", CRUSHBOX_VERSION), exit_done;
     if (a.command.empty()) {
         if (a.help) return std::fputs(usage, stdout), exit_done;
