@@ -124,7 +124,7 @@ LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& op
         const int done = outcome.succeeded + outcome.skipped;
         const int failed = outcome.failed + outcome.not_started;
         const int left = int(jobs.size()) - done - failed;
-        std::string text = "sweep " + options.name + ": " + std::to_string(done) + "/" + std::to_string(jobs.size()) +
+        std::string text = "crushbox: sweep " + options.name + ": " + std::to_string(done) + "/" + std::to_string(jobs.size()) +
                            " runs done, " + std::to_string(running) + " running, " + std::to_string(failed) + " failed, " +
                            format_duration(elapsed) + " elapsed";
         if (ended_now > 0 && left > 0)

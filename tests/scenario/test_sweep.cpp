@@ -188,6 +188,8 @@ TEST_CASE("sweep: a run with bad values fails with exit 2, is reported with its 
     CHECK(r.status == 1);
     CHECK(r.output.find("run failed (exit 2, bad input): " + dir + "/out/piles.0.width=0.5") != std::string::npos);
     CHECK(r.output.find("wider than the container") != std::string::npos);
+    // the progress line at the sweep's start, in the form of every line the program prints (docs/sweeps.md)
+    CHECK(r.output.find("crushbox: sweep widths: 0/3 runs done, ") != std::string::npos);
     CHECK(fs::exists(dir + "/out/piles.0.width=0.016/summary.yaml"));
     CHECK(fs::exists(dir + "/out/piles.0.width=0.012/summary.yaml"));
     const Table sweep = read_csv(dir + "/out/sweep.csv");
