@@ -105,14 +105,26 @@ std::string format_duration(double seconds)
     return buffer;
 }
 
+double sweep_time_left(const KindPace& beds, const KindPace& drives, int workers)
+{
+    double left = 0;
+    for (const KindPace& k : {beds, drives}) {
+        if (k.left == 0) continue;
+        if (k.ended == 0) return -1;
+        left += k.seconds / k.ended * k.left;
+    }
+    return left / std::max(workers, 1);
+}
+
 LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& options)
 {
     std::vector<Slot> slots(jobs.size());
     LocalOutcome outcome;
     const Clock::time_point start = Clock::now();
     const bool terminal = !options.quiet && isatty(fileno(stderr));
-    double run_seconds = 0;   // summed over the runs that ran to an end now, for the time left
-    int ended_now = 0, running = 0;
+    KindPace beds, drives;   // for the time left
+    for (const SweepJob& j : jobs) (j.is_bed ? beds : drives).left++;
+    int running = 0;
     double last_line_s = -1e9;
     bool line_open = false;
 
@@ -123,12 +135,11 @@ LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& op
         last_line_s = elapsed;
         const int done = outcome.succeeded + outcome.skipped;
         const int failed = outcome.failed + outcome.not_started;
-        const int left = int(jobs.size()) - done - failed;
         std::string text = "crushbox: sweep " + options.name + ": " + std::to_string(done) + "/" + std::to_string(jobs.size()) +
                            " runs done, " + std::to_string(running) + " running, " + std::to_string(failed) + " failed, " +
                            format_duration(elapsed) + " elapsed";
-        if (ended_now > 0 && left > 0)
-            text += ", about " + format_duration(run_seconds / ended_now * left / std::max(options.workers, 1)) + " left";
+        if (const double left = sweep_time_left(beds, drives, options.workers); left > 0)
+            text += ", about " + format_duration(left) + " left";
         std::fprintf(stderr, terminal ? "\r\033[K%s" : "%s\n", text.c_str());
         line_open = terminal;
     };
@@ -150,6 +161,7 @@ LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& op
         if (jobs[i].is_bed && run_state(jobs[i].dir) == RunState::finished) {
             slots[i].state = JobState::skipped;
             outcome.skipped++;
+            beds.left--;
         }
 
     while (true) {
@@ -171,6 +183,7 @@ LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& op
                 if (dep >= 0 && (slots[dep].state == JobState::failed || slots[dep].state == JobState::not_started)) {
                     slots[i].state = JobState::not_started;
                     outcome.not_started++;
+                    (jobs[i].is_bed ? beds : drives).left--;
                     report("crushbox: sweep: not started, its bed " + jobs[dep].folder + " failed: " + jobs[i].dir);
                     continue;
                 }
@@ -178,6 +191,7 @@ LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& op
                 if (state == RunState::finished) {
                     slots[i].state = JobState::skipped;
                     outcome.skipped++;
+                    (jobs[i].is_bed ? beds : drives).left--;
                     continue;
                 }
                 slots[i].pid = start_child(jobs[i], state == RunState::resumable, options.program);
@@ -206,8 +220,10 @@ LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& op
         const int status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + (WIFSIGNALED(raw) ? WTERMSIG(raw) : 0);
         write_exit_status(jobs[i].dir, status);
         running--;
-        ended_now++;
-        run_seconds += seconds_since(slots[i].started);
+        KindPace& kind = jobs[i].is_bed ? beds : drives;
+        kind.ended++;
+        kind.seconds += seconds_since(slots[i].started);
+        kind.left--;
         if (status == 0) {
             slots[i].state = JobState::succeeded;
             outcome.succeeded++;

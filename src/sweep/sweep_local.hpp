@@ -32,6 +32,18 @@ struct LocalOutcome {
 
 LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& options);
 
+// Runs of one kind (beds or drives) for the time left: the wall time of those that ran to an end
+// in this sweep, how many did, and how many are still to run or running.
+struct KindPace {
+    double seconds = 0;
+    int ended = 0;
+    int left = 0;
+};
+
+// s, a sweep's time left: each kind's mean run so far times its runs left, over the workers; < 0
+// (unknown) while a kind with runs left has none ended yet (a bed's minutes say nothing of a drive's hours)
+double sweep_time_left(const KindPace& beds, const KindPace& drives, int workers);
+
 // "45 s", "3 min 20 s", "2 h 05 min"
 std::string format_duration(double seconds);
 

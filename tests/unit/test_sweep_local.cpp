@@ -18,6 +18,18 @@ TEST_CASE("durations for the progress line")
     CHECK(format_duration(-3) == "0 s");
 }
 
+TEST_CASE("a sweep's time left: each kind's mean run times its runs left, over the workers")
+{
+    // a bed of 600 s ended, 1 bed and 3 drives left, no drive ended: unknown, not 4 x 600 s
+    CHECK(sweep_time_left({600, 1, 1}, {0, 0, 3}, 1) < 0);
+    // beds 600 s, drives 6,000 s each: 1 x 600 + 3 x 6,000 = 18,600 s on one worker, 9,300 on two
+    CHECK(sweep_time_left({600, 1, 1}, {12000, 2, 3}, 1) == doctest::Approx(18600));
+    CHECK(sweep_time_left({600, 1, 1}, {12000, 2, 3}, 2) == doctest::Approx(9300));
+    // no beds left: the beds' pace does not matter, none ended is no obstacle
+    CHECK(sweep_time_left({0, 0, 0}, {12000, 2, 3}, 1) == doctest::Approx(18000));
+    CHECK(sweep_time_left({0, 0, 0}, {0, 0, 0}, 1) == 0);   // nothing left
+}
+
 // The order runs are started in, with a stand-in program that records the folder it was given and
 // leaves a summary.yaml there (a finished run to run_state). One worker: bed a is made before, its drive
 // has a checkpoint (killed mid-drive), bed b and its drive are new. The drive of the made bed goes
