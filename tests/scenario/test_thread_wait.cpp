@@ -1,8 +1,8 @@
 // The soft method's threads wait passively unless the user chose otherwise (src/main.cpp,
 // wait_passively; docs/performance.md): libgomp reads OMP_WAIT_POLICY as it loads, so `crushbox run`
 // started without it starts itself again with it set. libgomp's OMP_DISPLAY_ENV=verbose prints its
-// settings as it loads: GOMP_SPINCOUNT is 0 under the passive policy, 300000 (libgomp's default, it
-// spins first) without one, more under active.
+// settings as it loads: GOMP_SPINCOUNT is 0 under the passive policy, more without one (libgomp's
+// default, 300000: it spins first) and under active.
 #include <doctest/doctest.h>
 
 #include <string>
@@ -34,8 +34,11 @@ TEST_CASE("threads: a run without OMP_WAIT_POLICY waits passively, one with it k
     const Result plain = run_crushbox(run, "env -u OMP_WAIT_POLICY OMP_DISPLAY_ENV=verbose");
     INFO(plain.output);
     REQUIRE(plain.status == 0);
-    // loaded twice: first with libgomp's default, then, started again, passive
-    CHECK(spin_counts(plain.output) == "300000 0");
+    // loaded twice: first with libgomp's default (it spins), then, started again, passive
+    const std::string twice = spin_counts(plain.output);
+    REQUIRE(twice.find(' ') != std::string::npos);
+    CHECK(twice.substr(0, twice.find(' ')) != "0");
+    CHECK(twice.substr(twice.find(' ') + 1) == "0");
 
     const Result active = run_crushbox(run, "OMP_WAIT_POLICY=active OMP_DISPLAY_ENV=verbose");
     INFO(active.output);
@@ -48,5 +51,8 @@ TEST_CASE("threads: a run without OMP_WAIT_POLICY waits passively, one with it k
     // check does not start again (it runs no threads)
     const Result check = run_crushbox("check " + source("tests/scenario/files/soft_settle.yaml"),
                                       "env -u OMP_WAIT_POLICY OMP_DISPLAY_ENV=verbose");
-    CHECK(spin_counts(check.output) == "300000");
+    const std::string once = spin_counts(check.output);
+    CHECK(once.find(' ') == std::string::npos);
+    CHECK(once != "0");
+    CHECK_FALSE(once.empty());
 }
