@@ -108,7 +108,7 @@ struct SolverSettings {
                   "(docs/multirate.md)").soft());
         v("threads", threads, doc("", "worker threads, 0 = all cores; results do not depend on it").soft());
         v("threads_from", threads_from,
-          doc("contacts", "candidate contact pairs from which a step is shared between the threads (the paper drive's 6,500 discs, about 19,000 pairs, ran 1.2x faster on 2 idle cores but 3.3x slower with one core busy, so it stays on one thread)").soft());
+          doc("contacts", "candidate contact pairs from which a step is shared between the threads (the paper drive's 6,500 discs, about 19,000 pairs, ran slower on 2 threads than on one even on 2 idle cores (docs/performance.md), so it stays on one thread)").soft());
         v("max_overlap", max_overlap,
           doc("", "health check: deepest disc-disc overlap allowed, fraction of the smaller radius (the soft method counts "
                   "deep overlaps instead: docs/health.md)").box2d());
