@@ -3,7 +3,7 @@
 name: second_pile
 # dt 1.5625e-6 s and 30/10 iterations: where box2d's crush count and resistance stop changing with
 # the step (docs/speed-accuracy.md: halving it moves them 3.3 % and 3.7 %); at coarser steps a rigid
-# contact's force, and so the crushing, depends on the step. About 2 minutes per cm on one core
+# contact's force, and so the crushing, depends on the step. About 2 to 3 minutes per cm on one core
 # (docs/reproduction.md gives each run's time).
 solver: {method: box2d, time_step: 1.5625e-6, velocity_iterations: 30, position_iterations: 10}
 sample: {bed: beds/paper.bed}

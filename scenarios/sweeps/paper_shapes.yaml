@@ -8,7 +8,7 @@
 # or locally (one run per core): crushbox sweep scenarios/sweeps/paper_shapes.yaml
 # Then runs/paper_shapes/groups.csv and sweep.md hold mean ± standard error per shape.
 # To compare the contact methods too, add `solver.method: [box2d, soft]` to the grid and to bed.per
-# (a soft bed keeps its overlaps), with a time step that suits both (see the README).
+# (a soft bed keeps its overlaps), with a time step that suits both (docs/speed-accuracy.md).
 sweep: paper_shapes
 scenario: ../flat_tip.yaml
 bed:

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <set>
 
+#include "input/bed_maker.hpp"
 #include "input/key_list.hpp"
 #include "model/constants.hpp"
 #include "model/number_format.hpp"
@@ -115,11 +116,14 @@ void check_sample(const Scenario& s, Checker& c)
     } else if (const std::string path = (std::filesystem::path(s.folder) / sample.bed).lexically_normal().string();
                !std::filesystem::exists(path)) {
         const bool end_state = std::filesystem::path(path).filename() == "final.bed";
+        const std::string maker = end_state ? "" : find_bed_maker(path, s.folder);
         c.fail("sample.bed", "bed file '" + path + "' does not exist (" +
                                  (end_state ? std::string("a run writes final.bed into its output folder when it finishes: "
                                                           "finish that run first")
-                                            : std::string("make it first with a scenario whose preparation.save_bed names it "
-                                                          "and whose piles list is empty, e.g. crushbox run scenarios/paper_bed.yaml")) +
+                                  : !maker.empty()
+                                      ? "make it first: crushbox run " + maker + ", whose preparation.save_bed names it"
+                                      : std::string("make it first with a scenario whose preparation.save_bed names it "
+                                                    "and whose piles list is empty")) +
                                  ")");
     }
 }

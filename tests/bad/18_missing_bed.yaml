@@ -1,3 +1,3 @@
-# expect 2: sample.bed: | does not exist
+# expect 2: sample.bed: | does not exist | whose piles list is empty)
 sample:
   bed: beds/never_made.bed

@@ -110,3 +110,31 @@ TEST_CASE("beds: the soft method settles a box2d bed before its drive, the box2d
     CHECK(drive("soft_off", "--set solver.method=soft --set preparation.settle.max_time=0").size() == 0);
     CHECK(drive("box2d", "").size() == 0);
 }
+
+// Every shipped scenario that reads a bed of scenarios/beds/ names, while that bed is missing, the
+// shipped scenario that makes it (src/input/bed_maker.hpp): the scenarios copied without beds/.
+TEST_CASE("beds: a missing paper bed's error names the shipped scenario that makes it")
+{
+    const fs::path copy = fresh_dir("bed_makers");
+    fs::create_directories(copy);
+    fs::copy(source("scenarios"), copy / "scenarios", fs::copy_options::recursive);
+    fs::remove_all(copy / "scenarios" / "beds");
+    int named = 0;
+    for (const auto& entry : fs::recursive_directory_iterator(copy / "scenarios")) {
+        if (entry.path().extension() != ".yaml" || entry.path().parent_path().filename() == "sweeps") continue;
+        const Result r = run_crushbox("check " + entry.path().string());
+        if (r.output.find("/beds/") == std::string::npos || r.output.find("does not exist") == std::string::npos)
+            continue;
+        INFO(entry.path().string() << ": " << r.output);
+        CHECK(r.status == 2);
+        const std::string tag = "make it first: crushbox run ";
+        const auto at = r.output.find(tag);
+        REQUIRE(at != std::string::npos);
+        const std::string maker = r.output.substr(at + tag.size(), r.output.find(',', at) - at - tag.size());
+        CHECK(fs::exists(maker));
+        CHECK(read_text(maker).find("save_bed: beds/") != std::string::npos);
+        ++named;
+    }
+    // the box2d, soft and quasi-static pile scenarios and the 26,000-disc drive read a paper bed
+    CHECK(named >= 8);
+}

@@ -1,0 +1,54 @@
+// find_bed_maker (src/input/bed_maker.hpp): the scenario whose preparation.save_bed makes a missing
+// bed, found beside the scenario that reads it or in the folder above, as the shipped scenarios lie
+// (scenarios/soft/flat_tip.yaml reads ../beds/paper_soft.bed, which scenarios/paper_bed_soft.yaml makes).
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "input/bed_maker.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+void write(const std::filesystem::path& path, const std::string& text)
+{
+    std::filesystem::create_directories(path.parent_path());
+    std::ofstream(path) << text;
+}
+
+} // namespace
+
+TEST_CASE("a missing bed's maker is the scenario whose save_bed names it, beside or above the reader")
+{
+    test_support::TempDir dir;
+    const auto root = dir.path;
+    // the folder above: block style, another bed flow style and quoted, a save_bed in a comment
+    write(root / "a_other.yaml", "preparation: {settle: {max_time: 1}, save_bed: \"beds/other.bed\"}\n");
+    write(root / "b_commented.yaml", "# preparation:\n#   save_bed: beds/soft.bed\nname: x\n");
+    write(root / "c_soft_bed.yaml", "name: soft_bed\npreparation:\n  save_bed: beds/soft.bed   # made here\n");
+    write(root / "notes.txt", "save_bed: beds/soft.bed\n");
+    // beside the reader: one that makes a bed in the folder above with a path through ..
+    write(root / "sub" / "flow.yaml", "preparation: {save_bed: '../beds/flow.bed', settle: {max_time: 1}}\n");
+    write(root / "sub" / "reader.yaml", "sample: {bed: ../beds/soft.bed}\n");
+
+    const std::string sub = (root / "sub").string();
+    CHECK(crushbox::find_bed_maker((root / "sub" / ".." / "beds" / "soft.bed").string(), sub) ==
+          (root / "c_soft_bed.yaml").string());
+    CHECK(crushbox::find_bed_maker((root / "beds" / "other.bed").string(), sub) == (root / "a_other.yaml").string());
+    CHECK(crushbox::find_bed_maker((root / "beds" / "flow.bed").string(), sub) == (root / "sub" / "flow.yaml").string());
+    // no scenario makes it, or it is made only two folders up: none named
+    CHECK(crushbox::find_bed_maker((root / "beds" / "never.bed").string(), sub) == "");
+    CHECK(crushbox::find_bed_maker((root / "beds" / "soft.bed").string(), (root / "sub" / "deeper").string()) == "");
+}
+
+TEST_CASE("a bed maker under the working directory is named relative to it")
+{
+    test_support::TempDir dir;
+    std::ofstream((dir.path / "bed.yaml").string()) << "preparation: {save_bed: beds/b.bed}\n";
+    const auto here = std::filesystem::current_path();
+    std::filesystem::current_path(dir.path);
+    const std::string found = crushbox::find_bed_maker("beds/b.bed", "");
+    std::filesystem::current_path(here);
+    CHECK(found == "bed.yaml");
+}
