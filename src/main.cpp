@@ -1,6 +1,8 @@
 // The command line of docs/command-line.md: run, check, render, sweep, gather, --help, --version; exit statuses 0/1/2/3.
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #ifdef __GLIBC__
 #include <malloc.h>
 #endif
@@ -279,13 +281,17 @@ void keep_freed_memory()
 // slice whenever another program has a core: the quick scenario on 2 threads (every step threaded)
 // beside one busy core did not finish preparing in 15 min with the default, and took 58 s waiting
 // passively (20 s on one thread; docs/performance.md). libgomp reads OMP_WAIT_POLICY as it loads,
-// before main, so a run started without it starts itself again with it set to passive; a user's
-// own OMP_WAIT_POLICY (active on cores of its own) is kept.
-void wait_passively(char** argv)
+// before main, so a run started without it (or with it empty, which libgomp takes as unset) starts
+// itself again with it set to passive; a user's own OMP_WAIT_POLICY (active on cores of its own) is kept.
+void wait_passively(char** argv, bool quiet)
 {
-    if (std::getenv("OMP_WAIT_POLICY")) return;
+    if (const char* own = std::getenv("OMP_WAIT_POLICY"); own && *own) return;
     if (setenv("OMP_WAIT_POLICY", "passive", 1) != 0) return;
-    execv("/proc/self/exe", argv);   // returns only when it fails: the run goes on with libgomp's default
+    execv("/proc/self/exe", argv);   // returns only when it fails (no /proc): libgomp's default stays
+    if (!quiet)
+        std::fprintf(stderr, "crushbox: note: could not start again with OMP_WAIT_POLICY=passive (/proc/self/exe: %s); "
+                             "threads spin while they wait: set OMP_WAIT_POLICY yourself (docs/performance.md)\n",
+                     std::strerror(errno));
 }
 
 } // namespace
@@ -295,8 +301,8 @@ int main(int argc, char** argv)
     keep_freed_memory();
     Arguments a;
     if (const int status = parse(argc, argv, a); status >= 0) return status;
-    if (a.command == "run" && !a.help) wait_passively(argv);
     if (a.version) return std::printf("crushbox %s\n", CRUSHBOX_VERSION), exit_done;
+    if (a.command == "run" && !a.help) wait_passively(argv, a.quiet);
     if (a.command.empty()) {
         if (a.help) return std::fputs(usage, stdout), exit_done;
         return bad_usage("no command given");

@@ -116,7 +116,9 @@ void check_sample(const Scenario& s, Checker& c)
     } else if (const std::string path = (std::filesystem::path(s.folder) / sample.bed).lexically_normal().string();
                !std::filesystem::exists(path)) {
         const bool end_state = std::filesystem::path(path).filename() == "final.bed";
-        const std::string maker = end_state ? "" : find_bed_maker(path, s.folder);
+        // the bed as the folder's links lead to it, not as `path` shortens a `..` past them
+        const std::string maker =
+            end_state ? "" : find_bed_maker((std::filesystem::path(s.folder) / sample.bed).string(), s.folder, s.file);
         c.fail("sample.bed", "bed file '" + path + "' does not exist (" +
                                  (end_state ? std::string("a run writes final.bed into its output folder when it finishes: "
                                                           "finish that run first")

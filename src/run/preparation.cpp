@@ -275,7 +275,7 @@ void prepare_sample(RunContext& ctx, CsvWriter& csv, PreparationState& st, const
         run_stage(ctx, unload, after_step);
         if (ctx.scenario.preparation.settle.max_time > 0 && !at_rest(ctx, st)) {
             st.unload_unsettled = true;
-            warn_unsettled(ctx, st, "unloading", "it after the top wall let go");
+            warn_unsettled(ctx, st, "unloading", "it, counted from when the top wall let go,");
         }
         // the last row: the forces the unloaded sample leaves on the walls, as the wall goes
         write_row(ctx, csv, true, st.balance);

@@ -26,7 +26,7 @@ std::string progress_text(const ProgressInfo& i)
     char done[32], target[32], eta[32] = "?", speed[40] = "", text[300];
     std::snprintf(done, sizeof done, i.format, i.done);
     std::snprintf(target, sizeof target, i.format, i.target);
-    if (i.remaining_s >= 0) std::snprintf(eta, sizeof eta, "%s%.0f s", i.left_is_bound ? "at most " : "", i.remaining_s);
+    if (i.remaining_s >= 0) std::snprintf(eta, sizeof eta, "%s%.0f s", i.left_is_bound ? "up to about " : "", i.remaining_s);
     if (i.speed_m_s >= 0) std::snprintf(speed, sizeof speed, " at %.3g m/s", i.speed_m_s);
     std::snprintf(text, sizeof text, "%s %s %s / %s %s%s  particles %zu  crushes %lld  %.0f steps/s  %.0f s elapsed, %s left",
                   i.stage.c_str(), i.quantity.c_str(), done, target, i.unit.c_str(), speed, i.particles, i.crushes,

@@ -18,7 +18,7 @@ struct ProgressInfo {
     double elapsed_s = 0;
     double remaining_s = -1;      // < 0 when unknown
     double speed_m_s = -1;        // a drive: the pile's speed; < 0: none shown
-    bool left_is_bound = false;   // remaining_s is at most what is left (a stage that may end before its time limit)
+    bool left_is_bound = false;   // remaining_s is to the time limit, at the pace so far (a stage that may end before it)
 };
 
 // s, a drive's time left: a step costs in proportion to the particles (crushing adds them), whose
@@ -27,7 +27,7 @@ struct ProgressInfo {
 //   left = c (L n + g L^2 / 2),  c = elapsed_s / particle_steps,  g = (n - n_start) / steps
 double time_left(double elapsed_s, double particle_steps, double steps, double n_start, double n_now, double steps_left);
 
-// "settle t 0.09 / 0.60 s  particles 600  crushes 0  21000 steps/s  3 s elapsed, at most 17 s left";
+// "settle t 0.09 / 0.60 s  particles 600  crushes 0  21000 steps/s  3 s elapsed, up to about 17 s left";
 // a drive's: "drive flat depth 0.012 / 0.450 m at 0.1 m/s  particles ..."
 std::string progress_text(const ProgressInfo& info);
 

@@ -208,7 +208,16 @@ void write_finish(RunContext& ctx, const PreparationState& prep)
     write_particles_final(ctx);
     write_final_bed(ctx);
     if (!frame_saved_at_end(ctx)) save_frame(ctx);   // the end, unless the last frames_at frame is it
-    if (ctx.scenario.output.images) draw_charts(ctx.out_dir + "/series.csv", ctx.out_dir);
+    if (ctx.scenario.output.images) {
+        // the run's own file: one it cannot read back is crushbox's fault, not the user's input
+        try {
+            draw_charts(ctx.out_dir + "/series.csv", ctx.out_dir);
+        } catch (const InputError& e) {
+            const Problem& p = e.problems().front();
+            throw std::runtime_error(p.file + ":" + std::to_string(p.line) + ":" + std::to_string(p.column) + ": " +
+                                     p.message + " (the run's own file, read back for its charts)");
+        }
+    }
     write_summary(ctx, prep, ctx.results);
     std::error_code ec;
     fs::remove(checkpoint_path(ctx.out_dir), ec);

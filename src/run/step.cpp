@@ -90,7 +90,7 @@ void RunContext::warn(const std::string& key_path, const std::string& text) cons
 {
     if (quiet) return;
     if (warn_sink) warn_sink(key_path, text);
-    else std::fprintf(stderr, "crushbox: warning: %s: %s\n", key_path.c_str(), text.c_str());
+    else std::fprintf(stderr, "crushbox: warning: %s: %s: %s\n", scenario.file.c_str(), key_path.c_str(), text.c_str());
 }
 
 void RunDiagnostics::add_step(double walls_down_N, double weight_N, double piles_N)

@@ -34,6 +34,7 @@ struct Slot {
     JobState state = JobState::waiting;
     pid_t pid = -1;
     Clock::time_point started;
+    bool resumed = false;   // went on from a checkpoint: its wall time is only the rest of a run
 };
 
 // SIGINT or SIGTERM to the sweep: passed on once to every running run (each in its own process
@@ -108,12 +109,24 @@ std::string format_duration(double seconds)
 double sweep_time_left(const KindPace& beds, const KindPace& drives, int workers)
 {
     double left = 0;
-    for (const KindPace& k : {beds, drives}) {
-        if (k.left == 0) continue;
-        if (k.ended == 0) return -1;
-        left += k.seconds / k.ended * k.left;
+    int runs = 0;
+    for (const KindPace* k : {&beds, &drives}) {
+        if (k->left == 0) continue;
+        if (k->ended == 0) return -1;
+        const double mean = k->seconds / k->ended;
+        left += mean * double(k->left - int(k->running.size()));
+        for (const double ran : k->running) left += std::max(mean - ran, 0.0);
+        runs += k->left;
     }
-    return left / std::max(workers, 1);
+    return left / std::max(std::min(workers, runs), 1);
+}
+
+void count_ended_run(KindPace& kind, int status, bool resumed, double seconds)
+{
+    kind.left--;
+    if (status != 0 || resumed) return;
+    kind.ended++;
+    kind.seconds += seconds;
 }
 
 LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& options)
@@ -138,6 +151,10 @@ LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& op
         std::string text = "crushbox: sweep " + options.name + ": " + std::to_string(done) + "/" + std::to_string(jobs.size()) +
                            " runs done, " + std::to_string(running) + " running, " + std::to_string(failed) + " failed, " +
                            format_duration(elapsed) + " elapsed";
+        for (KindPace* k : {&beds, &drives}) k->running.clear();
+        for (std::size_t i = 0; i < jobs.size(); ++i)
+            if (slots[i].state == JobState::running)
+                (jobs[i].is_bed ? beds : drives).running.push_back(seconds_since(slots[i].started));
         if (const double left = sweep_time_left(beds, drives, options.workers); left > 0)
             text += ", about " + format_duration(left) + " left";
         std::fprintf(stderr, terminal ? "\r\033[K%s" : "%s\n", text.c_str());
@@ -195,6 +212,7 @@ LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& op
                     continue;
                 }
                 slots[i].pid = start_child(jobs[i], state == RunState::resumable, options.program);
+                slots[i].resumed = state == RunState::resumable;
                 slots[i].state = JobState::running;
                 slots[i].started = Clock::now();
                 running++;
@@ -221,9 +239,7 @@ LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& op
         write_exit_status(jobs[i].dir, status);
         running--;
         KindPace& kind = jobs[i].is_bed ? beds : drives;
-        kind.ended++;
-        kind.seconds += seconds_since(slots[i].started);
-        kind.left--;
+        count_ended_run(kind, status, slots[i].resumed, seconds_since(slots[i].started));
         if (status == 0) {
             slots[i].state = JobState::succeeded;
             outcome.succeeded++;

@@ -32,17 +32,26 @@ struct LocalOutcome {
 
 LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& options);
 
-// Runs of one kind (beds or drives) for the time left: the wall time of those that ran to an end
-// in this sweep, how many did, and how many are still to run or running.
+// Runs of one kind (beds or drives) for the time left: the wall time of those that ran from their
+// start to a normal end in this sweep (a resumed run ran only its rest, a failed one may have
+// stopped at once: neither is a pace), how many did, how many are still to run or running, and the
+// seconds each running one has run so far.
 struct KindPace {
     double seconds = 0;
     int ended = 0;
     int left = 0;
+    std::vector<double> running;
 };
 
-// s, a sweep's time left: each kind's mean run so far times its runs left, over the workers; < 0
-// (unknown) while a kind with runs left has none ended yet (a bed's minutes say nothing of a drive's hours)
+// s, a sweep's time left: each kind's mean run so far for each run not begun, and what the mean
+// leaves of each running one (none where it has run longer), over the workers those runs can keep
+// busy (at most one each); < 0 (unknown) while a kind with runs left has none ended yet (a bed's
+// minutes say nothing of a drive's hours)
 double sweep_time_left(const KindPace& beds, const KindPace& drives, int workers);
+
+// A run of the kind ended with exit `status` after `seconds` of this sweep: one run fewer left, and
+// its time a pace only where it ran from its start (not `resumed`) to a normal end (status 0).
+void count_ended_run(KindPace& kind, int status, bool resumed, double seconds);
 
 // "45 s", "3 min 20 s", "2 h 05 min"
 std::string format_duration(double seconds);

@@ -163,6 +163,14 @@ TEST_CASE("--set problems name the --set option, once, with the items that exist
     const Result twice = run_crushbox(check + " --set 'container={width: 0.4, width: 0.5}'");
     CHECK(twice.output.find("crushbox: error: --set container={width: 0.4, width: 0.5}: container.width: written twice") !=
           std::string::npos);
+    // a key written twice in the file stays the file's, even where a --set gives that key's value
+    const std::string dup = write_file(fresh_dir("twice_in_file") + "/twice.yaml",
+                                       "name: twice\ncontainer: {width: 0.4, width: 0.5}\n");
+    const Result file_twice = run_crushbox("check " + dup + " --set container.width=0.3");
+    CHECK(file_twice.status == 2);
+    CHECK(file_twice.output.find("twice.yaml:2:25: container.width: written twice in the same mapping (first at line 2, "
+                                 "column 13") != std::string::npos);
+    CHECK(file_twice.output.find("--set container.width=0.3: container.width: written twice") == std::string::npos);
 
     // swapped letters and a key's beginning are near misses too (in --set as in the file)
     const Result swapped = run_crushbox(check + " --set piles.0.widht=0.01");

@@ -132,7 +132,10 @@ TEST_CASE("beds: a missing paper bed's error names the shipped scenario that mak
         REQUIRE(at != std::string::npos);
         const std::string maker = r.output.substr(at + tag.size(), r.output.find(',', at) - at - tag.size());
         CHECK(fs::exists(maker));
-        CHECK(read_text(maker).find("save_bed: beds/") != std::string::npos);
+        // the maker saves the very bed the reader misses
+        const auto bed_at = r.output.find("bed file '") + 10;
+        const std::string bed = fs::path(r.output.substr(bed_at, r.output.find('\'', bed_at) - bed_at)).filename();
+        CHECK(read_text(maker).find("save_bed: beds/" + bed) != std::string::npos);
         ++named;
     }
     // the box2d, soft and quasi-static pile scenarios and the 26,000-disc drive read a paper bed

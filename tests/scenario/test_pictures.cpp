@@ -75,6 +75,12 @@ TEST_CASE("pictures: a small run draws its frames and charts, and render redraws
     const Result damaged = run_crushbox("render " + out);
     CHECK(damaged.status == 2);
     CHECK(damaged.output.find("crushbox: error: " + out + "/series.csv:2:1: 3 cells, the header has ") != std::string::npos);
+    // a cell that is not a number, named at its column ("flat," and "0.01," before it: column 11)
+    write_file(out + "/series.csv",
+               "pile,depth_m,tip_N,outer_shaft_N,inner_shaft_N,total_N,particles\nflat,0.01,oops,1,1,2,5\n");
+    const Result cell = run_crushbox("render " + out);
+    CHECK(cell.status == 2);
+    CHECK(cell.output.find("series.csv:2:11: tip_N is not a number ('oops')") != std::string::npos);
     write_file(out + "/series.csv", "step,pile\n");
     const Result renamed = run_crushbox("render " + out);
     CHECK(renamed.status == 2);

@@ -48,6 +48,14 @@ TEST_CASE("threads: a run without OMP_WAIT_POLICY waits passively, one with it k
     CHECK(counts != "0");
     CHECK_FALSE(counts.empty());
 
+    // set but empty, which libgomp takes as unset: started again passive, as without it
+    const Result empty = run_crushbox(run, "OMP_WAIT_POLICY= OMP_DISPLAY_ENV=verbose");
+    INFO(empty.output);
+    REQUIRE(empty.status == 0);
+    const std::string again = spin_counts(empty.output);
+    REQUIRE(again.find(' ') != std::string::npos);
+    CHECK(again.substr(again.find(' ') + 1) == "0");
+
     // check does not start again (it runs no threads)
     const Result check = run_crushbox("check " + source("tests/scenario/files/soft_settle.yaml"),
                                       "env -u OMP_WAIT_POLICY OMP_DISPLAY_ENV=verbose");

@@ -15,7 +15,7 @@ TEST_CASE("progress text: the stage's quantity, its target and unit, then the ru
     // a stage that ends at rest or on its time limit: the time its limit would take is a bound
     ProgressInfo bound{"settle", "t", "s", "%.2f", 0.5, 3, 600, 0, 21000, 3, 17};
     bound.left_is_bound = true;
-    CHECK(progress_text(bound) == "settle t 0.50 / 3.00 s  particles 600  crushes 0  21000 steps/s  3 s elapsed, at most 17 s left");
+    CHECK(progress_text(bound) == "settle t 0.50 / 3.00 s  particles 600  crushes 0  21000 steps/s  3 s elapsed, up to about 17 s left");
 }
 
 TEST_CASE("time left: steps cost in proportion to the particles, which keep growing as they have")

@@ -21,13 +21,31 @@ TEST_CASE("durations for the progress line")
 TEST_CASE("a sweep's time left: each kind's mean run times its runs left, over the workers")
 {
     // a bed of 600 s ended, 1 bed and 3 drives left, no drive ended: unknown, not 4 x 600 s
-    CHECK(sweep_time_left({600, 1, 1}, {0, 0, 3}, 1) < 0);
+    CHECK(sweep_time_left({600, 1, 1, {}}, {0, 0, 3, {}}, 1) < 0);
     // beds 600 s, drives 6,000 s each: 1 x 600 + 3 x 6,000 = 18,600 s on one worker, 9,300 on two
-    CHECK(sweep_time_left({600, 1, 1}, {12000, 2, 3}, 1) == doctest::Approx(18600));
-    CHECK(sweep_time_left({600, 1, 1}, {12000, 2, 3}, 2) == doctest::Approx(9300));
+    CHECK(sweep_time_left({600, 1, 1, {}}, {12000, 2, 3, {}}, 1) == doctest::Approx(18600));
+    CHECK(sweep_time_left({600, 1, 1, {}}, {12000, 2, 3, {}}, 2) == doctest::Approx(9300));
     // no beds left: the beds' pace does not matter, none ended is no obstacle
-    CHECK(sweep_time_left({0, 0, 0}, {12000, 2, 3}, 1) == doctest::Approx(18000));
-    CHECK(sweep_time_left({0, 0, 0}, {0, 0, 0}, 1) == 0);   // nothing left
+    CHECK(sweep_time_left({0, 0, 0, {}}, {12000, 2, 3, {}}, 1) == doctest::Approx(18000));
+    CHECK(sweep_time_left({0, 0, 0, {}}, {0, 0, 0, {}}, 1) == 0);   // nothing left
+    // a drive running for 4,000 s of a 6,000 s mean has 2,000 s left, on however many workers: one
+    // run keeps one busy; one running beyond the mean counts none
+    CHECK(sweep_time_left({0, 0, 0, {}}, {12000, 2, 1, {4000}}, 8) == doctest::Approx(2000));
+    CHECK(sweep_time_left({0, 0, 0, {}}, {12000, 2, 3, {4000, 7000}}, 2) == doctest::Approx((2000 + 0 + 6000) / 2.0));
+}
+
+TEST_CASE("a sweep's pace is made of the runs that ran whole to a normal end")
+{
+    KindPace drives;
+    drives.left = 4;
+    count_ended_run(drives, 2, false, 0.1);      // bad input: stopped at once
+    count_ended_run(drives, 0, true, 900);       // resumed: only its rest ran here
+    CHECK(drives.left == 2);
+    CHECK(drives.ended == 0);
+    CHECK(sweep_time_left({}, drives, 1) < 0);   // still unknown, not "about 0 s"
+    count_ended_run(drives, 0, false, 6000);
+    CHECK(drives.ended == 1);
+    CHECK(sweep_time_left({}, drives, 1) == doctest::Approx(6000));
 }
 
 // The order runs are started in, with a stand-in program that records the folder it was given and

@@ -75,8 +75,11 @@ std::vector<PileSeries> read_series(const std::string& path)
         auto number = [&](std::size_t c) {
             char* end = nullptr;
             const double v = std::strtod(cells[c].c_str(), &end);
-            if (cells[c].empty() || *end != '\0')
-                throw InputError(Problem{path, int(i + 1), 1, "", header[c] + " is not a number ('" + cells[c] + "')"});
+            if (cells[c].empty() || *end != '\0') {
+                int at = 1;   // the cell's column: the characters of the cells and commas before it
+                for (std::size_t k = 0; k < c; ++k) at += int(cells[k].size()) + 1;
+                throw InputError(Problem{path, int(i + 1), at, "", header[c] + " is not a number ('" + cells[c] + "')"});
+            }
             return v;
         };
         const auto [it, is_new] = index_of.try_emplace(cells[pile], series.size());

@@ -157,7 +157,8 @@ public:
             const std::string key = it->first.Scalar();
             const YAML::Mark m = it->first.Mark();
             if (auto [seen, fresh] = first_at.emplace(key, m); !fresh && m.line >= 0) {
-                if (const std::string* set = ctx_.where.set_by(key_path(path_, key))) {
+                // the mapping itself written by a --set (not a --set that replaced one key's value)
+                if (const std::string* set = path_.empty() ? nullptr : ctx_.where.set_by(path_)) {
                     ctx_.problems.push_back(Problem{*set, 0, 0, key_path(path_, key),
                                                     "written twice in the same mapping (only one is read: keep one of them)"});
                     continue;
