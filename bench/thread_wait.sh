@@ -10,7 +10,8 @@
 #
 # "default" runs with OMP_WAIT_POLICY unset (crushbox then starts itself again with passive,
 # src/main.cpp); "active" and "passive" set it. Prints one line per run: the policy, the wall time,
-# and whether its crush_events.csv and particles_final.csv are the one-thread run's (they must be).
+# and whether its crush_events.csv and particles_final.csv are the one-thread run's (they must be;
+# `-` where either run did not finish).
 # Start the busy core first (any long run); on an idle machine it measures what waiting costs there.
 # Runs go to runs/bench_thread_wait/. Run from the repository root after `make build`.
 set -euo pipefail
@@ -40,7 +41,7 @@ one() {   # name, env assignment, threads settings...
   env $env timeout "$limit" nice -n "$nice" "$bin" run "$scenario" "${quiet[@]}" --out "$out/$name" "$@" || status=$?
   end=$(date +%s.%N)
   local same=-
-  if [ "$name" != one_thread ] && [ $status -eq 0 ]; then
+  if [ "$name" != one_thread ] && [ $status -eq 0 ] && [ -f "$out/one_thread/particles_final.csv" ]; then
     if cmp -s "$out/$name/crush_events.csv" "$out/one_thread/crush_events.csv" &&
        cmp -s "$out/$name/particles_final.csv" "$out/one_thread/particles_final.csv"; then same=yes; else same=NO; fi
   fi
