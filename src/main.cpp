@@ -196,7 +196,7 @@ Scenario load_checked(const Arguments& a, SourceMap& where)
 {
     std::vector<Problem> problems;
     Scenario scenario = load_scenario(a.file, a.sets, where, problems);
-    add_new_keys(problems, check_scenario(scenario, where));
+    add_new_keys(problems, check_scenario(scenario, where, saved_bed_of));
     if (!a.quiet)
         for (const Problem& w : scenario_warnings(scenario, where)) std::fprintf(stderr, "%s\n", format_warning(w).c_str());
     if (problems.empty()) problems = check_sample_fit(scenario, where);

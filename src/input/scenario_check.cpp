@@ -82,7 +82,7 @@ void check_breakage(const BreakageSettings& b, Checker& c)
     c.at_least("breakage.every", b.every, 1);
 }
 
-void check_sample(const Scenario& s, Checker& c)
+void check_sample(const Scenario& s, const SaveBedOf& save_bed_of, Checker& c)
 {
     int sources = 0;
     for (const char* key : {"sample.generate", "sample.discs", "sample.bed"}) sources += c.where.has(key);
@@ -113,12 +113,14 @@ void check_sample(const Scenario& s, Checker& c)
         }
     } else if (sample.bed.empty()) {
         c.fail("sample.bed", "empty path (the path of a bed file, relative to the scenario)");
-    } else if (const std::string path = (std::filesystem::path(s.folder) / sample.bed).lexically_normal().string();
-               !std::filesystem::exists(path)) {
-        const bool end_state = std::filesystem::path(path).filename() == "final.bed";
-        // the bed as the folder's links lead to it, not as `path` shortens a `..` past them
+    } else if (const std::filesystem::path joined = std::filesystem::path(s.folder) / sample.bed;
+               !std::filesystem::exists(joined.lexically_normal())) {
+        // the path as the run opens it (lexically normal)
+        const std::string path = joined.lexically_normal().string();
+        const bool end_state = joined.filename() == "final.bed";
+        // the bed as the folder's links lead to it (`joined`), not as `path` shortens a `..` past them
         const std::string maker =
-            end_state ? "" : find_bed_maker((std::filesystem::path(s.folder) / sample.bed).string(), s.folder, s.file);
+            end_state || !save_bed_of ? "" : find_bed_maker(joined.string(), s.folder, s.file, save_bed_of);
         c.fail("sample.bed", "bed file '" + path + "' does not exist (" +
                                  (end_state ? std::string("a run writes final.bed into its output folder when it finishes: "
                                                           "finish that run first")
@@ -268,7 +270,7 @@ void check_output(const OutputSpec& o, Checker& c)
 
 } // namespace
 
-std::vector<Problem> check_scenario(const Scenario& s, const SourceMap& where)
+std::vector<Problem> check_scenario(const Scenario& s, const SourceMap& where, const SaveBedOf& save_bed_of)
 {
     Checker c{where, {}};
     if (s.name.empty() || s.name.find('/') != std::string::npos)
@@ -279,7 +281,7 @@ std::vector<Problem> check_scenario(const Scenario& s, const SourceMap& where)
     c.positive("container.width", s.container.width);
     c.positive("container.height", s.container.height);
     c.non_negative("container.friction", s.container.friction);
-    check_sample(s, c);
+    check_sample(s, save_bed_of, c);
     check_preparation(s.preparation, c);
     std::set<std::string> earlier;
     for (std::size_t i = 0; i < s.piles.size(); ++i) check_pile(s, i, earlier, c);

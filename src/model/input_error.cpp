@@ -3,16 +3,21 @@
 
 namespace crushbox {
 
-namespace {
-
-std::string format_located(const char* level, const Problem& p)
+std::string format_location(const Problem& p)
 {
-    std::string s = std::string("crushbox: ") + level + ": " + p.file;
+    std::string s = p.file;
     if (p.line > 0) s += ":" + std::to_string(p.line) + ":" + std::to_string(p.column);
     s += ": ";
     if (!p.key_path.empty()) s += p.key_path + ": ";
     s += p.message;
     return s;
+}
+
+namespace {
+
+std::string format_located(const char* level, const Problem& p)
+{
+    return std::string("crushbox: ") + level + ": " + format_location(p);
 }
 
 } // namespace

@@ -21,6 +21,10 @@ std::string format_problem(const Problem& p);
 // "crushbox: warning: FILE:LINE:COLUMN: KEY.PATH: what is probably not meant"
 std::string format_warning(const Problem& p);
 
+// "FILE:LINE:COLUMN: KEY.PATH: what is wrong", the two above without their prefix (":LINE:COLUMN"
+// only when the line is known, "KEY.PATH: " only when a key is meant)
+std::string format_location(const Problem& p);
+
 // A value of the wrong kind, in the form of every message: "'fast' is not allowed (a number > 0,
 // or auto)", "a mapping is not allowed (a list)"; `found` as the readers describe a node.
 inline std::string not_allowed(const std::string& found, const std::string& allowed)

@@ -8,6 +8,7 @@
 #include "files/atomic_file.hpp"
 #include "files/bed_file.hpp"
 #include "files/output_columns.hpp"
+#include "model/input_error.hpp"
 #include "model/number_format.hpp"
 #include "model/pile_spec.hpp"
 #include "model/text_join.hpp"
@@ -213,9 +214,7 @@ void write_finish(RunContext& ctx, const PreparationState& prep)
         try {
             draw_charts(ctx.out_dir + "/series.csv", ctx.out_dir);
         } catch (const InputError& e) {
-            const Problem& p = e.problems().front();
-            throw std::runtime_error(p.file + ":" + std::to_string(p.line) + ":" + std::to_string(p.column) + ": " +
-                                     p.message + " (the run's own file, read back for its charts)");
+            throw std::runtime_error(format_location(e.problems().front()) + " (the run's own file, read back for its charts)");
         }
     }
     write_summary(ctx, prep, ctx.results);

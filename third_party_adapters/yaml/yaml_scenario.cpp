@@ -362,4 +362,14 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
     return scenario;
 }
 
+std::string saved_bed_of(const std::string& scenario_file)
+{
+    try {
+        const YAML::Node save = YAML::LoadFile(scenario_file)["preparation"]["save_bed"];
+        return save && save.IsScalar() ? save.Scalar() : "";
+    } catch (const std::exception&) {
+        return "";   // not a scenario this can read: it makes no bed
+    }
+}
+
 } // namespace crushbox

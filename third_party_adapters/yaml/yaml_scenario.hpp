@@ -16,6 +16,10 @@ namespace crushbox {
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides, SourceMap& where,
                        std::vector<Problem>& problems);
 
+// A scenario file's preparation.save_bed as written, "" when it has none or is not YAML that can be
+// read (the bed maker's lookup, input/bed_maker.hpp).
+std::string saved_bed_of(const std::string& scenario_file);
+
 // The resolved scenario (every default filled in) as a YAML document.
 std::string scenario_to_yaml(const Scenario& scenario);
 
