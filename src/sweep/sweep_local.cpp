@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "sweep/sweep_run_state.hpp"
+#include "yaml/yaml_summary.hpp"
 
 namespace crushbox {
 
@@ -121,12 +122,30 @@ double sweep_time_left(const KindPace& beds, const KindPace& drives, int workers
     return left / std::max(std::min(workers, runs), 1);
 }
 
-void count_ended_run(KindPace& kind, int status, bool resumed, double seconds)
+void count_ended_run(KindPace& kind, int status, bool resumed, double seconds, double recorded_s)
 {
     kind.left--;
-    if (status != 0 || resumed) return;
+    if (status != 0) return;
+    if (recorded_s > 0) count_finished_run(kind, recorded_s);
+    else if (!resumed) count_finished_run(kind, seconds);
+}
+
+void count_finished_run(KindPace& kind, double recorded_s)
+{
+    if (!(recorded_s > 0)) return;
     kind.ended++;
-    kind.seconds += seconds;
+    kind.seconds += recorded_s;
+}
+
+double recorded_wall_s(const std::string& run_dir)
+{
+    try {
+        for (const auto& [name, value] : read_summary_figures((fs::path(run_dir) / "summary.yaml").string()))
+            if (name == "wall_s") return value;
+    } catch (const std::exception&) {
+        // no summary, or not one: no time recorded
+    }
+    return -1;
 }
 
 LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& options)
@@ -179,6 +198,7 @@ LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& op
             slots[i].state = JobState::skipped;
             outcome.skipped++;
             beds.left--;
+            count_finished_run(beds, recorded_wall_s(jobs[i].dir));
         }
 
     while (true) {
@@ -208,7 +228,9 @@ LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& op
                 if (state == RunState::finished) {
                     slots[i].state = JobState::skipped;
                     outcome.skipped++;
-                    (jobs[i].is_bed ? beds : drives).left--;
+                    KindPace& kind = jobs[i].is_bed ? beds : drives;
+                    kind.left--;
+                    count_finished_run(kind, recorded_wall_s(jobs[i].dir));
                     continue;
                 }
                 slots[i].pid = start_child(jobs[i], state == RunState::resumable, options.program);
@@ -239,7 +261,8 @@ LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& op
         write_exit_status(jobs[i].dir, status);
         running--;
         KindPace& kind = jobs[i].is_bed ? beds : drives;
-        count_ended_run(kind, status, slots[i].resumed, seconds_since(slots[i].started));
+        count_ended_run(kind, status, slots[i].resumed, seconds_since(slots[i].started),
+                        status == 0 ? recorded_wall_s(jobs[i].dir) : -1);
         if (status == 0) {
             slots[i].state = JobState::succeeded;
             outcome.succeeded++;

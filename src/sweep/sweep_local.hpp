@@ -32,10 +32,10 @@ struct LocalOutcome {
 
 LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& options);
 
-// Runs of one kind (beds or drives) for the time left: the wall time of those that ran from their
-// start to a normal end in this sweep (a resumed run ran only its rest, a failed one may have
-// stopped at once: neither is a pace), how many did, how many are still to run or running, and the
-// seconds each running one has run so far.
+// Runs of one kind (beds or drives) for the time left: the whole wall time of those that ended
+// normally (each run's summary.yaml `wall_s`, which a resumed run carries on from its checkpoint;
+// those finished before this sweep began count too), how many did, how many are still to run or
+// running, and the seconds each running one has run so far.
 struct KindPace {
     double seconds = 0;
     int ended = 0;
@@ -49,9 +49,18 @@ struct KindPace {
 // minutes say nothing of a drive's hours)
 double sweep_time_left(const KindPace& beds, const KindPace& drives, int workers);
 
-// A run of the kind ended with exit `status` after `seconds` of this sweep: one run fewer left, and
-// its time a pace only where it ran from its start (not `resumed`) to a normal end (status 0).
-void count_ended_run(KindPace& kind, int status, bool resumed, double seconds);
+// A run of the kind ended with exit `status` after `seconds` of this sweep, `recorded_s` its whole wall
+// time as its summary.yaml gives it (< 0: none): one run fewer left, and a pace only at a normal end
+// (status 0; a failed run may have stopped at once), its recorded time, else `seconds` where it ran
+// from its start (not `resumed`: then only its rest ran here).
+void count_ended_run(KindPace& kind, int status, bool resumed, double seconds, double recorded_s);
+
+// A run of the kind that finished before this sweep began, `recorded_s` as above: a pace, no run left.
+void count_finished_run(KindPace& kind, double recorded_s);
+
+// The whole wall time a finished run's folder records (its summary.yaml `wall_s`), < 0 when it
+// records none.
+double recorded_wall_s(const std::string& run_dir);
 
 // "45 s", "3 min 20 s", "2 h 05 min"
 std::string format_duration(double seconds);

@@ -34,18 +34,42 @@ TEST_CASE("a sweep's time left: each kind's mean run times its runs left, over t
     CHECK(sweep_time_left({0, 0, 0, {}}, {12000, 2, 3, {4000, 7000}}, 2) == doctest::Approx((2000 + 0 + 6000) / 2.0));
 }
 
-TEST_CASE("a sweep's pace is made of the runs that ran whole to a normal end")
+TEST_CASE("a sweep's pace is made of the runs that ended normally, at their whole recorded wall time")
 {
     KindPace drives;
-    drives.left = 4;
-    count_ended_run(drives, 2, false, 0.1);      // bad input: stopped at once
-    count_ended_run(drives, 0, true, 900);       // resumed: only its rest ran here
+    drives.left = 5;
+    count_ended_run(drives, 2, false, 0.1, -1);      // bad input: stopped at once
+    count_ended_run(drives, 143, false, 900, -1);    // stopped by a signal: not a whole run
+    count_ended_run(drives, 0, true, 900, -1);       // resumed, no recorded time: only its rest ran here
     CHECK(drives.left == 2);
     CHECK(drives.ended == 0);
-    CHECK(sweep_time_left({}, drives, 1) < 0);   // still unknown, not "about 0 s"
-    count_ended_run(drives, 0, false, 6000);
+    CHECK(sweep_time_left({}, drives, 1) < 0);       // still unknown, not "about 0 s"
+    count_ended_run(drives, 0, true, 900, 7000);     // resumed, its summary's wall_s: the whole run
     CHECK(drives.ended == 1);
-    CHECK(sweep_time_left({}, drives, 1) == doctest::Approx(6000));
+    CHECK(sweep_time_left({}, drives, 1) == doctest::Approx(7000));
+    count_ended_run(drives, 0, false, 5000, -1);     // from its start, no summary: this sweep's seconds
+    CHECK(drives.ended == 2);
+    CHECK(sweep_time_left({}, drives, 1) == 0);      // none left
+    // a run finished before this sweep began: a pace, no run fewer left
+    KindPace beds;
+    beds.left = 2;
+    count_finished_run(beds, 600);
+    count_finished_run(beds, -1);                    // no summary: nothing
+    CHECK(beds.ended == 1);
+    CHECK(beds.left == 2);
+    CHECK(sweep_time_left(beds, {}, 1) == doctest::Approx(1200));
+}
+
+TEST_CASE("a finished run's recorded wall time is its summary.yaml's wall_s")
+{
+    test_support::TempDir dir;
+    std::ofstream(dir.file("summary.yaml")) << "piles:\n  - name: \"flat\"\n    final_tip_N: 1\nwall_s: 8368.5\nsteps: 10\n";
+    CHECK(recorded_wall_s(dir.path.string()) == 8368.5);
+    std::ofstream(dir.file("summary.yaml")) << "steps: 10\n";
+    CHECK(recorded_wall_s(dir.path.string()) < 0);
+    std::ofstream(dir.file("summary.yaml")) << "{ not yaml\n";
+    CHECK(recorded_wall_s(dir.path.string()) < 0);
+    CHECK(recorded_wall_s((dir.path / "none").string()) < 0);
 }
 
 // The order runs are started in, with a stand-in program that records the folder it was given and
