@@ -28,7 +28,8 @@ constexpr double wall_penetration_allowed = 0.1;   // of the radius: a settled d
 constexpr const char* kMagic = "crushbox-bed";
 constexpr int kVersion = 2;              // written when the bed has shear springs (soft); else version 1
 constexpr int kVersionNoSprings = 1;
-constexpr int kVersionState = 3;         // a run's end state (final.bed)
+constexpr int kVersionStateOnly = 3;     // a run's end state (final.bed), read only
+constexpr int kVersionState = 4;         // a run's end state with the figures of the piles it drove
 constexpr const char* kColumns = "columns id x_m y_m radius_m generation vx_m_s vy_m_s omega_rad_s";
 constexpr const char* kSpringColumns = "columns disc_id other_kind other_index feature shear_N";
 constexpr int kSpringFields = 5;
@@ -120,7 +121,7 @@ Bed parse_bed(const std::string& path, std::string text)
     BedReader r(path, std::move(text));
     std::vector<Token> t;
     std::string_view raw;
-    std::vector<Face> springs_face;   // version 3
+    std::vector<Face> springs_face;   // versions 3 and 4
     std::vector<int> spring_lines;
 
     // magic word and version
@@ -130,10 +131,10 @@ Bed parse_bed(const std::string& path, std::string text)
         r.fail(1, 1, "not a crushbox bed file (first line '" + BedReader::quote(t) + "'; expected '" + first_line + "')");
     if (t.size() != 2) r.fail(1, 1, std::string("expected '") + kMagic + " VERSION' on the first line, found '" + BedReader::quote(t) + "'");
     const std::int64_t version = r.integer(t[1], "bed format version", 0, INT64_MAX);
-    if (version != kVersion && version != kVersionNoSprings && version != kVersionState)
+    if (version != kVersion && version != kVersionNoSprings && version != kVersionStateOnly && version != kVersionState)
         r.fail(t[1], "bed format version " + std::to_string(version) + " is not supported (this crushbox reads versions " +
                          std::to_string(kVersionNoSprings) + " to " + std::to_string(kVersionState) + ")");
-    const bool state = version == kVersionState;
+    const bool state = version == kVersionStateOnly || version == kVersionState;
 
     // header: container, next_id, count, columns
     Bed bed;
@@ -178,7 +179,7 @@ Bed parse_bed(const std::string& path, std::string text)
         const std::string name = "disc " + std::to_string(d.id);
         if (!(d.radius > 0)) r.fail(t[3], name + " has radius " + num(d.radius) + " m (must be > 0)");
         // a settled disc rests slightly inside a wall (the rigid solver's slop): allow a sliver of it
-        // a run's end state (version 3) holds what the run's health check allowed: a centre pressed
+        // a run's end state (versions 3 and 4) holds what the run's health check allowed: a centre pressed
         // up to its radius into a wall (docs/health.md)
         const double reach = state ? -d.radius : d.radius * (1 - wall_penetration_allowed);
         const std::string bound = state ? "-r" : "0.9 r";
@@ -230,7 +231,7 @@ Bed parse_bed(const std::string& path, std::string text)
         t = r.require("'end " + counted + "'");
     }
     if (state) {
-        read_state(r, t, bed);
+        read_state(r, t, bed, version == kVersionState);
         t = r.require("'end " + counted + "'");
         for (std::size_t k = 0; k < bed.springs.size(); ++k)
             if (const ShearSpring& s = bed.springs[k]; s.b.kind == BodyKind::pile && s.b.index >= std::int64_t(bed.piles.size()))

@@ -1,8 +1,9 @@
 #pragma once
 // Bed files: a prepared sample saved by `preparation.save_bed` and read by `sample.bed` (docs/beds-and-resume.md).
 //
-// Format `crushbox-bed`, version 1, or 2 for a bed with shear springs (the soft method), or 3 for a
-// run's end state (`final.bed`: springs, the run's step and time, and the piles where they stopped). ASCII text, one record per line, fields separated by one space
+// Format `crushbox-bed`, version 1, or 2 for a bed with shear springs (the soft method), or 4 (3
+// before piles carried their figures) for a run's end state (`final.bed`: springs, the run's step
+// and time, and the piles where they stopped). ASCII text, one record per line, fields separated by one space
 // and lines ended by "\n" (reading also takes runs of spaces or tabs, and "\r\n"). SI units. Every real
 // number is written as printf "%.17g" writes it in the C locale (17 significant digits: it reads
 // back as the same double), so write -> read -> write gives the same bytes. Example:
@@ -40,13 +41,22 @@
 //             shear_stiffness_N_m vertices_m tip_edges inner_edges` and P pile lines: each pile as its
 //             scenario gave it (piles[] keys) and the elevation of its tip, m; vertices_m
 //             `x,y,x,y,...`, tip_edges and inner_edges `i,j,...` (polygon piles; `-` when empty)
+// version 4   as version 3, and after the pile lines `figures F`, the columns line `columns name
+//             final_tip_N final_outer_shaft_N final_inner_shaft_N depth_m steps particles_start
+//             particles_end crushed max_generation ground_heave_m mean_diameter_m speed_m_s
+//             generation_counts` and F lines: for each pile of the section a run drove (F <= P),
+//             the figures its summary.yaml gave (docs/output-files.md; generation_counts `n,n,...`,
+//             mean_diameter_m the discs' mean diameter at its end, for its inertial number), so
+//             that a run from the bed reports them again
 // end N       the last line, repeating N, so that a truncated file is detected
 //
 // Reading checks all of it: magic word and version, the columns line, every count, every value
 // finite, ids unique and below next_id, radius > 0, every disc inside the container (centre x in
 // [0.9 r, width - 0.9 r], y >= 0.9 r, allowing the slight sinking of a settled disc into a wall; the top is open, so y is not bounded above), and nothing after `end`.
 // Any change to the format gets a new version number; a reader refuses versions it does not know.
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "model/bodies.hpp"
 #include "model/particles.hpp"
@@ -54,10 +64,24 @@
 
 namespace crushbox {
 
-// a pile a run left in the ground: its scenario keys (shape, size, x, material) and its tip
+// what summary.yaml reported of a pile the run drove (docs/output-files.md), kept in its final.bed
+struct DrivenFigures {
+    double tip_N = 0, outer_shaft_N = 0, inner_shaft_N = 0;   // final forces, N
+    double depth_m = 0;
+    long long steps = 0, particles_start = 0, particles_end = 0, crushed = 0;
+    int max_generation = 0;
+    std::vector<long long> generation_counts;   // max_generation + 1 of them
+    double ground_heave_m = 0;
+    double mean_diameter_m = 0;                 // of the discs at the drive's end: its inertial number
+    double speed_m_s = 0;
+};
+
+// a pile a run left in the ground: its scenario keys (shape, size, x, material), its tip, and the
+// figures of its drive (none in a version 3 bed)
 struct HeldPile {
     PileSpec spec;
     double tip_elevation_m = 0;
+    std::optional<DrivenFigures> figures;
 };
 
 struct Bed {

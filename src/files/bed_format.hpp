@@ -1,6 +1,6 @@
 #pragma once
 // The text of a bed file's lines, shared by its writer and reader (src/files/bed_file.cpp, and the
-// run-state section of format 3 in src/files/bed_state.cpp; the format is in bed_file.hpp): numbers
+// run-state section of formats 3 and 4 in src/files/bed_state.cpp; the format is in bed_file.hpp): numbers
 // written so that they read back exactly, and a reader of lines that turns every problem into an
 // InputError at its line and column. Internal to src/files.
 #include <algorithm>

@@ -1,5 +1,6 @@
 #include "files/bed_state.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <climits>
 #include <cmath>
@@ -32,6 +33,66 @@ std::string format_pile(const HeldPile& h)
     return out + " " + joined(xy) + " " + joined(p.faces.tip) + " " + joined(p.faces.inner_shaft);
 }
 
+constexpr const char* kFigureColumns =
+    "columns name final_tip_N final_outer_shaft_N final_inner_shaft_N depth_m steps particles_start "
+    "particles_end crushed max_generation ground_heave_m mean_diameter_m speed_m_s generation_counts";
+constexpr int kFigureFields = 14;
+
+std::string format_figures(const std::string& name, const DrivenFigures& f)
+{
+    std::string out = name;
+    for (double v : {f.tip_N, f.outer_shaft_N, f.inner_shaft_N, f.depth_m}) {
+        out += ' ';
+        append_number(out, v);
+    }
+    for (long long v : {f.steps, f.particles_start, f.particles_end, f.crushed, (long long)f.max_generation})
+        out += " " + std::to_string(v);
+    for (double v : {f.ground_heave_m, f.mean_diameter_m, f.speed_m_s}) {
+        out += ' ';
+        append_number(out, v);
+    }
+    return out + " " + joined(f.generation_counts);
+}
+
+// version 4, after the pile lines: `figures F`, the columns line, F lines naming piles of the section
+void read_figures(BedReader& r, Bed& bed)
+{
+    std::vector<Token> t = r.keyed("figures", 1, "figures COUNT");
+    const std::int64_t count = r.integer(t[1], "figures count", 0, std::int64_t(bed.piles.size()));
+    t = r.require("'" + std::string(kFigureColumns) + "'");
+    if (BedReader::join(t) != kFigureColumns)
+        r.fail(r.line(), 1, "expected the columns line '" + std::string(kFigureColumns) + "', found '" + BedReader::quote(t) + "'");
+    for (std::int64_t k = 0; k < count; ++k) {
+        t = r.require("figures line " + std::to_string(k + 1) + " of " + std::to_string(count));
+        if (t.size() != kFigureFields)
+            r.fail(r.line(), 1, "expected " + std::to_string(kFigureFields) + " values (" + std::string(kFigureColumns).substr(8) +
+                                    "), found " + std::to_string(t.size()));
+        const std::string name(t[0].text);
+        auto pile = std::find_if(bed.piles.begin(), bed.piles.end(), [&](const HeldPile& h) { return h.spec.name == name; });
+        if (pile == bed.piles.end()) r.fail(t[0], "figures of pile '" + name + "', which the bed's piles do not list");
+        if (pile->figures) r.fail(t[0], "figures of pile '" + name + "' appear twice");
+        DrivenFigures f;
+        double* forces[] = {&f.tip_N, &f.outer_shaft_N, &f.inner_shaft_N, &f.depth_m};
+        const char* force_what[] = {"final_tip_N", "final_outer_shaft_N", "final_inner_shaft_N", "depth_m"};
+        for (int i = 0; i < 4; ++i) *forces[i] = r.real(t[1 + i], force_what[i]);
+        long long* counts[] = {&f.steps, &f.particles_start, &f.particles_end, &f.crushed};
+        const char* count_what[] = {"steps", "particles_start", "particles_end", "crushed"};
+        for (int i = 0; i < 4; ++i) *counts[i] = r.integer(t[5 + i], count_what[i], 0, INT64_MAX);
+        f.max_generation = int(r.integer(t[9], "max_generation", 0, INT32_MAX));
+        f.ground_heave_m = r.real(t[10], "ground_heave_m");
+        f.mean_diameter_m = r.real(t[11], "mean_diameter_m");
+        f.speed_m_s = r.real(t[12], "speed_m_s");
+        for (double c : real_list(r, t[13], "generation count")) {
+            if (c != std::floor(c) || c < 0 || c > 9e15) r.fail(t[13], "generation count " + num(c) + " (an integer >= 0)");
+            f.generation_counts.push_back((long long)c);
+        }
+        if (f.generation_counts.size() != std::size_t(f.max_generation) + 1)
+            r.fail(t[13], std::to_string(f.generation_counts.size()) + " generation counts for max_generation " +
+                              std::to_string(f.max_generation) + " (max_generation + 1 of them)");
+        pile->figures = std::move(f);
+    }
+}
+
 } // namespace
 
 std::string format_state(const Bed& bed)
@@ -39,15 +100,23 @@ std::string format_state(const Bed& bed)
     std::string out = "state " + std::to_string(bed.step) + " ";
     append_number(out, bed.time_s);
     out += "\npiles " + std::to_string(bed.piles.size()) + "\n" + kPileColumns + "\n";
-    for (const HeldPile& h : bed.piles) out += format_pile(h) + "\n";
+    std::size_t driven = 0;
+    for (const HeldPile& h : bed.piles) {
+        out += format_pile(h) + "\n";
+        driven += h.figures.has_value();
+    }
+    out += "figures " + std::to_string(driven) + "\n" + kFigureColumns + "\n";
+    for (const HeldPile& h : bed.piles)
+        if (h.figures) out += format_figures(h.spec.name, *h.figures) + "\n";
     return out;
 }
 
-// version 3, after the springs: `state STEP TIME_S`, then the piles; `t` holds the state line
-void read_state(BedReader& r, std::vector<Token>& t, Bed& bed)
+// version 3 or 4, after the springs: `state STEP TIME_S`, then the piles (and version 4's figures);
+// `t` holds the state line
+void read_state(BedReader& r, std::vector<Token>& t, Bed& bed, bool figures)
 {
     if (t.size() != 3 || t[0].text != "state")
-        r.fail(r.line(), 1, "expected 'state STEP TIME_S' (bed format version 3), found '" + BedReader::quote(t) + "'");
+        r.fail(r.line(), 1, "expected 'state STEP TIME_S' (bed format version 3 or 4), found '" + BedReader::quote(t) + "'");
     bed.end_state = true;
     bed.step = r.integer(t[1], "state step", 0, INT64_MAX);
     bed.time_s = r.real(t[2], "state time");
@@ -99,6 +168,7 @@ void read_state(BedReader& r, std::vector<Token>& t, Bed& bed)
         }
         bed.piles.push_back(std::move(h));
     }
+    if (figures) read_figures(r, bed);
 }
 
 } // namespace crushbox::bed_format

@@ -78,14 +78,17 @@ const std::vector<OutputFile>& output_files()
           {"coordination", "", "contacts that carried a normal force in the last step"},
           {"max_force_N", "N/m", "largest normal force of the last step"}}},
         {"final.bed",
-         "the run's end state as a bed (format crushbox-bed 3): discs, the soft method's shear springs, the step and "
-         "time, and every pile where it stopped; a scenario whose sample.bed is this file goes on from here with those "
+         "the run's end state as a bed (format crushbox-bed 4): discs, the soft method's shear springs, the step and "
+         "time, every pile where it stopped and the figures of each one's drive; a scenario whose sample.bed is this file goes on from here with those "
          "piles held in place (docs/beds-and-resume.md)",
          {}},
         {"summary.yaml",
          "per pile (a list under `piles`) the figures of its drive, then the run's totals (a run from a final.bed lists "
-         "only the piles it drives)",
+         "the bed's piles first, with the figures of the run that drove them, then the piles it drives)",
          {{"name", "", "the pile's name"},
+          {"held", "", "true for a pile of the sample's final.bed, driven by the run that wrote it: its figures are that "
+                       "run's (left out for a pile driven here, and the pile left out where the bed does not carry its "
+                       "figures, a final.bed of crushbox before bed format 4)"},
           {"final_tip_N", "N/m", "tip force, mean over the last output.final_average of advance"},
           {"final_outer_shaft_N", "N/m", "outer shaft force, same mean"},
           {"final_inner_shaft_N", "N/m", "inner shaft force, same mean"},
@@ -99,8 +102,8 @@ const std::vector<OutputFile>& output_files()
           {"generation_counts", "", "discs per generation (list, index = generation)"},
           {"ground_heave_m", "m", "rise of the ground 1 to 3 pile widths either side of the axis"},
           {"speed_m_s", "m/s", "the pile's speed (piles[].speed, or advance_per_step / solver.time_step)"},
-          {"tip_ratio", "", "a pile with to_tip_of, when the pile it follows was driven in the same run: its final_tip_N "
-                            "over that pile's (the paper's second pile: 1.78); left out where that pile's force is 0"},
+          {"tip_ratio", "", "a pile with to_tip_of: its final_tip_N over that of the pile it follows, driven in the same "
+                            "run or held with its figures (the paper's second pile: 1.78); left out where that pile's force is 0"},
           {"outer_shaft_ratio", "", "the same for final_outer_shaft_N (the paper: 3.33)"},
           {"total_ratio", "", "the same for final_total_N"},
           {"inertial_number", "", "(speed / B) d / sqrt(p / rho) over the final average: B the pile's outer width, d the "

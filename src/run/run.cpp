@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "box2d/engines.hpp"
 #include "cairo/cairo_pictures.hpp"
@@ -59,9 +60,10 @@ void write_summary(const RunContext& ctx, const PreparationState& prep, const st
     bool any = false;
     for (std::size_t k = 0; k < results.size(); ++k) {
         const PileResult& r = results[k];   // the piles in order, as they were driven
-        if (r.held) continue;               // a final.bed's pile: driven by the run that wrote it
+        if (r.held && !r.carried) continue; // a final.bed's pile whose figures the bed does not carry
         any = true;
         s += "  - name: \"" + r.name + "\"\n";
+        if (r.held) s += "    held: true\n";   // driven by the run that wrote the final.bed: its figures
         s += "    final_tip_N: " + format_number(r.final_forces.tip_N) + "\n";
         s += "    final_outer_shaft_N: " + format_number(r.final_forces.outer_shaft_N) + "\n";
         s += "    final_inner_shaft_N: " + format_number(r.final_forces.inner_shaft_N) + "\n";
@@ -75,13 +77,13 @@ void write_summary(const RunContext& ctx, const PreparationState& prep, const st
         s += "    generation_counts: [" + join_text(r.generation_counts, ", ", [](long long c) { return std::to_string(c); }) + "]\n";
         s += "    ground_heave_m: " + format_number(r.ground_heave_m) + "\n";
         const PileSpec& spec = ctx.scenario.piles[k];
-        const double speed = pile_speed(spec, ctx.scenario.solver);
+        const double speed = r.held ? r.carried_speed_m_s : pile_speed(spec, ctx.scenario.solver);
         const double inertial = inertial_number(speed, 2 * pile_half_width(spec), r.mean_diameter_m, r.final_forces.tip_N,
                                                 ctx.scenario.material.density);
         s += "    speed_m_s: " + format_number(speed) + "\n";
         // a pile driven to the tip of an earlier one of this run: its final forces over that pile's
         for (std::size_t j = 0; j < k; ++j)
-            if (!spec.to_tip_of.empty() && results[j].name == spec.to_tip_of && !results[j].held) {
+            if (!spec.to_tip_of.empty() && results[j].name == spec.to_tip_of && (!results[j].held || results[j].carried)) {
                 const PileForces& mine = r.final_forces;
                 const PileForces& theirs = results[j].final_forces;
                 // (left out where that pile's force is 0)
@@ -141,6 +143,54 @@ void set_up(RunContext& ctx, const RunOptions& options, const TimeStepChoice& ti
     for (const PileSpec& p : s.piles) ctx.outlines.push_back(make_outline(p));
 }
 
+// a final.bed's pile as this run's result: placed at its tip, not driven; the figures of its drive
+// where the bed carries them (version 4)
+PileResult held_result(const HeldPile& h)
+{
+    PileResult r;
+    r.name = h.spec.name;
+    r.held = true;
+    r.tip_elevation_m = h.tip_elevation_m;
+    if (!h.figures) return r;
+    const DrivenFigures& f = *h.figures;
+    r.carried = true;
+    r.carried_speed_m_s = f.speed_m_s;
+    r.final_forces = PileForces{f.tip_N, f.outer_shaft_N, f.inner_shaft_N};
+    r.depth_m = f.depth_m;
+    r.steps = f.steps;
+    r.particles_start = std::size_t(f.particles_start);
+    r.particles_end = std::size_t(f.particles_end);
+    r.crushed = f.crushed;
+    r.max_generation = f.max_generation;
+    r.generation_counts = f.generation_counts;
+    r.ground_heave_m = f.ground_heave_m;
+    r.mean_diameter_m = f.mean_diameter_m;
+    return r;
+}
+
+// what final.bed keeps of a pile of this run: its figures, as summary.yaml gives them; a held pile's
+// as its bed carried them (none where it carried none)
+std::optional<DrivenFigures> figures_of(const RunContext& ctx, std::size_t k)
+{
+    const PileResult& r = ctx.results[k];
+    if (r.held && !r.carried) return std::nullopt;
+    DrivenFigures f;
+    f.tip_N = r.final_forces.tip_N;
+    f.outer_shaft_N = r.final_forces.outer_shaft_N;
+    f.inner_shaft_N = r.final_forces.inner_shaft_N;
+    f.depth_m = r.depth_m;
+    f.steps = r.steps;
+    f.particles_start = (long long)r.particles_start;
+    f.particles_end = (long long)r.particles_end;
+    f.crushed = r.crushed;
+    f.max_generation = r.max_generation;
+    f.generation_counts = r.generation_counts;
+    f.ground_heave_m = r.ground_heave_m;
+    f.mean_diameter_m = r.mean_diameter_m;
+    f.speed_m_s = r.held ? r.carried_speed_m_s : pile_speed(ctx.scenario.piles[k], ctx.scenario.solver);
+    return f;
+}
+
 // a fresh engine: the container and the discs (and a soft bed's springs)
 void build_engine(RunContext& ctx, const RunStart& start, const TimeStepChoice& time_step)
 {
@@ -150,12 +200,8 @@ void build_engine(RunContext& ctx, const RunStart& start, const TimeStepChoice& 
     for (std::size_t i = 0; i < ctx.particles.size(); ++i) ctx.engine->add_disc(ctx.particles.get(i), disc_material(s));
     // a final.bed's piles, where they stopped, in the order a rebuild places them (run_state.cpp)
     for (std::size_t k = 0; k < start.held.size(); ++k) {
-        PileResult held;
-        held.name = start.held[k].spec.name;
-        held.held = true;
-        held.tip_elevation_m = start.held[k].tip_elevation_m;
-        ctx.results.push_back(held);
-        place_pile(ctx, int(k), held.tip_elevation_m);
+        ctx.results.push_back(held_result(start.held[k]));
+        place_pile(ctx, int(k), start.held[k].tip_elevation_m);
     }
     if (s.solver.method == Method::soft) ctx.engine->set_shear_springs(start.bed_springs);
 }
@@ -198,8 +244,13 @@ void write_final_bed(const RunContext& ctx)
     end.end_state = true;
     end.step = ctx.step;
     end.time_s = ctx.time_s;
-    for (std::size_t k = 0; k < ctx.results.size(); ++k)
-        end.piles.push_back(HeldPile{ctx.scenario.piles[k], ctx.results[k].tip_elevation_m});
+    for (std::size_t k = 0; k < ctx.results.size(); ++k) {
+        HeldPile h;
+        h.spec = ctx.scenario.piles[k];
+        h.tip_elevation_m = ctx.results[k].tip_elevation_m;
+        h.figures = figures_of(ctx, k);
+        end.piles.push_back(std::move(h));
+    }
     write_bed(ctx.out_dir + "/final.bed", end);
 }
 
@@ -251,7 +302,8 @@ void run_scenario(const Scenario& scenario, const RunOptions& options)
     std::unique_ptr<Checkpoint> last;
     if (start.resuming) {
         restore_run_state(ctx, start.resumed);
-        for (std::size_t k = 0; k < start.held.size(); ++k) ctx.results[k].held = true;
+        // the held piles as the bed gives them (read again at the resume), not as the checkpoint
+        for (std::size_t k = 0; k < start.held.size(); ++k) ctx.results[k] = held_result(start.held[k]);
         prep = start.resumed.preparation;
         drive = start.resumed.drive;
         if (options.notice) options.notice("resumed " + ctx.out_dir + " at " + resume_point(s, start.resumed));

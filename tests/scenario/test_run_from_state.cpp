@@ -85,22 +85,33 @@ TEST_CASE("from state: the second pile driven from the first pile's final.bed is
     // and the end: the same discs and springs, both piles held in the last final.bed
     CHECK(read_text(second + "/final.bed") == read_text(both + "/final.bed"));
     CHECK(read_text(second + "/particles_final.csv") == read_text(both + "/particles_final.csv"));
-    // summary.yaml lists the piles this run drove
+    // summary.yaml lists the held pile first, `held: true`, with the figures its own run reported (the
+    // bed carries them), then the pile this run drove: the piles of the run that drove both
     const std::string summary = read_text(second + "/summary.yaml");
-    CHECK(summary.find("name: \"second\"") != std::string::npos);
-    CHECK(summary.find("name: \"first\"") == std::string::npos);
-    // the second pile's forces over the first's, in the run that drove both (not where first is held:
-    // its forces are the other run's)
     const std::string both_summary = read_text(both + "/summary.yaml");
+    const std::string first_summary = read_text(first + "/summary.yaml");
+    auto piles_part = [](std::string text) {
+        text = text.substr(0, text.find("\nwall_s:"));
+        if (const auto at = text.find("    held: true\n"); at != std::string::npos) text.erase(at, 15);
+        return text;
+    };
+    CHECK(summary.find("name: \"first\"\n    held: true\n") != std::string::npos);
+    CHECK(summary.find("held: true") == summary.rfind("held: true"));   // the held pile's only
+    CHECK(piles_part(first_summary).size() > 200);
+    CHECK(piles_part(summary).rfind(piles_part(first_summary), 0) == 0);
+    CHECK(piles_part(summary) == piles_part(both_summary));
+    CHECK(piles_part(both_summary).rfind(piles_part(first_summary), 0) == 0);
+    // the second pile's forces over the first's, in the run that drove both and where first is held
     const std::string second_part = both_summary.substr(both_summary.find("name: \"second\""));
     CHECK(number_after(second_part, "tip_ratio: ") ==
           doctest::Approx(number_after(second_part, "final_tip_N: ") / number_after(both_summary, "final_tip_N: ")).epsilon(1e-15));
     CHECK(number_after(second_part, "total_ratio: ") ==
           doctest::Approx(number_after(second_part, "final_total_N: ") / number_after(both_summary, "final_total_N: ")).epsilon(1e-15));
     CHECK(both_summary.find("tip_ratio") == both_summary.rfind("tip_ratio"));   // the second pile's only
-    CHECK(summary.find("tip_ratio") == std::string::npos);
+    CHECK(number_after(summary, "tip_ratio: ") == number_after(both_summary, "tip_ratio: "));
+    CHECK(number_after(summary, "total_ratio: ") == number_after(both_summary, "total_ratio: "));
     // its step count is its own: the second pile's steps, not the first run's too (no preparation)
-    CHECK(number_after(summary, "\nsteps: ") == number_after(summary, "    steps: "));
+    CHECK(number_after(summary, "\nsteps: ") == number_after(summary.substr(summary.find("name: \"second\"")), "    steps: "));
     // no preparation: a run's end state goes on as it was
     CHECK(read_csv(second + "/preparation.csv").rows.empty());
 }

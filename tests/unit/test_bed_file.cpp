@@ -180,9 +180,9 @@ TEST_CASE("bed file: another format version is refused, naming both versions")
 {
     TempDir dir;
     write_bed(dir.file("a.bed"), sample_bed());
-    spit(dir.file("v4.bed"), replace_line(slurp(dir.file("a.bed")), 1, "crushbox-bed 4"));
-    const Problem p = read_problem(dir.file("v4.bed"));
-    CHECK(p.message.find("version 4 is not supported (this crushbox reads versions 1 to 3)") != std::string::npos);
+    spit(dir.file("v5.bed"), replace_line(slurp(dir.file("a.bed")), 1, "crushbox-bed 5"));
+    const Problem p = read_problem(dir.file("v5.bed"));
+    CHECK(p.message.find("version 5 is not supported (this crushbox reads versions 1 to 4)") != std::string::npos);
     CHECK(p.line == 1);
 }
 
@@ -288,7 +288,7 @@ TEST_CASE("bed file: duplicate ids, a stale next_id and trailing content are ref
     CHECK(read_problem(dir.file("columns.bed")).message.find("expected the columns line") != std::string::npos);
 }
 
-TEST_CASE("bed file: a run's end state (version 3) round-trips its step, time, springs with their faces and held piles")
+TEST_CASE("bed file: a run's end state (version 4) round-trips its step, time, springs with their faces, held piles and their figures")
 {
     TempDir dir;
     Bed bed = sample_bed();
@@ -303,6 +303,20 @@ TEST_CASE("bed file: a run's end state (version 3) round-trips its step, time, s
     flat.spec.width = 0.03;
     flat.spec.friction = 0.35;
     flat.tip_elevation_m = 0.07169986587313;
+    DrivenFigures driven;
+    driven.tip_N = 16185.389284550132;
+    driven.outer_shaft_N = 3636.8613615567474;
+    driven.depth_m = 0.45;
+    driven.steps = 361600;
+    driven.particles_start = 6500;
+    driven.particles_end = 16278;
+    driven.crushed = 3206;
+    driven.max_generation = 3;
+    driven.generation_counts = {5350, 8548, 1812, 568};
+    driven.ground_heave_m = 0.0334116882324218;
+    driven.mean_diameter_m = 0.0031;
+    driven.speed_m_s = 0.8;
+    flat.figures = driven;
     HeldPile polygon;
     polygon.spec.name = "shaped";
     polygon.spec.shape = PileShape::polygon;
@@ -314,7 +328,11 @@ TEST_CASE("bed file: a run's end state (version 3) round-trips its step, time, s
     bed.piles = {flat, polygon};
     write_bed(dir.file("end.bed"), bed);
     const std::string text = slurp(dir.file("end.bed"));
-    CHECK(text.rfind("crushbox-bed 3\n", 0) == 0);
+    CHECK(text.rfind("crushbox-bed 4\n", 0) == 0);
+    // the figures of the pile the run drove, none of the other (held by it, from an older bed)
+    CHECK(text.find("\nfigures 1\n") != std::string::npos);
+    CHECK(text.find("\nfirst 16185.389284550132 3636.8613615567474 0 0.45000000000000001 361600 6500 16278 3206 3 "
+                    "0.033411688232421799 0.0030999999999999999 0.80000000000000004 5350,8548,1812,568\n") != std::string::npos);
     CHECK(text.find("\nstate 123456789 0.30000000000000004\npiles 2\n") != std::string::npos);
     CHECK(text.find("\nshaped polygon 0.29999999999999999 0.5 ") != std::string::npos);
     CHECK(text.find(" -0.01,0,0.01,0,0.01,0.5,-0.01,0.5 0 -\n") != std::string::npos);
@@ -336,8 +354,25 @@ TEST_CASE("bed file: a run's end state (version 3) round-trips its step, time, s
     CHECK(back.piles[1].spec.faces.tip == std::vector<int>{0});
     CHECK(back.piles[1].spec.faces.inner_shaft.empty());
     CHECK(back.piles[1].spec.normal_stiffness == 2.5e8);
+    REQUIRE(back.piles[0].figures);
+    CHECK(back.piles[0].figures->tip_N == driven.tip_N);
+    CHECK(back.piles[0].figures->ground_heave_m == driven.ground_heave_m);
+    CHECK(back.piles[0].figures->crushed == 3206);
+    CHECK(back.piles[0].figures->generation_counts == driven.generation_counts);
+    CHECK(back.piles[0].figures->speed_m_s == 0.8);
+    CHECK_FALSE(back.piles[1].figures);
     write_bed(dir.file("again.bed"), back);
     CHECK(slurp(dir.file("again.bed")) == text);
+
+    // version 3, before piles carried figures, still reads: the same piles, no figures
+    std::string v3 = replace_line(text, 1, "crushbox-bed 3");
+    const auto figures_at = v3.find("figures 1\n");
+    v3.erase(figures_at, v3.find("\nend ", figures_at) + 1 - figures_at);
+    spit(dir.file("v3.bed"), v3);
+    const Bed old = read_bed(dir.file("v3.bed"));
+    REQUIRE(old.piles.size() == 2);
+    CHECK(old.piles[0].tip_elevation_m == flat.tip_elevation_m);
+    CHECK_FALSE(old.piles[0].figures);
 
     // refused at their lines: an unknown shape, a pile spring beyond the piles, a crossing outline
     // lines: 5 of header, the discs, springs (3), state, piles, columns
@@ -360,5 +395,22 @@ TEST_CASE("bed file: a run's end state (version 3) round-trips its step, time, s
     refused(crossing, first_pile_line + 1, "pile 'shaped': ");
     std::string no_state = text;
     no_state.replace(no_state.find("state 123456789"), 15, "stat 123456789");
-    refused(no_state, first_pile_line - 3, "expected 'state STEP TIME_S' (bed format version 3)");
+    refused(no_state, first_pile_line - 3, "expected 'state STEP TIME_S' (bed format version 3 or 4)");
+    // the figures: of a pile the section does not list, twice, with too few generation counts
+    const int figures_line = first_pile_line + 4;
+    std::string stranger = text;
+    stranger.replace(stranger.find("\nfirst 16185"), 6, "\nthird");
+    refused(stranger, figures_line, "figures of pile 'third', which the bed's piles do not list");
+    std::string twice = text;
+    const auto line_at = twice.find("\nfirst 16185") + 1;
+    const std::string line = twice.substr(line_at, twice.find('\n', line_at) + 1 - line_at);
+    twice.replace(twice.find("figures 1\n"), 10, "figures 2\n");
+    twice.insert(line_at + line.size(), line);
+    refused(twice, figures_line + 1, "figures of pile 'first' appear twice");
+    std::string counts = text;
+    counts.replace(counts.find(",568\n"), 5, "\n");
+    refused(counts, figures_line, "3 generation counts for max_generation 3");
+    std::string more = text;
+    more.replace(more.find("figures 1\n"), 10, "figures 3\n");
+    refused(more, figures_line - 2, "figures count");
 }
