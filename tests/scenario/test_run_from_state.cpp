@@ -136,6 +136,37 @@ TEST_CASE("from state: a run from a final.bed resumes exactly, its held pile rea
     CHECK(read_text(killed + "/final.bed") == read_text(whole + "/final.bed"));
 }
 
+// A final.bed of format 3 (crushbox before piles carried their figures) still goes on: its pile held
+// as before, but summary.yaml cannot report what the bed does not carry, so it lists the driven
+// pile alone, without ratios.
+TEST_CASE("from state: a format 3 final.bed is driven from as before, its held pile left out of summary.yaml")
+{
+    const std::string first = fresh_dir("state_v3_first_" + std::to_string(getpid()));
+    const std::string now = fresh_dir("state_v3_now_" + std::to_string(getpid()));
+    const std::string old = fresh_dir("state_v3_old_" + std::to_string(getpid()));
+    run_ok("run " + first_pile + " --out " + first);
+    // the same bed as format 3 writes it: the version, and no figures section
+    std::string text = read_text(first + "/final.bed");
+    REQUIRE(text.rfind("crushbox-bed 4\n", 0) == 0);
+    text.replace(0, 14, "crushbox-bed 3");
+    const auto figures = text.find("\nfigures 1\n");
+    REQUIRE(figures != std::string::npos);
+    text.erase(figures + 1, text.find("\nend ", figures) - figures);
+    write_file(first + "/v3.bed", text);
+    run_ok("run " + second_pile + " --out " + now + " --set sample.bed=" + first + "/final.bed");
+    run_ok("run " + second_pile + " --out " + old + " --set sample.bed=" + first + "/v3.bed");
+    // the same drive, the same end (its final.bed carries no figures for the pile it held)
+    CHECK(rows_of_pile(old, "second") == rows_of_pile(now, "second"));
+    CHECK(read_text(old + "/particles_final.csv") == read_text(now + "/particles_final.csv"));
+    CHECK_FALSE(crushbox::read_bed(old + "/final.bed").piles[0].figures);
+    CHECK(crushbox::read_bed(old + "/final.bed").piles[1].figures);
+    const std::string summary = read_text(old + "/summary.yaml");
+    CHECK(summary.find("name: \"first\"") == std::string::npos);
+    CHECK(summary.find("name: \"second\"") != std::string::npos);
+    CHECK(summary.find("tip_ratio") == std::string::npos);
+    CHECK(read_text(now + "/summary.yaml").find("tip_ratio") != std::string::npos);
+}
+
 TEST_CASE("from state: a pile named after a held one, or following a pile the bed does not hold, is refused with exit 2")
 {
     const std::string first = fresh_dir("state_refused_" + std::to_string(getpid()));
