@@ -43,11 +43,13 @@
 //             `x,y,x,y,...`, tip_edges and inner_edges `i,j,...` (polygon piles; `-` when empty)
 // version 4   as version 3, and after the pile lines `figures F`, the columns line `columns name
 //             final_tip_N final_outer_shaft_N final_inner_shaft_N depth_m steps particles_start
-//             particles_end crushed max_generation ground_heave_m mean_diameter_m speed_m_s
+//             particles_end crushed max_generation ground_heave_m mean_diameter_m speed_m_s follows
 //             generation_counts` and F lines: for each pile of the section a run drove (F <= P),
-//             the figures its summary.yaml gave (docs/output-files.md; generation_counts `n,n,...`,
-//             mean_diameter_m the discs' mean diameter at its end, for its inertial number), so
-//             that a run from the bed reports them again
+//             the figures its summary.yaml gave (docs/output-files.md; depth_m before summary.yaml
+//             rounds it; mean_diameter_m the discs' mean diameter at its end, for its inertial
+//             number; follows the index among the pile lines of the pile it was driven to the tip
+//             of, for its ratios, -1 for none; generation_counts `n,n,...`), so that a run from
+//             the bed reports them again
 // end N       the last line, repeating N, so that a truncated file is detected
 //
 // Reading checks all of it: magic word and version, the columns line, every count, every value
@@ -74,6 +76,7 @@ struct DrivenFigures {
     double ground_heave_m = 0;
     double mean_diameter_m = 0;                 // of the discs at the drive's end: its inertial number
     double speed_m_s = 0;
+    int follows = -1;                           // the bed's pile it was driven to the tip of (its ratios); -1: none
 };
 
 // a pile a run left in the ground: its scenario keys (shape, size, x, material), its tip, and the
@@ -88,7 +91,7 @@ struct Bed {
     double width = 0, height = 0;  ///< m, the container
     Particles discs;
     std::vector<ShearSpring> springs;   ///< the soft method's shear springs (version 2); none for box2d
-    // a run's end state (version 3): a scenario starting from it goes on from this step and time,
+    // a run's end state (versions 3 and 4): a scenario starting from it goes on from this step and time,
     // with these piles held where they are (docs/beds-and-resume.md)
     bool end_state = false;
     long long step = 0;

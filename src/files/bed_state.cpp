@@ -35,8 +35,8 @@ std::string format_pile(const HeldPile& h)
 
 constexpr const char* kFigureColumns =
     "columns name final_tip_N final_outer_shaft_N final_inner_shaft_N depth_m steps particles_start "
-    "particles_end crushed max_generation ground_heave_m mean_diameter_m speed_m_s generation_counts";
-constexpr int kFigureFields = 14;
+    "particles_end crushed max_generation ground_heave_m mean_diameter_m speed_m_s follows generation_counts";
+constexpr int kFigureFields = 15;
 
 std::string format_figures(const std::string& name, const DrivenFigures& f)
 {
@@ -51,7 +51,7 @@ std::string format_figures(const std::string& name, const DrivenFigures& f)
         out += ' ';
         append_number(out, v);
     }
-    return out + " " + joined(f.generation_counts);
+    return out + " " + std::to_string(f.follows) + " " + joined(f.generation_counts);
 }
 
 // version 4, after the pile lines: `figures F`, the columns line, F lines naming piles of the section
@@ -82,12 +82,15 @@ void read_figures(BedReader& r, Bed& bed)
         f.ground_heave_m = r.real(t[10], "ground_heave_m");
         f.mean_diameter_m = r.real(t[11], "mean_diameter_m");
         f.speed_m_s = r.real(t[12], "speed_m_s");
-        for (double c : real_list(r, t[13], "generation count")) {
-            if (c != std::floor(c) || c < 0 || c > 9e15) r.fail(t[13], "generation count " + num(c) + " (an integer >= 0)");
+        const std::int64_t own = pile - bed.piles.begin();
+        f.follows = int(r.integer(t[13], "follows (the index of a pile line, or -1)", -1, std::int64_t(bed.piles.size()) - 1));
+        if (f.follows == own) r.fail(t[13], "pile '" + name + "' follows itself");
+        for (double c : real_list(r, t[14], "generation count")) {
+            if (c != std::floor(c) || c < 0 || c > 9e15) r.fail(t[14], "generation count " + num(c) + " (an integer >= 0)");
             f.generation_counts.push_back((long long)c);
         }
         if (f.generation_counts.size() != std::size_t(f.max_generation) + 1)
-            r.fail(t[13], std::to_string(f.generation_counts.size()) + " generation counts for max_generation " +
+            r.fail(t[14], std::to_string(f.generation_counts.size()) + " generation counts for max_generation " +
                               std::to_string(f.max_generation) + " (max_generation + 1 of them)");
         pile->figures = std::move(f);
     }

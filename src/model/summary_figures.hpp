@@ -1,6 +1,7 @@
 #pragma once
 // The names gather gives the figures of a run's summary.yaml (docs/output-files.md), which the sweep file's
-// `figures` may name: pile 0's per-pile figures under their own names, a further pile's as
+// `figures` may name: pile 0's per-pile figures under their own names (the first listed: a held
+// pile of a final.bed, where it carries figures), a further pile's as
 // "<pile name>.<figure>", list items as "<figure>.<index>", mappings as "<figure>.<key>", the run
 // totals under their own names except `steps`, which is "run.steps" (pile 0 has a `steps` too).
 #include <array>

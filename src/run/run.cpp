@@ -81,9 +81,11 @@ void write_summary(const RunContext& ctx, const PreparationState& prep, const st
         const double inertial = inertial_number(speed, 2 * pile_half_width(spec), r.mean_diameter_m, r.final_forces.tip_N,
                                                 ctx.scenario.material.density);
         s += "    speed_m_s: " + format_number(speed) + "\n";
-        // a pile driven to the tip of an earlier one of this run: its final forces over that pile's
+        // a pile driven to the tip of an earlier one (of this run, or held with its figures): its final
+        // forces over that pile's
+        const std::string& follows = r.held ? r.carried_follows : spec.to_tip_of;
         for (std::size_t j = 0; j < k; ++j)
-            if (!spec.to_tip_of.empty() && results[j].name == spec.to_tip_of && (!results[j].held || results[j].carried)) {
+            if (!follows.empty() && results[j].name == follows && (!results[j].held || results[j].carried)) {
                 const PileForces& mine = r.final_forces;
                 const PileForces& theirs = results[j].final_forces;
                 // (left out where that pile's force is 0)
@@ -143,10 +145,11 @@ void set_up(RunContext& ctx, const RunOptions& options, const TimeStepChoice& ti
     for (const PileSpec& p : s.piles) ctx.outlines.push_back(make_outline(p));
 }
 
-// a final.bed's pile as this run's result: placed at its tip, not driven; the figures of its drive
-// where the bed carries them (version 4)
-PileResult held_result(const HeldPile& h)
+// a final.bed's pile (of `held`, the bed's) as this run's result: placed at its tip, not driven; the
+// figures of its drive where the bed carries them (version 4)
+PileResult held_result(const std::vector<HeldPile>& held, std::size_t k)
 {
+    const HeldPile& h = held[k];
     PileResult r;
     r.name = h.spec.name;
     r.held = true;
@@ -165,6 +168,7 @@ PileResult held_result(const HeldPile& h)
     r.generation_counts = f.generation_counts;
     r.ground_heave_m = f.ground_heave_m;
     r.mean_diameter_m = f.mean_diameter_m;
+    if (f.follows >= 0) r.carried_follows = held[std::size_t(f.follows)].spec.name;
     return r;
 }
 
@@ -188,6 +192,9 @@ std::optional<DrivenFigures> figures_of(const RunContext& ctx, std::size_t k)
     f.ground_heave_m = r.ground_heave_m;
     f.mean_diameter_m = r.mean_diameter_m;
     f.speed_m_s = r.held ? r.carried_speed_m_s : pile_speed(ctx.scenario.piles[k], ctx.scenario.solver);
+    const std::string& follows = r.held ? r.carried_follows : ctx.scenario.piles[k].to_tip_of;
+    for (std::size_t j = 0; j < ctx.results.size() && !follows.empty(); ++j)
+        if (ctx.results[j].name == follows) f.follows = int(j);
     return f;
 }
 
@@ -200,7 +207,7 @@ void build_engine(RunContext& ctx, const RunStart& start, const TimeStepChoice& 
     for (std::size_t i = 0; i < ctx.particles.size(); ++i) ctx.engine->add_disc(ctx.particles.get(i), disc_material(s));
     // a final.bed's piles, where they stopped, in the order a rebuild places them (run_state.cpp)
     for (std::size_t k = 0; k < start.held.size(); ++k) {
-        ctx.results.push_back(held_result(start.held[k]));
+        ctx.results.push_back(held_result(start.held, k));
         place_pile(ctx, int(k), start.held[k].tip_elevation_m);
     }
     if (s.solver.method == Method::soft) ctx.engine->set_shear_springs(start.bed_springs);
@@ -303,7 +310,7 @@ void run_scenario(const Scenario& scenario, const RunOptions& options)
     if (start.resuming) {
         restore_run_state(ctx, start.resumed);
         // the held piles as the bed gives them (read again at the resume), not as the checkpoint
-        for (std::size_t k = 0; k < start.held.size(); ++k) ctx.results[k] = held_result(start.held[k]);
+        for (std::size_t k = 0; k < start.held.size(); ++k) ctx.results[k] = held_result(start.held, k);
         prep = start.resumed.preparation;
         drive = start.resumed.drive;
         if (options.notice) options.notice("resumed " + ctx.out_dir + " at " + resume_point(s, start.resumed));

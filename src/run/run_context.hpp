@@ -51,6 +51,7 @@ struct PileResult {
     bool held = false;                // a pile a final.bed holds: placed, never driven by this run
     bool carried = false;             // held, with the figures of its drive that the bed carries (summary.yaml lists it)
     double carried_speed_m_s = 0;     // carried: the speed its run drove it at (a driven pile's is its spec's)
+    std::string carried_follows;      // carried: the pile it was driven to the tip of (a driven pile's: its to_tip_of)
     PileForces final_forces;          // N, mean over output.final_average
     double depth_m = 0;
     double tip_elevation_m = 0;

@@ -92,7 +92,7 @@ TEST_CASE("from state: the second pile driven from the first pile's final.bed is
     const std::string first_summary = read_text(first + "/summary.yaml");
     auto piles_part = [](std::string text) {
         text = text.substr(0, text.find("\nwall_s:"));
-        if (const auto at = text.find("    held: true\n"); at != std::string::npos) text.erase(at, 15);
+        for (auto at = text.find("    held: true\n"); at != std::string::npos; at = text.find("    held: true\n")) text.erase(at, 15);
         return text;
     };
     CHECK(summary.find("name: \"first\"\n    held: true\n") != std::string::npos);
@@ -114,6 +114,14 @@ TEST_CASE("from state: the second pile driven from the first pile's final.bed is
     CHECK(number_after(summary, "\nsteps: ") == number_after(summary.substr(summary.find("name: \"second\"")), "    steps: "));
     // no preparation: a run's end state goes on as it was
     CHECK(read_csv(second + "/preparation.csv").rows.empty());
+
+    // and on again, driving nothing: both piles held, the second with the ratios to the first its
+    // run reported (its final.bed names the pile it followed)
+    const std::string third = fresh_dir("state_third_" + std::to_string(getpid()));
+    run_ok("run " + second_pile + " --out " + third + " --set sample.bed=" + second + "/final.bed --set piles=[]");
+    const std::string held_both = read_text(third + "/summary.yaml");
+    CHECK(held_both.find("name: \"second\"\n    held: true\n") != std::string::npos);
+    CHECK(piles_part(held_both) == piles_part(both_summary));
 }
 
 TEST_CASE("from state: a run from a final.bed resumes exactly, its held pile read again from the bed")
@@ -134,6 +142,11 @@ TEST_CASE("from state: a run from a final.bed resumes exactly, its held pile rea
     run_ok("run " + second_pile + " --resume --out " + killed + bed + often);
     CHECK(without_column(killed + "/series.csv", "wall_s") == without_column(whole + "/series.csv", "wall_s"));
     CHECK(read_text(killed + "/final.bed") == read_text(whole + "/final.bed"));
+    // summary.yaml's piles too: the held one's figures from the bed read again, not the checkpoint's
+    auto piles_part = [](const std::string& text) { return text.substr(0, text.find("\nwall_s:")); };
+    const std::string resumed = read_text(killed + "/summary.yaml");
+    CHECK(resumed.find("name: \"first\"\n    held: true\n") != std::string::npos);
+    CHECK(piles_part(resumed) == piles_part(read_text(whole + "/summary.yaml")));
 }
 
 // A final.bed of format 3 (crushbox before piles carried their figures) still goes on: its pile held

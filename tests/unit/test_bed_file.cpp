@@ -332,7 +332,7 @@ TEST_CASE("bed file: a run's end state (version 4) round-trips its step, time, s
     // the figures of the pile the run drove, none of the other (held by it, from an older bed)
     CHECK(text.find("\nfigures 1\n") != std::string::npos);
     CHECK(text.find("\nfirst 16185.389284550132 3636.8613615567474 0 0.45000000000000001 361600 6500 16278 3206 3 "
-                    "0.033411688232421799 0.0030999999999999999 0.80000000000000004 5350,8548,1812,568\n") != std::string::npos);
+                    "0.033411688232421799 0.0030999999999999999 0.80000000000000004 -1 5350,8548,1812,568\n") != std::string::npos);
     CHECK(text.find("\nstate 123456789 0.30000000000000004\npiles 2\n") != std::string::npos);
     CHECK(text.find("\nshaped polygon 0.29999999999999999 0.5 ") != std::string::npos);
     CHECK(text.find(" -0.01,0,0.01,0,0.01,0.5,-0.01,0.5 0 -\n") != std::string::npos);
@@ -360,6 +360,7 @@ TEST_CASE("bed file: a run's end state (version 4) round-trips its step, time, s
     CHECK(back.piles[0].figures->crushed == 3206);
     CHECK(back.piles[0].figures->generation_counts == driven.generation_counts);
     CHECK(back.piles[0].figures->speed_m_s == 0.8);
+    CHECK(back.piles[0].figures->follows == -1);
     CHECK_FALSE(back.piles[1].figures);
     write_bed(dir.file("again.bed"), back);
     CHECK(slurp(dir.file("again.bed")) == text);
@@ -413,4 +414,17 @@ TEST_CASE("bed file: a run's end state (version 4) round-trips its step, time, s
     std::string more = text;
     more.replace(more.find("figures 1\n"), 10, "figures 3\n");
     refused(more, figures_line - 2, "figures count");
+    // a figures line short of a value, another columns line, a pile that follows itself or no pile
+    std::string short_line = text;
+    short_line.replace(short_line.find(" -1 5350,"), 4, " ");
+    refused(short_line, figures_line, "expected 15 values (name final_tip_N");
+    std::string columns = text;
+    columns.replace(columns.find(" follows generation_counts"), 8, "");
+    refused(columns, figures_line - 1, "expected the columns line 'columns name final_tip_N");
+    std::string itself = text;
+    itself.replace(itself.find(" -1 5350,"), 4, " 0 ");
+    refused(itself, figures_line, "pile 'first' follows itself");
+    std::string beyond = text;
+    beyond.replace(beyond.find(" -1 5350,"), 4, " 2 ");
+    refused(beyond, figures_line, "follows (the index of a pile line, or -1)");
 }

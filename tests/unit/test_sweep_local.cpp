@@ -1,6 +1,10 @@
 // The local workers: the progress line, the order runs start in.
 #include <doctest/doctest.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdio>
 #include <fstream>
 
 #include "run/checkpoint.hpp"
@@ -72,6 +76,18 @@ TEST_CASE("a finished run's recorded wall time is its summary.yaml's wall_s")
     CHECK(recorded_wall_s((dir.path / "none").string()) < 0);
 }
 
+// a job of a sweep of stand-in runs: `name` its folder in `dir`, `depends_on` its bed's job (-1: none)
+static SweepJob stand_in_job(const test_support::TempDir& dir, const std::string& name, bool is_bed, int depends_on)
+{
+    SweepJob j;
+    j.is_bed = is_bed;
+    j.folder = name;
+    j.dir = dir.file(name);
+    j.arguments = {"run", "scenario.yaml", "--out", j.dir};
+    j.depends_on = depends_on;
+    return j;
+}
+
 // The order runs are started in, with a stand-in program that records the folder it was given and
 // leaves a summary.yaml there (a finished run to run_state). One worker: bed a is made before, its drive
 // has a checkpoint (killed mid-drive), bed b and its drive are new. The drive of the made bed goes
@@ -91,15 +107,7 @@ TEST_CASE("local sweep: a drive whose bed was made before starts ahead of a new 
     }
     std::filesystem::permissions(program, std::filesystem::perms::owner_all);
 
-    auto job = [&](const std::string& name, bool is_bed, int depends_on) {
-        SweepJob j;
-        j.is_bed = is_bed;
-        j.folder = name;
-        j.dir = dir.file(name);
-        j.arguments = {"run", "scenario.yaml", "--out", j.dir};
-        j.depends_on = depends_on;
-        return j;
-    };
+    auto job = [&](const std::string& name, bool is_bed, int depends_on) { return stand_in_job(dir, name, is_bed, depends_on); };
     const std::vector<SweepJob> jobs{job("bed_a", true, -1), job("bed_b", true, -1), job("drive_a", false, 0),
                                      job("drive_b", false, 1)};
     std::filesystem::create_directories(jobs[0].dir);
@@ -115,4 +123,50 @@ TEST_CASE("local sweep: a drive whose bed was made before starts ahead of a new 
     CHECK(outcome.skipped == 1);
     CHECK(outcome.succeeded == 3);
     CHECK(test_support::slurp(order) == "drive_a --resume\nbed_b " + jobs[1].dir + "\ndrive_b " + jobs[3].dir + "\n");
+}
+
+// The time left the progress lines give, from the wall_s each finished run's summary.yaml records: a
+// drive finished before this sweep (5,000 s) and one that ends in it (7,000 s by its summary, far
+// more than the stand-in's half second here). One worker, two new drives into a bed made before.
+TEST_CASE("local sweep: the time left counts each finished run at its recorded wall_s, also one finished before")
+{
+    test_support::TempDir dir;
+    const std::string program = dir.file("stand_in.sh");
+    {
+        std::ofstream script(program);
+        script << "#!/bin/sh\nout=''\nprev=''\nfor a in \"$@\"; do\n  [ \"$prev\" = --out ] && out=\"$a\"\n  prev=\"$a\"\ndone\n"
+                  "sleep 0.5\nprintf 'piles: []\\nwall_s: 7000\\n' > \"$out/summary.yaml\"\n";
+    }
+    std::filesystem::permissions(program, std::filesystem::perms::owner_all);
+    auto job = [&](const std::string& name, bool is_bed, int depends_on) {
+        std::filesystem::create_directories(dir.file(name));
+        return stand_in_job(dir, name, is_bed, depends_on);
+    };
+    const std::vector<SweepJob> jobs{job("bed", true, -1), job("drive_before", false, 0), job("drive_1", false, 0),
+                                     job("drive_2", false, 0)};
+    std::ofstream(jobs[0].dir + "/summary.yaml") << "piles: []\nwall_s: 600\n";
+    std::ofstream(jobs[1].dir + "/summary.yaml") << "piles: []\nwall_s: 5000\n";
+
+    LocalOptions options;
+    options.program = program;
+    options.name = "paced";
+    // the progress lines go to stderr: into a file for the run
+    const std::string log = dir.file("stderr.txt");
+    std::fflush(stderr);
+    const int saved = dup(fileno(stderr));
+    const int file = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(file, fileno(stderr));
+    const LocalOutcome outcome = run_local(jobs, options);
+    std::fflush(stderr);
+    dup2(saved, fileno(stderr));
+    close(file);
+    close(saved);
+    const std::string lines = test_support::slurp(log);
+    INFO(lines);
+    CHECK(outcome.succeeded == 2);
+    CHECK(outcome.skipped == 2);
+    // while drive_1 runs: 5,000 s each for it and drive_2, by the one finished before
+    CHECK(lines.find("about 2 h 46 min left") != std::string::npos);
+    // once drive_1 has ended: drive_2 at the mean of 5,000 and 7,000 s
+    CHECK(lines.find("about 1 h 40 min left") != std::string::npos);
 }
