@@ -14,6 +14,7 @@
 #include <fstream>
 #include <thread>
 
+#include "run/checkpoint.hpp"
 #include "sweep/sweep_run_state.hpp"
 #include "yaml/yaml_summary.hpp"
 
@@ -36,6 +37,7 @@ struct Slot {
     pid_t pid = -1;
     Clock::time_point started;
     bool resumed = false;   // went on from a checkpoint: its wall time is only the rest of a run
+    double before_s = 0;    // resumed: the wall time its checkpoint records, run before this sweep
 };
 
 // SIGINT or SIGTERM to the sweep: passed on once to every running run (each in its own process
@@ -148,6 +150,15 @@ double recorded_wall_s(const std::string& run_dir)
     return -1;
 }
 
+double checkpoint_wall_s(const std::string& run_dir)
+{
+    try {
+        return std::max(read_checkpoint(run_dir).wall_s, 0.0);
+    } catch (const std::exception&) {
+        return 0;   // unreadable: the run itself will say so
+    }
+}
+
 LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& options)
 {
     std::vector<Slot> slots(jobs.size());
@@ -173,7 +184,7 @@ LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& op
         for (KindPace* k : {&beds, &drives}) k->running.clear();
         for (std::size_t i = 0; i < jobs.size(); ++i)
             if (slots[i].state == JobState::running)
-                (jobs[i].is_bed ? beds : drives).running.push_back(seconds_since(slots[i].started));
+                (jobs[i].is_bed ? beds : drives).running.push_back(slots[i].before_s + seconds_since(slots[i].started));
         if (const double left = sweep_time_left(beds, drives, options.workers); left > 0)
             text += ", about " + format_duration(left) + " left";
         std::fprintf(stderr, terminal ? "\r\033[K%s" : "%s\n", text.c_str());
@@ -235,6 +246,7 @@ LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& op
                 }
                 slots[i].pid = start_child(jobs[i], state == RunState::resumable, options.program);
                 slots[i].resumed = state == RunState::resumable;
+                slots[i].before_s = slots[i].resumed ? checkpoint_wall_s(jobs[i].dir) : 0;
                 slots[i].state = JobState::running;
                 slots[i].started = Clock::now();
                 running++;

@@ -35,7 +35,8 @@ LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& op
 // Runs of one kind (beds or drives) for the time left: the whole wall time of those that ended
 // normally (each run's summary.yaml `wall_s`, which a resumed run carries on from its checkpoint;
 // those finished before this sweep began count too), how many did, how many are still to run or
-// running, and the seconds each running one has run so far.
+// running, and the seconds each running one has run so far (a resumed one's from its start, its
+// checkpoint's wall time included).
 struct KindPace {
     double seconds = 0;
     int ended = 0;
@@ -57,6 +58,10 @@ void count_ended_run(KindPace& kind, int status, bool resumed, double seconds, d
 
 // A run of the kind that finished before this sweep began, `recorded_s` as above: a pace, no run left.
 void count_finished_run(KindPace& kind, double recorded_s);
+
+// The wall time a stopped run's checkpoint records (what a resumed run ran before), 0 when it has
+// none that can be read.
+double checkpoint_wall_s(const std::string& run_dir);
 
 // The whole wall time a finished run's folder records (its summary.yaml `wall_s`), < 0 when it
 // records none.

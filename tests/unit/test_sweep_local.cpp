@@ -127,7 +127,8 @@ TEST_CASE("local sweep: a drive whose bed was made before starts ahead of a new 
 
 // The time left the progress lines give, from the wall_s each finished run's summary.yaml records: a
 // drive finished before this sweep (5,000 s) and one that ends in it (7,000 s by its summary, far
-// more than the stand-in's half second here). One worker, two new drives into a bed made before.
+// more than the stand-in's half second here), resumed from a checkpoint that records 3,000 s. One
+// worker, the resumed drive and a new one into a bed made before.
 TEST_CASE("local sweep: the time left counts each finished run at its recorded wall_s, also one finished before")
 {
     test_support::TempDir dir;
@@ -146,6 +147,13 @@ TEST_CASE("local sweep: the time left counts each finished run at its recorded w
                                      job("drive_2", false, 0)};
     std::ofstream(jobs[0].dir + "/summary.yaml") << "piles: []\nwall_s: 600\n";
     std::ofstream(jobs[1].dir + "/summary.yaml") << "piles: []\nwall_s: 5000\n";
+    Checkpoint stopped;
+    stopped.wall_s = 3000;
+    stopped.preparation.stage = PrepStage::done;   // stopped in a drive
+    write_checkpoint(jobs[2].dir, stopped);
+    REQUIRE(run_state(jobs[2].dir) == RunState::resumable);
+    CHECK(checkpoint_wall_s(jobs[2].dir) == 3000);
+    CHECK(checkpoint_wall_s(jobs[3].dir) == 0);   // none
 
     LocalOptions options;
     options.program = program;
@@ -165,8 +173,9 @@ TEST_CASE("local sweep: the time left counts each finished run at its recorded w
     INFO(lines);
     CHECK(outcome.succeeded == 2);
     CHECK(outcome.skipped == 2);
-    // while drive_1 runs: 5,000 s each for it and drive_2, by the one finished before
-    CHECK(lines.find("about 2 h 46 min left") != std::string::npos);
+    // while drive_1 runs: 5,000 s for drive_2, by the one finished before, and what 5,000 s leaves of
+    // drive_1's 3,000 so far
+    CHECK(lines.find("about 1 h 56 min left") != std::string::npos);
     // once drive_1 has ended: drive_2 at the mean of 5,000 and 7,000 s
     CHECK(lines.find("about 1 h 40 min left") != std::string::npos);
 }
