@@ -78,6 +78,12 @@ stale-keeps-beds|src/sweep/stale_runs.cpp|    for (const SweepJob& job : jobs) {
 escapes-kept|src/physics/escapes.hpp|) && y > height;|) && y > 1e9 * height;|^escapes
 escapes-mass-of-diameter|src/physics/escapes.cpp|areal_density * disc_area(particles.radius[i])|areal_density * disc_area(2 * particles.radius[i])|^escapes
 depth-profiles-piles-mixed|src/sweep/gather.cpp|                    if (p.pile == names[k]) rows.push_back(p.rows);|                    rows.push_back(p.rows);|^gather|^sweep
+box2d-bed-loads-dropped|src/run/run.cpp|    else ctx.engine->set_contact_loads(start.bed_loads);\n||^from state
+held-piles-not-reported|src/run/run_summary.cpp|    if (r.held && !r.carried) continue;|    if (r.held) continue;|^from state
+held-pile-forgets-its-leader|src/run/run_summary.cpp|    if (f.follows >= 0) r.carried_follows = held[std::size_t(f.follows)].spec.name;\n||^from state
+time-left-ignores-recorded-wall|src/sweep/sweep_local.cpp|status == 0 ? recorded_wall_s(jobs[i].dir) : -1);|-1);|^local sweep
+time-left-ignores-checkpoint-wall|src/sweep/sweep_local.cpp|slots[i].resumed ? checkpoint_wall_s(jobs[i].dir) : 0;|0.0;|^local sweep
+bed-maker-any-save-bed|third_party_adapters/yaml/yaml_scenario.cpp|LoadFile(scenario_file)["preparation"]["save_bed"]|LoadFile(scenario_file)["notes"]|^a missing bed|^beds: a missing
 EOF
 )
 

@@ -49,7 +49,12 @@
 //             rounds it; mean_diameter_m the discs' mean diameter at its end, for its inertial
 //             number; follows the index among the pile lines of the pile it was driven to the tip
 //             of, for its ratios, -1 for none; generation_counts `n,n,...`), so that a run from
-//             the bed reports them again
+//             the bed reports them again; then `loads L`, the columns line `columns disc_id
+//             other_kind other_index face average_N decay window_steps age` and L lines: box2d's
+//             averaged breakage load of each contact (breakage.load_window; other_kind and
+//             other_index as for springs, face the pile face, average_N in N, decay in [0, 1],
+//             window_steps > 0 the window in steps, age >= 0 the steps since it was last loaded;
+//             none for the soft method), so that a run from the bed crushes as the run went on
 // end N       the last line, repeating N, so that a truncated file is detected
 //
 // Reading checks all of it: magic word and version, the columns line, every count, every value
@@ -97,6 +102,7 @@ struct Bed {
     long long step = 0;
     double time_s = 0;
     std::vector<HeldPile> piles;
+    std::vector<WindowedLoad> loads;    ///< box2d's averaged breakage loads (breakage.load_window; version 4)
 };
 
 // Writes atomically: a temporary file in the same folder, then renamed over `path`, so a reader

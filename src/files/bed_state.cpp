@@ -96,6 +96,55 @@ void read_figures(BedReader& r, Bed& bed)
     }
 }
 
+constexpr const char* kLoadColumns = "columns disc_id other_kind other_index face average_N decay window_steps age";
+constexpr int kLoadFields = 8;
+
+std::string format_load(const WindowedLoad& l)
+{
+    std::string out = std::to_string(l.a.index) + " " + std::to_string(int(l.b.kind)) + " " + std::to_string(l.b.index) + " " +
+                      std::to_string(int(l.b.kind == BodyKind::pile ? l.b.face : Face::tip));
+    for (double v : {l.average_N, l.decay, l.window_steps}) {
+        out += ' ';
+        append_number(out, v);
+    }
+    return out + " " + std::to_string(l.age);
+}
+
+// version 4, after the figures: `loads L`, the columns line, L lines of discs and bodies of the bed
+void read_loads(BedReader& r, Bed& bed)
+{
+    std::vector<Token> t = r.keyed("loads", 1, "loads COUNT");
+    const std::int64_t count = r.integer(t[1], "loads count", 0, INT32_MAX);
+    t = r.require("'" + std::string(kLoadColumns) + "'");
+    if (BedReader::join(t) != kLoadColumns)
+        r.fail(r.line(), 1, "expected the columns line '" + std::string(kLoadColumns) + "', found '" + BedReader::quote(t) + "'");
+    for (std::int64_t k = 0; k < count; ++k) {
+        t = r.require("load line " + std::to_string(k + 1) + " of " + std::to_string(count));
+        if (t.size() != kLoadFields)
+            r.fail(r.line(), 1, "expected " + std::to_string(kLoadFields) + " values (" + std::string(kLoadColumns).substr(8) +
+                                    "), found " + std::to_string(t.size()));
+        WindowedLoad l;
+        l.a = BodyRef{BodyKind::disc, r.integer(t[0], "load disc id", 0, INT64_MAX), Face::tip};
+        if (!bed.discs.slots.contains(l.a.index)) r.fail(t[0], "load of disc " + std::to_string(l.a.index) + ", which is not in the bed");
+        const auto kind = BodyKind(r.integer(t[1], "load other_kind (0 disc, 1 wall, 2 pile)", 0, 2));
+        const std::int64_t other = r.integer(t[2], "load other_index", 0, INT64_MAX);
+        const auto face = Face(r.integer(t[3], "load face (0 tip, 1 outer shaft, 2 inner shaft)", 0, 2));
+        l.b = BodyRef{kind, other, kind == BodyKind::pile ? face : Face::tip};
+        if (kind == BodyKind::disc && !bed.discs.slots.contains(other))
+            r.fail(t[2], "load on disc " + std::to_string(other) + ", which is not in the bed");
+        if (kind == BodyKind::wall && other > 3) r.fail(t[2], "load on wall " + std::to_string(other) + " (walls are 0 to 3)");
+        if (kind == BodyKind::pile && other >= std::int64_t(bed.piles.size()))
+            r.fail(t[2], "load on pile " + std::to_string(other) + ", and the bed holds " + std::to_string(bed.piles.size()) + " piles");
+        l.average_N = r.real(t[4], "load average_N");
+        l.decay = r.real(t[5], "load decay");
+        l.window_steps = r.real(t[6], "load window_steps");
+        l.age = r.integer(t[7], "load age", 0, INT64_MAX);
+        if (!(l.decay >= 0 && l.decay <= 1)) r.fail(t[5], "load decay is " + num(l.decay) + " (in [0, 1])");
+        if (!(l.window_steps > 0)) r.fail(t[6], "load window_steps is " + num(l.window_steps) + " (must be > 0)");
+        bed.loads.push_back(l);
+    }
+}
+
 } // namespace
 
 std::string format_state(const Bed& bed)
@@ -111,6 +160,8 @@ std::string format_state(const Bed& bed)
     out += "figures " + std::to_string(driven) + "\n" + kFigureColumns + "\n";
     for (const HeldPile& h : bed.piles)
         if (h.figures) out += format_figures(h.spec.name, *h.figures) + "\n";
+    out += "loads " + std::to_string(bed.loads.size()) + "\n" + kLoadColumns + "\n";
+    for (const WindowedLoad& l : bed.loads) out += format_load(l) + "\n";
     return out;
 }
 
@@ -171,7 +222,10 @@ void read_state(BedReader& r, std::vector<Token>& t, Bed& bed, bool figures)
         }
         bed.piles.push_back(std::move(h));
     }
-    if (figures) read_figures(r, bed);
+    if (figures) {
+        read_figures(r, bed);
+        read_loads(r, bed);
+    }
 }
 
 } // namespace crushbox::bed_format

@@ -1,7 +1,7 @@
 #pragma once
 // The run-state section of a bed file of format 3 or 4 (`final.bed`; bed_file.hpp): the `state STEP
 // TIME_S` line, then the piles a run left in the ground, one line each, and (version 4) the figures
-// of those it drove.
+// of those it drove and box2d's averaged breakage loads.
 #include <string>
 #include <vector>
 
@@ -10,12 +10,12 @@
 
 namespace crushbox::bed_format {
 
-// `state ...`, `piles P`, the columns line and the pile lines, `figures F` and its lines (version
-// 4), each line ended by "\n"
+// `state ...`, `piles P`, the columns line and the pile lines, `figures F` and `loads L` with their
+// lines (version 4), each line ended by "\n"
 std::string format_state(const Bed& bed);
 
-// reads that section into `bed` (`figures`: version 4's figures too); `t` holds the state line (and
-// the last line read, at the end)
+// reads that section into `bed` (`figures`: version 4's figures and loads too); `t` holds the state
+// line (and the last line read, at the end)
 void read_state(BedReader& r, std::vector<Token>& t, Bed& bed, bool figures);
 
 } // namespace crushbox::bed_format

@@ -79,7 +79,7 @@ const std::vector<OutputFile>& output_files()
           {"max_force_N", "N/m", "largest normal force of the last step"}}},
         {"final.bed",
          "the run's end state as a bed (format crushbox-bed 4): discs, the soft method's shear springs, the step and "
-         "time, every pile where it stopped and the figures of each one's drive; a scenario whose sample.bed is this file goes on from here with those "
+         "time, every pile where it stopped and the figures of each one's drive, box2d's averaged breakage loads; a scenario whose sample.bed is this file goes on from here with those "
          "piles held in place (docs/beds-and-resume.md)",
          {}},
         {"summary.yaml",

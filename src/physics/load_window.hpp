@@ -25,15 +25,6 @@
 
 namespace crushbox {
 
-// one contact's average, as a checkpoint keeps it (docs/beds-and-resume.md)
-struct WindowedLoad {
-    BodyRef a, b;                 // a is a disc; b a disc of higher id, a wall or a pile (with its face)
-    double average_N = 0;         // N, F_avg when it was last loaded
-    double decay = 0;             // a = exp(-dt / T) of that step
-    double window_steps = 0;      // T / dt of that step
-    long long age = 0;            // steps since then
-};
-
 class LoadWindow {
 public:
     // the next step: contacts loaded now are averaged with this step's force

@@ -59,7 +59,7 @@ void set_up(RunContext& ctx, const RunOptions& options, const TimeStepChoice& ti
     for (const PileSpec& p : s.piles) ctx.outlines.push_back(make_outline(p));
 }
 
-// a fresh engine: the container and the discs (and a soft bed's springs)
+// a fresh engine: the container and the discs (and a soft bed's springs, a box2d final.bed's averaged loads)
 void build_engine(RunContext& ctx, const RunStart& start, const TimeStepChoice& time_step)
 {
     const Scenario& s = ctx.scenario;
@@ -72,6 +72,7 @@ void build_engine(RunContext& ctx, const RunStart& start, const TimeStepChoice& 
         place_pile(ctx, int(k), start.held[k].tip_elevation_m);
     }
     if (s.solver.method == Method::soft) ctx.engine->set_shear_springs(start.bed_springs);
+    else ctx.engine->set_contact_loads(start.bed_loads);
 }
 
 // the prepared sample, written as a bed when preparation.save_bed asks
@@ -109,6 +110,11 @@ void write_final_bed(const RunContext& ctx)
     end.height = ctx.scenario.container.height;
     end.discs = ctx.particles;
     end.springs = ctx.engine->shear_springs();
+    // the averaged loads of contacts between bodies still there (a crushed disc's linger until the
+    // window forgets them, and are never asked for again: its id is not reused)
+    for (const WindowedLoad& l : ctx.engine->contact_loads())
+        if (ctx.particles.slots.contains(l.a.index) && (l.b.kind != BodyKind::disc || ctx.particles.slots.contains(l.b.index)))
+            end.loads.push_back(l);
     end.end_state = true;
     end.step = ctx.step;
     end.time_s = ctx.time_s;

@@ -40,6 +40,7 @@ Particles initial_particles(const Scenario& s, bool& from_bed, RunStart* start =
     if (const std::string why = bed_width_problem(bed.width, s); !why.empty()) throw InputError(Problem{path, 0, 0, "sample.bed", why});
     if (start) {
         start->bed_springs = bed.springs;
+        start->bed_loads = bed.loads;
         start->from_state = bed.end_state;
         start->state_step = bed.step;
         start->state_time_s = bed.time_s;

@@ -21,6 +21,7 @@ struct RunStart {
     bool from_bed = false;                  // the sample is a prepared bed (no preparation)
     Particles particles;                    // not resuming: the discs to start from
     std::vector<ShearSpring> bed_springs;   // a soft bed's frictional stress
+    std::vector<WindowedLoad> bed_loads;    // a box2d final.bed's averaged breakage loads
     // a bed that is a run's end state (final.bed): its step and time, and the piles it holds, which
     // the run keeps in place ahead of its own (also read when resuming)
     bool from_state = false;

@@ -149,6 +149,32 @@ TEST_CASE("from state: a run from a final.bed resumes exactly, its held pile rea
     CHECK(piles_part(resumed) == piles_part(read_text(whole + "/summary.yaml")));
 }
 
+// Box2D's own state between steps (contact order, warm-start impulses) is not in a final.bed, so a
+// box2d run from one starts its solver cold, as a run does at each checkpoint step. With a
+// checkpoint step at every step (output.checkpoint_steps: 1) both runs rebuild Box2D at every step,
+// and then everything else the second pile depends on must come through the bed: the discs and
+// their motion, the held pile, and the breakage load window's averages (breakage.load_window).
+TEST_CASE("from state: with box2d rebuilt at every step, the second pile from the first pile's final.bed is the two-pile run's")
+{
+    const std::string both = fresh_dir("state_box2d_both_" + std::to_string(getpid()));
+    const std::string first = fresh_dir("state_box2d_first_" + std::to_string(getpid()));
+    const std::string second = fresh_dir("state_box2d_second_" + std::to_string(getpid()));
+    const std::string box2d = " --set solver.method=box2d --set output.checkpoint_steps=1";
+    run_ok("run " + two_piles + box2d + " --set piles.0.depth=0.01 --out " + both);
+    run_ok("run " + first_pile + box2d + " --set piles.0.depth=0.01 --out " + first);
+    const crushbox::Bed end = crushbox::read_bed(first + "/final.bed");
+    CHECK(end.loads.size() > 100);   // the contacts' averaged loads travel with the bed
+    CHECK(end.springs.empty());      // (box2d has no shear springs)
+    run_ok("run " + second_pile + box2d + " --out " + second + " --set sample.bed=" + first + "/final.bed");
+    const std::string expected = rows_of_pile(both, "second");
+    CHECK(std::count(expected.begin(), expected.end(), '\n') >= 20);
+    CHECK(rows_of_pile(second, "second") == expected);
+    CHECK_FALSE(crushes_of_pile(both, "second").empty());
+    CHECK(crushes_of_pile(second, "second") == crushes_of_pile(both, "second"));
+    CHECK(read_text(second + "/final.bed") == read_text(both + "/final.bed"));
+    CHECK(read_text(second + "/particles_final.csv") == read_text(both + "/particles_final.csv"));
+}
+
 // A final.bed of format 3 (crushbox before piles carried their figures) still goes on: its pile held
 // as before, but summary.yaml cannot report what the bed does not carry, so it lists the driven
 // pile alone, without ratios.

@@ -326,6 +326,11 @@ TEST_CASE("bed file: a run's end state (version 4) round-trips its step, time, s
     polygon.spec.normal_stiffness = 2.5e8;
     polygon.tip_elevation_m = 0.5;
     bed.piles = {flat, polygon};
+    // box2d's averaged loads: on a pile's shaft, a wall, another disc
+    const std::int64_t b = bed.discs.id_of(1);
+    bed.loads = {WindowedLoad{BodyRef{BodyKind::disc, a, Face::tip}, BodyRef{BodyKind::pile, 1, Face::outer_shaft}, 12.5, 0.1 + 0.8, 40.5, 3},
+                 WindowedLoad{BodyRef{BodyKind::disc, a, Face::tip}, BodyRef{BodyKind::wall, 2, Face::tip}, 1e-3, 0.5, 2, 0},
+                 WindowedLoad{BodyRef{BodyKind::disc, a, Face::tip}, BodyRef{BodyKind::disc, b, Face::tip}, 7, 0.25, 4, 11}};
     write_bed(dir.file("end.bed"), bed);
     const std::string text = slurp(dir.file("end.bed"));
     CHECK(text.rfind("crushbox-bed 4\n", 0) == 0);
@@ -362,6 +367,18 @@ TEST_CASE("bed file: a run's end state (version 4) round-trips its step, time, s
     CHECK(back.piles[0].figures->speed_m_s == 0.8);
     CHECK(back.piles[0].figures->follows == -1);
     CHECK_FALSE(back.piles[1].figures);
+    REQUIRE(back.loads.size() == 3);
+    CHECK(back.loads[0].b.kind == BodyKind::pile);
+    CHECK(back.loads[0].b.face == Face::outer_shaft);
+    CHECK(back.loads[0].decay == 0.1 + 0.8);   // 0.90000000000000002: to the bit
+    CHECK(back.loads[0].window_steps == 40.5);
+    CHECK(back.loads[0].age == 3);
+    CHECK(back.loads[1].b.kind == BodyKind::wall);
+    CHECK(back.loads[1].b.index == 2);
+    CHECK(back.loads[2].b.index == b);
+    CHECK(back.loads[2].age == 11);
+    CHECK(text.find("\nloads 3\ncolumns disc_id other_kind other_index face average_N decay window_steps age\n" +
+                    std::to_string(a) + " 2 1 1 12.5 0.90000000000000002 40.5 3\n") != std::string::npos);
     write_bed(dir.file("again.bed"), back);
     CHECK(slurp(dir.file("again.bed")) == text);
 
@@ -427,4 +444,16 @@ TEST_CASE("bed file: a run's end state (version 4) round-trips its step, time, s
     std::string beyond = text;
     beyond.replace(beyond.find(" -1 5350,"), 4, " 2 ");
     refused(beyond, figures_line, "follows (the index of a pile line, or -1)");
+    // the loads: on a pile the bed does not hold, of a disc not in it, a decay above 1
+    const int first_load_line = figures_line + 3;
+    const std::string load_line = std::to_string(a) + " 2 1 1 12.5 0.90000000000000002 40.5 3\n";
+    auto with_load = [&](const std::string& line) {
+        std::string changed = text;
+        changed.replace(changed.find(load_line), load_line.size(), line);
+        return changed;
+    };
+    refused(with_load(std::to_string(a) + " 2 5 1 12.5 0.9 40.5 3\n"), first_load_line, "load on pile 5, and the bed holds 2 piles");
+    refused(with_load("99999 2 1 1 12.5 0.9 40.5 3\n"), first_load_line, "load of disc 99999, which is not in the bed");
+    refused(with_load(std::to_string(a) + " 2 1 1 12.5 1.5 40.5 3\n"), first_load_line, "load decay is 1.5 (in [0, 1])");
+    refused(with_load(std::to_string(a) + " 2 1 1 12.5 0.9 0 3\n"), first_load_line, "load window_steps is 0 (must be > 0)");
 }
