@@ -165,7 +165,7 @@ std::string format_state(const Bed& bed)
     return out;
 }
 
-// version 3 or 4, after the springs: `state STEP TIME_S`, then the piles (and version 4's figures);
+// version 3 or 4, after the springs: `state STEP TIME_S`, then the piles (and version 4's figures and loads);
 // `t` holds the state line
 void read_state(BedReader& r, std::vector<Token>& t, Bed& bed, bool figures)
 {
