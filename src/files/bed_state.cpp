@@ -17,7 +17,7 @@ namespace {
 constexpr const char* kPileColumns =
     "columns name shape x_m tip_elevation_m width_m wall_thickness_m tip_angle_deg length_m friction "
     "normal_stiffness_N_m shear_stiffness_N_m vertices_m tip_edges inner_edges";
-constexpr int kPileFields = 14;
+constexpr std::size_t kPileFields = 14;
 
 std::string format_pile(const HeldPile& h)
 {
@@ -33,10 +33,30 @@ std::string format_pile(const HeldPile& h)
     return out + " " + joined(xy) + " " + joined(p.faces.tip) + " " + joined(p.faces.inner_shaft);
 }
 
+// A section of lines: `KEYWORD COUNT` (`count_what` in [0, max_count]), its columns line exactly,
+// then COUNT lines of `fields` values each (`item`: "pile line 2 of 3"), each given to `each`
+template <class Each>
+void read_section(BedReader& r, const std::string& keyword, const std::string& count_what, std::int64_t max_count,
+                  const std::string& columns, std::size_t fields, const std::string& item, Each&& each)
+{
+    std::vector<Token> t = r.keyed(keyword, 1, keyword + " COUNT");
+    const std::int64_t count = r.integer(t[1], count_what, 0, max_count);
+    t = r.require("'" + columns + "'");
+    if (BedReader::join(t) != columns)
+        r.fail(r.line(), 1, "expected the columns line '" + columns + "', found '" + BedReader::quote(t) + "'");
+    for (std::int64_t k = 0; k < count; ++k) {
+        t = r.require(item + " " + std::to_string(k + 1) + " of " + std::to_string(count));
+        if (t.size() != fields)
+            r.fail(r.line(), 1, "expected " + std::to_string(fields) + " values (" + columns.substr(8) + "), found " +
+                                    std::to_string(t.size()));
+        each(t);
+    }
+}
+
 constexpr const char* kFigureColumns =
     "columns name final_tip_N final_outer_shaft_N final_inner_shaft_N depth_m steps particles_start "
     "particles_end crushed max_generation ground_heave_m mean_diameter_m speed_m_s follows generation_counts";
-constexpr int kFigureFields = 15;
+constexpr std::size_t kFigureFields = 15;
 
 std::string format_figures(const std::string& name, const DrivenFigures& f)
 {
@@ -57,16 +77,8 @@ std::string format_figures(const std::string& name, const DrivenFigures& f)
 // version 4, after the pile lines: `figures F`, the columns line, F lines naming piles of the section
 void read_figures(BedReader& r, Bed& bed)
 {
-    std::vector<Token> t = r.keyed("figures", 1, "figures COUNT");
-    const std::int64_t count = r.integer(t[1], "figures count", 0, std::int64_t(bed.piles.size()));
-    t = r.require("'" + std::string(kFigureColumns) + "'");
-    if (BedReader::join(t) != kFigureColumns)
-        r.fail(r.line(), 1, "expected the columns line '" + std::string(kFigureColumns) + "', found '" + BedReader::quote(t) + "'");
-    for (std::int64_t k = 0; k < count; ++k) {
-        t = r.require("figures line " + std::to_string(k + 1) + " of " + std::to_string(count));
-        if (t.size() != kFigureFields)
-            r.fail(r.line(), 1, "expected " + std::to_string(kFigureFields) + " values (" + std::string(kFigureColumns).substr(8) +
-                                    "), found " + std::to_string(t.size()));
+    read_section(r, "figures", "figures count", std::int64_t(bed.piles.size()), kFigureColumns, kFigureFields, "figures line",
+                 [&](const std::vector<Token>& t) {
         const std::string name(t[0].text);
         auto pile = std::find_if(bed.piles.begin(), bed.piles.end(), [&](const HeldPile& h) { return h.spec.name == name; });
         if (pile == bed.piles.end()) r.fail(t[0], "figures of pile '" + name + "', which the bed's piles do not list");
@@ -93,11 +105,11 @@ void read_figures(BedReader& r, Bed& bed)
             r.fail(t[14], std::to_string(f.generation_counts.size()) + " generation counts for max_generation " +
                               std::to_string(f.max_generation) + " (max_generation + 1 of them)");
         pile->figures = std::move(f);
-    }
+    });
 }
 
 constexpr const char* kLoadColumns = "columns disc_id other_kind other_index face average_N decay window_steps age";
-constexpr int kLoadFields = 8;
+constexpr std::size_t kLoadFields = 8;
 
 std::string format_load(const WindowedLoad& l)
 {
@@ -113,16 +125,7 @@ std::string format_load(const WindowedLoad& l)
 // version 4, after the figures: `loads L`, the columns line, L lines of discs and bodies of the bed
 void read_loads(BedReader& r, Bed& bed)
 {
-    std::vector<Token> t = r.keyed("loads", 1, "loads COUNT");
-    const std::int64_t count = r.integer(t[1], "loads count", 0, INT32_MAX);
-    t = r.require("'" + std::string(kLoadColumns) + "'");
-    if (BedReader::join(t) != kLoadColumns)
-        r.fail(r.line(), 1, "expected the columns line '" + std::string(kLoadColumns) + "', found '" + BedReader::quote(t) + "'");
-    for (std::int64_t k = 0; k < count; ++k) {
-        t = r.require("load line " + std::to_string(k + 1) + " of " + std::to_string(count));
-        if (t.size() != kLoadFields)
-            r.fail(r.line(), 1, "expected " + std::to_string(kLoadFields) + " values (" + std::string(kLoadColumns).substr(8) +
-                                    "), found " + std::to_string(t.size()));
+    read_section(r, "loads", "loads count", INT32_MAX, kLoadColumns, kLoadFields, "load line", [&](const std::vector<Token>& t) {
         WindowedLoad l;
         l.a = BodyRef{BodyKind::disc, r.integer(t[0], "load disc id", 0, INT64_MAX), Face::tip};
         if (!bed.discs.slots.contains(l.a.index)) r.fail(t[0], "load of disc " + std::to_string(l.a.index) + ", which is not in the bed");
@@ -142,7 +145,7 @@ void read_loads(BedReader& r, Bed& bed)
         if (!(l.decay >= 0 && l.decay <= 1)) r.fail(t[5], "load decay is " + num(l.decay) + " (in [0, 1])");
         if (!(l.window_steps > 0)) r.fail(t[6], "load window_steps is " + num(l.window_steps) + " (must be > 0)");
         bed.loads.push_back(l);
-    }
+    });
 }
 
 } // namespace
@@ -167,24 +170,15 @@ std::string format_state(const Bed& bed)
 
 // version 3 or 4, after the springs: `state STEP TIME_S`, then the piles (and version 4's figures and loads);
 // `t` holds the state line
-void read_state(BedReader& r, std::vector<Token>& t, Bed& bed, bool figures)
+void read_state(BedReader& r, const std::vector<Token>& t, Bed& bed, bool figures)
 {
     if (t.size() != 3 || t[0].text != "state")
         r.fail(r.line(), 1, "expected 'state STEP TIME_S' (bed format version 3 or 4), found '" + BedReader::quote(t) + "'");
     bed.end_state = true;
     bed.step = r.integer(t[1], "state step", 0, INT64_MAX);
     bed.time_s = r.real(t[2], "state time");
-    t = r.keyed("piles", 1, "piles COUNT");
-    const std::int64_t count = r.integer(t[1], "pile count", 0, 1000);
-    t = r.require("'" + std::string(kPileColumns) + "'");
-    if (BedReader::join(t) != kPileColumns)
-        r.fail(r.line(), 1, "expected the columns line '" + std::string(kPileColumns) + "', found '" + BedReader::quote(t) + "'");
     std::set<std::string> names;
-    for (std::int64_t k = 0; k < count; ++k) {
-        t = r.require("pile line " + std::to_string(k + 1) + " of " + std::to_string(count));
-        if (t.size() != kPileFields)
-            r.fail(r.line(), 1, "expected " + std::to_string(kPileFields) + " values (" + std::string(kPileColumns).substr(8) +
-                                    "), found " + std::to_string(t.size()));
+    read_section(r, "piles", "pile count", 1000, kPileColumns, kPileFields, "pile line", [&](const std::vector<Token>& t) {
         HeldPile h;
         PileSpec& p = h.spec;
         p.name = std::string(t[0].text);
@@ -221,7 +215,7 @@ void read_state(BedReader& r, std::vector<Token>& t, Bed& bed, bool figures)
             r.fail(t[6], "pile '" + p.name + "': its tip is longer than the pile");
         }
         bed.piles.push_back(std::move(h));
-    }
+    });
     if (figures) {
         read_figures(r, bed);
         read_loads(r, bed);

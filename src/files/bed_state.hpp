@@ -14,8 +14,7 @@ namespace crushbox::bed_format {
 // lines (version 4), each line ended by "\n"
 std::string format_state(const Bed& bed);
 
-// reads that section into `bed` (`figures`: version 4's figures and loads too); `t` holds the state
-// line (and the last line read, at the end)
-void read_state(BedReader& r, std::vector<Token>& t, Bed& bed, bool figures);
+// reads that section into `bed` (`figures`: version 4's figures and loads too); `t` is the state line
+void read_state(BedReader& r, const std::vector<Token>& t, Bed& bed, bool figures);
 
 } // namespace crushbox::bed_format
