@@ -83,6 +83,12 @@ held-piles-not-reported|src/run/run_summary.cpp|    if (r.held && !r.carried) co
 held-pile-forgets-its-leader|src/run/run_summary.cpp|    if (f.follows >= 0) r.carried_follows = held[std::size_t(f.follows)].spec.name;\n||^from state
 time-left-ignores-recorded-wall|src/sweep/sweep_local.cpp|status == 0 ? recorded_wall_s(jobs[i].dir) : -1);|-1);|^local sweep
 time-left-ignores-checkpoint-wall|src/sweep/sweep_local.cpp|slots[i].resumed ? checkpoint_wall_s(jobs[i].dir) : 0;|0.0;|^local sweep
+chain-runs-before-their-bed|src/sweep/sweep_command.cpp|            throw InputError(unready);|            (void)unready;|^sweep from another
+chain-drops-bed-settings|src/sweep/sweep_jobs.cpp|job.bed_settings = found->second;|(void)found;|^sweep from another
+chain-takes-old-format|src/sweep/other_sweep.cpp|format < figures_bed_format|format < 0|^sweep from another
+chain-takes-other-settings|src/sweep/other_sweep.cpp|                   !d.empty()) {|                   d.empty() && false) {|^sweep from another
+chain-study-absolute-sweep|src/sweep/study.cpp|    own.bed_sweep = relative_to(spec.bed_sweep, study);\n||^sweep from another
+chain-moved-folders-lost|src/sweep/run_settings.cpp|: sweep_dir.parent_path() / made_in.parent_path().filename() / made_in.filename() / "run.yaml";|: fs::path("/nonexistent");|^sweep from another
 bed-maker-any-save-bed|third_party_adapters/yaml/yaml_scenario.cpp|LoadFile(scenario_file)["preparation"]["save_bed"]|LoadFile(scenario_file)["notes"]|^a missing bed|^beds: a missing
 EOF
 )

@@ -30,7 +30,7 @@ if [ $table_only = 0 ]; then
     case $1 in
       paper_shapes_quasi_static) echo "" ;;
       paper_shapes_soft|second_pile_quasi_static|second_pile_soft) echo runs/paper_shapes_quasi_static ;;
-      second_pile_box2d) echo runs/paper_shapes ;;
+      second_pile_box2d) echo "" ;;   # its drives go on from paper_shapes's flat drives (bed.sweep)
     esac
   }
   for m in $methods; do

@@ -24,9 +24,14 @@ struct SweepSpec {
     std::string file;                       // the sweep file as the user named it
     std::string folder;                     // that file's folder (scenario paths are relative to it)
     std::string scenario;                   // base scenario, as written
-    bool has_bed = false;
+    bool has_bed = false;                   // bed.scenario: a bed run per value of the per keys
     std::string bed_scenario;               // bed.scenario, as written
     std::vector<std::string> bed_per;       // bed.per: grid keys the bed depends on
+    // bed.sweep instead of bed.scenario: each drive goes on from the final.bed of a run of another
+    // sweep (docs/sweeps.md, "Going on from another sweep's runs"): that sweep file, as written
+    // (relative to this one), and bed.run, its grid values that this grid's per keys do not give
+    std::string bed_sweep;
+    std::vector<Setting> bed_run;
     std::vector<GridAxis> grid;             // every combination is one run
     std::vector<std::string> group_by;      // grid keys that make a group in groups.csv
     std::vector<std::string> figures{"final_total_N"};   // summary.yaml figures charted per group

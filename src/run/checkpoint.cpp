@@ -253,6 +253,19 @@ int checkpoint_file_version(const std::string& out_dir)
     return version;
 }
 
+double checkpoint_file_wall_s(const std::string& out_dir)
+{
+    if (checkpoint_file_version(out_dir) != checkpoint_format_version) return -1;
+    std::ifstream in(checkpoint_path(out_dir));
+    std::string line, tag;
+    for (int k = 0; k < 3 && std::getline(in, line); ++k) {
+        std::istringstream words(line);
+        double step = 0, time_s = 0, crushes = 0, fines_kg = 0, wall_s = 0;
+        if (words >> tag && tag == "run" && words >> step >> time_s >> crushes >> fines_kg >> wall_s) return wall_s;
+    }
+    return -1;
+}
+
 Checkpoint read_checkpoint(const std::string& out_dir)
 {
     const std::string path = checkpoint_path(out_dir);

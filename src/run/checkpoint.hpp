@@ -68,6 +68,9 @@ constexpr int checkpoint_format_version = 11;
 std::string checkpoint_path(const std::string& out_dir);
 // The version on the first line of DIR's checkpoint; 0 when there is none or it is not a checkpoint's.
 int checkpoint_file_version(const std::string& out_dir);
+// The wall time of DIR's checkpoint's `run` line (its third), without reading the rest (a box2d
+// drive's checkpoint is megabytes); < 0 when there is none or it is not a checkpoint of this format.
+double checkpoint_file_wall_s(const std::string& out_dir);
 void write_checkpoint(const std::string& out_dir, const Checkpoint& checkpoint);
 // Throws InputError when the file is missing parts or is not a checkpoint.
 Checkpoint read_checkpoint(const std::string& out_dir);

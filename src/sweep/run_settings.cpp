@@ -48,12 +48,6 @@ std::string scenario_lines(const std::string& text)
     return kept;
 }
 
-// a bed run's settings as one text: its bed revision, then its scenario lines
-std::string bed_text(const RunSettings& bed)
-{
-    return "bed physics revision " + std::to_string(bed_revision_of(bed.physics_revision)) + "\n" + bed.scenario;
-}
-
 // the path in a run.yaml's sample `bed: "PATH"` line ("" when there is none or it is not quoted)
 std::string sample_bed_path(const std::string& run_yaml)
 {
@@ -66,6 +60,11 @@ std::string sample_bed_path(const std::string& run_yaml)
 }
 
 } // namespace
+
+std::string as_bed_settings(const RunSettings& bed)
+{
+    return "bed physics revision " + std::to_string(bed_revision_of(bed.physics_revision)) + "\n" + bed.scenario;
+}
 
 RunSettings settings_of_run_yaml(const std::string& text)
 {
@@ -81,10 +80,12 @@ std::string bed_run_yaml_of(const std::string& dir)
     if (bed.empty()) return "";
     const fs::path beside = fs::path(bed).parent_path() / "run.yaml";
     if (fs::exists(beside)) return beside.string();
-    // a sweep folder moved whole (another machine, another path; tools/park.sh): its own bed of that name
-    const fs::path made_in = fs::path(bed).parent_path();
-    if (made_in.parent_path().filename() != "beds") return "";
-    const fs::path here = fs::path(dir).parent_path() / "beds" / made_in.filename() / "run.yaml";
+    // sweep folders moved whole (another machine, another path; tools/park.sh): its own bed of that
+    // name, or the run of that name in the other sweep's folder beside its own
+    const fs::path made_in = fs::path(bed).parent_path(), sweep_dir = fs::path(dir).parent_path();
+    const fs::path here = made_in.parent_path().filename() == "beds"
+                              ? sweep_dir / "beds" / made_in.filename() / "run.yaml"
+                              : sweep_dir.parent_path() / made_in.parent_path().filename() / made_in.filename() / "run.yaml";
     return fs::exists(here) ? here.string() : "";
 }
 
@@ -94,7 +95,7 @@ namespace {
 RunSettings settings_with_bed(const std::string& dir, const std::string& bed_run_yaml)
 {
     RunSettings s = settings_of_run_yaml(read_text_file(dir + "/run.yaml"));
-    if (!bed_run_yaml.empty()) s.bed = bed_text(settings_of_run_yaml(read_text_file(bed_run_yaml)));
+    if (!bed_run_yaml.empty()) s.bed = as_bed_settings(settings_of_run_yaml(read_text_file(bed_run_yaml)));
     return s;
 }
 
@@ -120,7 +121,8 @@ RunSettings settings_of_job(const SweepJob& job, const std::vector<SweepJob>& jo
     s.physics_revision = job.is_bed ? bed_revision_of(physics_revision) : physics_revision;
     s.bed_job = job.is_bed;
     s.scenario = scenario_lines(scenario_to_yaml(load_scenario(job.arguments.at(1), sets, where, problems)));
-    if (!job.is_bed && job.depends_on >= 0) s.bed = bed_text(settings_of_job(jobs.at(std::size_t(job.depends_on)), jobs));
+    if (!job.bed_settings.empty()) s.bed = job.bed_settings;
+    else if (!job.is_bed && job.depends_on >= 0) s.bed = as_bed_settings(settings_of_job(jobs.at(std::size_t(job.depends_on)), jobs));
     return s;
 }
 

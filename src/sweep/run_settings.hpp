@@ -22,6 +22,9 @@ struct RunSettings {
 // a study's copy of the run.yaml of the bed a run was driven into
 inline constexpr const char* bed_run_file = "bed_run.yaml";
 
+// a bed run's settings as a drive's RunSettings::bed: its bed revision, then its scenario lines
+std::string as_bed_settings(const RunSettings& bed_run);
+
 // the settings of a run.yaml's text (no bed)
 RunSettings settings_of_run_yaml(const std::string& text);
 
@@ -34,8 +37,9 @@ RunSettings settings_of_run_folder(const std::string& dir);
 RunSettings settings_of_study_run(const std::string& dir);
 
 // the run.yaml beside the bed file that the run in `dir` names in its sample.bed or, that file gone
-// (a sweep folder moved to another path), beside the bed of that name in the run's own sweep folder's
-// beds/; "" when there is none
+// (sweep folders moved to another path), beside the bed of that name in the run's own sweep folder's
+// beds/ or, for another sweep's run's final.bed, in the folder of that sweep's name beside the run's
+// own sweep folder; "" when there is none
 std::string bed_run_yaml_of(const std::string& dir);
 
 // the settings `job` of `jobs` (sweep_jobs.hpp) would run at with this build: its scenario and --set

@@ -7,6 +7,7 @@
 #include "files/text_file.hpp"
 #include "model/input_error.hpp"
 #include "model/text_join.hpp"
+#include "sweep/other_sweep.hpp"
 #include "sweep/run_settings.hpp"
 #include "sweep/study_series.hpp"
 #include "sweep/sweep_grid.hpp"
@@ -121,7 +122,13 @@ int add_to_study(const std::string& study_dir, const SweepSpec& spec, const Swee
         table.rows.push_back(added);
     }
     int added = 0;
-    const SweepPaths paths{sweep_dir, spec.scenario, spec.bed_scenario};
+    SweepPaths paths;
+    try {
+        paths = sweep_paths(spec, sweep_dir, SourceMap{spec.file, {}, {}});
+    } catch (const InputError& e) {   // another sweep's file (bed.sweep) that no longer reads
+        warnings.push_back("cannot read the sweep " + spec.file + " (" + e.what() + "): no run added to the study " + study_dir);
+        return 0;
+    }
     const std::vector<SweepJob> jobs = sweep_jobs(beds_table(expand_grid(spec), spec), runs, paths);
     for (const SweepJob& job : jobs) {
         if (job.is_bed) continue;
@@ -150,6 +157,7 @@ int add_to_study(const std::string& study_dir, const SweepSpec& spec, const Swee
     own.study.clear();
     own.scenario = relative_to(spec.scenario, study);
     own.bed_scenario = relative_to(spec.bed_scenario, study);
+    own.bed_sweep = relative_to(spec.bed_sweep, study);
     write_file_atomically((study / "sweep.yaml").string(),
                           "# a study of crushbox sweep " + spec.name + " (docs/sweeps.md); crushbox gather reads it\n" + sweep_to_yaml(own));
     return added;

@@ -2,12 +2,14 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <thread>
 
 #include "files/atomic_file.hpp"
 #include "model/input_error.hpp"
 #include "sweep/gather.hpp"
 #include "sweep/grid_filter.hpp"
+#include "sweep/other_sweep.hpp"
 #include "sweep/shared_beds.hpp"
 #include "sweep/stale_runs.hpp"
 #include "sweep/sweep_grid.hpp"
@@ -88,24 +90,23 @@ int sweep_command(const SweepOptions& options)
 
     // the scenarios: present, readable, and holding every grid key
     std::vector<Problem> problems;
-    SweepPaths paths;
-    paths.scenario = fs::absolute(fs::path(spec.folder) / spec.scenario).lexically_normal().string();
+    const std::string scenario = fs::absolute(fs::path(spec.folder) / spec.scenario).lexically_normal().string(),
+                      bed_scenario = fs::absolute(fs::path(spec.folder) / spec.bed_scenario).lexically_normal().string();
     bool base_ok = false, bed_ok = false;
-    const Scenario base = read_scenario(where, "scenario", paths.scenario, problems, base_ok);
-    if (base_ok) check_grid_keys(paths.scenario, spec.grid, where, problems);
+    const Scenario base = read_scenario(where, "scenario", scenario, problems, base_ok);
+    if (base_ok) check_grid_keys(scenario, spec.grid, where, problems);
     if (spec.has_bed) {
-        paths.bed_scenario = fs::absolute(fs::path(spec.folder) / spec.bed_scenario).lexically_normal().string();
-        read_scenario(where, "bed.scenario", paths.bed_scenario, problems, bed_ok);
+        read_scenario(where, "bed.scenario", bed_scenario, problems, bed_ok);
         std::vector<GridAxis> per;
         for (const GridAxis& a : spec.grid)
             for (const std::string& k : spec.bed_per)
                 if (a.key == k) per.push_back(a);
-        if (bed_ok) check_grid_keys(paths.bed_scenario, per, where, problems);
-        if (base_ok && base.sample.source != SampleSource::bed)
-            problems.push_back(where.at("bed", "the base scenario " + paths.scenario +
-                                                   " must read its sample from a bed (sample: {bed: ...}); the sweep "
-                                                   "sets sample.bed to each bed it makes"));
+        if (bed_ok) check_grid_keys(bed_scenario, per, where, problems);
     }
+    if ((spec.has_bed || !spec.bed_sweep.empty()) && base_ok && base.sample.source != SampleSource::bed)
+        problems.push_back(where.at("bed", "the base scenario " + scenario +
+                                               " must read its sample from a bed (sample: {bed: ...}); the sweep "
+                                               "sets sample.bed to each bed it makes or run it goes on from"));
     const GridFilter only = parse_grid_filter(options.only, spec.grid, problems);
     if (!only.empty() && options.slurm)
         problems.push_back(Problem{"--only", 0, 0, "", "is for local sweeps (--slurm submits the whole grid as one job array)"});
@@ -115,11 +116,15 @@ int sweep_command(const SweepOptions& options)
 
     // the sweep folder and its tables
     const fs::path dir = fs::absolute(options.out.empty() ? "runs/" + spec.name : options.out).lexically_normal();
-    paths.sweep_dir = dir.string();
+    const SweepPlan plan = expand_grid(spec);
+    const SweepTable beds = beds_table(plan, spec);
+    SweepTable runs = runs_table(plan, spec);
+    // a sweep going on from another sweep's runs: each drive's bed is one of that sweep's final.bed
+    std::optional<OtherSweep> other;
+    if (!spec.bed_sweep.empty()) other = read_other_sweep(spec, dir.string(), where, &runs);
+    const SweepPaths paths = sweep_paths(spec, dir.string(), where);
     if (!writable_folder(dir))
         throw InputError(Problem{dir.string(), 0, 0, "", "cannot create or write the sweep folder (a writable folder is needed)"});
-    const SweepPlan plan = expand_grid(spec);
-    const SweepTable beds = beds_table(plan, spec), runs = runs_table(plan, spec);
     // what this invocation runs: the whole grid, or the part --only keeps
     const SweepTable beds_here = filtered(beds, only), runs_here = filtered(runs, only);
     write_file_atomically((dir / "runs.csv").string(), table_to_csv(runs));
@@ -127,6 +132,7 @@ int sweep_command(const SweepOptions& options)
     SweepSpec copy = spec;
     copy.scenario = paths.scenario;
     copy.bed_scenario = paths.bed_scenario;
+    if (other) copy.bed_sweep = fs::absolute(other->file).lexically_normal().string();
     if (!spec.study.empty()) copy.study = fs::absolute(fs::path(spec.folder) / spec.study).lexically_normal().string();
     write_file_atomically((dir / "sweep.yaml").string(), "# written by crushbox sweep " + options.file +
                                                              "; crushbox gather reads it\n" + sweep_to_yaml(copy));
@@ -141,6 +147,9 @@ int sweep_command(const SweepOptions& options)
     // this invocation's jobs: its drives still to run and the beds they need (taking beds from another
     // folder below changes no drive's state, so the list holds after it)
     const std::vector<SweepJob> jobs_here = without_unneeded_beds(sweep_jobs(beds_here, runs_here, paths));
+    if (other)
+        if (const std::vector<Problem> unready = unready_runs_gone_on_from(jobs_here, *other, where); !unready.empty())
+            throw InputError(unready);
     // beds another sweep folder made at the same settings, for the drives still to run
     if (!options.beds_from.empty())
         (void)take_beds_from(fs::absolute(options.beds_from).lexically_normal().string(), jobs_here, options.quiet);

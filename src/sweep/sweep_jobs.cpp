@@ -29,9 +29,10 @@ SweepJob job_of(const TableRow& row, const std::vector<std::string>& keys, const
         job.arguments.insert(job.arguments.end(), {"--set", keys[k] + "=" + row.values[k]});
     }
     if (!row.bed.empty()) {
-        const std::string bed_file = (std::filesystem::path(paths.sweep_dir) / row.bed).string();
+        // lexically normal: another sweep's run is ../<its folder>/<run>/final.bed
+        job.bed = (std::filesystem::path(paths.sweep_dir) / row.bed).lexically_normal().string();
         job.arguments.insert(job.arguments.end(),
-                             {"--set", std::string(is_bed ? "preparation.save_bed=" : "sample.bed=") + yaml_quoted(bed_file)});
+                             {"--set", std::string(is_bed ? "preparation.save_bed=" : "sample.bed=") + yaml_quoted(job.bed)});
     }
     return job;
 }
@@ -44,6 +45,7 @@ std::vector<SweepJob> sweep_jobs(const SweepTable& beds, const SweepTable& runs,
     for (const TableRow& row : beds.rows) jobs.push_back(job_of(row, beds.keys, paths.bed_scenario, paths, true));
     for (const TableRow& row : runs.rows) {
         SweepJob job = job_of(row, runs.keys, paths.scenario, paths, false);
+        if (const auto found = paths.bed_settings.find(row.bed); found != paths.bed_settings.end()) job.bed_settings = found->second;
         for (std::size_t b = 0; b < beds.rows.size(); ++b)
             if (!row.bed.empty() && beds.rows[b].bed == row.bed) job.depends_on = int(b);
         jobs.push_back(job);

@@ -3,7 +3,9 @@
 // Slurm task scripts:
 //   crushbox run SCENARIO --out DIR --quiet --set solver.threads=1 --set KEY=VALUE... [--set BED] [--resume]
 // where BED is preparation.save_bed='SWEEP/beds/.../bed.bed' for a bed run and
-// sample.bed='SWEEP/beds/.../bed.bed' for a drive (absolute paths, so the scenario's folder does not matter).
+// sample.bed='SWEEP/beds/.../bed.bed' for a drive (absolute paths, so the scenario's folder does not matter);
+// a drive going on from another sweep's run (bed.sweep: sweep/other_sweep.hpp) reads that run's final.bed.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,9 @@ struct SweepPaths {
     std::string sweep_dir;      // absolute
     std::string scenario;       // absolute
     std::string bed_scenario;   // absolute; "" without a bed
+    // bed.sweep: the settings, as a bed (run_settings.hpp's RunSettings::bed), of the other sweep's
+    // run each drive goes on from, by its bed as runs.csv names it (sweep/other_sweep.hpp)
+    std::map<std::string, std::string> bed_settings;
 };
 
 struct SweepJob {
@@ -22,7 +27,9 @@ struct SweepJob {
     std::string folder;                  // relative to the sweep folder, for messages
     std::string dir;                     // absolute run folder
     std::vector<std::string> arguments;  // after the program name, without --resume
+    std::string bed;                     // the bed file it writes (a bed run) or reads (a drive), absolute; "" none
     int depends_on = -1;                 // the job (an index into the list) that must succeed first
+    std::string bed_settings;            // a drive into another sweep's run's final.bed: that run's settings as a bed
 };
 
 // the bed runs first (in beds.csv order), then the drives (in runs.csv order)

@@ -152,11 +152,7 @@ double recorded_wall_s(const std::string& run_dir)
 
 double checkpoint_wall_s(const std::string& run_dir)
 {
-    try {
-        return std::max(read_checkpoint(run_dir).wall_s, 0.0);
-    } catch (const std::exception&) {
-        return 0;   // unreadable: the run itself will say so
-    }
+    return std::max(checkpoint_file_wall_s(run_dir), 0.0);   // unreadable: 0, and the run itself will say so
 }
 
 LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& options)

@@ -29,11 +29,15 @@ TEST_CASE("soft: every scenario in scenarios/ is accepted with solver.method sof
     for (const auto& entry : fs::recursive_directory_iterator(source("scenarios"))) {
         // sweep files are not scenarios
         if (entry.path().extension() != ".yaml" || entry.path().parent_path().filename() == "sweeps") continue;
-        const bool from_bed = read_text(entry.path().string()).find("{bed: ") != std::string::npos;
-        const bool from_state = read_text(entry.path().string()).find("/final.bed}") != std::string::npos;
+        const std::string text = read_text(entry.path().string());
+        const bool from_state = text.find("/final.bed}") != std::string::npos || text.find("/final.bed\"}") != std::string::npos;
+        const bool from_bed = text.find("{bed: ") != std::string::npos;
         // the small bed is a few millimetres deep: a pile driven 45 cm into it is refused before the run;
-        // a box2d scenario's fixed step is above soft's critical one (refused): soft's paper step instead
-        const Result r = run_crushbox("check " + entry.path().string() + " --set solver.method=soft --set solver.time_step=2e-6" +
+        // a box2d scenario's fixed step is above soft's critical one (refused): soft's paper step instead,
+        // or for a run's end state, which holds fragments, a step below their critical one unless the scenario sets multirate levels
+        const bool fragments = from_state && text.find("multirate_levels") == std::string::npos;
+        const Result r = run_crushbox("check " + entry.path().string() + " --set solver.method=soft --set solver.time_step=" +
+                                      (fragments ? "1e-6" : "2e-6") +
                                       (from_state ? " --set sample.bed=" + dir + "/end/final.bed"
                                                   : from_bed ? " --set sample.bed=" + bed + " --set piles.0.depth=0.002" : std::string()));
         INFO(entry.path().string() << "\n" << r.output);

@@ -469,7 +469,7 @@ TEST_CASE("sweep --slurm: the shipped paper_shapes sweep, submitted to a stand-i
     CHECK(lines[2] == "--parsable --dependency=afterany:4242 " + dir + "/out/gather.sbatch");
 }
 
-TEST_CASE("sweep --slurm: every shipped sweep file of scenarios/sweeps/ plans and submits (its keys are its scenarios')")
+TEST_CASE("sweep --slurm: every shipped sweep file of scenarios/sweeps/ plans and submits (its keys are its scenarios'), or waits for the runs it goes on from")
 {
     const std::string dir = fresh_dir("sweep_shipped");
     write_file(dir + "/bin/sbatch", "#!/bin/sh\necho 4242\n");
@@ -482,9 +482,15 @@ TEST_CASE("sweep --slurm: every shipped sweep file of scenarios/sweeps/ plans an
         const Result r = run_command("env PATH=" + dir + "/bin:$PATH " + std::string(CRUSHBOX_BIN) + " sweep " + entry.path().string() +
                                      " --out " + out + " --slurm");
         INFO(r.output);
-        CHECK(r.status == 0);
         CHECK(read_csv(out + "/runs.csv").size() >= 4);   // the fewest: the box2d second pile on 4 beds
         ++checked;
+        // a sweep going on from another sweep's runs (bed.sweep) waits for them: submitted once they are made
+        if (read_text(entry.path().string()).find("\n  sweep: ") != std::string::npos) {
+            CHECK(r.status == 2);
+            CHECK(r.output.find("but it has not run; make it first: crushbox sweep ") != std::string::npos);
+            continue;
+        }
+        CHECK(r.status == 0);
     }
     CHECK(checked >= 7);
 }

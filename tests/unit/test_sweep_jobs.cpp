@@ -12,7 +12,7 @@ TEST_CASE("sweep jobs: beds first, each drive on one thread with its grid values
     s.has_bed = true;
     s.bed_per = {"seed"};
     const SweepPlan plan = expand_grid(s);
-    const SweepPaths paths{"/w/it's", "/s/drive.yaml", "/s/bed.yaml"};
+    const SweepPaths paths{"/w/it's", "/s/drive.yaml", "/s/bed.yaml", {}};
     const std::vector<SweepJob> jobs = sweep_jobs(beds_table(plan, s), runs_table(plan, s), paths);
     REQUIRE(jobs.size() == 4);   // 2 beds, then 2 drives
 
@@ -41,7 +41,7 @@ TEST_CASE("sweep jobs: a drive from a bed is not given the grid's sample keys, i
     s.has_bed = true;
     s.bed_per = {"sample.generate.pattern"};
     const SweepPlan plan = expand_grid(s);
-    const SweepPaths paths{"/w", "/s/drive.yaml", "/s/bed.yaml"};
+    const SweepPaths paths{"/w", "/s/drive.yaml", "/s/bed.yaml", {}};
     const std::vector<SweepJob> jobs = sweep_jobs(beds_table(plan, s), runs_table(plan, s), paths);
     REQUIRE(jobs.size() == 2);
     CHECK(jobs[0].arguments == std::vector<std::string>{"run", "/s/bed.yaml", "--out", "/w/beds/sample.generate.pattern=random",

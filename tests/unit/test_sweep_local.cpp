@@ -148,11 +148,12 @@ TEST_CASE("local sweep: the time left counts each finished run at its recorded w
     std::ofstream(jobs[0].dir + "/summary.yaml") << "piles: []\nwall_s: 600\n";
     std::ofstream(jobs[1].dir + "/summary.yaml") << "piles: []\nwall_s: 5000\n";
     Checkpoint stopped;
-    stopped.wall_s = 3000;
+    stopped.wall_s = 3000.125;   // the header's number to the bit (1/8 is exact)
     stopped.preparation.stage = PrepStage::done;   // stopped in a drive
     write_checkpoint(jobs[2].dir, stopped);
     REQUIRE(run_state(jobs[2].dir) == RunState::resumable);
-    CHECK(checkpoint_wall_s(jobs[2].dir) == 3000);
+    CHECK(checkpoint_wall_s(jobs[2].dir) == 3000.125);
+    CHECK(checkpoint_file_wall_s(jobs[2].dir) == read_checkpoint(jobs[2].dir).wall_s);
     CHECK(checkpoint_wall_s(jobs[3].dir) == 0);   // none
 
     LocalOptions options;

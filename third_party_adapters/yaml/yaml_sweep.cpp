@@ -127,21 +127,63 @@ public:
             GridAxis axis{key, {}};
             for (std::size_t i = 0; i < values.size(); ++i) {
                 const std::string item_path = key_path + "." + std::to_string(i);
-                if (!values[i].IsScalar() || values[i].Scalar().empty()) {
-                    fail(values[i], item_path, not_allowed(describe(values[i]), "a plain value: a number, a word, true or false"));
-                    continue;
-                }
-                const std::string v = values[i].Scalar();
-                if (v.find_first_of(forbidden_in_values) != std::string::npos)
-                    fail(values[i], item_path, "'" + v + "' holds a space, comma, quote or shell character (values are CSV cells and "
-                                                "script words: letters, digits and . _ + - / : = % @)");
-                else if (std::count(axis.values.begin(), axis.values.end(), v))
+                std::string v;
+                if (!value(values[i], item_path, v)) continue;
+                if (std::count(axis.values.begin(), axis.values.end(), v))
                     fail(values[i], item_path, "'" + v + "' is in this list twice");
                 else
                     axis.values.push_back(v);
             }
             spec.grid.push_back(axis);
         }
+    }
+
+    // a grid value: a plain scalar without the characters a CSV cell or a script word cannot hold
+    bool value(const YAML::Node& n, const std::string& key_path, std::string& out)
+    {
+        if (!n.IsScalar() || n.Scalar().empty()) {
+            fail(n, key_path, not_allowed(describe(n), "a plain value: a number, a word, true or false"));
+            return false;
+        }
+        out = n.Scalar();
+        if (out.find_first_of(forbidden_in_values) == std::string::npos) return true;
+        fail(n, key_path, "'" + out + "' holds a space, comma, quote or shell character (values are CSV cells and "
+                          "script words: letters, digits and . _ + - / : = % @)");
+        return false;
+    }
+
+    // bed: {scenario: FILE, per: [...]} or {sweep: FILE, run: {KEY: VALUE, ...}, per: [...]}
+    void bed(const YAML::Node& n, const std::vector<std::string>& grid_keys, SweepSpec& spec)
+    {
+        if (!n.IsMap()) {
+            spec.has_bed = true;   // the base scenario's check below still applies
+            return fail(n, "bed", not_allowed(describe(n), "a mapping {scenario: ..., per: [...]} or {sweep: ..., run: {...}, per: [...]}"));
+        }
+        auto b = keys(n, "bed", {"scenario", "sweep", "run", "per"});
+        if (b.count("scenario") && b.count("sweep"))
+            fail(b["sweep"], "bed.sweep", "give bed.scenario (a bed scenario the sweep runs) or bed.sweep (another sweep whose runs' "
+                                          "final.bed the drives go on from), not both");
+        else if (b.count("sweep"))
+            text(b["sweep"], "bed.sweep", spec.bed_sweep);
+        else if (!b.count("scenario"))
+            fail(n, "bed.scenario", "missing: the scenario that prepares and saves the bed (or bed.sweep: another sweep whose runs' "
+                                    "final.bed the drives go on from)");
+        else {
+            spec.has_bed = true;
+            text(b["scenario"], "bed.scenario", spec.bed_scenario);
+        }
+        if (b.count("run") && !b.count("sweep")) fail(b["run"], "bed.run", "only with bed.sweep (the values of that sweep's run)");
+        else if (b.count("run") && !b["run"].IsMap())
+            fail(b["run"], "bed.run", not_allowed(describe(b["run"]), "a mapping of the other sweep's grid keys to one value each"));
+        else if (b.count("run"))
+            for (auto it = b["run"].begin(); it != b["run"].end(); ++it) {
+                const std::string key = it->first.Scalar(), key_path = "bed.run." + key;
+                mark(key_path, it->first);
+                std::string v;
+                if (!is_key_path(key)) fail(it->first, key_path, "not a dotted scenario key (letters, digits, _ and . such as piles.0.shape)");
+                else if (value(it->second, key_path, v)) spec.bed_run.push_back(Setting{key, v});
+            }
+        if (b.count("per")) spec.bed_per = words(b["per"], "bed.per", &grid_keys, "a grid key");
     }
 
     void figures(const YAML::Node& n, SweepSpec& spec)
@@ -175,18 +217,7 @@ public:
 
         std::vector<std::string> grid_keys;
         for (const GridAxis& a : spec.grid) grid_keys.push_back(a.key);
-        if (top.count("bed")) {
-            const YAML::Node bed = top["bed"];
-            spec.has_bed = true;
-            if (!bed.IsMap()) {
-                fail(bed, "bed", not_allowed(describe(bed), "a mapping {scenario: ..., per: [...]}"));
-            } else {
-                auto b = keys(bed, "bed", {"scenario", "per"});
-                if (!b.count("scenario")) fail(bed, "bed.scenario", "missing: the scenario that prepares and saves the bed");
-                else text(b["scenario"], "bed.scenario", spec.bed_scenario);
-                if (b.count("per")) spec.bed_per = words(b["per"], "bed.per", &grid_keys, "a grid key");
-            }
-        }
+        if (top.count("bed")) bed(top["bed"], grid_keys, spec);
         if (top.count("group_by")) spec.group_by = words(top["group_by"], "group_by", &grid_keys, "a grid key");
         if (top.count("figures")) figures(top["figures"], spec);
         if (top.count("study")) text(top["study"], "study", spec.study);
@@ -222,6 +253,15 @@ std::string sweep_to_yaml(const SweepSpec& spec)
     if (spec.has_bed) {
         out << YAML::Key << "bed" << YAML::Value << YAML::BeginMap;
         out << YAML::Key << "scenario" << YAML::Value << spec.bed_scenario;
+        out << YAML::Key << "per" << YAML::Value << YAML::Flow << spec.bed_per;
+        out << YAML::EndMap;
+    }
+    if (!spec.bed_sweep.empty()) {
+        out << YAML::Key << "bed" << YAML::Value << YAML::BeginMap;
+        out << YAML::Key << "sweep" << YAML::Value << spec.bed_sweep;
+        out << YAML::Key << "run" << YAML::Value << YAML::Flow << YAML::BeginMap;
+        for (const Setting& x : spec.bed_run) out << YAML::Key << x.key << YAML::Value << x.value;
+        out << YAML::EndMap;
         out << YAML::Key << "per" << YAML::Value << YAML::Flow << spec.bed_per;
         out << YAML::EndMap;
     }
