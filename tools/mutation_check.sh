@@ -89,6 +89,7 @@ chain-takes-old-format|src/sweep/other_sweep.cpp|format < figures_bed_format|for
 chain-takes-other-settings|src/sweep/other_sweep.cpp|                   !d.empty()) {|                   d.empty() && false) {|^sweep from another
 chain-study-absolute-sweep|src/sweep/study.cpp|    own.bed_sweep = relative_to(spec.bed_sweep, study);\n||^sweep from another
 chain-moved-folders-lost|src/sweep/run_settings.cpp|: sweep_dir.parent_path() / made_in.parent_path().filename() / made_in.filename() / "run.yaml";|: fs::path("/nonexistent");|^sweep from another
+time-left-ignores-outside-runs|src/sweep/sweep_local.cpp|count_finished_run(j.is_bed ? beds : drives, recorded_wall_s(j.dir));|(void)j;|^local sweep
 bed-maker-any-save-bed|third_party_adapters/yaml/yaml_scenario.cpp|LoadFile(scenario_file)["preparation"]["save_bed"]|LoadFile(scenario_file)["notes"]|^a missing bed|^beds: a missing
 EOF
 )

@@ -1,5 +1,6 @@
 #include "sweep/sweep_command.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -174,6 +175,8 @@ int sweep_command(const SweepOptions& options)
     local.workers = options.jobs > 0 ? options.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
     local.quiet = options.quiet;
     local.name = spec.name;
+    for (const SweepJob& j : sweep_jobs(beds, runs, paths))
+        if (std::none_of(jobs_here.begin(), jobs_here.end(), [&](const SweepJob& h) { return h.dir == j.dir; })) local.outside.push_back(j);
     // a study gets each run as it finishes, not only when the whole sweep has (gather adds it)
     int added_to_study = 0;
     if (!copy.study.empty())

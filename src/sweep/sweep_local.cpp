@@ -198,6 +198,8 @@ LocalOutcome run_local(const std::vector<SweepJob>& jobs, const LocalOptions& op
     sigaction(SIGTERM, &stop, &old_term);
     bool passed_on = false;
 
+    for (const SweepJob& j : options.outside)
+        if (fs::is_directory(j.dir) && run_state(j.dir) == RunState::finished) count_finished_run(j.is_bed ? beds : drives, recorded_wall_s(j.dir));
     // a bed made before is known as made before the first drive is picked (else a drive of a made bed
     // waits for the bed's turn in pass 1, and a new bed starts ahead of it)
     for (std::size_t i = 0; i < jobs.size(); ++i)

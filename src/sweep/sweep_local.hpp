@@ -19,6 +19,9 @@ struct LocalOptions {
     bool quiet = false;                       // only the failed runs are reported
     std::string name;                         // the sweep's, for the progress line
     std::function<void()> after_drive;        // called when a drive (not a bed) has finished; may be empty
+    // the sweep folder's other runs, not run here (those --only leaves out, beds no drive needs): each
+    // finished one counts in the time left at its recorded wall time, as one skipped as finished does
+    std::vector<SweepJob> outside;
 };
 
 struct LocalOutcome {

@@ -129,7 +129,7 @@ TEST_CASE("local sweep: a drive whose bed was made before starts ahead of a new 
 // drive finished before this sweep (5,000 s) and one that ends in it (7,000 s by its summary, far
 // more than the stand-in's half second here), resumed from a checkpoint that records 3,000 s. One
 // worker, the resumed drive and a new one into a bed made before.
-TEST_CASE("local sweep: the time left counts each finished run at its recorded wall_s, also one finished before")
+TEST_CASE("local sweep: the time left counts each finished run at its recorded wall_s, also one finished before or outside --only")
 {
     test_support::TempDir dir;
     const std::string program = dir.file("stand_in.sh");
@@ -165,7 +165,18 @@ TEST_CASE("local sweep: the time left counts each finished run at its recorded w
     const int saved = dup(fileno(stderr));
     const int file = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     dup2(file, fileno(stderr));
-    const LocalOutcome outcome = run_local(jobs, options);
+    // the drive finished before is a job of this sweep, or a run of its folder that this invocation
+    // does not run (`--only seed=2` while it is seed 1's): it counts the same
+    std::vector<SweepJob> these = jobs;
+    int skipped = 2;
+    SUBCASE("the drive finished before among the jobs") {}
+    SUBCASE("the drive finished before outside the jobs")
+    {
+        options.outside = {jobs[1]};
+        these.erase(these.begin() + 1);
+        skipped = 1;
+    }
+    const LocalOutcome outcome = run_local(these, options);
     std::fflush(stderr);
     dup2(saved, fileno(stderr));
     close(file);
@@ -173,7 +184,7 @@ TEST_CASE("local sweep: the time left counts each finished run at its recorded w
     const std::string lines = test_support::slurp(log);
     INFO(lines);
     CHECK(outcome.succeeded == 2);
-    CHECK(outcome.skipped == 2);
+    CHECK(outcome.skipped == skipped);
     // while drive_1 runs: 5,000 s for drive_2, by the one finished before, and what 5,000 s leaves of
     // drive_1's 3,000 so far
     CHECK(lines.find("about 1 h 56 min left") != std::string::npos);
