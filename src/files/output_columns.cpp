@@ -8,7 +8,11 @@ namespace crushbox {
 const std::vector<OutputFile>& output_files()
 {
     static const std::vector<OutputFile> files{
-        {"run.yaml", "the resolved scenario (every default filled in), the crushbox version and the command line", {}},
+        {"run.yaml",
+         "the resolved scenario (every default filled in), after comment lines: the crushbox version, the physics revision, "
+         "the command line, the time step and, for a run from a bed, the bed's bytes (`# sample.bed bytes N`, a 64-bit "
+         "FNV-1a of the file, as a checkpoint knows its bed)",
+         {}},
         {"preparation.csv",
          "one row per 0.01 s of preparation (settle, compact, unload), a row as settling ends and a last row as the top "
          "wall goes; wall forces are "

@@ -176,6 +176,7 @@ std::string resume_point(const Scenario& s, const Checkpoint& c)
 RunStart read_run_start(const Scenario& s, const RunOptions& options, std::uint64_t scenario_id)
 {
     RunStart start;
+    if (const std::string bed = checkpoint_identity(s).sample.bed; bed.rfind("bytes ", 0) == 0) start.bed_bytes = bed;
     start.resuming = options.resume && fs::exists(checkpoint_path(options.out_dir));
     if (start.resuming) {
         start.resumed = read_checkpoint(options.out_dir);
@@ -240,7 +241,9 @@ void open_run_folder(const RunOptions& options, const RunStart& start, const Tim
         clear_earlier_run(dir);
         write_file_atomically(dir + "/run.yaml", "# crushbox " + options.version + "\n" + physics_revision_prefix +
                                                      std::to_string(physics_revision) + "\n# command: " + options.command_line +
-                                                     "\n# " + time_step.explain() + "\n" + options.resolved_yaml);
+                                                     "\n# " + time_step.explain() + "\n" +
+                                                     (start.bed_bytes.empty() ? "" : run_yaml_bed_prefix + start.bed_bytes + "\n") +
+                                                     options.resolved_yaml);
     }
 }
 

@@ -28,7 +28,12 @@ struct RunStart {
     long long state_step = 0;
     double state_time_s = 0;
     std::vector<HeldPile> held;
+    std::string bed_bytes;   // the sample's bed file by its bytes ("bytes N", as a checkpoint knows it); "" for none
 };
+
+// run.yaml's line naming the bytes of the bed the run started from ("# sample.bed bytes N"): a sweep
+// tells by it a drive begun from another final.bed than the one there now (sweep/run_settings.hpp)
+inline constexpr const char* run_yaml_bed_prefix = "# sample.bed ";
 
 // The scenario a run drives: `scenario` with the piles a final.bed holds ahead of its own piles,
 // so that pile k of the run is pile k of the engine, the checkpoint and the run that made the bed.

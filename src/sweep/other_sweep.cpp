@@ -105,6 +105,9 @@ OtherSweep read_other_sweep(const SweepSpec& spec, const std::string& sweep_dir,
     if (!problems.empty()) throw InputError(problems);
 
     other.dir = (fs::path(sweep_dir).parent_path() / other.spec.name).string();
+    if (fs::path(other.dir) == fs::path(sweep_dir))
+        throw InputError(where.at("bed.sweep", other.file + " writes to this sweep's own folder " + sweep_dir +
+                                               " (its name is this sweep's): give one of them another `sweep:` name"));
     other.plan = expand_grid(other.spec);
     const SweepPaths paths = sweep_paths(other.spec, other.dir, other_where);
     other.jobs = sweep_jobs(beds_table(other.plan, other.spec), runs_table(other.plan, other.spec), paths);
@@ -142,16 +145,20 @@ std::vector<Problem> unready_runs_gone_on_from(const std::vector<SweepJob>& jobs
         const auto run = std::find_if(other.plan.runs.begin(), other.plan.runs.end(), [&](const DriveRun& r) { return r.folder == folder; });
         if (source == other.jobs.end() || run == other.plan.runs.end()) continue;   // read_other_sweep names only its runs
         const RunState state = fs::is_directory(dir) ? run_state(dir.string()) : RunState::fresh;
+        const std::string status = fs::is_directory(dir) ? read_exit_status(dir.string()) : "";
         std::string why;
-        if (state == RunState::fresh) {
-            why = "it has not run";
-        } else if (state == RunState::resumable) {
+        bool remade = true;   // the command below makes it
+        if (state == RunState::resumable) {
             why = "it has not finished (its checkpoint is there to go on from)";
-        } else if (read_exit_status(dir.string()) != "0") {
-            why = "it failed (exit status " + read_exit_status(dir.string()) + ")";
+        } else if (!status.empty() && status != "0") {
+            why = "it failed (exit status " + status + ")";
+        } else if (state == RunState::fresh) {
+            why = "it has not run";
         } else if (!fs::exists(bed)) {
-            why = "it finished without its final.bed there (a run taken from a study keeps none): drive it again in a folder of "
-                  "its own, or both piles in one run";
+            why = "it finished without its final.bed there (a run taken from a study keeps none), and its sweep will not "
+                  "drive it again there: go on from a final.bed of your own, or drive both piles in one run "
+                  "(scenarios/second_pile.yaml)";
+            remade = false;
         } else if (const int format = bed_format_of(bed); format < figures_bed_format) {
             why = "its final.bed is of format " + std::to_string(format) + ", which carries no figures of the pile it drove (a "
                   "drive from it reports no ratios): drive it again with this build";
@@ -164,7 +171,7 @@ std::vector<Problem> unready_runs_gone_on_from(const std::vector<SweepJob>& jobs
         for (const Setting& x : run->settings) command += " --only " + x.key + "=" + x.value;
         if (fs::path(other.dir) != fs::absolute("runs/" + other.spec.name).lexically_normal()) command += " --out " + other.dir;
         problems.push_back(where.at("bed.sweep", "the drive " + job.folder + " goes on from " + bed.string() + ", but " + why +
-                                                     "; make it first: " + command));
+                                                     (remade ? "; make it first: " + command : std::string())));
     }
     return problems;
 }

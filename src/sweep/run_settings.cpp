@@ -7,6 +7,8 @@
 
 #include "files/text_file.hpp"
 #include "model/physics_revision.hpp"
+#include "run/checkpoint.hpp"
+#include "run/run_start.hpp"
 #include "yaml/yaml_scenario.hpp"
 
 namespace crushbox {
@@ -71,6 +73,8 @@ RunSettings settings_of_run_yaml(const std::string& text)
     RunSettings s;
     s.physics_revision = physics_revision_named(text);
     s.scenario = scenario_lines(text);
+    for (const std::string& line : lines_of(text))
+        if (line.rfind(run_yaml_bed_prefix, 0) == 0) s.bed_bytes = line.substr(std::string(run_yaml_bed_prefix).size());
     return s;
 }
 
@@ -86,7 +90,10 @@ std::string bed_run_yaml_of(const std::string& dir)
     const fs::path here = made_in.parent_path().filename() == "beds"
                               ? sweep_dir / "beds" / made_in.filename() / "run.yaml"
                               : sweep_dir.parent_path() / made_in.parent_path().filename() / made_in.filename() / "run.yaml";
-    return fs::exists(here) ? here.string() : "";
+    if (fs::exists(here)) return here.string();
+    // a run taken from a study, which keeps its bed's run.yaml beside it
+    const fs::path kept = fs::path(dir) / bed_run_file;
+    return fs::exists(kept) ? kept.string() : "";
 }
 
 namespace {
@@ -121,7 +128,10 @@ RunSettings settings_of_job(const SweepJob& job, const std::vector<SweepJob>& jo
     s.physics_revision = job.is_bed ? bed_revision_of(physics_revision) : physics_revision;
     s.bed_job = job.is_bed;
     s.scenario = scenario_lines(scenario_to_yaml(load_scenario(job.arguments.at(1), sets, where, problems)));
-    if (!job.bed_settings.empty()) s.bed = job.bed_settings;
+    if (!job.bed_settings.empty()) {
+        s.bed = job.bed_settings;
+        if (fs::is_regular_file(job.bed)) s.bed_bytes = "bytes " + std::to_string(fingerprint(read_text_file(job.bed)));
+    }
     else if (!job.is_bed && job.depends_on >= 0) s.bed = as_bed_settings(settings_of_job(jobs.at(std::size_t(job.depends_on)), jobs));
     return s;
 }
@@ -145,6 +155,8 @@ std::string settings_difference(const RunSettings& made, const RunSettings& want
     if (made.bed.empty() != wanted.bed.empty())
         return made.bed.empty() ? "no record of the bed's settings" : "a bed's settings where the sweep has no bed";
     if (const std::string d = first_difference(made.bed, wanted.bed); !d.empty()) return "the bed's run.yaml " + d;
+    if (!made.bed_bytes.empty() && !wanted.bed_bytes.empty() && made.bed_bytes != wanted.bed_bytes)
+        return "begun from a final.bed of " + made.bed_bytes + ", the one there now of " + wanted.bed_bytes + " (its run made again since)";
     return "";
 }
 

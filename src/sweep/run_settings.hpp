@@ -17,6 +17,10 @@ struct RunSettings {
     bool bed_job = false;       // the settings a sweep's bed job would run at: a bed run's revision is compared as a bed's
     std::string scenario;   // one line per key, as run.yaml writes them
     std::string bed;        // the bed run's revision and scenario lines; "" for a drive not into a sweep's bed
+    // a drive going on from another sweep's run (bed.sweep): the bytes of the final.bed it began from
+    // (its run.yaml's `# sample.bed bytes N`) or, wanted, of the one there now; "" when not known
+    // (a run.yaml that names none, a final.bed not on this machine): then not compared
+    std::string bed_bytes;
 };
 
 // a study's copy of the run.yaml of the bed a run was driven into
@@ -39,7 +43,7 @@ RunSettings settings_of_study_run(const std::string& dir);
 // the run.yaml beside the bed file that the run in `dir` names in its sample.bed or, that file gone
 // (sweep folders moved to another path), beside the bed of that name in the run's own sweep folder's
 // beds/ or, for another sweep's run's final.bed, in the folder of that sweep's name beside the run's
-// own sweep folder; "" when there is none
+// own sweep folder, or else the run's own bed_run.yaml (a run taken from a study); "" when there is none
 std::string bed_run_yaml_of(const std::string& dir);
 
 // the settings `job` of `jobs` (sweep_jobs.hpp) would run at with this build: its scenario and --set

@@ -116,7 +116,8 @@ int sweep_command(const SweepOptions& options)
     if (!problems.empty()) throw InputError(problems);
 
     // the sweep folder and its tables
-    const fs::path dir = fs::absolute(options.out.empty() ? "runs/" + spec.name : options.out).lexically_normal();
+    fs::path dir = fs::absolute(options.out.empty() ? "runs/" + spec.name : options.out).lexically_normal();
+    if (dir.filename().empty()) dir = dir.parent_path();   // runs/x/: the folder runs/x (its parent holds the other sweeps' folders)
     const SweepPlan plan = expand_grid(spec);
     const SweepTable beds = beds_table(plan, spec);
     SweepTable runs = runs_table(plan, spec);

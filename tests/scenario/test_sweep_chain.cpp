@@ -96,12 +96,41 @@ TEST_CASE("sweep from another sweep's runs: refused until they are made, then ea
     CHECK(read_text(study + "/seed=1/bed_run.yaml") == read_text(runs + "/first_piles/" + first_run + "/run.yaml"));
     CHECK(read_text(study + "/sweep.yaml").find("sweep: ../first.yaml") != std::string::npos);
     CHECK(run_crushbox("gather " + study).status == 0);
-    // elsewhere, without the first sweep's folder: the run finished in the study is taken, not refused
-    const Result elsewhere = run_crushbox("sweep " + second + " --out " + root + "/elsewhere/second_piles --only seed=1");
+    // elsewhere, without the first sweep's folder (another machine): the run finished in the study is
+    // taken, not refused, with its bed's run.yaml, so that a second sweep there keeps it too
+    fs::rename(runs + "/first_piles", root + "/away");
+    const std::string elsewhere_out = " --out " + root + "/elsewhere/second_piles --only seed=1";
+    const Result elsewhere = run_crushbox("sweep " + second + elsewhere_out);
     INFO(elsewhere.output);
     CHECK(elsewhere.status == 0);
     CHECK(elsewhere.output.find("1 runs taken from the study") != std::string::npos);
     CHECK(read_text(root + "/elsewhere/second_piles/seed=1/summary.yaml") == read_text(drive + "/summary.yaml"));
+    const Result again = run_crushbox("sweep " + second + elsewhere_out);
+    INFO(again.output);
+    CHECK(again.status == 0);
+    CHECK(again.output.find("set aside") == std::string::npos);
+    CHECK(again.output.find("warning") == std::string::npos);
+    fs::rename(root + "/away", runs + "/first_piles");
+
+    // the first pile of seed 1 made again since, to other bytes (here the same numbers written otherwise):
+    // the drive begun from the old final.bed is set aside and runs again
+    const std::string bed1 = read_text(bed), width = "\ncontainer 0.040000000000000001 ";
+    REQUIRE(bed1.find(width) != std::string::npos);
+    write_file(bed, std::string(bed1).replace(bed1.find(width), width.size(), "\ncontainer 0.04 "));
+    const Result remade = run_crushbox("sweep " + second + " --out " + runs + "/second_piles --only seed=1");
+    INFO(remade.output);
+    CHECK(remade.status == 0);
+    CHECK(remade.output.find("set aside") != std::string::npos);
+    CHECK(remade.output.find("(begun from a final.bed of bytes ") != std::string::npos);
+    CHECK(read_text(drive + "/run.yaml").find("# sample.bed bytes ") != std::string::npos);
+    CHECK(without_column(drive + "/series.csv", "wall_s") == without_column(root + "/direct/series.csv", "wall_s"));
+
+    // a failed first pile: said so
+    fs::create_directories(runs + "/first_piles/" + first_run_2);
+    write_file(runs + "/first_piles/" + first_run_2 + "/exit_status", "2\n");
+    const Result failed = run_crushbox("sweep " + second + second_out + " --only seed=2");
+    CHECK(failed.status == 2);
+    CHECK(failed.output.find("but it failed (exit status 2); make it first") != std::string::npos);
 
     // seed 2's first pile made, but its final.bed without figures (format 3): refused, saying so
     REQUIRE(run_crushbox("sweep " + first + " --only seed=2 --quiet --out " + runs + "/first_piles").status == 0);
@@ -176,4 +205,12 @@ TEST_CASE("sweep from another sweep's runs: bad bed keys are located and say wha
     INFO(r.output);
     CHECK(r.status == 2);
     CHECK(r.output.find("bed.per: 'piles.0.x' is not a grid key of " + root + "/first.yaml") != std::string::npos);
+    // a sweep of the other one's name: both would write one folder
+    write_file(root + "/self.yaml", "sweep: first_piles\nscenario: " + source("tests/scenario/files/state_second_pile.yaml") +
+                                        "\nbed: {sweep: first.yaml, run: {output.final_average: 0.002}, per: [seed]}\ngrid:\n  seed: [1]\n");
+    const Result self = run_crushbox("sweep " + root + "/self.yaml --out " + root + "/runs/first_piles/");
+    INFO(self.output);
+    CHECK(self.status == 2);
+    CHECK(self.output.find("bed.sweep: " + root + "/first.yaml writes to this sweep's own folder " + root + "/runs/first_piles") !=
+          std::string::npos);
 }
