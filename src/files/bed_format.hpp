@@ -94,6 +94,15 @@ public:
         return true;
     }
 
+    // Whether the next line begins with the word `keyword` (the line is not read).
+    bool next_begins(std::string_view keyword) const
+    {
+        if (pos_ >= text_.size()) return false;
+        const std::string_view rest = std::string_view(text_).substr(pos_);
+        return rest.size() > keyword.size() && rest.substr(0, keyword.size()) == keyword &&
+               (rest[keyword.size()] == ' ' || rest[keyword.size()] == '\t');
+    }
+
     // The next line, which must exist; `what` names what was expected there.
     std::vector<Token> require(const std::string& what)
     {

@@ -122,7 +122,8 @@ std::string format_load(const WindowedLoad& l)
     return out + " " + std::to_string(l.age);
 }
 
-// version 4, after the figures: `loads L`, the columns line, L lines of discs and bodies of the bed
+// version 4, after the figures: `loads L`, the columns line, L lines of discs and bodies of the bed (a
+// version 4 bed of a build before the load window has none: `end` follows the figures)
 void read_loads(BedReader& r, Bed& bed)
 {
     read_section(r, "loads", "loads count", INT32_MAX, kLoadColumns, kLoadFields, "load line", [&](const std::vector<Token>& t) {
@@ -218,7 +219,8 @@ void read_state(BedReader& r, const std::vector<Token>& t, Bed& bed, bool figure
     });
     if (figures) {
         read_figures(r, bed);
-        read_loads(r, bed);
+        // a version 4 bed written before it carried the load window ends after the figures: no loads
+        if (!r.next_begins("end")) read_loads(r, bed);
     }
 }
 

@@ -391,6 +391,16 @@ TEST_CASE("bed file: a run's end state (version 4) round-trips its step, time, s
     REQUIRE(old.piles.size() == 2);
     CHECK(old.piles[0].tip_elevation_m == flat.tip_elevation_m);
     CHECK_FALSE(old.piles[0].figures);
+    // version 4 as written before it carried the load window (the figures, then `end`) still reads:
+    // the figures, no loads
+    std::string no_loads = text;
+    const auto loads_at = no_loads.find("loads 3\n");
+    no_loads.erase(loads_at, no_loads.find("\nend ", loads_at) + 1 - loads_at);
+    spit(dir.file("v4_no_loads.bed"), no_loads);
+    const Bed before_loads = read_bed(dir.file("v4_no_loads.bed"));
+    REQUIRE(before_loads.piles.size() == 2);
+    CHECK(before_loads.piles[0].figures);
+    CHECK(before_loads.loads.empty());
 
     // refused at their lines: an unknown shape, a pile spring beyond the piles, a crossing outline
     // lines: 5 of header, the discs, springs (3), state, piles, columns
