@@ -77,7 +77,9 @@ void open_out_dir(const std::string& dir)
 // what a fresh run replaces: the files of an earlier run in the same folder
 void clear_earlier_run(const std::string& dir)
 {
-    for (const char* name : {"frames", "charts", "state", "summary.yaml", "particles_final.csv", "final.bed", "frames.pvd", "movie.mp4", "drive.mp4"})
+    // (bed_run.yaml: a sweep's record of the bed of a run it took from a study, docs/sweeps.md)
+    for (const char* name : {"frames", "charts", "state", "summary.yaml", "particles_final.csv", "final.bed", "frames.pvd", "movie.mp4",
+                             "drive.mp4", "bed_run.yaml"})
         fs::remove_all(fs::path(dir) / name);
 }
 

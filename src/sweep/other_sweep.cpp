@@ -104,10 +104,12 @@ OtherSweep read_other_sweep(const SweepSpec& spec, const std::string& sweep_dir,
     }
     if (!problems.empty()) throw InputError(problems);
 
-    other.dir = (fs::path(sweep_dir).parent_path() / other.spec.name).string();
-    if (fs::path(other.dir) == fs::path(sweep_dir))
-        throw InputError(where.at("bed.sweep", other.file + " writes to this sweep's own folder " + sweep_dir +
-                                               " (its name is this sweep's): give one of them another `sweep:` name"));
+    fs::path here = fs::path(sweep_dir).lexically_normal();
+    if (here.filename().empty()) here = here.parent_path();   // runs/x/ is the folder runs/x
+    other.dir = (here.parent_path() / other.spec.name).string();
+    if (fs::path(other.dir) == here)
+        throw InputError(where.at("bed.sweep", other.file + " writes to this sweep's own folder " + here.string() +
+                                               " (this sweep's --out, or its name, is the other's): give it another folder"));
     other.plan = expand_grid(other.spec);
     const SweepPaths paths = sweep_paths(other.spec, other.dir, other_where);
     other.jobs = sweep_jobs(beds_table(other.plan, other.spec), runs_table(other.plan, other.spec), paths);

@@ -130,6 +130,7 @@ RunSettings settings_of_job(const SweepJob& job, const std::vector<SweepJob>& jo
     s.scenario = scenario_lines(scenario_to_yaml(load_scenario(job.arguments.at(1), sets, where, problems)));
     if (!job.bed_settings.empty()) {
         s.bed = job.bed_settings;
+        s.compare_bed_bytes = true;
         if (fs::is_regular_file(job.bed)) s.bed_bytes = "bytes " + std::to_string(fingerprint(read_text_file(job.bed)));
     }
     else if (!job.is_bed && job.depends_on >= 0) s.bed = as_bed_settings(settings_of_job(jobs.at(std::size_t(job.depends_on)), jobs));
@@ -155,7 +156,7 @@ std::string settings_difference(const RunSettings& made, const RunSettings& want
     if (made.bed.empty() != wanted.bed.empty())
         return made.bed.empty() ? "no record of the bed's settings" : "a bed's settings where the sweep has no bed";
     if (const std::string d = first_difference(made.bed, wanted.bed); !d.empty()) return "the bed's run.yaml " + d;
-    if (!made.bed_bytes.empty() && !wanted.bed_bytes.empty() && made.bed_bytes != wanted.bed_bytes)
+    if (wanted.compare_bed_bytes && !made.bed_bytes.empty() && !wanted.bed_bytes.empty() && made.bed_bytes != wanted.bed_bytes)
         return "begun from a final.bed of " + made.bed_bytes + ", the one there now of " + wanted.bed_bytes + " (its run made again since)";
     return "";
 }

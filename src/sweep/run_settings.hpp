@@ -21,6 +21,7 @@ struct RunSettings {
     // (its run.yaml's `# sample.bed bytes N`) or, wanted, of the one there now; "" when not known
     // (a run.yaml that names none, a final.bed not on this machine): then not compared
     std::string bed_bytes;
+    bool compare_bed_bytes = false;   // wanted settings of a bed.sweep drive: the bytes count (an ordinary drive's do not)
 };
 
 // a study's copy of the run.yaml of the bed a run was driven into

@@ -148,7 +148,10 @@ int add_to_study(const std::string& study_dir, const SweepSpec& spec, const Swee
                                why + "): not added to the study " + study_dir);
             continue;
         }
-        if (recorded_finished(kept) && settings_difference(settings_of_study_run(kept.string()), made).empty()) continue;
+        // the study's copy is this run's when their settings are the same (a bed.sweep drive's: and its bed's bytes)
+        RunSettings made_here = made;
+        made_here.compare_bed_bytes = wanted.compare_bed_bytes;
+        if (recorded_finished(kept) && settings_difference(settings_of_study_run(kept.string()), made_here).empty()) continue;
         copy_run(here, kept);
         ++added;
     }

@@ -164,6 +164,15 @@ TEST_CASE("sweep from another sweep's runs: refused until they are made, then ea
     CHECK(moved.status == 0);
     CHECK(moved.output.find("set aside") == std::string::npos);
     CHECK(moved.output.find("2 of 2 runs finished (2 runs and beds skipped as finished before)") != std::string::npos);
+
+    // a first pile finished without its final.bed (as a run taken from a study): refused, no command offered
+    fs::remove(root + "/moved/first_piles/" + first_run_2 + "/final.bed");
+    fs::remove_all(root + "/moved/second_piles/seed=2");
+    fs::remove_all(study + "/seed=2");
+    const Result no_bed = run_crushbox("sweep " + second + " --out " + root + "/moved/second_piles --only seed=2");
+    CHECK(no_bed.status == 2);
+    CHECK(no_bed.output.find("it finished without its final.bed there (a run taken from a study keeps none)") != std::string::npos);
+    CHECK(no_bed.output.find("make it first") == std::string::npos);
 }
 
 TEST_CASE("sweep from another sweep's runs: bad bed keys are located and say what is allowed")
@@ -211,6 +220,6 @@ TEST_CASE("sweep from another sweep's runs: bad bed keys are located and say wha
     const Result self = run_crushbox("sweep " + root + "/self.yaml --out " + root + "/runs/first_piles/");
     INFO(self.output);
     CHECK(self.status == 2);
-    CHECK(self.output.find("bed.sweep: " + root + "/first.yaml writes to this sweep's own folder " + root + "/runs/first_piles") !=
+    CHECK(self.output.find("bed.sweep: " + root + "/first.yaml writes to this sweep's own folder " + root + "/runs/first_piles (this sweep's --out") !=
           std::string::npos);
 }
