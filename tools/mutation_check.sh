@@ -90,6 +90,7 @@ chain-takes-other-settings|src/sweep/other_sweep.cpp|                   !d.empty
 chain-study-absolute-sweep|src/sweep/study.cpp|    own.bed_sweep = relative_to(spec.bed_sweep, study);\n||^sweep from another
 chain-moved-folders-lost|src/sweep/run_settings.cpp|: sweep_dir.parent_path() / made_in.parent_path().filename() / made_in.filename() / "run.yaml";|: fs::path("/nonexistent");|^sweep from another
 time-left-ignores-outside-runs|src/sweep/sweep_local.cpp|count_finished_run(j.is_bed ? beds : drives, recorded_wall_s(j.dir));|(void)j;|^local sweep
+chain-ignores-bed-bytes|src/sweep/run_settings.cpp|if (wanted.compare_bed_bytes && !made.bed_bytes.empty()|if (false && !made.bed_bytes.empty()|^sweep from another
 bed-maker-any-save-bed|third_party_adapters/yaml/yaml_scenario.cpp|LoadFile(scenario_file)["preparation"]["save_bed"]|LoadFile(scenario_file)["notes"]|^a missing bed|^beds: a missing
 EOF
 )
