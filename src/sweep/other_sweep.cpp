@@ -148,8 +148,7 @@ std::vector<Problem> unready_runs_gone_on_from(const std::vector<SweepJob>& jobs
         if (source == other.jobs.end() || run == other.plan.runs.end()) continue;   // read_other_sweep names only its runs
         const RunState state = fs::is_directory(dir) ? run_state(dir.string()) : RunState::fresh;
         const std::string status = fs::is_directory(dir) ? read_exit_status(dir.string()) : "";
-        std::string why;
-        bool remade = true;   // the command below makes it
+        std::string why, next = "make it first: ";   // "": no command makes it
         if (state == RunState::resumable) {
             why = "it has not finished (its checkpoint is there to go on from)";
         } else if (!status.empty() && status != "0") {
@@ -160,10 +159,11 @@ std::vector<Problem> unready_runs_gone_on_from(const std::vector<SweepJob>& jobs
             why = "it finished without its final.bed there (a run taken from a study keeps none), and its sweep will not "
                   "drive it again there: go on from a final.bed of your own, or drive both piles in one run "
                   "(scenarios/second_pile.yaml)";
-            remade = false;
+            next = "";
         } else if (const int format = bed_format_of(bed); format < figures_bed_format) {
             why = "its final.bed is of format " + std::to_string(format) + ", which carries no figures of the pile it drove (a "
-                  "drive from it reports no ratios): drive it again with this build";
+                  "drive from it reports no ratios)";
+            next = "remove that run's folder and make it again with this build: ";
         } else if (const std::string d = settings_difference(settings_of_run_folder(dir.string()), settings_of_job(*source, other.jobs));
                    !d.empty()) {
             why = "it was made at other settings than its sweep's now (" + d + "): that sweep sets it aside and runs it again";
@@ -173,7 +173,7 @@ std::vector<Problem> unready_runs_gone_on_from(const std::vector<SweepJob>& jobs
         for (const Setting& x : run->settings) command += " --only " + x.key + "=" + x.value;
         if (fs::path(other.dir) != fs::absolute("runs/" + other.spec.name).lexically_normal()) command += " --out " + other.dir;
         problems.push_back(where.at("bed.sweep", "the drive " + job.folder + " goes on from " + bed.string() + ", but " + why +
-                                                     (remade ? "; make it first: " + command : std::string())));
+                                                     (next.empty() ? std::string() : "; " + next + command)));
     }
     return problems;
 }

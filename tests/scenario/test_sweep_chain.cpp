@@ -138,7 +138,9 @@ TEST_CASE("sweep from another sweep's runs: refused until they are made, then ea
     write_file(bed2, "crushbox-bed 3" + kept.substr(kept.find('\n')));
     const Result old_format = run_crushbox("sweep " + second + second_out + " --only seed=2");
     CHECK(old_format.status == 2);
-    CHECK(old_format.output.find("its final.bed is of format 3, which carries no figures") != std::string::npos);
+    CHECK(old_format.output.find("its final.bed is of format 3, which carries no figures of the pile it drove (a drive from it "
+                                 "reports no ratios); remove that run's folder and make it again with this build: crushbox sweep ") !=
+          std::string::npos);
     write_file(bed2, kept);
     // the first sweep's scenario changed since: that run is not this sweep's bed any more
     const std::string scenario = read_text(sweeps + "/first_pile.yaml");
