@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include "model/text_join.hpp"
 #include "sweep/run_settings.hpp"
@@ -123,14 +124,16 @@ OtherSweep read_other_sweep(const SweepSpec& spec, const std::string& sweep_dir,
     return other;
 }
 
-SweepPaths sweep_paths(const SweepSpec& spec, const std::string& sweep_dir, const SourceMap& where)
+SweepPaths sweep_paths(const SweepSpec& spec, const std::string& sweep_dir, const SourceMap& where, const OtherSweep* read)
 {
     SweepPaths paths;
     paths.sweep_dir = sweep_dir;
     paths.scenario = absolute_from(spec.folder, spec.scenario).string();
     if (spec.has_bed) paths.bed_scenario = absolute_from(spec.folder, spec.bed_scenario).string();
     if (spec.bed_sweep.empty()) return paths;
-    const OtherSweep other = read_other_sweep(spec, sweep_dir, where, nullptr);
+    std::optional<OtherSweep> owned;
+    if (!read) owned = read_other_sweep(spec, sweep_dir, where, nullptr);
+    const OtherSweep& other = read ? *read : *owned;
     for (const SweepJob& job : other.jobs)
         if (!job.is_bed) paths.bed_settings[bed_of(other, job.folder)] = as_bed_settings(settings_of_job(job, other.jobs));
     return paths;

@@ -34,7 +34,8 @@ struct OtherSweep {
 // settings of the other sweep's runs when it has a bed.sweep. Throws InputError naming bed.sweep when
 // the other sweep file does not read, is itself a bed.sweep, or its grid and bed.run and bed.per do
 // not name one run of it for each run of this grid.
-SweepPaths sweep_paths(const SweepSpec& spec, const std::string& sweep_dir, const SourceMap& where);
+// `other`: that sweep read already (read_other_sweep), or nullptr to read it here.
+SweepPaths sweep_paths(const SweepSpec& spec, const std::string& sweep_dir, const SourceMap& where, const OtherSweep* other = nullptr);
 
 // the other sweep of a spec with a bed.sweep, checked as above; `runs` is this sweep's runs.csv,
 // whose bed column this sets to each run's ../<other folder>/<run>/final.bed (relative to this sweep's)

@@ -124,7 +124,7 @@ int sweep_command(const SweepOptions& options)
     // a sweep going on from another sweep's runs: each drive's bed is one of that sweep's final.bed
     std::optional<OtherSweep> other;
     if (!spec.bed_sweep.empty()) other = read_other_sweep(spec, dir.string(), where, &runs);
-    const SweepPaths paths = sweep_paths(spec, dir.string(), where);
+    const SweepPaths paths = sweep_paths(spec, dir.string(), where, other ? &*other : nullptr);
     if (!writable_folder(dir))
         throw InputError(Problem{dir.string(), 0, 0, "", "cannot create or write the sweep folder (a writable folder is needed)"});
     // what this invocation runs: the whole grid, or the part --only keeps
