@@ -91,6 +91,7 @@ chain-study-absolute-sweep|src/sweep/study.cpp|    own.bed_sweep = relative_to(s
 chain-moved-folders-lost|src/sweep/run_settings.cpp|: sweep_dir.parent_path() / made_in.parent_path().filename() / made_in.filename() / "run.yaml";|: fs::path("/nonexistent");|^sweep from another
 time-left-ignores-outside-runs|src/sweep/sweep_local.cpp|count_finished_run(j.is_bed ? beds : drives, recorded_wall_s(j.dir));|(void)j;|^local sweep
 chain-ignores-bed-bytes|src/sweep/run_settings.cpp|if (wanted.compare_bed_bytes && !made.bed_bytes.empty()|if (false && !made.bed_bytes.empty()|^sweep from another
+gather-warns-before-any-run|src/sweep/gather.cpp|if (result.finished > 0 && std::find(|if (std::find(|^sweep: 2 seeds
 bed-maker-any-save-bed|third_party_adapters/yaml/yaml_scenario.cpp|LoadFile(scenario_file)["preparation"]["save_bed"]|LoadFile(scenario_file)["notes"]|^a missing bed|^beds: a missing
 EOF
 )

@@ -162,7 +162,8 @@ def table1(studies):
             gens = values(runs, prefix + "max_generation")
             generation = ("-" if not gens else f"{min(gens):.0f}" if min(gens) == max(gens) else
                           f"{min(gens):.0f}-{max(gens):.0f}")
-            # a second pile's run drives both piles: its wall time is on the second's row
+            # a second pile's run drives both piles (box2d's goes on from the flat drive's final.bed and
+            # times the second drive only): its wall time is on the second's row
             wall = "" if label == "second pile: first" else count(statistics(values(runs, "wall_s")))
             out.append(f"| {label} | {LABELS[method]} | {len(runs)} | " + " | ".join(cells) + f" | {ratio} | "
                        f"{count(statistics(values(runs, prefix + 'crushed')))} | {generation} ({paper['generation']}) | "
@@ -351,7 +352,8 @@ def main():
               "ratios, n beds with both.", ""] + rate_effect(studies)
     lines += ["", "### Bed by bed", "",
               "Each bed's (seed's) runs: total resistance in kN/m with the crushes in brackets, the shape drives' "
-              "wall times (least to most), and the second pile's run (both piles in one run, so one wall time; "
+              "wall times (least to most), and the second pile's run (soft: both piles in one run, so one wall time; "
+              "box2d: the second drive only, from the end of the bed's flat drive, whose wall time is the flat column's; "
               "its driven length, `second.depth_m`, from the soil's surface where it started: docs/outputs.md).",
               ""] + per_bed(studies)
     lines += ["", "### Particles against depth (the paper's Figs. 5 and 12)", "",

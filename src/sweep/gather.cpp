@@ -267,7 +267,8 @@ GatherResult gather(const std::string& dir)
     fs::create_directories(root / "charts");
     const std::string x_label = join_text(spec.group_by, ", ", key_axis_label);
     for (const std::string& f : spec.figures) {
-        if (std::find(figure_names.begin(), figure_names.end(), f) == figure_names.end())
+        // a figure no finished run has (a pile no run drives, say); before any run has finished, every one is so
+        if (result.finished > 0 && std::find(figure_names.begin(), figure_names.end(), f) == figure_names.end())
             result.warnings.push_back(dir + "/sweep.yaml: figures: '" + f + "' is in no finished run's summary.yaml");
         GroupChart chart{f + ": mean ± 2 standard errors", figure_axis_label(f), x_label.empty() ? "all runs" : x_label, {}};
         for (const Group& g : groups) {

@@ -141,6 +141,29 @@ TEST_CASE("sweep: 2 seeds x 2 shapes, a bed per seed, gathered against the runs'
     CHECK(g.status == 0);
     CHECK(read_text(dir + "/groups.csv") == before);
 
+    // a figure no finished run's summary.yaml has (here a pile these one-pile runs lack): a warning
+    // naming it, the tables still written; with no run finished, no such warning (every figure is
+    // missing then, and saying so figure by figure tells nothing)
+    {
+        const std::string spec = read_text(dir + "/sweep.yaml");
+        const std::string typo = "figures: [second.final_total_N, ";
+        std::string edited = spec;
+        REQUIRE(edited.find("figures: [") != std::string::npos);
+        edited.replace(edited.find("figures: ["), 10, typo);
+        write_file(dir + "/sweep.yaml", edited);
+        const Result warned = run_crushbox("gather " + dir + " --quiet");
+        INFO(warned.output);
+        CHECK(warned.status == 0);
+        CHECK(warned.output.find("figures: 'second.final_total_N' is in no finished run's summary.yaml") != std::string::npos);
+        CHECK(warned.output.find("'crushed' is in no") == std::string::npos);
+        for (const char* f : folders) fs::rename(dir + "/" + f + "/summary.yaml", dir + "/" + f + "/summary.yaml.away");
+        const Result none = run_crushbox("gather " + dir + " --quiet");
+        CHECK(none.output.find("is in no finished run") == std::string::npos);
+        for (const char* f : folders) fs::rename(dir + "/" + f + "/summary.yaml.away", dir + "/" + f + "/summary.yaml");
+        write_file(dir + "/sweep.yaml", spec);
+        REQUIRE(run_crushbox("gather " + dir + " --quiet").status == 0);
+    }
+
     // a list shorter in one run than in another of its group: the items it lacks are 0 (no disc of
     // that generation), counted in the mean: flat, generation 2 of [100, 7, 3] and [100] is 1.5, n 2
     {
