@@ -92,6 +92,8 @@ chain-moved-folders-lost|src/sweep/run_settings.cpp|: sweep_dir.parent_path() / 
 time-left-ignores-outside-runs|src/sweep/sweep_local.cpp|count_finished_run(j.is_bed ? beds : drives, recorded_wall_s(j.dir));|(void)j;|^local sweep
 chain-ignores-bed-bytes|src/sweep/run_settings.cpp|if (wanted.compare_bed_bytes && !made.bed_bytes.empty()|if (false && !made.bed_bytes.empty()|^sweep from another
 gather-warns-before-any-run|src/sweep/gather.cpp|if (result.finished > 0 && std::find(|if (std::find(|^sweep: 2 seeds
+chain-refusal-leaves-folder|src/sweep/sweep_command.cpp|if (!existed) remove_if_empty(dir);|(void)existed;|^sweep from another|^sweep --slurm: every
+chain-refusal-writes-runs|src/sweep/sweep_command.cpp|throw InputError(unready);   // before|write_file_atomically((dir / "runs.csv").string(), table_to_csv(runs)), throw InputError(unready);   // before|^sweep from another|^sweep --slurm: every
 bed-maker-any-save-bed|third_party_adapters/yaml/yaml_scenario.cpp|LoadFile(scenario_file)["preparation"]["save_bed"]|LoadFile(scenario_file)["notes"]|^a missing bed|^beds: a missing
 EOF
 )

@@ -82,6 +82,12 @@ bool writable_folder(const fs::path& dir)
     return f != nullptr;
 }
 
+void remove_if_empty(const fs::path& dir)
+{
+    std::error_code ec;
+    if (fs::is_empty(dir, ec) && !ec) fs::remove(dir, ec);
+}
+
 } // namespace
 
 int sweep_command(const SweepOptions& options)
@@ -125,20 +131,16 @@ int sweep_command(const SweepOptions& options)
     std::optional<OtherSweep> other;
     if (!spec.bed_sweep.empty()) other = read_other_sweep(spec, dir.string(), where, &runs);
     const SweepPaths paths = sweep_paths(spec, dir.string(), where, other ? &*other : nullptr);
+    const bool existed = fs::exists(dir);
     if (!writable_folder(dir))
         throw InputError(Problem{dir.string(), 0, 0, "", "cannot create or write the sweep folder (a writable folder is needed)"});
     // what this invocation runs: the whole grid, or the part --only keeps
     const SweepTable beds_here = filtered(beds, only), runs_here = filtered(runs, only);
-    write_file_atomically((dir / "runs.csv").string(), table_to_csv(runs));
-    if (spec.has_bed) write_file_atomically((dir / "beds.csv").string(), table_to_csv(beds));
     SweepSpec copy = spec;
     copy.scenario = paths.scenario;
     copy.bed_scenario = paths.bed_scenario;
     if (other) copy.bed_sweep = fs::absolute(other->file).lexically_normal().string();
     if (!spec.study.empty()) copy.study = fs::absolute(fs::path(spec.folder) / spec.study).lexically_normal().string();
-    write_file_atomically((dir / "sweep.yaml").string(), "# written by crushbox sweep " + options.file +
-                                                             "; crushbox gather reads it\n" + sweep_to_yaml(copy));
-
     // the folder's own runs made at other settings run again; runs a study already holds are not run
     // again (their beds neither, unless another run needs one)
     (void)set_aside_stale_runs(beds, runs, paths, options.quiet);
@@ -150,8 +152,14 @@ int sweep_command(const SweepOptions& options)
     // folder below changes no drive's state, so the list holds after it)
     const std::vector<SweepJob> jobs_here = without_unneeded_beds(sweep_jobs(beds_here, runs_here, paths));
     if (other)
-        if (const std::vector<Problem> unready = unready_runs_gone_on_from(jobs_here, *other, where); !unready.empty())
-            throw InputError(unready);
+        if (const std::vector<Problem> unready = unready_runs_gone_on_from(jobs_here, *other, where); !unready.empty()) {
+            if (!existed) remove_if_empty(dir);
+            throw InputError(unready);   // before the folder's tables are written
+        }
+    write_file_atomically((dir / "runs.csv").string(), table_to_csv(runs));
+    if (spec.has_bed) write_file_atomically((dir / "beds.csv").string(), table_to_csv(beds));
+    write_file_atomically((dir / "sweep.yaml").string(), "# written by crushbox sweep " + options.file +
+                                                             "; crushbox gather reads it\n" + sweep_to_yaml(copy));
     // beds another sweep folder made at the same settings, for the drives still to run
     if (!options.beds_from.empty())
         (void)take_beds_from(fs::absolute(options.beds_from).lexically_normal().string(), jobs_here, options.quiet);

@@ -505,15 +505,17 @@ TEST_CASE("sweep --slurm: every shipped sweep file of scenarios/sweeps/ plans an
         const Result r = run_command("env PATH=" + dir + "/bin:$PATH " + std::string(CRUSHBOX_BIN) + " sweep " + entry.path().string() +
                                      " --out " + out + " --slurm");
         INFO(r.output);
-        CHECK(read_csv(out + "/runs.csv").size() >= 4);   // the fewest: the box2d second pile on 4 beds
         ++checked;
-        // a sweep going on from another sweep's runs (bed.sweep) waits for them: submitted once they are made
+        // a sweep going on from another sweep's runs (bed.sweep) waits for them, its folder not written:
+        // submitted once they are made
         if (read_text(entry.path().string()).find("\n  sweep: ") != std::string::npos) {
             CHECK(r.status == 2);
             CHECK(r.output.find("but it has not run; make it first: crushbox sweep ") != std::string::npos);
+            CHECK(!fs::exists(out));
             continue;
         }
         CHECK(r.status == 0);
+        CHECK(read_csv(out + "/runs.csv").size() >= 8);   // the fewest: a second pile on 8 beds
     }
     CHECK(checked >= 7);
 }

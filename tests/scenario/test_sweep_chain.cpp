@@ -64,7 +64,7 @@ TEST_CASE("sweep from another sweep's runs: refused until they are made, then ea
                                "/final.bed, but it has not run; make it first: crushbox sweep " + sweeps + "/first.yaml --only seed=" +
                                run.substr(5, 1) + " --only output.final_average=0.002 --out " + runs + "/first_piles") != std::string::npos);
     }
-    CHECK(!fs::exists(runs + "/second_piles/seed=1"));
+    CHECK(!fs::exists(runs + "/second_piles"));   // nothing written: no runs.csv, sweep.yaml, nor the folder
 
     // the first pile of seed 1 made: seed 1 goes (--only), seed 2 is still refused
     REQUIRE(run_crushbox("sweep " + first + " --only seed=1 --quiet --out " + runs + "/first_piles").status == 0);
@@ -72,6 +72,7 @@ TEST_CASE("sweep from another sweep's runs: refused until they are made, then ea
     CHECK(half.status == 2);
     CHECK(half.output.find("the drive seed=2 goes on from") != std::string::npos);
     CHECK(half.output.find("the drive seed=1 goes on from") == std::string::npos);
+    CHECK(!fs::exists(runs + "/second_piles/runs.csv"));
     const Result one = run_crushbox("sweep " + second + second_out + " --only seed=1");
     INFO(one.output);
     REQUIRE(one.status == 0);
