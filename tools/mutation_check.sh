@@ -94,6 +94,8 @@ chain-ignores-bed-bytes|src/sweep/run_settings.cpp|if (wanted.compare_bed_bytes 
 gather-warns-before-any-run|src/sweep/gather.cpp|if (result.finished > 0 && std::find(|if (std::find(|^sweep: 2 seeds
 chain-refusal-leaves-folder|src/sweep/sweep_command.cpp|if (!existed) remove_if_empty(dir);|(void)existed;|^sweep from another|^sweep --slurm: every
 chain-refusal-writes-runs|src/sweep/sweep_command.cpp|throw InputError(unready);   // before|write_file_atomically((dir / "runs.csv").string(), table_to_csv(runs)), throw InputError(unready);   // before|^sweep from another|^sweep --slurm: every
+park-drops-gone-on-from|tools/park.sh|do gone+=("$g"); done|do :; done|^park
+unpark-no-study-run|tools/park.sh|                cp -rp "$kept" "$run_dir"\n||^park
 bed-maker-any-save-bed|third_party_adapters/yaml/yaml_scenario.cpp|LoadFile(scenario_file)["preparation"]["save_bed"]|LoadFile(scenario_file)["notes"]|^a missing bed|^beds: a missing
 EOF
 )

@@ -9,12 +9,16 @@
 # park: for each sweep file (default: those of scenarios/sweeps/ that name a `study:`) whose folder
 # DIR/<sweep file's name>/ (DIR: runs) holds a run with a checkpoint, packs those runs and the beds
 # they were driven into (--all-beds: every bed there, also one no run has begun in), without frames,
-# pictures and particle files, into STUDY/parked.tar.xz; a study whose sweep folder holds nothing to
-# carry loses its parked.tar.xz. Commit the study folder.
+# pictures and particle files, into STUDY/parked.tar.xz; a sweep going on from another sweep's runs
+# (`bed: {sweep: ...}`) carries too, as gone_on_from/OTHER/RUN/final.bed, each final.bed there that a
+# drive of its own not finished goes on from (stopped or not begun: its runs.csv's `bed` column). A
+# study whose sweep folder holds nothing to carry loses its parked.tar.xz. Commit the study folder.
 # unpark: unpacks each STUDY/parked.tar.xz into DIR/<sweep file's name>/, each bed's and run's
 # folder where that folder has none of its name and the study does not hold the run finished
-# already; the sweep then takes the beds as made and resumes the runs from their checkpoints (a
-# checkpoint knows its bed by the bed's bytes, not its path: docs/beds-and-resume.md).
+# already; each carried final.bed into DIR/OTHER/RUN/, with the run's files from the other sweep's
+# study where that folder is not there (the run it ends, finished); the sweep then takes the beds as
+# made and resumes the runs from their checkpoints (a checkpoint knows its bed by the bed's bytes,
+# not its path: docs/beds-and-resume.md).
 set -euo pipefail
 tmp=""
 trap 'rm -rf "$tmp"' EXIT
@@ -40,6 +44,34 @@ study_of() {
     [ -n "$path" ] && (cd "$(dirname "$1")" && realpath -m "$path")
 }
 
+# the other sweep file a sweep file goes on from (`bed: {sweep: FILE, ...}` on one line), or nothing
+other_sweep_of() {
+    local file
+    file=$(sed -n 's/^bed:[[:space:]]*{.*sweep:[[:space:]]*\([^,}[:space:]]*\).*/\1/p' "$1" | head -1 | sed -e 's/^"\(.*\)"$/\1/')
+    [ -n "$file" ] && (cd "$(dirname "$1")" && realpath -m "$file")
+}
+
+# the final.beds (OTHER/RUN/final.bed, from DIR) of another sweep's runs that the drives of sweep
+# folder $1 not finished there nor in study $2 go on from (runs.csv's bed "../OTHER/RUN/final.bed")
+gone_on_from() {
+    [ -f "$1/runs.csv" ] || return 0
+    python3 - "$1" "$2" <<'PY'
+import csv, os, sys
+folder, study = sys.argv[1], sys.argv[2]
+def finished(run):
+    try:
+        return open(os.path.join(run, "exit_status")).read().strip() == "0"
+    except OSError:
+        return False
+for row in csv.DictReader(open(os.path.join(folder, "runs.csv"))):
+    bed = row.get("bed", "")
+    if not bed.startswith("../") or finished(os.path.join(folder, row["folder"])) or finished(os.path.join(study, row["folder"])):
+        continue
+    if os.path.isfile(os.path.join(folder, bed)):
+        print(os.path.normpath(bed[3:]))
+PY
+}
+
 for sweep in "$@"; do
     [ -f "$sweep" ] || { echo "park: $sweep: no such sweep file" >&2; exit 2; }
     study=$(study_of "$sweep") || continue
@@ -52,7 +84,9 @@ for sweep in "$@"; do
             while IFS= read -r c; do stopped+=("$(basename "$(dirname "$(dirname "$c")")")"); done \
                 < <(cd "$dir" && find . -mindepth 3 -maxdepth 3 -path "./*/state/checkpoint.txt" ! -path "./beds/*" | sort)
         fi
-        if [ ${#stopped[@]} -eq 0 ] && { [ $all_beds = 0 ] || [ ! -d "$dir/beds" ]; }; then
+        gone=()
+        while IFS= read -r g; do gone+=("$g"); done < <(gone_on_from "$dir" "$study")
+        if [ ${#stopped[@]} -eq 0 ] && [ ${#gone[@]} -eq 0 ] && { [ $all_beds = 0 ] || [ ! -d "$dir/beds" ]; }; then
             if [ -f "$archive" ]; then rm "$archive"; echo "park: $name: nothing stopped, $archive removed"; fi
             continue
         fi
@@ -67,26 +101,50 @@ for sweep in "$@"; do
         done
         mkdir -p "$study"
         tmp=$(mktemp "$archive.XXXXXX")
+        same=(--sort=name --mtime=@0 --owner=0 --group=0 --numeric-owner)
         # the frames and the particles a bed or a run writes are for looking at, not for going on
-        tar -C "$dir" --sort=name --mtime=@0 --owner=0 --group=0 --numeric-owner --exclude=frames --exclude=charts --exclude='*.png' --exclude='*.vt[up]' \
-            --exclude=frames.pvd --exclude=particles_final.csv --exclude=final.bed -cJf "$tmp" "${beds[@]}" "${stopped[@]}"
+        tar -C "$dir" "${same[@]}" --exclude=frames --exclude=charts --exclude='*.png' --exclude='*.vt[up]' \
+            --exclude=frames.pvd --exclude=particles_final.csv --exclude=final.bed -cf "$tmp.tar" -T /dev/null "${beds[@]}" "${stopped[@]}"
+        if [ ${#gone[@]} -gt 0 ]; then tar -C "$runs" "${same[@]}" --transform 's|^|gone_on_from/|' -rf "$tmp.tar" "${gone[@]}"; fi
+        xz -c "$tmp.tar" > "$tmp"
+        rm "$tmp.tar"
         chmod 644 "$tmp"
         mv "$tmp" "$archive"
         tmp=""
-        echo "park: $name: ${stopped[*]:-(no stopped run)}, ${beds[*]:-(no bed)} into $archive ($(du -k "$archive" | cut -f1) kB)"
+        echo "park: $name: ${stopped[*]:-(no stopped run)}, ${beds[*]:-(no bed)}${gone[*]:+, gone on from ${gone[*]}} into $archive ($(du -k "$archive" | cut -f1) kB)"
     else
         [ -f "$archive" ] || continue
         mkdir -p "$dir"
         tmp=$(mktemp -d)
         tar -C "$tmp" -xJf "$archive"
         # whole folders, a bed's or a run's, each only where the sweep folder has none of that name
-        for unit in $(cd "$tmp" && { find beds -mindepth 1 -maxdepth 1 2>/dev/null; find . -mindepth 1 -maxdepth 1 ! -name beds -printf '%f\n'; } | sort); do
+        for unit in $(cd "$tmp" && { find beds -mindepth 1 -maxdepth 1 2>/dev/null; find . -mindepth 1 -maxdepth 1 ! -name beds ! -name gone_on_from -printf '%f\n'; } | sort); do
             if [ -e "$dir/$unit" ]; then echo "park: $name: $dir/$unit is there already, left as it is"; continue; fi
             # a run the study holds finished is not taken back to resume
             if [ "$(cat "$study/$unit/exit_status" 2>/dev/null)" = 0 ]; then continue; fi
             mkdir -p "$(dirname "$dir/$unit")"
             cp -rp "$tmp/$unit" "$dir/$unit"
             echo "park: $name: $unit unpacked into $dir"
+        done
+        # the final.beds its drives go on from, each into the other sweep's run folder, that run's
+        # files from the other sweep's study where the folder is not there
+        for bed in $(cd "$tmp" && find gone_on_from -name final.bed 2>/dev/null | sort); do
+            bed=${bed#gone_on_from/}
+            run_dir=$runs/$(dirname "$bed")
+            if [ -e "$runs/$bed" ]; then echo "park: $name: $runs/$bed is there already, left as it is"; continue; fi
+            if [ ! -d "$run_dir" ]; then
+                other_study=""
+                if other=$(other_sweep_of "$sweep") && [ -f "$other" ]; then other_study=$(study_of "$other") || other_study=""; fi
+                kept=$other_study/$(basename "$run_dir")
+                if [ -z "$other_study" ] || [ "$(cat "$kept/exit_status" 2>/dev/null)" != 0 ]; then
+                    echo "park: $name: $bed left out: its run is neither in $runs nor finished in the other sweep's study" >&2
+                    continue
+                fi
+                mkdir -p "$(dirname "$run_dir")"
+                cp -rp "$kept" "$run_dir"
+            fi
+            cp -p "$tmp/gone_on_from/$bed" "$runs/$bed"
+            echo "park: $name: $bed unpacked into $runs"
         done
         rm -rf "$tmp"
         tmp=""

@@ -68,6 +68,23 @@ bool listed(const std::vector<std::string>& names, const std::string& name)
     return std::find(names.begin(), names.end(), name) != names.end();
 }
 
+// starts `crushbox sweep` with `args`, and stops it with SIGTERM (as a session's end would) once a
+// run of its sweep folder `folder` has a checkpoint of step 1,000 or later on disk; that run's folder
+std::string stop_at_checkpoint(const std::vector<std::string>& args, const std::string& folder, const std::string& log)
+{
+    const pid_t pid = spawn(args, log);
+    std::string run_dir;
+    for (int i = 0; i < 60000 && run_dir.empty(); ++i) {
+        for (const std::string& name : run_folders(folder))
+            if (checkpoint_step(folder + "/" + name) >= 1000) run_dir = folder + "/" + name;
+        if (run_dir.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    kill(pid, SIGTERM);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return run_dir;
+}
+
 } // namespace
 
 TEST_CASE("park: a sweep stopped mid-run is carried in its study with its bed, and resumed exactly in another sweep folder")
@@ -79,17 +96,8 @@ TEST_CASE("park: a sweep stopped mid-run is carried in its study with its bed, a
     // machine 1: the sweep makes the bed and starts the flat drive (one run at a time); SIGTERM once
     // the drive's checkpoint of step 1,000 is on disk (it runs 3,000 steps)
     const std::string here = root + "/here/tiny_park";
-    const pid_t pid = spawn({"sweep", sweep, "--jobs", "1", "--quiet", "--out", here}, root + "/here.log");
-    std::string run_dir;
-    for (int i = 0; i < 60000 && run_dir.empty(); ++i) {
-        for (const std::string& name : run_folders(here))
-            if (checkpoint_step(here + "/" + name) >= 1000) run_dir = here + "/" + name;
-        if (run_dir.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    }
+    const std::string run_dir = stop_at_checkpoint({"sweep", sweep, "--jobs", "1", "--quiet", "--out", here}, here, root + "/here.log");
     REQUIRE_FALSE(run_dir.empty());
-    kill(pid, SIGTERM);
-    int status = 0;
-    waitpid(pid, &status, 0);
     REQUIRE(fs::exists(crushbox::checkpoint_path(run_dir)));
     const std::string stopped = fs::path(run_dir).filename().string();
     const std::uintmax_t kept = crushbox::read_checkpoint(run_dir).series_bytes;
@@ -180,4 +188,66 @@ TEST_CASE("park: the study a sweep file names, plain, in quotes or with a commen
         CHECK_FALSE(fs::exists(study + "/parked.tar.xz"));
         CHECK(parked.output.find(study + "/parked.tar.xz removed") != std::string::npos);
     }
+}
+
+// A sweep going on from another sweep's runs (bed: {sweep: ...}): its drive stopped mid-run is
+// parked with the final.bed it goes on from (only that machine has it: a study keeps no final.bed),
+// and on another machine the final.bed goes back into the other sweep's run folder, that run's
+// files taken from the other sweep's study, so that the drive resumes there.
+TEST_CASE("park: a drive going on from another sweep's run carries that run's final.bed, and resumes on another machine")
+{
+    const std::string root = fresh_dir("park_chain_" + std::to_string(getpid()));
+    fs::create_directories(root + "/sweeps");
+    write_file(root + "/sweeps/first_pile.yaml", read_text(source("tests/scenario/files/state_first_pile.yaml")));
+    const std::string first = write_file(root + "/sweeps/first_piles.yaml",
+                                         "sweep: first_piles\nscenario: first_pile.yaml\ngrid:\n  seed: [1]\n"
+                                         "figures: [final_tip_N]\nstudy: first_study\n");
+    const std::string second = write_file(root + "/sweeps/second_piles.yaml",
+                                          "sweep: second_piles\n"
+                                          "scenario: " + source("tests/scenario/files/state_second_pile.yaml") + "\n"
+                                          "bed: {sweep: first_piles.yaml, per: [seed]}\n"
+                                          "grid:\n  seed: [1]\n  output.checkpoint_every: [1.0e-9]\n"
+                                          "figures: [second.tip_ratio]\nstudy: second_study\n");
+    const std::string study = root + "/sweeps/second_study", first_run = "seed=1";
+
+    // machine 1 (each sweep's folder named as its file, as park looks for it): the first pile's
+    // sweep, then the second pile's, stopped once its checkpoint of step 1,000 is on disk
+    const std::string here = root + "/here";
+    REQUIRE(run_crushbox("sweep " + first + " --quiet --out " + here + "/first_piles").status == 0);
+    const std::string bed = here + "/first_piles/" + first_run + "/final.bed", bed_bytes = read_text(bed);
+    REQUIRE_FALSE(bed_bytes.empty());
+    const std::string run_dir = stop_at_checkpoint({"sweep", second, "--jobs", "1", "--quiet", "--out", here + "/second_piles"},
+                                                   here + "/second_piles", root + "/here.log");
+    REQUIRE_FALSE(run_dir.empty());
+    const std::string stopped = fs::path(run_dir).filename().string();
+    const std::uintmax_t kept = crushbox::read_checkpoint(run_dir).series_bytes;
+    const std::string kept_rows = read_text(run_dir + "/series.csv").substr(0, kept);
+
+    // parked: the stopped drive and the final.bed it goes on from
+    const Result parked = park("park", here, second);
+    INFO(parked.output);
+    REQUIRE(parked.status == 0);
+    const std::vector<std::string> names = archive_listing(study + "/parked.tar.xz");
+    CHECK(listed(names, stopped + "/state/checkpoint.txt"));
+    CHECK(listed(names, "gone_on_from/first_piles/" + first_run + "/final.bed"));
+    fs::remove_all(here);
+
+    // machine 2: unparked, the final.bed back in the first sweep's run folder, whose other files
+    // come from the first sweep's study; the second pile's sweep resumes its drive and finishes it
+    const std::string there = root + "/there";
+    const Result unparked = park("unpark", there, second);
+    INFO(unparked.output);
+    REQUIRE(unparked.status == 0);
+    CHECK(read_text(there + "/first_piles/" + first_run + "/final.bed") == bed_bytes);
+    CHECK(read_text(there + "/first_piles/" + first_run + "/summary.yaml") ==
+          read_text(root + "/sweeps/first_study/" + first_run + "/summary.yaml"));
+    const Result resumed = run_crushbox("sweep " + second + " --jobs 1 --out " + there + "/second_piles");
+    INFO(resumed.output);
+    REQUIRE(resumed.status == 0);
+    CHECK(read_text(there + "/second_piles/" + stopped + "/series.csv").substr(0, kept) == kept_rows);   // resumed
+    CHECK(read_text(study + "/" + stopped + "/exit_status") == "0\n");
+
+    // the drive finished: nothing left to carry, the archive goes
+    REQUIRE(park("park", there, second).status == 0);
+    CHECK_FALSE(fs::exists(study + "/parked.tar.xz"));
 }
