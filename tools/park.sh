@@ -10,8 +10,9 @@
 # DIR/<sweep file's name>/ (DIR: runs) holds a run with a checkpoint, packs those runs and the beds
 # they were driven into (--all-beds: every bed there, also one no run has begun in), without frames,
 # pictures and particle files, into STUDY/parked.tar.xz; a sweep going on from another sweep's runs
-# (`bed: {sweep: ...}`) carries too, as gone_on_from/OTHER/RUN/final.bed, each final.bed there that a
-# drive of its own not finished goes on from (stopped or not begun: its runs.csv's `bed` column). A
+# (`bed: {sweep: ...}`) carries too, as gone_on_from/OTHER/RUN/final.bed, each final.bed that a
+# drive of its own not finished goes on from (a stopped one's run.yaml `bed:`, one not begun in its
+# runs.csv's `bed` column, or carried by the archive before: gone_on_from below). A
 # study whose sweep folder holds nothing to carry loses its parked.tar.xz. Commit the study folder.
 # unpark: unpacks each STUDY/parked.tar.xz into DIR/<sweep file's name>/, each bed's and run's
 # folder where that folder has none of its name and the study does not hold the run finished
@@ -20,8 +21,8 @@
 # made and resumes the runs from their checkpoints (a checkpoint knows its bed by the bed's bytes,
 # not its path: docs/beds-and-resume.md).
 set -euo pipefail
-tmp=""
-trap 'rm -rf "$tmp"' EXIT
+tmp="" work=$(mktemp -d)
+trap 'rm -rf "$tmp" "$work"' EXIT
 root=$(cd "$(dirname "$0")/.." && pwd)
 action=${1:-}
 case "$action" in park|unpark) shift ;; *) echo "park: park or unpark, then [--runs DIR] [SWEEP_FILE...]" >&2; exit 2 ;; esac
@@ -44,31 +45,54 @@ study_of() {
     [ -n "$path" ] && (cd "$(dirname "$1")" && realpath -m "$path")
 }
 
-# the other sweep file a sweep file goes on from (`bed: {sweep: FILE, ...}` on one line), or nothing
+# the other sweep file a sweep file goes on from (`bed: {sweep: FILE, ...}`, or `sweep: FILE` indented
+# under a `bed:` line), or nothing
 other_sweep_of() {
     local file
-    file=$(sed -n 's/^bed:[[:space:]]*{.*sweep:[[:space:]]*\([^,}[:space:]]*\).*/\1/p' "$1" | head -1 | sed -e 's/^"\(.*\)"$/\1/')
+    file=$(awk '/^bed:[[:space:]]*\{/ { if (match($0, /sweep:[[:space:]]*[^,}[:space:]]+/)) { v = substr($0, RSTART, RLENGTH); sub(/sweep:[[:space:]]*/, "", v); print v; exit } }
+                /^bed:[[:space:]]*(#.*)?$/ { inbed = 1; next }
+                inbed && /^[^[:space:]#]/ { inbed = 0 }
+                inbed && /^[[:space:]]+sweep:/ { v = $0; sub(/^[[:space:]]+sweep:[[:space:]]*/, "", v); sub(/[[:space:]]+#.*$/, "", v); sub(/[[:space:]]*$/, "", v); print v; exit }' "$1" |
+        sed -e 's/^"\(.*\)"$/\1/' -e "s/^'\\(.*\\)'\$/\\1/")
     [ -n "$file" ] && (cd "$(dirname "$1")" && realpath -m "$file")
 }
 
-# the final.beds (OTHER/RUN/final.bed, from DIR) of another sweep's runs that the drives of sweep
-# folder $1 not finished there nor in study $2 go on from (runs.csv's bed "../OTHER/RUN/final.bed")
+# the final.beds (OTHER/RUN/final.bed, from DIR) of another sweep's runs that drives of sweep folder $1
+# not finished there nor in study $2 go on from: runs.csv's `bed` "../OTHER/RUN/final.bed" where the
+# folder has its runs.csv, the stopped runs' (arguments after $3) run.yaml `bed:`, and those the study's
+# archive carried before (list $3) that runs.csv does not say are no more needed; each once
 gone_on_from() {
-    [ -f "$1/runs.csv" ] || return 0
-    python3 - "$1" "$2" <<'PY'
-import csv, os, sys
-folder, study = sys.argv[1], sys.argv[2]
+    python3 - "$@" <<'PY'
+import csv, os, re, sys
+folder, study, old, stopped = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
 def finished(run):
     try:
         return open(os.path.join(run, "exit_status")).read().strip() == "0"
     except OSError:
         return False
-for row in csv.DictReader(open(os.path.join(folder, "runs.csv"))):
-    bed = row.get("bed", "")
-    if not bed.startswith("../") or finished(os.path.join(folder, row["folder"])) or finished(os.path.join(study, row["folder"])):
+drives = {}   # final.bed -> the drives going on from it
+listed = os.path.isfile(os.path.join(folder, "runs.csv"))
+if listed:
+    for row in csv.DictReader(open(os.path.join(folder, "runs.csv"))):
+        bed = row.get("bed", "")
+        if bed.startswith("../"):
+            drives.setdefault(os.path.normpath(bed[3:]), []).append(row["folder"])
+for run in stopped:
+    try:
+        text = open(os.path.join(folder, run, "run.yaml")).read()
+    except OSError:
         continue
-    if os.path.isfile(os.path.join(folder, bed)):
-        print(os.path.normpath(bed[3:]))
+    m = re.search(r'^  bed: "(.*)"$', text, re.M)
+    parts = m.group(1).split("/") if m else []
+    if len(parts) >= 3 and parts[-1] == "final.bed" and parts[-3] != "beds":
+        drives.setdefault("/".join(parts[-3:]), []).append(run)
+for line in open(old):
+    if line.strip() and (line.strip() in drives or not listed):
+        drives.setdefault(line.strip(), [])
+for bed, runs in sorted(drives.items()):
+    if runs and all(finished(os.path.join(folder, r)) or finished(os.path.join(study, r)) for r in runs):
+        continue
+    print(bed)
 PY
 }
 
@@ -84,8 +108,19 @@ for sweep in "$@"; do
             while IFS= read -r c; do stopped+=("$(basename "$(dirname "$(dirname "$c")")")"); done \
                 < <(cd "$dir" && find . -mindepth 3 -maxdepth 3 -path "./*/state/checkpoint.txt" ! -path "./beds/*" | sort)
         fi
+        # the final.beds its drives go on from: from this machine, or from the archive before
         gone=()
-        while IFS= read -r g; do gone+=("$g"); done < <(gone_on_from "$dir" "$study")
+        rm -rf "$work/old" "$work/gone" && mkdir -p "$work/old" "$work/gone"
+        if [ -f "$archive" ]; then tar -C "$work/old" -xJf "$archive" --wildcards 'gone_on_from/*' 2>/dev/null || true; fi
+        (cd "$work/old" && find gone_on_from -name final.bed 2>/dev/null | sed 's|^gone_on_from/||' | sort) > "$work/old.txt" || true
+        while IFS= read -r g; do
+            from=$runs/$g
+            [ -f "$from" ] || from=$work/old/gone_on_from/$g
+            [ -f "$from" ] || continue
+            mkdir -p "$work/gone/gone_on_from/$(dirname "$g")"
+            cp -p "$from" "$work/gone/gone_on_from/$g"
+            gone+=("$g")
+        done < <(gone_on_from "$dir" "$study" "$work/old.txt" "${stopped[@]}")
         if [ ${#stopped[@]} -eq 0 ] && [ ${#gone[@]} -eq 0 ] && { [ $all_beds = 0 ] || [ ! -d "$dir/beds" ]; }; then
             if [ -f "$archive" ]; then rm "$archive"; echo "park: $name: nothing stopped, $archive removed"; fi
             continue
@@ -104,10 +139,10 @@ for sweep in "$@"; do
         same=(--sort=name --mtime=@0 --owner=0 --group=0 --numeric-owner)
         # the frames and the particles a bed or a run writes are for looking at, not for going on
         tar -C "$dir" "${same[@]}" --exclude=frames --exclude=charts --exclude='*.png' --exclude='*.vt[up]' \
-            --exclude=frames.pvd --exclude=particles_final.csv --exclude=final.bed -cf "$tmp.tar" -T /dev/null "${beds[@]}" "${stopped[@]}"
-        if [ ${#gone[@]} -gt 0 ]; then tar -C "$runs" "${same[@]}" --transform 's|^|gone_on_from/|' -rf "$tmp.tar" "${gone[@]}"; fi
-        xz -c "$tmp.tar" > "$tmp"
-        rm "$tmp.tar"
+            --exclude=frames.pvd --exclude=particles_final.csv --exclude=final.bed -cf "$work/parked.tar" -T /dev/null "${beds[@]}" "${stopped[@]}"
+        if [ ${#gone[@]} -gt 0 ]; then tar -C "$work/gone" "${same[@]}" -rf "$work/parked.tar" gone_on_from; fi
+        xz -c "$work/parked.tar" > "$tmp"
+        rm "$work/parked.tar"
         chmod 644 "$tmp"
         mv "$tmp" "$archive"
         tmp=""

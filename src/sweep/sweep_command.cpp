@@ -82,12 +82,6 @@ bool writable_folder(const fs::path& dir)
     return f != nullptr;
 }
 
-void remove_if_empty(const fs::path& dir)
-{
-    std::error_code ec;
-    if (fs::is_empty(dir, ec) && !ec) fs::remove(dir, ec);
-}
-
 } // namespace
 
 int sweep_command(const SweepOptions& options)
@@ -153,8 +147,11 @@ int sweep_command(const SweepOptions& options)
     const std::vector<SweepJob> jobs_here = without_unneeded_beds(sweep_jobs(beds_here, runs_here, paths));
     if (other)
         if (const std::vector<Problem> unready = unready_runs_gone_on_from(jobs_here, *other, where); !unready.empty()) {
-            if (!existed) remove_if_empty(dir);
-            throw InputError(unready);   // before the folder's tables are written
+            // before the folder's tables are written; a folder this invocation made goes whole (what is
+            // in it, runs taken from the study, came from this invocation)
+            std::error_code ec;
+            if (!existed) fs::remove_all(dir, ec);
+            throw InputError(unready);
         }
     write_file_atomically((dir / "runs.csv").string(), table_to_csv(runs));
     if (spec.has_bed) write_file_atomically((dir / "beds.csv").string(), table_to_csv(beds));

@@ -1,7 +1,8 @@
 // Runs carried in a study (tools/park.sh, studies/paper/README.md): a sweep stopped mid-run is
 // parked with its bed into STUDY/parked.tar.xz, unparked into another sweep folder (another
 // machine: the bed at another path), and the sweep there resumes the run from its checkpoint and
-// ends as a sweep that was never stopped; a study that holds the run finished takes it back no more.
+// ends as a sweep that was never stopped; a study that holds the run finished takes it back no more;
+// a drive going on from another sweep's run is parked with that run's final.bed and resumes elsewhere.
 #include <doctest/doctest.h>
 
 #include <signal.h>
@@ -205,7 +206,7 @@ TEST_CASE("park: a drive going on from another sweep's run carries that run's fi
     const std::string second = write_file(root + "/sweeps/second_piles.yaml",
                                           "sweep: second_piles\n"
                                           "scenario: " + source("tests/scenario/files/state_second_pile.yaml") + "\n"
-                                          "bed: {sweep: first_piles.yaml, per: [seed]}\n"
+                                          "bed:\n  sweep: first_piles.yaml   # the form of the shipped sweeps\n  per: [seed]\n"
                                           "grid:\n  seed: [1]\n  output.checkpoint_every: [1.0e-9]\n"
                                           "figures: [second.tip_ratio]\nstudy: second_study\n");
     const std::string study = root + "/sweeps/second_study", first_run = "seed=1";
@@ -223,13 +224,18 @@ TEST_CASE("park: a drive going on from another sweep's run carries that run's fi
     const std::uintmax_t kept = crushbox::read_checkpoint(run_dir).series_bytes;
     const std::string kept_rows = read_text(run_dir + "/series.csv").substr(0, kept);
 
-    // parked: the stopped drive and the final.bed it goes on from
-    const Result parked = park("park", here, second);
-    INFO(parked.output);
-    REQUIRE(parked.status == 0);
-    const std::vector<std::string> names = archive_listing(study + "/parked.tar.xz");
-    CHECK(listed(names, stopped + "/state/checkpoint.txt"));
-    CHECK(listed(names, "gone_on_from/first_piles/" + first_run + "/final.bed"));
+    // parked: the stopped drive and the final.bed it goes on from, which its run.yaml names (also
+    // without the folder's runs.csv, as after an unpark before the sweep has run)
+    const auto parks_both = [&](const std::string& machine) {
+        const Result parked = park("park", machine, second);
+        INFO(parked.output);
+        REQUIRE(parked.status == 0);
+        const std::vector<std::string> names = archive_listing(study + "/parked.tar.xz");
+        CHECK(listed(names, stopped + "/state/checkpoint.txt"));
+        CHECK(listed(names, "gone_on_from/first_piles/" + first_run + "/final.bed"));
+    };
+    fs::remove(here + "/second_piles/runs.csv");
+    parks_both(here);
     fs::remove_all(here);
 
     // machine 2: unparked, the final.bed back in the first sweep's run folder, whose other files
@@ -241,6 +247,14 @@ TEST_CASE("park: a drive going on from another sweep's run carries that run's fi
     CHECK(read_text(there + "/first_piles/" + first_run + "/final.bed") == bed_bytes);
     CHECK(read_text(there + "/first_piles/" + first_run + "/summary.yaml") ==
           read_text(root + "/sweeps/first_study/" + first_run + "/summary.yaml"));
+    // parked again before the sweep has run there (no runs.csv yet), and again without the final.bed
+    // on this machine: the archive keeps carrying it
+    for (int k = 0; k < 2; ++k) {
+        CAPTURE(k);
+        if (k == 1) fs::rename(there + "/first_piles/" + first_run + "/final.bed", root + "/final.bed");
+        parks_both(there);
+    }
+    fs::rename(root + "/final.bed", there + "/first_piles/" + first_run + "/final.bed");
     const Result resumed = run_crushbox("sweep " + second + " --jobs 1 --out " + there + "/second_piles");
     INFO(resumed.output);
     REQUIRE(resumed.status == 0);

@@ -158,6 +158,8 @@ TEST_CASE("sweep: 2 seeds x 2 shapes, a bed per seed, gathered against the runs'
         CHECK(warned.output.find("'crushed' is in no") == std::string::npos);
         for (const char* f : folders) fs::rename(dir + "/" + f + "/summary.yaml", dir + "/" + f + "/summary.yaml.away");
         const Result none = run_crushbox("gather " + dir + " --quiet");
+        INFO(none.output);
+        CHECK(none.status == 0);
         CHECK(none.output.find("is in no finished run") == std::string::npos);
         for (const char* f : folders) fs::rename(dir + "/" + f + "/summary.yaml.away", dir + "/" + f + "/summary.yaml");
         write_file(dir + "/sweep.yaml", spec);
