@@ -94,7 +94,7 @@ chain-ignores-bed-bytes|src/sweep/run_settings.cpp|if (wanted.compare_bed_bytes 
 gather-warns-before-any-run|src/sweep/gather.cpp|if (result.finished > 0 && std::find(|if (std::find(|^sweep: 2 seeds
 chain-refusal-leaves-folder|src/sweep/sweep_command.cpp|if (!existed) fs::remove_all(dir, ec);|(void)existed;|^sweep from another|^sweep --slurm: every
 chain-refusal-writes-runs|src/sweep/sweep_command.cpp|            throw InputError(unready);\n|            write_file_atomically((dir / "runs.csv").string(), table_to_csv(runs)), throw InputError(unready);\n|^sweep from another|^sweep --slurm: every
-park-drops-gone-on-from|tools/park.sh|do gone+=("$g"); done|do :; done|^park
+park-drops-gone-on-from|tools/park.sh|            gone+=("$g")\n||^park
 unpark-no-study-run|tools/park.sh|                cp -rp "$kept" "$run_dir"\n||^park
 park-forgets-old-archive|tools/park.sh|from=$work/old/gone_on_from/$g|from=/nonexistent|^park
 park-ignores-stopped-run-bed|tools/park.sh|    if len(parts) >= 3 and parts[-1] == "final.bed"|    if False and len(parts) >= 3|^park

@@ -5,6 +5,8 @@
 
 #include <unistd.h>
 
+#include <sstream>
+
 #include "run_binary.hpp"
 
 using namespace scenario_test;
@@ -170,10 +172,25 @@ std::vector<std::string> first_pile_rows(const std::string& series_csv)
     return rows;
 }
 
+// the lines of summary.yaml's first pile, from its "  - name:" to the next pile's, without "held: true"
+std::string first_pile_summary(const fs::path& summary)
+{
+    std::istringstream in(read_text(summary.string()));
+    std::string block;
+    int piles = 0;
+    for (std::string line; std::getline(in, line);) {
+        if (line.rfind("  - name:", 0) == 0) ++piles;
+        if (piles > 1 || (piles == 1 && line.rfind("  ", 0) != 0)) break;
+        if (piles == 1 && line != "    held: true") block += line + "\n";
+    }
+    return block;
+}
+
 } // namespace
 
 // docs/reproduction.md compares the second pile with its run's own first pile, and says that first
-// pile is the shapes study's flat drive into the same bed: the same rows, bed by bed, in the study.
+// pile is the shapes study's flat drive into the same bed: the same rows, bed by bed, in the study
+// (for a run that goes on from that drive's final.bed, the same figures in summary.yaml).
 TEST_CASE("study: each second-pile run's first pile is its method's flat drive into the same bed, row for row")
 {
     int compared = 0;
@@ -187,7 +204,17 @@ TEST_CASE("study: each second-pile run's first pile is its method's flat drive i
             CAPTURE(entry.path().string());
             const std::vector<std::string> a = first_pile_rows(flat.string()), b = first_pile_rows((entry.path() / "series.csv").string());
             CHECK(a.size() > 100);   // a 45 cm drive's 1 mm rows
-            CHECK(a == b);
+            const Table rows = read_csv((entry.path() / "series.csv").string());
+            if (rows.rows.front().at(rows.col("pile")) == "second") {
+                // a run going on from the flat drive's final.bed (box2d's): its rows are the second
+                // pile's, from the step after the flat drive's last, and its summary's first pile is
+                // the flat drive's, figure for figure (held, as the final.bed carried it)
+                const Table flat_rows = read_csv(flat.string());
+                CHECK(rows.num(0, "step") > flat_rows.num(flat_rows.size() - 1, "step"));
+                CHECK(first_pile_summary(entry.path() / "summary.yaml") == first_pile_summary(flat.parent_path() / "summary.yaml"));
+            } else {
+                CHECK(a == b);
+            }
             ++compared;
         }
     }
