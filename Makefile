@@ -29,12 +29,13 @@ build: deps
 	cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 	cmake --build build -j $(JOBS)
 
-# the whole suite again, built with AddressSanitizer + UndefinedBehaviorSanitizer (first report fails)
+# the suite again, built with AddressSanitizer + UndefinedBehaviorSanitizer (first report fails), less the slow
+# tests that repeat another's code path (label sanitizer_skip, tests/test_labels.cmake)
 test-sanitize: deps test-deps
 	cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Release -DCRUSHBOX_SANITIZE=ON >/dev/null
 	cmake --build build-sanitize -j $(JOBS)
 	cd build-sanitize && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp \
-	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS)
+	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -LE sanitizer_skip -j $(JOBS)
 
 fuzz-deps: deps
 	$(call install_missing,$(FUZZ_PACKAGES))
