@@ -196,6 +196,38 @@ def claims(studies):
     return out
 
 
+def ratio_against_paper(a_runs, b_runs, column, paper):
+    """a shape claim's size, bed by bed: the ratio of the two piles driven into the same bed (seed), its mean
+    and standard error over the beds where both finished, against the paper's ratio where it gives one: a
+    claim whose order is not resolved can still exclude the paper's size of difference"""
+    b = {r["seed"]: float(r[column]) for r in b_runs if has(r, column) and float(r[column]) > 0}
+    mean, se, n = statistics([float(r[column]) / b[r["seed"]] for r in a_runs if has(r, column) and r["seed"] in b])
+    if n == 0:
+        return "not run"
+    if not math.isfinite(se) or se == 0:
+        return f"{mean:.2f} (1 bed)" if n == 1 else f"{mean:.2f} (n = {n}, no spread)"
+    text = f"{mean:.2f} ± {se:.2f} (n = {n})"
+    if paper is None:
+        return text + f": {mean - 2 * se:.2f} to {mean + 2 * se:.2f} at two se"
+    z = (mean - paper) / se
+    return text + (f": the paper's within two se ({z:+.1f} se)" if abs(z) <= 2 else f": the paper's excluded ({z:+.1f} se)")
+
+
+def shape_ratios(studies):
+    out = ["| ratio, bed by bed | paper | " + " | ".join(LABELS[m] for m in METHODS) + " |",
+           "|---|---|" + "---|" * len(METHODS)]
+    shapes = {m: by_shape(finished_runs(studies[("shapes", m)])) for m in METHODS}
+    pairs = [("flat", "open"), ("open", "triangular"), ("flat", "triangular")]
+    for a, b in pairs:
+        paper = PAPER[a]["total"] / PAPER[b]["total"]
+        row = [ratio_against_paper(shapes[m][a], shapes[m][b], "final_total_N", paper) for m in METHODS]
+        out.append(f"| total resistance: {a} / {b} | {paper:.2f} | " + " | ".join(row) + " |")
+    for a, b in pairs:
+        row = [ratio_against_paper(shapes[m][a], shapes[m][b], "crushed", None) for m in METHODS]
+        out.append(f"| crushes: {a} / {b} | - | " + " | ".join(row) + " |")
+    return out
+
+
 def second_pile(studies):
     out = ["| method | n | tip ratio (paper 1.78) | shaft ratio (paper 3.33) | total ratio | "
            "driven length cm (paper 52.4) | ground heave beside the second, mm |",
@@ -345,6 +377,13 @@ def main():
               "error rests on one degree of freedom (a difference of two beds), so a verdict there is a first "
               "reading. An unresolved claim says how many beds would resolve it if its mean difference and spread "
               "held (n (2 / z)^2 for z standard errors at n beds).", ""] + claims(studies)
+    lines += ["", "### The paper's sizes: the shapes' ratios, bed by bed", "",
+              "Each bed's ratio of the two piles (the first named over the second) driven into it: mean ± standard error "
+              "over the n beds with both, against the paper's ratio of Table 1's totals (52.5, 37 and 35 kN/m): "
+              "\"excluded\" where it lies more than two standard errors from the mean, so that a claim whose order "
+              "is not resolved still says whether the paper's size of difference can hold. The paper gives its crushing "
+              "as curves (Fig. 5) and no count, so the crushes' ratios give their range at two standard errors. With n = 2, a first reading, as above.", ""]
+    lines += shape_ratios(studies)
     lines += ["", "### The second pile against the first, bed by bed", ""] + second_pile(studies)
     lines += ["", "### The drive's speed: 0.5 m/s against quasi-static on the same beds", "",
               "Each bed's soft drive at the paper's 0.5 m/s under local damping 0.7 over its quasi-static drive "

@@ -65,6 +65,20 @@ TEST_CASE("paper tables: means, bed-to-bed standard errors and the claims' verdi
     CHECK(t.find("| total resistance: open > triangular | not run | reversed (-2.3 se, n = 2) |") != std::string::npos);
     // crushes open - triangular = 1,800 - 4,000 and 1,600 - 4,400 = -2,200 and -2,800, mean -2,500, se 300: -8.3 se
     CHECK(t.find("| crushing: open > triangular | not run | reversed (-8.3 se, n = 2) |") != std::string::npos);
+    // the shapes' ratios bed by bed against the paper's (Table 1's totals): flat / open = 100 / 60 and
+    // 110 / 66, both 5 / 3: no spread; open / triangular = 60 / 64 and 66 / 76 = 0.9375 and 0.8684, mean
+    // 0.9030, se |0.9375 - 0.8684| / 2 = 0.0345, the paper's 37 / 35 = 1.0571 at (0.9030 - 1.0571) /
+    // 0.0345 = -4.5 se; flat / triangular = 1.5625 and 1.4474, mean 1.5049, se 0.0576, the paper's
+    // 52.5 / 35 = 1.50 at +0.1 se
+    CHECK(t.find("| total resistance: flat / open | 1.42 | not run | 1.67 (n = 2, no spread) | not run |") != std::string::npos);
+    CHECK(t.find("| total resistance: open / triangular | 1.06 | not run | 0.90 ± 0.03 (n = 2): the paper's excluded (-4.5 se) |") !=
+          std::string::npos);
+    CHECK(t.find("| total resistance: flat / triangular | 1.50 | not run | 1.50 ± 0.06 (n = 2): the paper's within two se (+0.1 se) |") !=
+          std::string::npos);
+    // crushes flat / open = 5,000 / 1,800 and 5,200 / 1,600 = 2.778 and 3.25: 3.014 +- 0.236, two se
+    // 2.542 to 3.486 (the paper gives no count to set against)
+    CHECK(t.find("| crushes: flat / open | - | not run | 3.01 ± 0.24 (n = 2): 2.54 to 3.49 at two se | not run |") !=
+          std::string::npos);
     // second pile, bed by bed: tip 70 - 40 and 90 - 50 kN/m, mean 35, se 5: +7.0 se
     CHECK(t.find("| second pile's tip resistance above the first's | not run | holds (+7.0 se, n = 2) |") != std::string::npos);
     // crushes 1,900 - 2,000 and 1,950 - 2,100: mean -125, se 25: -5.0 se
@@ -84,6 +98,7 @@ TEST_CASE("paper tables: means, bed-to-bed standard errors and the claims' verdi
     const std::string t1 = paper_tables(one);
     CAPTURE(t1);
     CHECK(t1.find("| total resistance: flat > open | not run | not resolved (1 bed: +40.0 kN/m) | not run |") != std::string::npos);
+    CHECK(t1.find("| total resistance: flat / open | 1.42 | not run | 1.67 (1 bed) | not run |") != std::string::npos);
     // each method's column and rows from its own folders: the quasi-static study from shapes_quasi_static
     fs::create_directories(one + "/shapes_quasi_static");
     write_file(one + "/shapes_quasi_static/sweep.csv", two);
