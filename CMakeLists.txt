@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-# make test-sanitize: AddressSanitizer + UndefinedBehaviorSanitizer over crushbox and its tests;
+# make test-sanitize: AddressSanitizer + UndefinedBehaviorSanitizer over crushbox and its tests (ctest -LE sanitizer_skip);
 # make fuzz: libFuzzer targets (clang) of tests/fuzz/, the library instrumented for coverage
 option(CRUSHBOX_SANITIZE "build with -fsanitize=address,undefined (stop at the first report)" OFF)
 option(CRUSHBOX_FUZZ "build the libFuzzer targets of tests/fuzz/ only (needs clang)" OFF)
@@ -104,8 +104,8 @@ add_test(NAME "layers: each include names its own layer or a lower one and third
          COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/tests/check_layers.cmake)
 set_tests_properties("layers: each include names its own layer or a lower one and third-party headers stay in their adapters"
                      PROPERTIES LABELS unit)
-# labels: ctest -L unit, -L scenario, -L slow (tests/test_labels.cmake, read by ctest after the
-# discovered tests)
+# labels: ctest -L unit, -L scenario, -L slow, -L sanitizer_skip (tests/test_labels.cmake, read by ctest
+# after the discovered tests)
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_SOURCE_DIR}/tests/test_labels.cmake)
 
 # benchmarks print numbers; they are not tests

@@ -29,8 +29,8 @@ build: deps
 	cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 	cmake --build build -j $(JOBS)
 
-# the suite again, built with AddressSanitizer + UndefinedBehaviorSanitizer (first report fails), less the slow
-# tests that repeat another's code path (label sanitizer_skip, tests/test_labels.cmake)
+# the suite again, built with AddressSanitizer + UndefinedBehaviorSanitizer (first report fails), less the costliest
+# tests that repeat a sanitized test's code path (label sanitizer_skip, named in tests/test_labels.cmake)
 test-sanitize: deps test-deps
 	cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Release -DCRUSHBOX_SANITIZE=ON >/dev/null
 	cmake --build build-sanitize -j $(JOBS)

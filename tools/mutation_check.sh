@@ -92,8 +92,9 @@ chain-moved-folders-lost|src/sweep/run_settings.cpp|: sweep_dir.parent_path() / 
 time-left-ignores-outside-runs|src/sweep/sweep_local.cpp|count_finished_run(j.is_bed ? beds : drives, recorded_wall_s(j.dir));|(void)j;|^local sweep
 chain-ignores-bed-bytes|src/sweep/run_settings.cpp|if (wanted.compare_bed_bytes && !made.bed_bytes.empty()|if (false && !made.bed_bytes.empty()|^sweep from another
 gather-warns-before-any-run|src/sweep/gather.cpp|if (result.finished > 0 && std::find(|if (std::find(|^sweep: 2 seeds
-paper-ratio-inverted|tools/paper_tables.py|[float(r[column]) / b[r["seed"]] for r in a_runs|[b[r["seed"]] / float(r[column]) for r in a_runs|^paper tables
-paper-ratio-wide-band|tools/paper_tables.py|if abs(z) <= 2 else|if abs(z) <= 5 else|^paper tables
+paper-ratio-inverted|tools/paper_tables.py|math.log(x / y) for x, y in pairs|math.log(y / x) for x, y in pairs|^paper tables
+paper-ratio-wide-band|tools/paper_tables.py|if abs(z) <= 2 else|if abs(z) <= 20 else|^paper tables
+paper-ratio-zero-unsaid|tools/paper_tables.py|    left_out = f"; {zeros} bed|    left_out = "" and f"; {zeros} bed|^paper tables
 chain-refusal-leaves-folder|src/sweep/sweep_command.cpp|if (!existed) fs::remove_all(dir, ec);|(void)existed;|^sweep from another|^sweep --slurm: every
 chain-refusal-writes-runs|src/sweep/sweep_command.cpp|            throw InputError(unready);\n|            write_file_atomically((dir / "runs.csv").string(), table_to_csv(runs)), throw InputError(unready);\n|^sweep from another|^sweep --slurm: every
 park-drops-gone-on-from|tools/park.sh|            gone+=("$g")\n||^park

@@ -197,20 +197,31 @@ def claims(studies):
 
 
 def ratio_against_paper(a_runs, b_runs, column, paper):
-    """a shape claim's size, bed by bed: the ratio of the two piles driven into the same bed (seed), its mean
-    and standard error over the beds where both finished, against the paper's ratio where it gives one: a
-    claim whose order is not resolved can still exclude the paper's size of difference"""
-    b = {r["seed"]: float(r[column]) for r in b_runs if has(r, column) and float(r[column]) > 0}
-    mean, se, n = statistics([float(r[column]) / b[r["seed"]] for r in a_runs if has(r, column) and r["seed"] in b])
+    """a shape claim's size, bed by bed: the ratio of the two piles driven into the same bed (seed) over
+    the beds where both finished, as the mean and standard error of its logarithm (so that a / b gives
+    the inverse of b / a and its verdict), shown as the geometric mean and its range at two standard
+    errors, against the paper's ratio where it gives one: a claim whose order is not resolved can still
+    put the paper's size of difference outside that range. A bed with a zero (no crushes) has no
+    ratio and is left out, said so; under three beds there is no verdict (a standard error of two beds
+    rests on one degree of freedom)."""
+    b = {r["seed"]: float(r[column]) for r in b_runs if has(r, column)}
+    pairs = [(float(r[column]), b[r["seed"]]) for r in a_runs if has(r, column) and r["seed"] in b]
+    if not pairs:
+        return "not run" if not a_runs and not b_runs else "-"
+    logs = [math.log(x / y) for x, y in pairs if x > 0 and y > 0]
+    zeros = len(pairs) - len(logs)
+    left_out = f"; {zeros} bed{'s' if zeros > 1 else ''} with a zero left out" if zeros else ""
+    mean, se, n = statistics(logs)
     if n == 0:
-        return "not run"
-    if not math.isfinite(se) or se == 0:
-        return f"{mean:.2f} (1 bed)" if n == 1 else f"{mean:.2f} (n = {n}, no spread)"
-    text = f"{mean:.2f} ± {se:.2f} (n = {n})"
+        return f"no ratio ({len(pairs)} bed{'s' if len(pairs) > 1 else ''}, each with a zero)"
+    ratio = math.exp(mean)
+    if n < 3 or se == 0:
+        return f"{ratio:.2f} ({'1 bed' if n == 1 else f'n = {n}'}{', no spread' if n > 1 and se == 0 else ''}{left_out})"
+    text = f"{ratio:.2f} ({math.exp(mean - 2 * se):.2f} to {math.exp(mean + 2 * se):.2f} at two se, n = {n}{left_out})"
     if paper is None:
-        return text + f": {mean - 2 * se:.2f} to {mean + 2 * se:.2f} at two se"
-    z = (mean - paper) / se
-    return text + (f": the paper's within two se ({z:+.1f} se)" if abs(z) <= 2 else f": the paper's excluded ({z:+.1f} se)")
+        return text
+    z = (mean - math.log(paper)) / se
+    return text + (f": the paper's inside ({z:+.1f} se)" if abs(z) <= 2 else f": the paper's outside ({z:+.1f} se)")
 
 
 def shape_ratios(studies):
@@ -378,11 +389,14 @@ def main():
               "reading. An unresolved claim says how many beds would resolve it if its mean difference and spread "
               "held (n (2 / z)^2 for z standard errors at n beds).", ""] + claims(studies)
     lines += ["", "### The paper's sizes: the shapes' ratios, bed by bed", "",
-              "Each bed's ratio of the two piles (the first named over the second) driven into it: mean ± standard error "
-              "over the n beds with both, against the paper's ratio of Table 1's totals (52.5, 37 and 35 kN/m): "
-              "\"excluded\" where it lies more than two standard errors from the mean, so that a claim whose order "
-              "is not resolved still says whether the paper's size of difference can hold. The paper gives its crushing "
-              "as curves (Fig. 5) and no count, so the crushes' ratios give their range at two standard errors. With n = 2, a first reading, as above.", ""]
+              "Each bed's ratio of the two piles (the first named over the second) driven into it, over the n beds with "
+              "both: the geometric mean (the mean of the ratios' logarithms, so that flat / open is the inverse of open "
+              "/ flat) and its range at two standard errors of that mean, against the paper's ratio of Table 1's totals "
+              "(52.5, 37 and 35 kN/m): \"outside\" where the paper's lies beyond that range (in standard errors: the "
+              "model's minus the paper's, in logarithms). A claim whose order is not resolved can so still say whether "
+              "the paper's size of difference is the model's mean; the paper's one bed carries a scatter of its own, "
+              "which this leaves out. The paper gives its crushing as curves (Fig. 5) and no count. Under three beds: "
+              "the ratio only.", ""]
     lines += shape_ratios(studies)
     lines += ["", "### The second pile against the first, bed by bed", ""] + second_pile(studies)
     lines += ["", "### The drive's speed: 0.5 m/s against quasi-static on the same beds", "",

@@ -65,20 +65,12 @@ TEST_CASE("paper tables: means, bed-to-bed standard errors and the claims' verdi
     CHECK(t.find("| total resistance: open > triangular | not run | reversed (-2.3 se, n = 2) |") != std::string::npos);
     // crushes open - triangular = 1,800 - 4,000 and 1,600 - 4,400 = -2,200 and -2,800, mean -2,500, se 300: -8.3 se
     CHECK(t.find("| crushing: open > triangular | not run | reversed (-8.3 se, n = 2) |") != std::string::npos);
-    // the shapes' ratios bed by bed against the paper's (Table 1's totals): flat / open = 100 / 60 and
-    // 110 / 66, both 5 / 3: no spread; open / triangular = 60 / 64 and 66 / 76 = 0.9375 and 0.8684, mean
-    // 0.9030, se |0.9375 - 0.8684| / 2 = 0.0345, the paper's 37 / 35 = 1.0571 at (0.9030 - 1.0571) /
-    // 0.0345 = -4.5 se; flat / triangular = 1.5625 and 1.4474, mean 1.5049, se 0.0576, the paper's
-    // 52.5 / 35 = 1.50 at +0.1 se
+    // the shapes' ratios bed by bed, as geometric means: flat / open = 100 / 60 and 110 / 66, both 5 / 3,
+    // no spread; open / triangular = 60 / 64 and 66 / 76, sqrt(0.9375 x 0.8684) = 0.902; crushes flat /
+    // open = 5,000 / 1,800 and 5,200 / 1,600, sqrt(2.778 x 3.25) = 3.005; two beds: no range, no verdict
     CHECK(t.find("| total resistance: flat / open | 1.42 | not run | 1.67 (n = 2, no spread) | not run |") != std::string::npos);
-    CHECK(t.find("| total resistance: open / triangular | 1.06 | not run | 0.90 ± 0.03 (n = 2): the paper's excluded (-4.5 se) |") !=
-          std::string::npos);
-    CHECK(t.find("| total resistance: flat / triangular | 1.50 | not run | 1.50 ± 0.06 (n = 2): the paper's within two se (+0.1 se) |") !=
-          std::string::npos);
-    // crushes flat / open = 5,000 / 1,800 and 5,200 / 1,600 = 2.778 and 3.25: 3.014 +- 0.236, two se
-    // 2.542 to 3.486 (the paper gives no count to set against)
-    CHECK(t.find("| crushes: flat / open | - | not run | 3.01 ± 0.24 (n = 2): 2.54 to 3.49 at two se | not run |") !=
-          std::string::npos);
+    CHECK(t.find("| total resistance: open / triangular | 1.06 | not run | 0.90 (n = 2) | not run |") != std::string::npos);
+    CHECK(t.find("| crushes: flat / open | - | not run | 3.00 (n = 2) | not run |") != std::string::npos);
     // second pile, bed by bed: tip 70 - 40 and 90 - 50 kN/m, mean 35, se 5: +7.0 se
     CHECK(t.find("| second pile's tip resistance above the first's | not run | holds (+7.0 se, n = 2) |") != std::string::npos);
     // crushes 1,900 - 2,000 and 1,950 - 2,100: mean -125, se 25: -5.0 se
@@ -117,6 +109,27 @@ TEST_CASE("paper tables: means, bed-to-bed standard errors and the claims' verdi
     CAPTURE(t4);
     CHECK(t4.find("| total resistance: flat > open | not resolved (+1.2 se, n = 3; about 9 beds would resolve it if mean and "
                   "spread held) |") != std::string::npos);
+    // its ratio bed by bed: flat / open = 1.5, 0.9091 and 1.1905, logarithms 0.4055, -0.0953 and 0.1744,
+    // mean 0.1615, sample std 0.2506, se 0.1447: exp(0.1615) = 1.18, two se exp(0.1615 -+ 0.2894) = 0.88 to
+    // 1.57; the paper's ln(52.5 / 37) = 0.3500 at (0.1615 - 0.3500) / 0.1447 = -1.3 se: inside. No crushes
+    // in that sweep.csv: "-" (the 0.5 m/s column: its one bed, 5,000 / 1,800)
+    CHECK(t4.find("| total resistance: flat / open | 1.42 | 1.18 (0.88 to 1.57 at two se, n = 3): the paper's inside (-1.3 se) |") !=
+          std::string::npos);
+    CHECK(t4.find("| crushes: flat / open | - | - | 2.78 (1 bed) | not run |") != std::string::npos);
+    // flat / triangular = 30 / 10, 32 / 10 and 28 / 10 kN/m: logarithms 1.0986, 1.1632, 1.0296, mean 1.0971,
+    // se 0.0386: 3.00, 2.77 to 3.24; the paper's ln 1.5 = 0.4055 at (1.0971 - 0.4055) / 0.0386 = +17.9 se:
+    // outside. Crushes flat / open 100 / 50, 200 / 0 and 300 / 100: bed 2's zero has no ratio, left out
+    // and said so; sqrt(2 x 3) = 2.45
+    write_file(one + "/shapes_quasi_static/sweep.csv",
+               "index,folder,seed,piles.0.shape,exit_status,final_total_N,crushed\n"
+               "0,f1,1,flat,0,30000,100\n1,o1,1,open,0,20000,50\n2,t1,1,triangular,0,10000,10\n"
+               "3,f2,2,flat,0,32000,200\n4,o2,2,open,0,21000,0\n5,t2,2,triangular,0,10000,10\n"
+               "6,f3,3,flat,0,28000,300\n7,o3,3,open,0,22000,100\n8,t3,3,triangular,0,10000,10\n");
+    const std::string t5 = paper_tables(one);
+    CAPTURE(t5);
+    CHECK(t5.find("| total resistance: flat / triangular | 1.50 | 3.00 (2.77 to 3.24 at two se, n = 3): the paper's outside (+17.9 se) |") !=
+          std::string::npos);
+    CHECK(t5.find("| crushes: flat / open | - | 2.45 (n = 2; 1 bed with a zero left out) |") != std::string::npos);
     // that sweep.csv has no other figure: those cells say "-"; flat 25 +- 2.9 kN/m (std 5 / sqrt(3)), 25 / 52.5 = 0.48
     CHECK(t4.find("| flat | soft, quasi-static | 3 | - | - | - | 25.0 ± 2.9 (52.5) | 0.48 | - | - (5) | - | - |") !=
           std::string::npos);
