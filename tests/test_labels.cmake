@@ -4,10 +4,12 @@
 # comparisons of whole drives), so `ctest -LE slow` is a quick pass while editing.
 #
 # `sanitizer_skip`: the tests `make test-sanitize` leaves out (`ctest -LE sanitizer_skip`), the
-# costliest of those that repeat another test's code path under the sanitizers; each line says
-# which sanitized test goes through that path.
+# costliest of those that repeat another test's code path under the sanitizers; each group's comment
+# names the sanitized tests that go through that path.
 set(crushbox_sanitizer_skipped_tests
-    # the box2d checkpoint written and read at other moments: "resume: killed just after a crush"
+    # the box2d checkpoint written and read at other moments: "resume: killed just after a crush" (whose
+    # runs write and rebuild from a checkpoint in every preparation stage too), and a resume into the
+    # settling stage: "resume: the soft method, killed while settling and just after a crush, ..."
     "resume: killed while settling, the resumed run is the uninterrupted one"
     "resume: killed while compacting"
     "resume: killed while the unloaded bed comes to rest"
@@ -15,9 +17,12 @@ set(crushbox_sanitizer_skipped_tests
     "resume: killed late in the drive"
     # the soft checkpoint: "resume: the soft method, killed while settling and just after a crush, ..."
     "resume: the soft method's checkpoint steps change no bit, and its engine is never rebuilt at them"
-    # the drive from a final.bed with another engine setting: "from state: the second pile driven ..., bit for bit"
+    # box2d driving from a final.bed (the bed's loads, a held pile in its world): "from state: box2d
+    # drives a second pile from the first pile's final.bed, ...", at the default checkpoint steps
     "from state: with box2d rebuilt at every step, the second pile from the first pile's final.bed is the two-pile run's"
-    # two threads through crushing: "soft: one thread or two give the same files, byte for byte, on a packed bed ..."
+    # two threads through crushing: "soft: one thread or two give the same files, byte for byte, on a
+    # packed bed ..." (the same threaded force sum; a generated sample's threaded settling and
+    # compaction is left unsanitized)
     "soft: one thread or two give the same pile drive, crushes included")
 foreach(test IN LISTS crushbox_tests_TESTS)
   set_tests_properties("${test}" PROPERTIES LABELS unit)

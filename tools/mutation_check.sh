@@ -92,6 +92,7 @@ chain-moved-folders-lost|src/sweep/run_settings.cpp|: sweep_dir.parent_path() / 
 time-left-ignores-outside-runs|src/sweep/sweep_local.cpp|count_finished_run(j.is_bed ? beds : drives, recorded_wall_s(j.dir));|(void)j;|^local sweep
 chain-ignores-bed-bytes|src/sweep/run_settings.cpp|if (wanted.compare_bed_bytes && !made.bed_bytes.empty()|if (false && !made.bed_bytes.empty()|^sweep from another
 gather-warns-before-any-run|src/sweep/gather.cpp|if (result.finished > 0 && std::find(|if (std::find(|^sweep: 2 seeds
+held-pile-not-in-world|src/run/pile_drive.cpp|    const Eigen::Vector2d origin = pile_origin(ctx, k, tip);|    const Eigen::Vector2d origin = pile_origin(ctx, k, tip + (k < int(ctx.results.size()) && ctx.results[k].held ? 1.0 : 0.0));|^from state
 paper-ratio-inverted|tools/paper_tables.py|math.log(x / y) for x, y in pairs|math.log(y / x) for x, y in pairs|^paper tables
 paper-ratio-wide-band|tools/paper_tables.py|if abs(z) <= 2 else|if abs(z) <= 20 else|^paper tables
 paper-ratio-zero-unsaid|tools/paper_tables.py|    left_out = f"; {zeros} bed|    left_out = "" and f"; {zeros} bed|^paper tables

@@ -7,6 +7,10 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
 #include "files/bed_file.hpp"
 #include "run_binary.hpp"
 
@@ -173,6 +177,42 @@ TEST_CASE("from state: with box2d rebuilt at every step, the second pile from th
     CHECK(crushes_of_pile(second, "second") == crushes_of_pile(both, "second"));
     CHECK(read_text(second + "/final.bed") == read_text(both + "/final.bed"));
     CHECK(read_text(second + "/particles_final.csv") == read_text(both + "/particles_final.csv"));
+}
+
+// The box2d path of a drive from a final.bed at its default checkpoint steps, cheap enough for the
+// sanitizer pass (the test above rebuilds Box2D at every step): the bed's averaged loads read into the
+// engine, the held pile placed in Box2D's world beside the driven one, both piles' contacts summed.
+// A held pile left out of the world would leave its hole open while the second pile pushes the bed
+// towards it, and the grains flow in.
+TEST_CASE("from state: box2d drives a second pile from the first pile's final.bed, the held pile standing in its world")
+{
+    const std::string first = fresh_dir("state_box2d_held_first_" + std::to_string(getpid()));
+    const std::string second = fresh_dir("state_box2d_held_second_" + std::to_string(getpid()));
+    run_ok("run " + first_pile + " --set solver.method=box2d --set piles.0.depth=0.01 --out " + first);
+    const crushbox::Bed end = crushbox::read_bed(first + "/final.bed");
+    CHECK(end.loads.size() > 100);
+    REQUIRE(end.piles.size() == 1);
+    const crushbox::HeldPile& held = end.piles[0];
+    run_ok("run " + second_pile + " --set solver.method=box2d --out " + second + " --set sample.bed=" + first + "/final.bed");
+    const std::string rows = rows_of_pile(second, "second");
+    CHECK(std::count(rows.begin(), rows.end(), '\n') >= 20);
+    CHECK(read_text(second + "/summary.yaml").find("name: \"first\"\n    held: true\n") != std::string::npos);
+    // no disc centre inside the held pile's footprint: x within half its width of its axis, above its tip
+    std::stringstream in(read_text(second + "/particles_final.csv"));
+    std::string line;
+    std::getline(in, line);
+    REQUIRE(line.rfind("id,x_m,y_m,radius_m,", 0) == 0);
+    int discs = 0, inside = 0;
+    for (; std::getline(in, line); ++discs) {
+        std::stringstream row(line);
+        std::string id, x, y;
+        std::getline(row, id, ',');
+        std::getline(row, x, ',');
+        std::getline(row, y, ',');
+        if (std::abs(std::stod(x) - held.spec.x) < held.spec.width / 2 && std::stod(y) > held.tip_elevation_m) ++inside;
+    }
+    CHECK(discs >= 120);
+    CHECK(inside == 0);
 }
 
 // A final.bed of format 3 (crushbox before piles carried their figures) still goes on: its pile held
