@@ -251,15 +251,29 @@ TEST_CASE("study: each second-pile run's first pile is its method's flat drive i
 
 // The study's files in git (a clone's studies/paper) stay under 10 MB; at its full grid (84 drives of
 // about 55 kB and 20 second-pile runs of about 120 kB, the tables besides) about 8 MB
-// (studies/paper/README.md).
-TEST_CASE("study tables: the committed study is under 10 MB")
+// (studies/paper/README.md). A run parked mid-way (parked.tar.xz: its checkpoint and bed, tools/park.sh)
+// is there only until it finishes, so it is counted apart: each archive under 4 MB (a box2d second
+// pile with the flat drive's final.bed it goes on from, about 2 MB).
+TEST_CASE("study tables: the committed study is under 10 MB, each parked run under 4 MB")
 {
-    const Result r = run_command("cd " + source("") + " && git ls-files -z studies/paper 2>/dev/null | xargs -0 -r du -cb | tail -n 1");
-    const long long bytes = std::atoll(r.output.c_str());
-    if (r.status != 0 || bytes == 0) {
+    const Result r = run_command("cd " + source("") + " && git ls-files -z studies/paper 2>/dev/null | xargs -0 -r du -b");
+    long long results = 0;
+    int files = 0;
+    std::stringstream in(r.output);
+    for (std::string line; std::getline(in, line);) {
+        const auto tab = line.find('\t');
+        if (tab == std::string::npos) continue;
+        const long long bytes = std::atoll(line.c_str());
+        const std::string path = line.substr(tab + 1);
+        CAPTURE(path);
+        ++files;
+        if (path.size() >= 14 && path.compare(path.size() - 14, 14, "/parked.tar.xz") == 0) CHECK(bytes < 4'000'000);
+        else results += bytes;
+    }
+    if (r.status != 0 || files == 0) {
         std::printf("study size: not a git checkout, not checked\n");
         return;
     }
-    CAPTURE(bytes);
-    CHECK(bytes < 10'000'000);
+    CAPTURE(results);
+    CHECK(results < 10'000'000);
 }
