@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """docs/reproduction.md's comparison with the paper, from the studies in studies/paper/ (docs/sweeps.md,
 "Studies"): Table 1 per method and pile (mean +- bed-to-bed standard error, n beds, and the ratio to the
-paper), the paper's claims one by one at two standard errors, the second pile's ratios, the particle
-count against depth and the discs per generation. It reads what `crushbox gather` writes in each study
-folder (sweep.csv: one row per run; groups.csv: mean and standard error per group; depth_profiles.csv:
-the curves against depth) and prints Markdown, with a table of each bed's runs. tools/study_tables.sh
+paper), the paper's claims one by one at two standard errors, the shapes' ratios bed by bed against the
+paper's, the second pile's ratios, the particle count against depth and the discs per generation. It
+reads what `crushbox gather` writes in each study folder (sweep.csv: one row per run; groups.csv: mean
+and standard error per group; depth_profiles.csv: the curves against depth) and prints Markdown, with a
+table of each bed's runs. tools/study_tables.sh
 puts it between the markers <!-- paper tables --> and <!-- end of paper tables --> of
 docs/reproduction.md, and a test
 (tests/scenario/test_study_tables.cpp) checks that what is there is what this prints.
