@@ -123,12 +123,16 @@ def beds_to_resolve(z, n):
     return f"; about {math.ceil(n * (2 / z) ** 2 - 1e-9):,} beds would resolve it if mean and spread held"
 
 
+def bed_pairs(a_runs, b_runs, column):
+    """the figure of two piles driven into the same bed (seed), (a, b) for each bed where both have it"""
+    b = {r["seed"]: float(r[column]) for r in b_runs if has(r, column)}
+    return [(float(r[column]), b[r["seed"]]) for r in a_runs if has(r, column) and r["seed"] in b]
+
+
 def same_beds(a_runs, b_runs, column):
     """a claim on two shapes, bed by bed: the difference of the two piles driven into the same bed (seed),
     over the beds where both finished"""
-    b = {r["seed"]: float(r[column]) for r in b_runs if has(r, column)}
-    d = [float(r[column]) - b[r["seed"]] for r in a_runs if has(r, column) and r["seed"] in b]
-    mean, se, n = statistics(d)
+    mean, se, n = statistics([x - y for x, y in bed_pairs(a_runs, b_runs, column)])
     return verdict(mean, se, n, column)
 
 
@@ -205,8 +209,7 @@ def ratio_against_paper(a_runs, b_runs, column, paper):
     put the paper's size of difference outside that range. A bed with a zero (no crushes) has no
     ratio and is left out, said so; under three beds there is no verdict (a standard error of two beds
     rests on one degree of freedom)."""
-    b = {r["seed"]: float(r[column]) for r in b_runs if has(r, column)}
-    pairs = [(float(r[column]), b[r["seed"]]) for r in a_runs if has(r, column) and r["seed"] in b]
+    pairs = bed_pairs(a_runs, b_runs, column)
     if not pairs:
         return "not run" if not a_runs and not b_runs else "-"
     logs = [math.log(x / y) for x, y in pairs if x > 0 and y > 0]

@@ -198,20 +198,11 @@ TEST_CASE("from state: box2d drives a second pile from the first pile's final.be
     CHECK(std::count(rows.begin(), rows.end(), '\n') >= 20);
     CHECK(read_text(second + "/summary.yaml").find("name: \"first\"\n    held: true\n") != std::string::npos);
     // no disc centre inside the held pile's footprint: x within half its width of its axis, above its tip
-    std::stringstream in(read_text(second + "/particles_final.csv"));
-    std::string line;
-    std::getline(in, line);
-    REQUIRE(line.rfind("id,x_m,y_m,radius_m,", 0) == 0);
-    int discs = 0, inside = 0;
-    for (; std::getline(in, line); ++discs) {
-        std::stringstream row(line);
-        std::string id, x, y;
-        std::getline(row, id, ',');
-        std::getline(row, x, ',');
-        std::getline(row, y, ',');
-        if (std::abs(std::stod(x) - held.spec.x) < held.spec.width / 2 && std::stod(y) > held.tip_elevation_m) ++inside;
-    }
-    CHECK(discs >= 120);
+    const Table discs = read_csv(second + "/particles_final.csv");
+    CHECK(discs.size() >= 120);
+    int inside = 0;
+    for (std::size_t i = 0; i < discs.size(); ++i)
+        if (std::abs(discs.num(i, "x_m") - held.spec.x) < held.spec.width / 2 && discs.num(i, "y_m") > held.tip_elevation_m) ++inside;
     CHECK(inside == 0);
 }
 

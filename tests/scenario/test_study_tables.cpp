@@ -185,9 +185,8 @@ TEST_CASE("paper tables: docs/reproduction.md shows the comparison of the commit
 namespace {
 
 // a series.csv's rows of its first pile, without the pile's name and wall_s
-std::vector<std::string> first_pile_rows(const std::string& series_csv)
+std::vector<std::string> first_pile_rows(const Table& t)
 {
-    const Table t = read_csv(series_csv);
     const std::size_t pile = t.col("pile"), wall = t.col("wall_s");
     std::vector<std::string> rows;
     for (const auto& row : t.rows) {
@@ -230,18 +229,17 @@ TEST_CASE("study: each second-pile run's first pile is its method's flat drive i
             const fs::path flat = shapes / (name + ",piles.0.shape=flat") / "series.csv";
             if (name.rfind("seed=", 0) != 0 || !fs::exists(entry.path() / "series.csv") || !fs::exists(flat)) continue;
             CAPTURE(entry.path().string());
-            const std::vector<std::string> a = first_pile_rows(flat.string()), b = first_pile_rows((entry.path() / "series.csv").string());
+            const Table flat_rows = read_csv(flat.string()), rows = read_csv((entry.path() / "series.csv").string());
+            const std::vector<std::string> a = first_pile_rows(flat_rows);
             CHECK(a.size() > 100);   // a 45 cm drive's 1 mm rows
-            const Table rows = read_csv((entry.path() / "series.csv").string());
             if (rows.rows.front().at(rows.col("pile")) == "second") {
                 // a run going on from the flat drive's final.bed (box2d's): its rows are the second
                 // pile's, from the step after the flat drive's last, and its summary's first pile is
                 // the flat drive's, figure for figure (held, as the final.bed carried it)
-                const Table flat_rows = read_csv(flat.string());
                 CHECK(rows.num(0, "step") > flat_rows.num(flat_rows.size() - 1, "step"));
                 CHECK(first_pile_summary(entry.path() / "summary.yaml") == first_pile_summary(flat.parent_path() / "summary.yaml"));
             } else {
-                CHECK(a == b);
+                CHECK(a == first_pile_rows(rows));
             }
             ++compared;
         }
